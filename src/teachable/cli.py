@@ -1,0 +1,216 @@
+"""The command line: chat, run a script, list and show what was learned, serve the web page."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from teachable.errors import ScriptFileError, TeachableError
+from teachable.events import Event
+from teachable.memory.store import Memory, default_memory_path, task_key
+from teachable.reasoning.search import DEFAULT_DEPTH
+from teachable.world.atoms import format_state
+from teachable.world.worldfile import DEFAULT_WORLD
+
+
+def render(event: Event) -> str:
+    """One transcript line: instructor `> ...`, actions in parentheses, errors with `!`."""
+    if event.type == "instructor":
+        return f"> {event.text}"
+    if event.type == "action":
+        return f"  ({event.text})"
+    if event.type == "error":
+        return f"! {event.text}"
+    return event.text
+
+
+def _agent_options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--world", default=DEFAULT_WORLD, help="a shipped world name or a world file")
+    _memory_option(p)
+    p.add_argument(
+        "--without-model",
+        action="append",
+        default=[],
+        metavar="PRIMITIVE",
+        help="start without the effects of this primitive's action model (repeatable)",
+    )
+    p.add_argument(
+        "--search-depth",
+        type=int,
+        default=DEFAULT_DEPTH,
+        metavar="N",
+        help=f"the longest plan the internal search looks for (default {DEFAULT_DEPTH})",
+    )
+
+
+def _memory_option(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--memory",
+        default=None,
+        metavar="PATH",
+        help=f"the memory file (default {default_memory_path()}; ':memory:' keeps nothing)",
+    )
+
+
+def parser() -> argparse.ArgumentParser:
+    top = argparse.ArgumentParser(
+        prog="teachable", description="Teach a robot new tasks in plain English."
+    )
+    sub = top.add_subparsers(dest="command")
+    chat = sub.add_parser("chat", help="talk to the agent (the default)")
+    _agent_options(chat)
+    run = sub.add_parser("run", help="feed a script of utterances to the agent")
+    run.add_argument("script", help="a text file: one utterance a line, '#' comments")
+    _agent_options(run)
+    run.add_argument("--json", action="store_true", help="print one JSON object")
+    tasks = sub.add_parser("tasks", help="list the learned tasks")
+    _memory_option(tasks)
+    show = sub.add_parser("show", help="print a learned task's TCN and rules")
+    show.add_argument("task")
+    _memory_option(show)
+    web = sub.add_parser("web", help="serve the web page: chat, map and learned tasks")
+    _agent_options(web)
+    web.add_argument("--host", default="127.0.0.1")
+    web.add_argument("--port", type=int, default=8000)
+    return top
+
+
+def _memory_path(args: argparse.Namespace) -> str:
+    return str(args.memory) if args.memory else str(default_memory_path())
+
+
+def _make_agent(args: argparse.Namespace):  # type: ignore[no-untyped-def]
+    from teachable.agent import Agent
+
+    return Agent(
+        world=args.world,
+        memory=_memory_path(args),
+        without_models=args.without_model,
+        search_depth=args.search_depth,
+    )
+
+
+def read_script(path: str) -> list[str]:
+    """The utterances of a script: one a line; blank lines and `#` comments skipped."""
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise ScriptFileError(f"{path}: no such script file") from None
+    except (OSError, UnicodeDecodeError) as e:
+        raise ScriptFileError(f"{path}: cannot read the script: {e}") from None
+    return [ln.strip() for ln in text.splitlines() if ln.strip() and not ln.strip().startswith("#")]
+
+
+def cmd_run(args: argparse.Namespace) -> int:
+    lines = read_script(args.script)
+    agent = _make_agent(args)
+    events: list[Event] = []
+    for line in lines:
+        events.extend(agent.tell(line))
+    if args.json:
+        out = {"events": [e.to_json() for e in events], "state": format_state(agent.state)}
+        print(json.dumps(out, ensure_ascii=False))
+    else:
+        for e in events:
+            print(render(e))
+    return 0
+
+
+def cmd_chat(args: argparse.Namespace) -> int:
+    agent = _make_agent(args)
+    _line_editing()
+    print(f"teachable: the {agent.world.name} world; memory in {agent.memory.path}.")
+    print("Teach me a task, e.g. 'Discard the soda.'  Ctrl-D or 'quit' ends the chat.")
+    while True:
+        try:
+            line = input("> ")
+        except (EOFError, KeyboardInterrupt):
+            print()
+            return 0
+        if line.strip().lower() in {"quit", "exit", "bye"}:
+            return 0
+        for e in agent.tell(line)[1:]:
+            print(render(e))
+
+
+def _line_editing() -> None:
+    """Line editing and a history kept across chats, where readline exists."""
+    try:
+        import atexit
+        import readline
+    except ImportError:
+        return
+    history = default_memory_path().with_name("history")
+    try:
+        history.parent.mkdir(parents=True, exist_ok=True)
+        readline.read_history_file(history)
+    except OSError:
+        pass
+    readline.set_history_length(1000)
+    atexit.register(_save_history, readline, history)
+
+
+def _save_history(readline: object, history: Path) -> None:
+    try:
+        readline.write_history_file(str(history))  # type: ignore[attr-defined]
+    except OSError:
+        pass
+
+
+def cmd_tasks(args: argparse.Namespace) -> int:
+    memory = Memory(_memory_path(args))
+    tcns = memory.all_tcns()
+    if not tcns:
+        print("No tasks learned yet.")
+    for t in tcns:
+        kind = (
+            "goal"
+            if t.goal and not any(sg.procedural for sg in t.subgoals)
+            else ("blended" if t.goal else "procedural")
+        )
+        print(f"{task_key(t)}  [{t.domain}, {kind}, {len(t.subgoals)} subgoal(s)]")
+    return 0
+
+
+def cmd_show(args: argparse.Namespace) -> int:
+    from teachable.tasks.describe import describe
+
+    memory = Memory(_memory_path(args))
+    found = [t for t in memory.all_tcns() if t.name == args.task]
+    if not found:
+        known = sorted({t.name for t in memory.all_tcns()})
+        hint = f" The learned tasks are: {', '.join(known)}." if known else ""
+        print(f"No task '{args.task}' has been learned.{hint}", file=sys.stderr)
+        return 1
+    texts = [
+        describe(t, memory.policy(t.domain), memory.proposals(t.domain), task_key(t)) for t in found
+    ]
+    print("\n\n".join(texts))
+    return 0
+
+
+def cmd_web(args: argparse.Namespace) -> int:
+    from teachable.web.server import serve
+
+    return serve(_make_agent(args), args.host, args.port)
+
+
+COMMANDS = {"chat": cmd_chat, "run": cmd_run, "tasks": cmd_tasks, "show": cmd_show, "web": cmd_web}
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = parser().parse_args(argv)
+    if args.command is None:
+        args = parser().parse_args(["chat", *(argv or sys.argv[1:])])
+    try:
+        return COMMANDS[args.command](args)
+    except TeachableError as e:
+        print(f"teachable: {e}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

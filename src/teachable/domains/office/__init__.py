@@ -1,0 +1,1 @@
+"""The office domain: a mobile robot with one arm in a building of rooms."""

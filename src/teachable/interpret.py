@@ -1,0 +1,240 @@
+"""From frames to what they mean here: a task call, or a goal over entities.
+
+Outcomes are values: the meaning, a problem to tell the instructor about, or a question
+(which of several things is meant)."""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass
+
+from teachable.language import messages
+from teachable.language.frames import (
+    Clause,
+    CommandFrame,
+    FrameArg,
+    GoalFrame,
+    NounPhrase,
+    Number,
+    Quoted,
+)
+from teachable.language.grounding import (
+    Ambiguous,
+    Concept,
+    Grounded,
+    Grounding,
+    UnknownWord,
+    Unseen,
+    distinguishing,
+    ground_noun_phrase,
+    is_english,
+)
+from teachable.language.lexicon import Lexicon
+from teachable.reasoning.models import ActionModel
+from teachable.tasks.tcn import TCN
+from teachable.world.atoms import Atom, Literal, State
+from teachable.world.calls import Arg, TaskCall
+from teachable.world.entities import SELF, World
+
+
+@dataclass(frozen=True, slots=True)
+class Problem:
+    """Something the instructor said that the agent cannot take, with the reason."""
+
+    text: str
+
+
+@dataclass(frozen=True, slots=True)
+class Which:
+    """Several things fit a noun phrase: ask which one is meant."""
+
+    phrase: NounPhrase
+    candidates: tuple[str, ...]
+    question: str
+
+
+@dataclass(frozen=True, slots=True)
+class Command:
+    """A call, and whether it names a primitive, a learned task, or a task to learn."""
+
+    call: TaskCall
+    kind: str  # "primitive" | "learned" | "new"
+
+
+@dataclass(frozen=True, slots=True)
+class Goal:
+    literals: tuple[Literal, ...]
+    phrases: Mapping[str, NounPhrase]  # entity -> the words that named it in the goal
+
+
+Overrides = Mapping[NounPhrase, str]
+
+
+class Interpreter:
+    def __init__(
+        self,
+        world: World,
+        lexicon: Lexicon,
+        models: Sequence[ActionModel],
+        learned: Callable[[], Mapping[tuple[str, tuple[tuple[str, str], ...]], TCN]],
+    ) -> None:
+        self.world = world
+        self.lexicon = lexicon
+        self.models = models
+        self.learned = learned
+        self.signatures = {m.signature for m in models}
+        self.arity: dict[str, int] = {}
+        for m in models:
+            for lit in (*m.pre, *(Literal(a) for a in (*m.add, *m.delete))):
+                self.arity.setdefault(lit.atom.pred, len(lit.atom.args))
+        for a in world.static_state() | world.initial:
+            self.arity.setdefault(a.pred, len(a.args))
+        words: set[str] = set(lexicon.words) | set(self.arity)
+        for e in world.entities.values():
+            words |= e.words
+        self.vocabulary = frozenset(words)
+
+    # -- noun phrases ----------------------------------------------------------------------
+
+    def ground(self, np: NounPhrase, beliefs: State, overrides: Overrides) -> Grounding:
+        if np in overrides:
+            return Grounded(overrides[np])
+        visible = {a.args[0] for a in beliefs if a.pred == "visible"}
+        return ground_noun_phrase(np, self.world.entities, visible, self.vocabulary)
+
+    def problem_of(self, g: Grounding) -> Problem | Which | None:
+        if isinstance(g, UnknownWord):
+            return Problem(messages.say("unknown_word", word=g.word))
+        if isinstance(g, Unseen):
+            return Problem(messages.say("unseen", what=messages.indefinite(g.phrase.words)))
+        if isinstance(g, Ambiguous):
+            options = messages.alternatives(distinguishing(g.candidates, self.world.entities))
+            return Which(g.phrase, g.candidates, messages.say("which", options=options))
+        return None
+
+    # -- commands --------------------------------------------------------------------------
+
+    def command(
+        self, frame: CommandFrame, beliefs: State, overrides: Overrides
+    ) -> Command | Problem | Which:
+        args: list[Arg] = []
+        for fa in frame.args:
+            arg = self._arg(fa, beliefs, overrides)
+            if not isinstance(arg, Arg):
+                return arg
+            args.append(arg)
+        phrase = frame.verb_phrase
+        fitted, near_miss = self._primitive(phrase, args)
+        if fitted is not None:
+            return Command(fitted, "primitive")
+        name = phrase.replace(" ", "-")
+        call = TaskCall(name, tuple(args))
+        if call.signature in self.learned():
+            return Command(call, "learned")
+        if near_miss is not None:
+            return near_miss
+        if not is_english(frame.verb) and frame.verb not in self.vocabulary:
+            return Problem(messages.say("unknown_word", word=frame.verb))
+        return Command(call, "new")
+
+    def _arg(self, fa: FrameArg, beliefs: State, overrides: Overrides) -> Arg | Problem | Which:
+        role = self.lexicon.role(fa.role)
+        value = fa.value
+        if isinstance(value, Quoted):
+            return Arg(role, value.text, "text")
+        if isinstance(value, Number):
+            return Arg(role, f"{value.value:g}", "number")
+        g = self.ground(value, beliefs, overrides)
+        if isinstance(g, Grounded):
+            return Arg(role, g.entity, "entity")
+        if isinstance(g, Concept):
+            return Arg(role, g.word, "concept")
+        problem = self.problem_of(g)
+        assert problem is not None
+        return problem
+
+    def _primitive(self, phrase: str, args: list[Arg]) -> tuple[TaskCall | None, Problem | None]:
+        """The primitive call the words name, if the arguments fit one of its models; and
+        otherwise, when the roles fit but a concept stands where a thing is needed, why."""
+        near_miss = None
+        for sense in self.lexicon.senses(phrase):
+            shaped = [Arg(sense.roles.get(a.role, a.role), a.value, a.kind) for a in args]
+            if sense.double_object and len(shaped) == 2 and all(not a.role for a in shaped):
+                p, o = shaped
+                shaped = [o, Arg(sense.double_object, p.value, p.kind)]
+            call = TaskCall(sense.task, tuple(shaped))
+            if call.signature in self.signatures:
+                return call, None
+            roles = tuple(a.role for a in shaped)
+            for name, sig in self.signatures:
+                if name == sense.task and tuple(r for r, _ in sig) == roles and near_miss is None:
+                    concept = next(
+                        (a for a, (_, k) in zip(shaped, sig, strict=True) if a.kind != k), None
+                    )
+                    if concept is not None and concept.kind == "concept":
+                        near_miss = Problem(
+                            messages.say(
+                                "unseen", what=messages.indefinite(concept.value.split("-"))
+                            )
+                        )
+        return None, near_miss
+
+    # -- goals -----------------------------------------------------------------------------
+
+    def goal(
+        self, frame: GoalFrame, beliefs: State, overrides: Overrides
+    ) -> Goal | Problem | Which:
+        literals: list[Literal] = []
+        phrases: dict[str, NounPhrase] = {}
+        for clause in frame.clauses:
+            lit = self._clause(clause, beliefs, overrides, phrases)
+            if not isinstance(lit, Literal):
+                return lit
+            literals.append(lit)
+        return Goal(tuple(literals), phrases)
+
+    def _entity(
+        self, np: NounPhrase, beliefs: State, overrides: Overrides, phrases: dict[str, NounPhrase]
+    ) -> str | Problem | Which:
+        g = self.ground(np, beliefs, overrides)
+        if isinstance(g, Grounded):
+            phrases.setdefault(g.entity, np)
+            return g.entity
+        if isinstance(g, Concept):
+            if not is_english(g.word) and g.word not in self.vocabulary:
+                return Problem(messages.say("unknown_word", word=g.word))
+            return Problem(messages.say("unseen", what=messages.indefinite(np.words)))
+        problem = self.problem_of(g)
+        assert problem is not None
+        return problem
+
+    def _clause(
+        self, clause: Clause, beliefs: State, overrides: Overrides, phrases: dict[str, NounPhrase]
+    ) -> Literal | Problem | Which:
+        subject = self._entity(clause.subject, beliefs, overrides, phrases)
+        if not isinstance(subject, str):
+            return subject
+        obj: str | None = None
+        if clause.object is not None:
+            o = self._entity(clause.object, beliefs, overrides, phrases)
+            if not isinstance(o, str):
+                return o
+            obj = o
+        table = self.lexicon.robot_relations if subject == SELF else self.lexicon.relations
+        pred = table.get(clause.relation) or self.lexicon.relations.get(clause.relation)
+        if pred is None:
+            pred = clause.relation if clause.relation in self.arity else None
+        if pred is None:
+            return Problem(messages.say("unknown_word", word=clause.relation))
+        arity = self.arity.get(pred, 2 if obj else 1)
+        if arity == 2 and obj is not None:
+            args: tuple[str, ...] = (subject, obj)
+        elif arity == 1:
+            args = (obj,) if obj is not None and subject == SELF else (subject,)
+        else:
+            return Problem(
+                messages.say("unknown_word", word=clause.relation)
+                if obj is None
+                else f"'{clause.relation}' needs something after it."
+            )
+        return Literal(Atom(pred, args), positive=not clause.negated)

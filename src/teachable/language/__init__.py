@@ -1,0 +1,1 @@
+"""From English to semantic frames, and from message structures back to English."""

@@ -1,0 +1,93 @@
+"""Semantic frames: what the parser makes of a sentence, before grounding to entities."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True, slots=True)
+class NounPhrase:
+    """ "the green mug": determiner "the", modifiers ("green",), head "mug".
+
+    Words are lower-case. A phrase with no determiner ("David", "left", "forward") may be a
+    proper name or a bare concept word; grounding decides."""
+
+    text: str
+    head: str
+    modifiers: tuple[str, ...] = ()
+    determiner: str | None = None
+
+    @property
+    def words(self) -> tuple[str, ...]:
+        return (*self.modifiers, self.head)
+
+
+@dataclass(frozen=True, slots=True)
+class Quoted:
+    """A quoted text, as in "Say 'This is the main office.'"."""
+
+    text: str
+
+
+@dataclass(frozen=True, slots=True)
+class Number:
+    """A number with an optional unit word, as in "Drive forward 2 meters."."""
+
+    value: float
+    unit: str | None = None
+
+
+ArgValue = NounPhrase | Quoted | Number
+
+
+@dataclass(frozen=True, slots=True)
+class FrameArg:
+    """An argument of a command: `role` is "" for a direct object, else the preposition as
+    written ("to", "into", "onto", "in")."""
+
+    role: str
+    value: ArgValue
+
+
+@dataclass(frozen=True, slots=True)
+class CommandFrame:
+    """An imperative: "Pick the soda up." -> verb "pick", particle "up", args (the soda)."""
+
+    text: str
+    verb: str
+    particle: str | None
+    args: tuple[FrameArg, ...]
+
+    @property
+    def verb_phrase(self) -> str:
+        return f"{self.verb} {self.particle}" if self.particle else self.verb
+
+
+@dataclass(frozen=True, slots=True)
+class Clause:
+    """One clause of a goal: "the soda is in the garbage" -> subject (the soda), relation
+    "in", object (the garbage); "the fridge is closed" -> relation "closed", no object;
+    "David is holding the package" -> relation "holding". "you" is the robot."""
+
+    subject: NounPhrase
+    relation: str
+    object: NounPhrase | None = None
+    negated: bool = False
+
+
+@dataclass(frozen=True, slots=True)
+class GoalFrame:
+    """ "The goal is that <clause> and <clause> ..." """
+
+    text: str
+    clauses: tuple[Clause, ...]
+
+
+@dataclass(frozen=True, slots=True)
+class DoneFrame:
+    """ "You are done." ends a task that has no goal."""
+
+    text: str
+
+
+Frame = CommandFrame | GoalFrame | DoneFrame

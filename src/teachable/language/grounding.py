@@ -1,0 +1,111 @@
+"""Grounding noun phrases to the entities the agent knows of, or to concepts.
+
+Outcomes are values: an entity, a concept word, or one of the reasons a phrase could not be
+grounded (an unknown word, nothing like it here, several things that fit)."""
+
+from __future__ import annotations
+
+from collections.abc import Collection, Mapping
+from dataclasses import dataclass
+from functools import lru_cache
+
+from wordfreq import zipf_frequency
+
+from teachable.language.frames import NounPhrase
+from teachable.world.entities import SELF, Entity
+
+DEFINITE = frozenset({"the", "this", "that", "my", "your", "these", "those"})
+ROBOT_WORDS = frozenset({"you", "yourself", "robot"})
+PRONOUN_HEADS = frozenset({"one", "thing", "object", "it"})
+ENGLISH_ZIPF = 1.0  # words rarer than this in English are taken as unknown words
+
+
+@dataclass(frozen=True, slots=True)
+class Grounded:
+    entity: str
+
+
+@dataclass(frozen=True, slots=True)
+class Concept:
+    word: str
+
+
+@dataclass(frozen=True, slots=True)
+class UnknownWord:
+    word: str
+
+
+@dataclass(frozen=True, slots=True)
+class Unseen:
+    phrase: NounPhrase
+
+
+@dataclass(frozen=True, slots=True)
+class Ambiguous:
+    phrase: NounPhrase
+    candidates: tuple[str, ...]
+
+
+Grounding = Grounded | Concept | UnknownWord | Unseen | Ambiguous
+
+
+@lru_cache(maxsize=4096)
+def is_english(word: str) -> bool:
+    return zipf_frequency(word, "en") >= ENGLISH_ZIPF
+
+
+def _fits(entity: Entity, words: Collection[str]) -> bool:
+    return set(words) <= entity.words
+
+
+def ground_noun_phrase(
+    np: NounPhrase,
+    entities: Mapping[str, Entity],
+    visible: Collection[str],
+    vocabulary: Collection[str],
+    among: Collection[str] | None = None,
+) -> Grounding:
+    """The entity `np` refers to. Visible entities win over ones elsewhere; `among`
+    restricts the choice (the answer to "Which one do you mean?")."""
+    if np.head in ROBOT_WORDS and not np.modifiers:
+        return Grounded(SELF)
+    words = [w for w in np.words if w not in PRONOUN_HEADS] or list(np.words)
+    pool = [e for e in entities.values() if e.kind != "robot"]
+    if among is not None:
+        pool = [e for e in pool if e.id in among]
+    candidates = [e for e in pool if _fits(e, words)]
+    if not candidates and all("-" in w or w in vocabulary for w in words):
+        joined = "-".join(words)
+        candidates = [e for e in pool if e.id == joined or joined in e.words]
+    if len(candidates) > 1:
+        exact = [e for e in candidates if " ".join(words) in (n.lower() for n in e.names)]
+        seen = [e for e in candidates if e.id in visible]
+        for narrower in (exact, seen, [e for e in exact if e.id in visible]):
+            if len(narrower) == 1:
+                return Grounded(narrower[0].id)
+        return Ambiguous(np, tuple(sorted(e.id for e in candidates)))
+    if candidates:
+        return Grounded(candidates[0].id)
+    if np.determiner not in DEFINITE and among is None:
+        return Concept(np.head if not np.modifiers else "-".join(np.words))
+    for w in words:
+        if w not in vocabulary and not is_english(w):
+            return UnknownWord(w)
+    return Unseen(np)
+
+
+def distinguishing(ids: Collection[str], entities: Mapping[str, Entity]) -> list[str]:
+    """How to tell the candidates apart in a question: "the red box", "the blue box"."""
+    shared = set.intersection(*(set(entities[i].properties) for i in ids)) if ids else set()
+    out = []
+    for i in sorted(ids):
+        e = entities[i]
+        extra = [p for p in e.properties if p not in shared and p not in _AFFORDANCES]
+        base = e.describe()
+        if extra and base.startswith("the "):
+            base = "the " + " ".join(extra) + " " + base[4:]
+        out.append(base if extra or base not in out else f"{base} ({e.id})")
+    return out
+
+
+_AFFORDANCES = frozenset({"grabbable", "openable", "receptacle", "surface"})

@@ -1,0 +1,90 @@
+"""A domain's words: which verb phrases name its primitive tasks, and which words name the
+relations of goal clauses. Read from the domain's lexicon.toml (see docs/domains.md)."""
+
+from __future__ import annotations
+
+import tomllib
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from types import MappingProxyType
+from typing import Any
+
+from teachable.errors import DomainError
+
+
+def _frozen(d: Mapping[str, str]) -> Mapping[str, str]:
+    return MappingProxyType(dict(d))
+
+
+@dataclass(frozen=True)
+class VerbSense:
+    """One way of naming a primitive: "go to X" names go-to(X)."""
+
+    task: str
+    words: frozenset[str]
+    roles: Mapping[str, str] = field(default_factory=lambda: _frozen({}))
+    double_object: str | None = None
+    phrases: Mapping[str, str] = field(default_factory=lambda: _frozen({}))
+
+
+@dataclass(frozen=True)
+class Lexicon:
+    verbs: tuple[VerbSense, ...]
+    prepositions: Mapping[str, str]
+    relations: Mapping[str, str]
+    robot_relations: Mapping[str, str]
+
+    def senses(self, verb_phrase: str) -> list[VerbSense]:
+        return [v for v in self.verbs if verb_phrase in v.words]
+
+    def role(self, preposition: str) -> str:
+        return self.prepositions.get(preposition, preposition)
+
+    def phrase(self, task: str, roles: tuple[str, ...]) -> str | None:
+        """The English template of a primitive call, such as "put {0} in {1}"."""
+        key = "_".join(r for r in roles if r)
+        for v in self.verbs:
+            if v.task == task:
+                return v.phrases.get(key) or (None if key else v.phrases.get(""))
+        return None
+
+    @property
+    def words(self) -> frozenset[str]:
+        out: set[str] = set()
+        for v in self.verbs:
+            for w in v.words:
+                out.update(w.split())
+        out.update(self.prepositions)
+        out.update(self.relations)
+        return frozenset(out)
+
+
+def load_lexicon(path: Path) -> Lexicon:
+    try:
+        data: dict[str, Any] = tomllib.loads(path.read_text(encoding="utf-8"))
+    except (OSError, tomllib.TOMLDecodeError) as e:
+        raise DomainError(f"{path}: cannot read the lexicon: {e}") from e
+    verbs = []
+    for i, raw in enumerate(data.get("verb", [])):
+        if "task" not in raw or "words" not in raw:
+            raise DomainError(f"{path}: verb {i + 1} needs 'task' and 'words'")
+        phrases = {"": raw.get("phrase", raw["task"])}
+        phrases.update(
+            {k.removeprefix("phrase_"): v for k, v in raw.items() if k.startswith("phrase_")}
+        )
+        verbs.append(
+            VerbSense(
+                task=raw["task"],
+                words=frozenset(raw["words"]),
+                roles=_frozen(raw.get("roles", {})),
+                double_object=raw.get("double_object"),
+                phrases=_frozen(phrases),
+            )
+        )
+    return Lexicon(
+        verbs=tuple(verbs),
+        prepositions=_frozen(data.get("prepositions", {})),
+        relations=_frozen(data.get("relations", {})),
+        robot_relations=_frozen(data.get("robot_relations", {})),
+    )

@@ -1,0 +1,54 @@
+"""The agent's messages, made from templates; the questions use the paper's wording."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+TEMPLATES = {
+    "ask_goal": "What is the goal or first subtask?",
+    "ask_next": "What do I do next?",
+    "ready": "I am ready for a new task.",
+    "action": "I {phrase}.",
+    "cannot": "I can't {phrase}: {reason}.",
+    "unknown_word": "I don't know the word '{word}'.",
+    "unseen": "I don't see {what}.",
+    "which": "Which one do you mean: {options}?",
+    "still_which": "I still don't know which one you mean: {options}?",
+    "not_understood": (
+        "I don't understand '{text}'. Give me a command such as 'Pick up the soda.', "
+        "a goal such as 'The goal is that the soda is in the garbage.', or 'You are done.'"
+    ),
+    "not_understood_at": (
+        "I don't understand '{text}' from the word '{word}' on. Give me a command such as "
+        "'Pick up the soda.', a goal such as 'The goal is that the soda is in the garbage.', "
+        "or 'You are done.'"
+    ),
+    "empty": "Please tell me something: a command such as 'Pick up the soda.'",
+    "too_long": (
+        "That is {length} characters long; I understand one sentence of at most {limit} "
+        "characters at a time."
+    ),
+    "no_task": "I am not doing a task right now. Give me a command such as 'Discard the soda.'",
+    "goal_no_task": "There is no task to set a goal for. Give me a command first.",
+    "no_such": "I don't know of any {what}, so I can't {phrase}.",
+    "cannot_use": "I can't use {what} here: {why}.",
+    "circles": "I have done {count} steps without reaching the goal.",
+    "no_fit": "I know how to {verb}, but not like that: {why}.",
+    "goal_concept": "I don't know which thing '{text}' is; name something I can see or know.",
+}
+
+
+def say(key: str, **values: object) -> str:
+    return TEMPLATES[key].format(**values)
+
+
+def indefinite(words: Sequence[str]) -> str:
+    """ "a unicorn", "an apple"."""
+    phrase = " ".join(words)
+    return ("an " if phrase[:1] in "aeiou" else "a ") + phrase
+
+
+def alternatives(options: Sequence[str]) -> str:
+    if len(options) <= 1:
+        return "".join(options)
+    return ", ".join(options[:-1]) + " or " + options[-1]

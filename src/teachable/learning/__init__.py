@@ -1,0 +1,1 @@
+"""Retrospective learning after a task: policy, procedural subgoals, pre/postconditions."""

@@ -1,0 +1,147 @@
+"""Retrospective policy learning (Algorithm 1 of the paper).
+
+After a task, work backwards over the subtasks it executed (from episodic memory). For each,
+simulate it from the state at its start and search for the subgoal it served; if that
+works, regress the subtask and the plan to the conditions that mattered and keep a policy
+rule over slots; if not (or there was no goal), put a procedural subgoal "perform this
+subtask" in front of that subgoal. A pure function: memory is read and written by the
+caller."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, replace
+
+from teachable.learning.variables import general_call, general_literals
+from teachable.memory.store import Episode, EpisodeStep, task_key
+from teachable.reasoning.library import ModelLibrary
+from teachable.reasoning.models import Step
+from teachable.reasoning.regression import explain
+from teachable.reasoning.search import search
+from teachable.tasks.rules import PolicyRule
+from teachable.tasks.tcn import TCN, Subgoal
+from teachable.world.atoms import Literal, State
+
+
+@dataclass(frozen=True, slots=True)
+class Learned:
+    tcn: TCN
+    policy: tuple[PolicyRule, ...]
+
+
+def subgoal_target(
+    subgoal: Subgoal, binding: Mapping[str, str], models: ModelLibrary
+) -> tuple[Literal, ...]:
+    """What a subgoal asks of the state: its predicates, or for a procedural subgoal the
+    preconditions of its subtask (once they hold, the subtask can be performed)."""
+    if subgoal.perform is None:
+        return tuple(lit.substitute(binding) for lit in subgoal.atoms)
+    return models.required(subgoal.perform.substitute(binding)) or ()
+
+
+def explain_subtask(
+    step: EpisodeStep,
+    target: tuple[Literal, ...],
+    models: ModelLibrary,
+    depth: int,
+) -> tuple[tuple[Literal, ...], int] | None:
+    """The conditions under which doing `step` and then searching reaches the target, and
+    the length of that plan; None when the subtask cannot be explained."""
+    first = models.step(step.subtask, step.start_state)
+    if first is None or not target:
+        return None
+    after = first.apply(step.start_state)
+    found = search(after, target, models.models, depth)
+    if not found.found:
+        return None
+    trajectory: list[tuple[Step, State]] = [(first, step.start_state)]
+    state = after
+    for planned in found.plan:
+        trajectory.append((planned, state))
+        state = planned.apply(state)
+    explanation = explain(target, trajectory)
+    if explanation is None or not explanation.contributed[0]:
+        return None
+    return tuple(explanation.conditions), len(found.plan)
+
+
+def learn_policy(
+    tcn: TCN,
+    episode: Episode,
+    binding: Mapping[str, str],
+    models: ModelLibrary,
+    depth: int,
+) -> Learned:
+    subgoals: list[Subgoal] = list(tcn.subgoals)
+    if not subgoals and tcn.goal:
+        subgoals = [Subgoal(atoms=tcn.goal)]
+    by_key = {sg.key(): sg for sg in subgoals}
+    front: dict[str | None, Subgoal] = {}  # the procedural subgoal now in front of each one
+    rules: list[PolicyRule] = []
+    key = task_key(tcn)
+    for step in reversed(episode.steps):
+        target = front.get(step.subgoal) or by_key.get(step.subgoal or "")
+        subtask = general_call(step.subtask, binding)
+        if target is not None and target.perform == subtask:
+            continue  # this was the procedural subgoal itself being performed
+        wanted = subgoal_target(target, binding, models) if target else ()
+        explained = explain_subtask(step, wanted, models, depth) if target else None
+        if explained is not None and target is not None:
+            conditions, distance = explained
+            rules.append(
+                PolicyRule(
+                    task=key,
+                    subgoal=target.key(),
+                    conditions=general_literals(conditions, binding),
+                    action=subtask,
+                    distance=distance,
+                    procedural_subgoal=target.procedural,
+                )
+            )
+            continue
+        new = Subgoal(perform=subtask)
+        at = subgoals.index(target) if target in subgoals else 0
+        subgoals.insert(at, new)
+        front[step.subgoal] = new
+    subtasks = list(tcn.subtasks)
+    for step in episode.steps:
+        g = general_call(step.subtask, binding)
+        if g not in subtasks:
+            subtasks.append(g)
+    return Learned(replace(tcn, subgoals=tuple(subgoals), subtasks=tuple(subtasks)), tuple(rules))
+
+
+def learn_preconditions(
+    tcn: TCN, episode: Episode, binding: Mapping[str, str], models: ModelLibrary
+) -> tuple[Literal, ...] | None:
+    """When the task as a whole can be done: simulate it from its initial state with the
+    models; if that reaches the goal, regress the goal to the start. None when the models
+    cannot explain the whole task (a procedure, or a blend with a missing model)."""
+    if not tcn.goal or not episode.steps:
+        return None
+    goal = tuple(lit.substitute(binding) for lit in tcn.goal)
+    state = episode.start_state
+    trajectory: list[tuple[Step, State]] = []
+    for step in episode.steps:
+        simulated = models.step(step.subtask, state)
+        if simulated is None:
+            return None
+        trajectory.append((simulated, state))
+        state = simulated.apply(state)
+    if not all(lit.holds(state) for lit in goal):
+        return None
+    explanation = explain(goal, trajectory)
+    if explanation is None:
+        return None
+    return general_literals(explanation.conditions, binding)
+
+
+def merge_rules(old: Sequence[PolicyRule], new: Sequence[PolicyRule]) -> tuple[PolicyRule, ...]:
+    """The new rules that say something the old ones do not."""
+    seen = set(old)
+    out = []
+    for r in new:
+        if r not in seen:
+            seen.add(r)
+            out.append(r)
+    return tuple(out)

@@ -1,0 +1,1 @@
+"""Matching, internal search and regression: pure functions over states and action models."""

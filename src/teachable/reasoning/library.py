@@ -1,0 +1,56 @@
+"""The action models the agent can use now: its primitives' and its learned tasks'."""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass
+
+from teachable.reasoning.match import StateIndex, match
+from teachable.reasoning.models import ActionModel, Step, ground, type_literals
+from teachable.world.atoms import Literal, State
+from teachable.world.calls import TaskCall
+
+
+@dataclass(frozen=True)
+class ModelLibrary:
+    models: tuple[ActionModel, ...]
+
+    def for_call(self, call: TaskCall) -> ActionModel | None:
+        return next((m for m in self.models if m.signature == call.signature), None)
+
+    def excluding(self, signatures: Iterable[object]) -> ModelLibrary:
+        """Without the given tasks: a task may not plan with itself or its callers."""
+        out = set(signatures)
+        return ModelLibrary(tuple(m for m in self.models if m.signature not in out))
+
+    def step(self, call: TaskCall, state: State) -> Step | None:
+        """The call as a ground step in `state` (its extra variables bound by the state), or
+        None if there is no model for it or its preconditions do not hold."""
+        model = self.for_call(call)
+        if model is None:
+            return None
+        binding = model.binding_for(call)
+        assert binding is not None
+        index = StateIndex(state)
+        if model.extra:
+            literals = [*type_literals(model.extra), *model.pre]
+            full = next(match(literals, index, binding), None)
+            if full is None:
+                return None
+            binding = full
+        st = ground(model, binding, index)
+        return st if st.applicable(state) else None
+
+    def required(self, call: TaskCall) -> tuple[Literal, ...] | None:
+        """The ground preconditions of a call: what must hold before it can be done; None
+        when no model says (the agent then just tries)."""
+        model = self.for_call(call)
+        if model is None:
+            return None
+        binding = model.binding_for(call)
+        assert binding is not None
+        return tuple(
+            lit.substitute(binding)
+            for lit in model.pre
+            if all(v in binding for v in lit.atom.variables)
+        )

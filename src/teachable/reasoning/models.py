@@ -1,0 +1,263 @@
+"""Action models: what the agent knows of each task's preconditions and effects.
+
+A model is kept as data (a domain's models.toml, or a learned task's pre/postconditions),
+apart from the simulator that holds the world's true dynamics; a model may be missing or
+incomplete while the world still works."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator, Mapping, Sequence
+from dataclasses import dataclass, replace
+from typing import Any
+
+from teachable.errors import ModelError
+from teachable.reasoning.match import StateIndex, match
+from teachable.world.atoms import WILDCARD, Atom, Literal, State, parse_literal
+from teachable.world.calls import Arg, TaskCall
+
+
+@dataclass(frozen=True, slots=True)
+class ConditionalEffect:
+    """For every binding of `forall` under which `when` holds before the step: add, delete.
+
+    open(x) makes visible every y with in(y, x): forall ?y when in(?y, ?x) add visible(?y)."""
+
+    forall: tuple[str, ...]
+    when: tuple[Literal, ...]
+    add: tuple[Atom, ...] = ()
+    delete: tuple[Atom, ...] = ()
+
+
+@dataclass(frozen=True, slots=True)
+class Param:
+    """A parameter of a task: its variable, its role in the command ("" or a preposition),
+    the kind of value, and the types (one-argument predicates, any of which will do)."""
+
+    var: str
+    role: str = ""
+    kind: str = "entity"
+    types: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True, slots=True)
+class ActionModel:
+    """Preconditions and effects of a task over its parameters (variables start with "?").
+
+    `extra` are variables bound by the preconditions but absent from the command, such as
+    the room in which put-down(o) leaves o."""
+
+    name: str
+    params: tuple[Param, ...]
+    pre: tuple[Literal, ...] = ()
+    add: tuple[Atom, ...] = ()
+    delete: tuple[Atom, ...] = ()
+    conditional: tuple[ConditionalEffect, ...] = ()
+    extra: tuple[Param, ...] = ()
+
+    @property
+    def signature(self) -> tuple[str, tuple[tuple[str, str], ...]]:
+        return self.name, tuple((p.role, p.kind) for p in self.params)
+
+    @property
+    def has_effects(self) -> bool:
+        return bool(self.add or self.delete or self.conditional)
+
+    def without_effects(self) -> ActionModel:
+        """The model minus what the task changes: the agent still knows when it can act."""
+        return replace(self, add=(), delete=(), conditional=())
+
+    def binding_for(self, call: TaskCall) -> dict[str, str] | None:
+        """The parameter binding a call gives, or None if the call does not fit."""
+        if call.signature != self.signature:
+            return None
+        return {p.var: a.value for p, a in zip(self.params, call.args, strict=True)}
+
+    def call(self, binding: Mapping[str, str]) -> TaskCall:
+        return TaskCall(self.name, tuple(Arg(p.role, binding[p.var], p.kind) for p in self.params))
+
+
+@dataclass(frozen=True, slots=True)
+class Step:
+    """A ground action: a call with its ground preconditions and effects."""
+
+    call: TaskCall
+    pre: tuple[Literal, ...]
+    add: frozenset[Atom]
+    delete: frozenset[Atom]
+    conditional: tuple[tuple[tuple[Literal, ...], frozenset[Atom], frozenset[Atom]], ...] = ()
+
+    def applicable(self, state: State) -> bool:
+        return all(lit.holds(state) for lit in self.pre)
+
+    def effects_in(
+        self, state: State
+    ) -> tuple[frozenset[Atom], frozenset[Atom], tuple[Literal, ...]]:
+        """The adds and deletes that happen when applied in `state`, and the conditions of the
+        conditional effects that fired (they matter to an explanation)."""
+        add, delete, used = set(self.add), set(self.delete), []
+        for when, c_add, c_del in self.conditional:
+            if all(lit.holds(state) for lit in when):
+                add |= c_add
+                delete |= c_del
+                used.extend(when)
+        return frozenset(add), frozenset(delete), tuple(used)
+
+    def apply(self, state: State) -> State:
+        add, delete, _ = self.effects_in(state)
+        return remove_matching(state, delete) | add
+
+
+def remove_matching(state: State, delete: frozenset[Atom]) -> State:
+    """state - delete, where a delete pattern may hold wildcards (near(self, _))."""
+    exact = {d for d in delete if WILDCARD not in d.args}
+    patterns = [d for d in delete if WILDCARD in d.args]
+    if not patterns:
+        return state - exact
+    return frozenset(a for a in state if a not in exact and not any(p.matches(a) for p in patterns))
+
+
+def ground(model: ActionModel, binding: Mapping[str, str], state: State | StateIndex) -> Step:
+    """The step for one full binding; conditional effects are expanded over the state."""
+    index = state if isinstance(state, StateIndex) else StateIndex(state)
+    conditional = []
+    for eff in model.conditional:
+        for b in match([lit.substitute(binding) for lit in eff.when], index):
+            full = {**binding, **b}
+            conditional.append(
+                (
+                    tuple(lit.substitute(full) for lit in eff.when),
+                    frozenset(a.substitute(full) for a in eff.add),
+                    frozenset(a.substitute(full) for a in eff.delete),
+                )
+            )
+    return Step(
+        call=model.call(binding),
+        pre=tuple(lit.substitute(binding) for lit in model.pre),
+        add=frozenset(a.substitute(binding) for a in model.add),
+        delete=frozenset(a.substitute(binding) for a in model.delete),
+        conditional=tuple(conditional),
+    )
+
+
+def type_literals(params: Sequence[Param]) -> list[Literal]:
+    """Single-type parameters as literals to match; multi-type ones are checked apart."""
+    return [Literal(Atom(p.types[0], (p.var,))) for p in params if len(p.types) == 1]
+
+
+def _typed(params: Sequence[Param], binding: Mapping[str, str], state: StateIndex) -> bool:
+    return all(
+        any(Atom(t, (binding[p.var],)) in state.state for t in p.types)
+        for p in params
+        if len(p.types) > 1
+    )
+
+
+def bindings(
+    model: ActionModel, state: State | StateIndex, relaxed: bool = False
+) -> Iterator[dict[str, str]]:
+    """Every binding of the model's variables under which its types and preconditions hold
+    (with `relaxed`, its positive preconditions only: what a relaxed search may reach)."""
+    index = state if isinstance(state, StateIndex) else StateIndex(state)
+    params = (*model.params, *model.extra)
+    pre = [lit for lit in model.pre if lit.positive or not relaxed]
+    literals = [*type_literals(params), *pre]
+    bound_by_literals = {v for lit in literals if lit.positive for v in lit.atom.variables}
+    seeds: list[dict[str, str]] = [{}]
+    for p in params:
+        if p.var in bound_by_literals or p.kind != "entity":
+            continue
+        if not p.types:
+            return  # nothing says what the variable may be: the model cannot be grounded
+        seeds = [
+            {**seed, p.var: a.args[0]}
+            for seed in seeds
+            for t in p.types
+            for a in index.candidates(Atom(t, ("?",)))
+        ]
+    for seed in seeds:
+        for b in match(literals, index, seed):
+            if len(b) == len(params) and _typed(params, b, index):
+                yield b
+
+
+def applicable_steps(model: ActionModel, state: State | StateIndex) -> Iterator[Step]:
+    """Every ground step of the model whose types and preconditions hold in the state."""
+    index = state if isinstance(state, StateIndex) else StateIndex(state)
+    for binding in bindings(model, index):
+        yield ground(model, binding, index)
+
+
+# -- reading models from data (a domain's models.toml) ------------------------------------
+
+
+def _literals(raw: object, where: str, variables: set[str]) -> tuple[Literal, ...]:
+    if not isinstance(raw, list) or not all(isinstance(x, str) for x in raw):
+        raise ModelError(f'{where}: expected a list of atoms such as "visible(?o)"')
+    out = []
+    for text in raw:
+        try:
+            lit = parse_literal(text)
+        except ValueError as e:
+            raise ModelError(f"{where}: {e}") from None
+        unknown = [v for v in lit.atom.variables if v not in variables]
+        if unknown:
+            raise ModelError(f"{where}: '{text}' uses {unknown[0]}, which is not a parameter")
+        out.append(lit)
+    return tuple(out)
+
+
+def _atoms(raw: object, where: str, variables: set[str]) -> tuple[Atom, ...]:
+    lits = _literals(raw, where, variables)
+    if not all(lit.positive for lit in lits):
+        raise ModelError(f"{where}: effects are plain atoms; use 'delete' to remove one")
+    return tuple(lit.atom for lit in lits)
+
+
+def _params(raw: object, where: str) -> tuple[Param, ...]:
+    if not isinstance(raw, list):
+        raise ModelError(f"{where}: expected a list of parameters")
+    out = []
+    for item in raw:
+        if not isinstance(item, dict) or not isinstance(item.get("var"), str):
+            raise ModelError(f"{where}: each parameter is a table with at least 'var'")
+        types = item.get("type", [])
+        types = [types] if isinstance(types, str) else types
+        out.append(
+            Param(
+                var=item["var"],
+                role=str(item.get("role", "")),
+                kind=str(item.get("kind", "entity")),
+                types=tuple(types),
+            )
+        )
+    return tuple(out)
+
+
+def model_from_data(name: str, data: Mapping[str, Any]) -> ActionModel:
+    """One primitive's model from its table in models.toml (see docs/domains.md)."""
+    where = f"model '{name}'"
+    params = _params(data.get("params", []), where)
+    extra = _params(data.get("extra", []), where)
+    variables = {p.var for p in (*params, *extra)}
+    conditional = []
+    for i, eff in enumerate(data.get("when", [])):
+        w = f"{where} conditional effect {i + 1}"
+        forall = tuple(eff.get("forall", []))
+        scope = variables | set(forall)
+        conditional.append(
+            ConditionalEffect(
+                forall=forall,
+                when=_literals(eff.get("if", []), w, scope),
+                add=_atoms(eff.get("add", []), w, scope),
+                delete=_atoms(eff.get("delete", []), w, scope),
+            )
+        )
+    return ActionModel(
+        name=str(data.get("task", name)),
+        params=params,
+        pre=_literals(data.get("pre", []), where, variables),
+        add=_atoms(data.get("add", []), where, variables),
+        delete=_atoms(data.get("delete", []), where, variables),
+        conditional=tuple(conditional),
+        extra=extra,
+    )

@@ -1,0 +1,1 @@
+"""Task Concept Networks: the declarative description of learned tasks."""

@@ -1,0 +1,69 @@
+"""What was learned, as text: the TCN (slots, subgoals in order, subtasks) and every rule in
+the paper's readable form."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from teachable.tasks.rules import (
+    PolicyRule,
+    ProposalRule,
+    goal_text,
+    policy_text,
+    precondition_text,
+    proposal_text,
+)
+from teachable.tasks.tcn import TCN, Slot, Subgoal
+
+
+def plain(text: str) -> str:
+    """Slots as the TCN names them: ?arg1 -> arg1."""
+    return text.replace("?", "")
+
+
+def slot_line(slot: Slot) -> str:
+    name = plain(slot.var)
+    if slot.explicit:
+        role = f", after '{slot.role}'" if slot.role else ""
+        return f"{name}: {slot.kind} (explicit{role})"
+    desc = " and ".join(f"{p}({name})" for p in slot.description)
+    return f"{name}: implicit, described by {desc}"
+
+
+def subgoal_line(sg: Subgoal) -> str:
+    return plain(sg.key())
+
+
+def describe(
+    tcn: TCN, policy: Sequence[PolicyRule], proposals: Sequence[ProposalRule], key: str
+) -> str:
+    lines = [f"task {plain(str(tcn.head()))}", "  slots:"]
+    lines += [f"    {slot_line(s)}" for s in tcn.slots]
+    lines.append(
+        f"  goal: {plain(' and '.join(lit.readable() for lit in tcn.goal)) if tcn.goal else 'none (a procedure)'}"
+    )
+    lines.append("  subgoals:")
+    lines += [f"    {i}. {subgoal_line(sg)}" for i, sg in enumerate(tcn.subgoals, start=1)] or [
+        "    none"
+    ]
+    lines.append("  subtasks: " + (", ".join(plain(str(c)) for c in tcn.subtasks) or "none"))
+    if tcn.preconditions is None:
+        lines.append("  preconditions: not learned (its models cannot explain the whole task)")
+    else:
+        pre = ", ".join(plain(lit.readable()) for lit in tcn.preconditions) or "none"
+        lines.append(f"  preconditions: {pre}")
+    post = plain(" and ".join(lit.readable() for lit in tcn.goal)) if tcn.goal else "none"
+    lines.append(f"  postconditions: {post}")
+    lines.append("  rules:")
+    goal = goal_text(tcn)
+    if goal:
+        lines.append(f"    {goal}")
+    pre_rule = precondition_text(tcn)
+    if pre_rule:
+        lines.append(f"    {pre_rule}")
+    mine = [r for r in policy if r.task == key]
+    for r in sorted(mine, key=lambda r: (r.subgoal, r.distance, str(r.action))):
+        lines.append(f"    {policy_text(r, tcn)}")
+    for p in (p for p in proposals if p.task == key):
+        lines.append(f"    {proposal_text(p, tcn)}")
+    return "\n".join(lines)

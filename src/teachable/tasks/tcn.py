@@ -1,0 +1,86 @@
+"""The Task Concept Network (TCN) of a learned task, its slots and its subgoals.
+
+Slots are variables `?arg1`, `?arg2`, ...: the explicit ones are filled by the command's
+arguments, the implicit ones (a parameter that appears only in the goal, such as the garbage
+of discard) by matching their description (`garbage(?arg2)`) against the beliefs."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+from teachable.world.atoms import Atom, Literal
+from teachable.world.calls import TaskCall
+
+Signature = tuple[str, tuple[tuple[str, str], ...]]
+
+
+@dataclass(frozen=True, slots=True)
+class Slot:
+    var: str  # "?arg1"
+    kind: str = "entity"  # entity | concept | text | number
+    role: str = ""  # the command's preposition for an explicit slot
+    explicit: bool = True
+    description: tuple[str, ...] = ()  # implicit slots: one-argument predicates to match
+
+    def description_literals(self) -> tuple[Literal, ...]:
+        return tuple(Literal(Atom(p, (self.var,))) for p in self.description)
+
+
+@dataclass(frozen=True, slots=True)
+class Subgoal:
+    """A set of predicates to reach, or a procedural subgoal: perform one subtask."""
+
+    atoms: tuple[Literal, ...] = ()
+    perform: TaskCall | None = None
+
+    @property
+    def procedural(self) -> bool:
+        return self.perform is not None
+
+    def key(self) -> str:
+        """A stable text that names the subgoal, used by the rules learned under it."""
+        if self.perform is not None:
+            return f"perform {self.perform}"
+        return " and ".join(sorted(lit.readable() for lit in self.atoms))
+
+
+@dataclass(frozen=True, slots=True)
+class TCN:
+    """What the agent knows of a learned task."""
+
+    name: str
+    domain: str
+    slots: tuple[Slot, ...]
+    goal: tuple[Literal, ...] | None = None  # the goal as taught; also the postconditions
+    subgoals: tuple[Subgoal, ...] = ()
+    subtasks: tuple[TaskCall, ...] = ()  # every subtask used, over slots
+    preconditions: tuple[Literal, ...] | None = None  # learned; None = not (yet) known
+
+    @property
+    def signature(self) -> Signature:
+        return self.name, tuple((s.role, s.kind) for s in self.explicit_slots)
+
+    @property
+    def explicit_slots(self) -> tuple[Slot, ...]:
+        return tuple(s for s in self.slots if s.explicit)
+
+    @property
+    def implicit_slots(self) -> tuple[Slot, ...]:
+        return tuple(s for s in self.slots if not s.explicit)
+
+    @property
+    def learned(self) -> bool:
+        """Whether a run has completed and left subgoals to follow next time."""
+        return bool(self.subgoals)
+
+    def head(self) -> TaskCall:
+        """The task over its explicit slots: `deliver(?arg1, to: ?arg2)`."""
+        from teachable.world.calls import Arg
+
+        return TaskCall(self.name, tuple(Arg(s.role, s.var, s.kind) for s in self.explicit_slots))
+
+    def with_goal(self, goal: tuple[Literal, ...], implicit: tuple[Slot, ...]) -> TCN:
+        return replace(self, goal=goal, slots=(*self.explicit_slots, *implicit))
+
+    def slot(self, var: str) -> Slot | None:
+        return next((s for s in self.slots if s.var == var), None)

@@ -1,0 +1,1 @@
+"""Entities, atoms and states: the uniform representation every domain shares."""

@@ -1,0 +1,103 @@
+"""Atoms (ground or with variables) and literals. A state is a frozenset of ground atoms.
+
+Variables are strings that start with "?"; the wildcard "_" matches any entity."""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+
+WILDCARD = "_"
+_ATOM = re.compile(r"^\s*(not\s+)?([a-z][\w-]*)\s*\(\s*([^()]*?)\s*\)\s*$", re.IGNORECASE)
+
+State = frozenset["Atom"]
+
+
+@dataclass(frozen=True, order=True, slots=True)
+class Atom:
+    """A predicate over entities: a property (one argument) or a relation (two)."""
+
+    pred: str
+    args: tuple[str, ...]
+
+    def __str__(self) -> str:
+        return f"{self.pred}({','.join(self.args)})"
+
+    def readable(self) -> str:
+        return f"{self.pred}({', '.join(self.args)})"
+
+    def substitute(self, binding: Mapping[str, str]) -> Atom:
+        return Atom(self.pred, tuple(binding.get(a, a) for a in self.args))
+
+    def matches(self, ground: Atom) -> bool:
+        """Whether this atom (possibly with wildcards) covers the ground atom."""
+        return (
+            self.pred == ground.pred
+            and len(self.args) == len(ground.args)
+            and all(a == WILDCARD or a == g for a, g in zip(self.args, ground.args, strict=True))
+        )
+
+    @property
+    def variables(self) -> tuple[str, ...]:
+        return tuple(a for a in self.args if is_variable(a))
+
+
+@dataclass(frozen=True, order=True, slots=True)
+class Literal:
+    """An atom that must hold (positive) or must not hold (negative) in a state."""
+
+    atom: Atom
+    positive: bool = True
+
+    def __str__(self) -> str:
+        return str(self.atom) if self.positive else f"not {self.atom}"
+
+    def readable(self) -> str:
+        return self.atom.readable() if self.positive else f"not {self.atom.readable()}"
+
+    def substitute(self, binding: Mapping[str, str]) -> Literal:
+        return Literal(self.atom.substitute(binding), self.positive)
+
+    def holds(self, state: State) -> bool:
+        present = holds_pattern(self.atom, state)
+        return present if self.positive else not present
+
+
+def is_variable(term: str) -> bool:
+    return term.startswith("?")
+
+
+def holds_pattern(pattern: Atom, state: State) -> bool:
+    """Whether a ground atom, or a pattern with wildcards, is present in the state."""
+    if WILDCARD not in pattern.args:
+        return pattern in state
+    return any(pattern.matches(a) for a in state)
+
+
+def atom(pred: str, *args: str) -> Atom:
+    return Atom(pred, tuple(args))
+
+
+def parse_literal(text: str) -> Literal:
+    """Read `pred(a, b)` or `not pred(a)`; raises ValueError with the faulty text."""
+    m = _ATOM.match(text)
+    if not m:
+        raise ValueError(f"'{text}' is not of the form pred(a, b) or not pred(a)")
+    negated, pred, inner = m.groups()
+    args = tuple(a.strip() for a in inner.split(",")) if inner.strip() else ()
+    if any(not a for a in args):
+        raise ValueError(f"'{text}' has an empty argument")
+    return Literal(Atom(pred.lower(), args), positive=not negated)
+
+
+def parse_atom(text: str) -> Atom:
+    lit = parse_literal(text)
+    if not lit.positive:
+        raise ValueError(f"'{text}' is negated where a plain atom is expected")
+    return lit.atom
+
+
+def format_state(state: Iterable[Atom]) -> list[str]:
+    """The sorted, space-free form used in transcripts and JSON (`in(soda,garbage)`)."""
+    return sorted(str(a) for a in state)

@@ -1,0 +1,51 @@
+"""A task call: a task (primitive or learned) with its arguments, as executed or proposed."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+VALUE_KINDS = ("entity", "concept", "text", "number")
+
+
+@dataclass(frozen=True, order=True, slots=True)
+class Arg:
+    """One argument: `role` is "" for the direct object, else its preposition ("to", "in").
+
+    `value` is an entity id, a concept word ("tour"), a text to say, or a number (as text)."""
+
+    role: str
+    value: str
+    kind: str = "entity"
+
+    def readable(self) -> str:
+        shown = f"'{self.value}'" if self.kind == "text" else self.value
+        return f"{self.role}: {shown}" if self.role else shown
+
+
+@dataclass(frozen=True, order=True, slots=True)
+class TaskCall:
+    """`pick-up(soda)`, `put-down(soda, in: garbage)`, `say('Hello.')`."""
+
+    name: str
+    args: tuple[Arg, ...] = ()
+
+    def __str__(self) -> str:
+        return f"{self.name}({', '.join(a.readable() for a in self.args)})"
+
+    @property
+    def signature(self) -> tuple[str, tuple[tuple[str, str], ...]]:
+        """Name and argument structure (roles and kinds): what identifies a task."""
+        return self.name, tuple((a.role, a.kind) for a in self.args)
+
+    def entities(self) -> tuple[str, ...]:
+        return tuple(a.value for a in self.args if a.kind == "entity")
+
+    def substitute(self, binding: Mapping[str, str]) -> TaskCall:
+        return TaskCall(
+            self.name,
+            tuple(Arg(a.role, binding.get(a.value, a.value), a.kind) for a in self.args),
+        )
+
+    def arg(self, role: str) -> Arg | None:
+        return next((a for a in self.args if a.role == role), None)

@@ -1,0 +1,77 @@
+"""Entities and the static description of a world, as read from a world file."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from types import MappingProxyType
+
+from teachable.world.atoms import Atom, State
+
+KINDS = ("object", "person", "location", "robot")
+SELF = "self"
+
+
+@dataclass(frozen=True, slots=True)
+class Entity:
+    """An object, person or location (or the robot, `self`).
+
+    `names` are the words that refer to it ("soda", "soda can", "David"); `categories`
+    (soda, garbage) and `properties` (red, grabbable, openable) become one-argument atoms
+    that never change. `proper` entities are named without an article ("David")."""
+
+    id: str
+    kind: str
+    names: tuple[str, ...] = ()
+    categories: tuple[str, ...] = ()
+    properties: tuple[str, ...] = ()
+    proper: bool = False
+
+    def static_atoms(self) -> frozenset[Atom]:
+        preds = {self.kind, *self.categories, *self.properties}
+        return frozenset(Atom(p, (self.id,)) for p in preds)
+
+    @property
+    def words(self) -> frozenset[str]:
+        """Every word that can describe this entity in a noun phrase."""
+        out: set[str] = set()
+        for n in self.names:
+            out.update(n.lower().split())
+        out.update(c.replace("-", " ") for c in self.categories)
+        out.update(self.categories)
+        out.update(self.properties)
+        return frozenset(out)
+
+    def describe(self) -> str:
+        """How the agent refers to it in a message: "David", "the soda"."""
+        if self.kind == "robot":
+            return "me"
+        name = self.names[0] if self.names else self.id.replace("-", " ")
+        return name if self.proper else f"the {name}"
+
+
+@dataclass(frozen=True)
+class World:
+    """A world as a world file describes it: its entities, how rooms connect, and the true
+    initial state (dynamic atoms such as in, on, at, closed, holding)."""
+
+    name: str
+    domain: str
+    source: str
+    entities: Mapping[str, Entity]
+    connections: frozenset[tuple[str, str]]
+    initial: State
+    extras: Mapping[str, object] = field(default_factory=lambda: MappingProxyType({}))
+
+    def static_state(self) -> State:
+        """Facts that never change: kinds, categories, properties, connected(a, b)."""
+        atoms: set[Atom] = set()
+        for e in self.entities.values():
+            atoms |= e.static_atoms()
+        for a, b in self.connections:
+            atoms.add(Atom("connected", (a, b)))
+            atoms.add(Atom("connected", (b, a)))
+        return frozenset(atoms)
+
+    def entity(self, entity_id: str) -> Entity:
+        return self.entities[entity_id]

@@ -1,0 +1,54 @@
+"""The contract between the agent and a world: the simulator holds the true state and the
+dynamics; the agent only sees what `perceive` gives it."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Protocol
+
+from teachable.world.atoms import State
+from teachable.world.calls import TaskCall
+from teachable.world.entities import World
+
+
+@dataclass(frozen=True, slots=True)
+class Outcome:
+    """What happened when a primitive ran: done, or refused with the reason in words
+    ("I am holding the stapler"); `path` lists rooms passed through, for the map."""
+
+    ok: bool
+    reason: str = ""
+    path: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True, slots=True)
+class Pose:
+    x: float = 0.0
+    y: float = 0.0
+    heading: float = 0.0  # degrees, 0 = facing +x, counter-clockwise
+
+
+class Simulator(Protocol):
+    """What every domain's simulator offers the agent."""
+
+    world: World
+
+    def true_state(self) -> State:
+        """The world's full truth: static facts and dynamic ones."""
+        ...
+
+    def perceive(self) -> State:
+        """The agent's beliefs now: static knowledge of every entity, plus the dynamic
+        facts it can perceive from where it is."""
+        ...
+
+    def execute(self, call: TaskCall) -> Outcome:
+        """Run one primitive in the world; never raises for a refusal."""
+        ...
+
+    def primitives(self) -> frozenset[str]:
+        """Names of the primitive tasks this world can execute."""
+        ...
+
+    @property
+    def pose(self) -> Pose: ...

@@ -1,0 +1,139 @@
+"""The pure parts: matching, search and regression, on hand-made belief states."""
+
+from pathlib import Path
+
+import pytest
+
+from teachable.domains import load_models
+from teachable.reasoning.library import ModelLibrary
+from teachable.reasoning.match import match
+from teachable.reasoning.regression import explain, regress_step
+from teachable.reasoning.search import Status, search
+from teachable.world.atoms import Literal, atom, parse_literal
+
+MODELS = load_models(Path("src/teachable/domains/office/models.toml"))
+LIB = ModelLibrary(MODELS)
+
+
+def state(*texts: str) -> frozenset:
+    return frozenset(parse_literal(t).atom for t in texts)
+
+
+KITCHEN = state(
+    "object(soda)",
+    "soda(soda)",
+    "grabbable(soda)",
+    "visible(soda)",
+    "in(soda, kitchen)",
+    "object(garbage)",
+    "garbage(garbage)",
+    "receptacle(garbage)",
+    "visible(garbage)",
+    "object(fridge)",
+    "openable(fridge)",
+    "receptacle(fridge)",
+    "visible(fridge)",
+    "closed(fridge)",
+    "person(david)",
+    "location(kitchen)",
+    "location(hallway)",
+    "at(self, kitchen)",
+    "arm-free(self)",
+)
+
+
+def goal(*texts: str) -> tuple[Literal, ...]:
+    return tuple(parse_literal(t) for t in texts)
+
+
+def names(plan) -> list[str]:
+    return [str(s.call) for s in plan]
+
+
+def test_match_binds_variables_and_tests_negations() -> None:
+    found = list(match(goal("visible(?x)", "grabbable(?x)", "not grabbed(?x)"), KITCHEN))
+    assert found == [{"?x": "soda"}]
+
+
+def test_search_plans_discard_in_three_steps() -> None:
+    result = search(KITCHEN, goal("in(soda, garbage)"), MODELS, max_depth=8)
+    assert result.status is Status.FOUND
+    assert sorted(names(result.plan)) == sorted(
+        ["pick-up(soda)", "approach(garbage)", "put-down(soda, in: garbage)"]
+    )
+    assert names(result.plan)[-1] == "put-down(soda, in: garbage)"
+
+
+def test_search_depth_bounds_the_plan() -> None:
+    assert search(KITCHEN, goal("in(soda, garbage)"), MODELS, max_depth=2).status is Status.DEPTH
+
+
+def test_search_without_pick_up_effects_finds_no_plan() -> None:
+    blind = [m.without_effects() if m.name == "pick-up" else m for m in MODELS]
+    result = search(KITCHEN, goal("in(soda, garbage)"), blind, max_depth=8)
+    assert not result.found
+    assert result.status is Status.NO_PLAN
+
+
+def test_search_uses_conditional_effects_of_open() -> None:
+    s = KITCHEN | state("in(milk, fridge)", "object(milk)", "grabbable(milk)")
+    result = search(s, goal("visible(milk)"), [m for m in MODELS if m.name != "find"], 8)
+    assert names(result.plan) == ["approach(fridge)", "open(fridge)"]
+
+
+def test_goal_that_holds_needs_the_empty_plan() -> None:
+    result = search(KITCHEN, goal("visible(soda)"), MODELS)
+    assert result.found and result.plan == ()
+
+
+def test_regression_through_give_keeps_what_mattered() -> None:
+    s = state("grabbed(package)", "visible(david)", "person(david)", "object(package)")
+    give = LIB.step(
+        next(st.call for st in search(s, goal("holding(david, package)"), MODELS).plan),
+        s,
+    )
+    assert give is not None
+    conditions, used = regress_step(frozenset(goal("holding(david, package)")), give, s)
+    assert used
+    assert {str(c) for c in conditions} == {"grabbed(package)", "visible(david)"}
+
+
+def test_explanation_of_find_then_give() -> None:
+    s = state("grabbed(package)", "person(david)", "object(package)")
+    plan = search(s, goal("holding(david, package)"), MODELS).plan
+    assert names(plan) == ["find(david)", "give(package, to: david)"]
+    trajectory, current = [], s
+    for step in plan:
+        trajectory.append((step, current))
+        current = step.apply(current)
+    exp = explain(goal("holding(david, package)"), trajectory)
+    assert exp is not None and exp.explains_all
+    assert {str(c) for c in exp.conditions} == {"grabbed(package)", "not visible(david)"}
+
+
+def test_a_step_that_achieves_nothing_is_not_explained() -> None:
+    s = KITCHEN
+    go = LIB.step(next(st.call for st in search(s, goal("at(self, hallway)"), MODELS).plan), s)
+    assert go is not None
+    say = search(s, goal("visible(soda)"), MODELS)
+    assert say.found
+    exp = explain(goal("visible(soda)"), [(go, s)])
+    assert exp is not None and exp.contributed == (False,)
+
+
+def test_regression_fails_when_a_step_destroys_the_goal() -> None:
+    s = KITCHEN | state("near(self, garbage)")
+    approach = LIB.step(
+        next(st.call for st in search(s, goal("near(self, fridge)"), MODELS).plan), s
+    )
+    assert approach is not None
+    assert regress_step(frozenset(goal("near(self, garbage)")), approach, s) is None
+
+
+@pytest.mark.parametrize("text", ["in(a,b)", "not visible(x)", "arm-free(self)"])
+def test_literals_round_trip(text: str) -> None:
+    assert str(parse_literal(text)) == text.replace(", ", ",")
+
+
+def test_atom_helper() -> None:
+    assert str(atom("in", "soda", "garbage")) == "in(soda,garbage)"
