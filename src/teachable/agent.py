@@ -424,7 +424,9 @@ class Agent:
                 "error", messages.say("cannot", phrase=self._phrase(call), reason=outcome.reason)
             )
             return "refused"
-        self._emit("action", messages.say("action", phrase=self._phrase(call)), call)
+        phrase = self._phrase(call)
+        text = messages.say("action", phrase=phrase) if phrase[-1:].isalnum() else f"I {phrase}"
+        self._emit("action", text, call)
         if run is not None:
             run.steps.append(EpisodeStep(call, key, before))
         return "done"

@@ -8,6 +8,7 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
+from teachable.agent import Agent
 from teachable.errors import ScriptFileError, TeachableError
 from teachable.events import Event
 from teachable.memory.store import Memory, default_memory_path, task_key
@@ -82,9 +83,7 @@ def _memory_path(args: argparse.Namespace) -> str:
     return str(args.memory) if args.memory else str(default_memory_path())
 
 
-def _make_agent(args: argparse.Namespace):  # type: ignore[no-untyped-def]
-    from teachable.agent import Agent
-
+def _make_agent(args: argparse.Namespace) -> Agent:
     return Agent(
         world=args.world,
         memory=_memory_path(args),

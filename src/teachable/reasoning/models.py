@@ -94,7 +94,8 @@ class Step:
     ) -> tuple[frozenset[Atom], frozenset[Atom], tuple[Literal, ...]]:
         """The adds and deletes that happen when applied in `state`, and the conditions of the
         conditional effects that fired (they matter to an explanation)."""
-        add, delete, used = set(self.add), set(self.delete), []
+        add, delete = set(self.add), set(self.delete)
+        used: list[Literal] = []
         for when, c_add, c_del in self.conditional:
             if all(lit.holds(state) for lit in when):
                 add |= c_add

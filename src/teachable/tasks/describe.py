@@ -47,7 +47,9 @@ def describe(
         "    none"
     ]
     lines.append("  subtasks: " + (", ".join(plain(str(c)) for c in tcn.subtasks) or "none"))
-    if tcn.preconditions is None:
+    if tcn.preconditions is None and not tcn.goal:
+        lines.append("  preconditions: none (a procedure without a goal)")
+    elif tcn.preconditions is None:
         lines.append("  preconditions: not learned (its models cannot explain the whole task)")
     else:
         pre = ", ".join(plain(lit.readable()) for lit in tcn.preconditions) or "none"
