@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import logging
 import re
 import time
 from pathlib import Path
@@ -9,6 +10,7 @@ from pathlib import Path
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from lark import Lark
 
 from teachable.errors import ParseFailure
 from teachable.language import parser
@@ -158,7 +160,28 @@ COMMANDS = [
         FrameArg("to", NounPhrase("the left", "left", (), "the")),
     ),
     cmd("Turn left.", "turn", obj(bare("left"))),
-    cmd("Turn around.", "turn", particle="around"),
+    cmd("Turn around.", "turn", obj(bare("around"))),
+    cmd(
+        "Turn the chair around.",
+        "turn",
+        obj(NounPhrase("the chair", "chair", (), "the")),
+        obj(bare("around")),
+    ),
+    cmd("Go around the desk.", "go", FrameArg("around", NounPhrase("the desk", "desk", (), "the"))),
+    cmd(
+        "Put the chair around the desk.",
+        "put",
+        obj(NounPhrase("the chair", "chair", (), "the")),
+        FrameArg("around", NounPhrase("the desk", "desk", (), "the")),
+    ),
+    cmd("Put the soda away.", "put", obj(SODA), particle="away"),
+    cmd(
+        "Go up to the desk.",
+        "go",
+        FrameArg("to", NounPhrase("the desk", "desk", (), "the")),
+        particle="up",
+    ),
+    cmd("Look for David.", "look", FrameArg("for", DAVID)),
     cmd("Go back.", "go", particle="back"),
     cmd("Back up.", "back", particle="up"),
     cmd(
@@ -474,6 +497,20 @@ def test_parse_returns_a_frame_or_raises_parse_failure(text: str) -> None:
     else:
         assert phrase.text in text
     assert time.perf_counter() - start < 2.0
+
+
+def test_the_grammar_has_only_the_intended_conflicts(caplog: pytest.LogCaptureFixture) -> None:
+    """Shift/reduce conflicts only where a noun phrase or a number's unit may go on (WORD,
+    "one"); any other is a new ambiguity that lark would settle silently."""
+    grammar = (Path(parser.__file__).parent / "grammar.lark").read_text(encoding="utf-8")
+    with caplog.at_level(logging.DEBUG, logger="lark"):
+        Lark(grammar, parser="lalr", lexer="basic", start=["sentence", "noun_phrase"], debug=True)
+    conflicts = {
+        record.args[0]
+        for record in caplog.records
+        if record.msg.startswith("Shift/Reduce") and isinstance(record.args, tuple)
+    }
+    assert conflicts == {"WORD", "ONE"}
 
 
 def test_the_lark_parser_is_built_once() -> None:

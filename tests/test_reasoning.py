@@ -115,9 +115,7 @@ def test_a_step_that_achieves_nothing_is_not_explained() -> None:
     s = KITCHEN
     go = LIB.step(next(st.call for st in search(s, goal("at(self, hallway)"), MODELS).plan), s)
     assert go is not None
-    say = search(s, goal("visible(soda)"), MODELS)
-    assert say.found
-    exp = explain(goal("visible(soda)"), [(go, s)])
+    exp = explain(goal("closed(fridge)"), [(go, s)])
     assert exp is not None and exp.contributed == (False,)
 
 

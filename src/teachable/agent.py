@@ -53,6 +53,7 @@ class TaskRun:
     proposals: list[ProposalRule] = field(default_factory=list)
     parent_subgoal: str | None = None
     advances_parent: bool = False  # finishing it satisfies the parent's procedural subgoal
+    seen: set[tuple[int, State]] = field(default_factory=set)  # to notice going in circles
 
     def subgoals(self) -> tuple[Subgoal, ...]:
         if self.tcn.subgoals:
@@ -268,6 +269,8 @@ class Agent:
         return None
 
     def _hear_command(self, frame: CommandFrame, overrides: Overrides) -> None:
+        for r in self.stack:
+            r.seen.clear()  # an instruction is new knowledge: earlier states may be revisited
         command = self.interpreter.command(frame, self.beliefs, overrides)
         if isinstance(command, Problem | Which):
             return self._problem(command, frame, overrides)
@@ -329,6 +332,11 @@ class Agent:
                 return self._ask("next")
             subgoal = subgoals[run.index]
             beliefs = self.beliefs
+            if subgoal.perform is None:
+                if (run.index, beliefs) in run.seen:
+                    self._emit("message", messages.say("loop"))
+                    return self._ask("next")
+                run.seen.add((run.index, beliefs))
             chosen = self._decide(run, subgoal, beliefs)
             if chosen is None:
                 if subgoal.perform is None and self._holds(run, subgoal, beliefs):
@@ -448,9 +456,11 @@ class Agent:
         return self._do(run, call, key, False)
 
     def _top_level_primitive(self, call: TaskCall) -> None:
+        """A primitive commanded outside any task is done as it is, or refused with the
+        reason: with no task there is no goal to serve by doing other things first."""
         start = self.beliefs
         scratch = TaskRun(TCN(call.name, self.domain.name, ()), call, {}, start)
-        self._with_prerequisites(scratch, call, None)
+        self._do(scratch, call, None, False)
         episode = Episode(call.name, call, start, tuple(scratch.steps))
         self.memory.record(self.domain.name, episode)
 
@@ -500,24 +510,24 @@ class Agent:
 
     def _phrase(self, call: TaskCall) -> str:
         """A call in English: "put the soda in the garbage", "deliver the package to David"."""
-        shown = [self._value(a.value, a.kind) for a in call.args]
         template = self.domain.lexicon.phrase(call.name, tuple(a.role for a in call.args))
         if template is not None and call.signature in self.primitive_signatures:
             try:
-                return template.format(*shown)
+                return template.format(*(self._value(a.value, a.kind, bare=True) for a in call.args))
             except (IndexError, KeyError):
                 pass
+        shown = [self._value(a.value, a.kind) for a in call.args]
         words = [call.name.replace("-", " ")]
         for a, text in zip(call.args, shown, strict=True):
             words.append(f"{a.role} {text}" if a.role else text)
         return " ".join(words)
 
-    def _value(self, value: str, kind: str) -> str:
+    def _value(self, value: str, kind: str, bare: bool = False) -> str:
         if kind == "text":
             return f"'{value}'"
         if kind == "entity" and value in self.world.entities:
             return self.world.entities[value].describe()
-        if kind == "concept":
+        if kind == "concept" and not bare:
             return messages.indefinite(value.split("-"))
         return value
 

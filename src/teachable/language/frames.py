@@ -9,7 +9,8 @@ from dataclasses import dataclass
 class NounPhrase:
     """ "the green mug": determiner "the", modifiers ("green",), head "mug".
 
-    Words are lower-case. A phrase with no determiner ("David", "left", "forward") may be a
+    Words are lower-case; `text` is the phrase as typed, determiner included, in its original
+    case ("The Green Mug"). A phrase with no determiner ("David", "left", "forward") may be a
     proper name or a bare concept word; grounding decides."""
 
     text: str

@@ -33,6 +33,7 @@ TEMPLATES = {
     "no_such": "I don't know of any {what}, so I can't {phrase}.",
     "cannot_use": "I can't use {what} here: {why}.",
     "circles": "I have done {count} steps without reaching the goal.",
+    "loop": "I am back where I was before, and the goal still does not hold.",
     "no_fit": "I know how to {verb}, but not like that: {why}.",
     "goal_concept": "I don't know which thing '{text}' is; name something I can see or know.",
 }
@@ -45,7 +46,11 @@ def say(key: str, **values: object) -> str:
 def indefinite(words: Sequence[str]) -> str:
     """ "a unicorn", "an apple"."""
     phrase = " ".join(words)
-    return ("an " if phrase[:1] in "aeiou" else "a ") + phrase
+    vowel = phrase[:1] in "aeio" or (phrase[:1] == "u" and not phrase.startswith(_YOU_SOUND))
+    return ("an " if vowel else "a ") + phrase
+
+
+_YOU_SOUND = ("uni", "use", "usu", "ute", "ura", "uro")
 
 
 def alternatives(options: Sequence[str]) -> str:

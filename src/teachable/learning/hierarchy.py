@@ -31,4 +31,5 @@ def task_model(tcn: TCN) -> ActionModel | None:
         add=tuple(lit.atom for lit in tcn.goal if lit.positive),
         delete=tuple(lit.atom for lit in tcn.goal if not lit.positive),
         extra=tuple(extra),
+        cost=max(1, len(tcn.subtasks)),
     )

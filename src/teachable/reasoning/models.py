@@ -53,6 +53,7 @@ class ActionModel:
     delete: tuple[Atom, ...] = ()
     conditional: tuple[ConditionalEffect, ...] = ()
     extra: tuple[Param, ...] = ()
+    cost: int = 1  # what a plan pays for the step: a learned task costs its subtasks
 
     @property
     def signature(self) -> tuple[str, tuple[tuple[str, str], ...]]:
@@ -85,6 +86,7 @@ class Step:
     add: frozenset[Atom]
     delete: frozenset[Atom]
     conditional: tuple[tuple[tuple[Literal, ...], frozenset[Atom], frozenset[Atom]], ...] = ()
+    cost: int = 1
 
     def applicable(self, state: State) -> bool:
         return all(lit.holds(state) for lit in self.pre)
@@ -137,6 +139,7 @@ def ground(model: ActionModel, binding: Mapping[str, str], state: State | StateI
         add=frozenset(a.substitute(binding) for a in model.add),
         delete=frozenset(a.substitute(binding) for a in model.delete),
         conditional=tuple(conditional),
+        cost=model.cost,
     )
 
 

@@ -147,7 +147,8 @@ def search(
     max_depth: int = DEFAULT_DEPTH,
     node_limit: int = NODE_LIMIT,
 ) -> SearchResult:
-    """A shortest-first plan from `state` to a state where every goal literal holds."""
+    """A cheapest-first plan from `state` to a state where every goal literal holds, of at
+most `max_depth` steps (a primitive costs 1, a learned task the subtasks it stands for)."""
     if goal_holds(goal, state):
         return SearchResult(Status.FOUND)
     steps = ground_reachable(models, state)
@@ -156,16 +157,19 @@ def search(
     if h0 is None:
         return SearchResult(Status.NO_PLAN)
     counter = itertools.count()
-    frontier: list[tuple[int, int, int, State, tuple[Step, ...]]] = [
-        (h0, h0, next(counter), state, ())
+    # (cost so far + estimate, estimate, tie-breaker, cost so far, state, plan)
+    frontier: list[tuple[int, int, int, int, State, tuple[Step, ...]]] = [
+        (h0, h0, next(counter), 0, state, ())
     ]
     best_g: dict[State, int] = {state: 0}
     expanded = 0
     cut_by_depth = False
     while frontier:
-        _, _, _, current, plan = heapq.heappop(frontier)
-        if best_g.get(current, 0) < len(plan):
+        _, h, _, g, current, plan = heapq.heappop(frontier)
+        if best_g.get(current, g) < g:
             continue
+        if h == 0 and goal_holds(goal, current):
+            return SearchResult(Status.FOUND, plan, expanded)
         expanded += 1
         if expanded > node_limit:
             return SearchResult(Status.LIMIT, expanded=expanded)
@@ -176,15 +180,14 @@ def search(
             if not step.applicable(current):
                 continue
             nxt = step.apply(current)
-            g = len(plan) + 1
-            if best_g.get(nxt, g + 1) <= g:
+            g_next = g + step.cost
+            if best_g.get(nxt, g_next + 1) <= g_next:
                 continue
-            new_plan = (*plan, step)
-            if goal_holds(goal, nxt):
-                return SearchResult(Status.FOUND, new_plan, expanded)
-            h = relaxed.estimate(nxt, goal)
-            if h is None:
+            h_next = 0 if goal_holds(goal, nxt) else relaxed.estimate(nxt, goal)
+            if h_next is None:
                 continue
-            best_g[nxt] = g
-            heapq.heappush(frontier, (g + h, h, next(counter), nxt, new_plan))
+            best_g[nxt] = g_next
+            heapq.heappush(
+                frontier, (g_next + h_next, h_next, next(counter), g_next, nxt, (*plan, step))
+            )
     return SearchResult(Status.DEPTH if cut_by_depth else Status.NO_PLAN, expanded=expanded)
