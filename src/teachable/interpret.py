@@ -157,7 +157,11 @@ class Interpreter:
         """The primitive call the words name, if the arguments fit one of its models; and
         otherwise, when the roles fit but a concept stands where a thing is needed, why."""
         near_miss = None
-        for sense in self.lexicon.senses(phrase):
+        senses = self.lexicon.senses(phrase)
+        arities = [len(sig) for name, sig in self.signatures if any(v.task == name for v in senses)]
+        if arities and len(args) < min(arities):
+            return None, Problem(messages.say("too_few", verb=phrase))
+        for sense in senses:
             shaped = [Arg(sense.roles.get(a.role, a.role), a.value, a.kind) for a in args]
             if sense.double_object and len(shaped) == 2 and all(not a.role for a in shaped):
                 p, o = shaped

@@ -34,7 +34,7 @@ TEMPLATES = {
     "cannot_use": "I can't use {what} here: {why}.",
     "circles": "I have done {count} steps without reaching the goal.",
     "loop": "I am back where I was before, and the goal still does not hold.",
-    "no_fit": "I know how to {verb}, but not like that: {why}.",
+    "too_few": "I know how to {verb}, but you did not say what to {verb}.",
     "goal_concept": "I don't know which thing '{text}' is; name something I can see or know.",
 }
 

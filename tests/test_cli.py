@@ -1,0 +1,144 @@
+"""The command line as a user runs it: `teachable run`, `tasks`, `show`, `chat`, and the
+exit status and one-line messages for bad files."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from conftest import DELIVER, DISCARD, TOUR, json_actions, json_questions, run_cli, run_script
+
+GOAL_Q = "What is the goal or first subtask?"
+NEXT_Q = "What do I do next?"
+
+
+def test_run_json_has_events_and_the_true_state(tmp_path: Path) -> None:
+    result = run_script(
+        tmp_path, ["Pick up the soda.", "Approach the garbage."], "--memory", ":memory:"
+    )
+    assert [e["type"] for e in result["events"]] == ["instructor", "action", "instructor", "action"]
+    first = result["events"][1]
+    assert first == {
+        "type": "action",
+        "text": "I pick up the soda.",
+        "name": "pick-up",
+        "args": ["soda"],
+    }
+    assert "grabbed(soda)" in result["state"]
+    assert "near(self,garbage)" in result["state"]
+    assert result["state"] == sorted(result["state"])
+    assert all(" " not in atom for atom in result["state"])
+
+
+def test_run_skips_blank_lines_and_comments(tmp_path: Path) -> None:
+    script = tmp_path / "s.txt"
+    script.write_text("# a comment\n\nSay 'hello'\n   \n# another\n", encoding="utf-8")
+    out = run_cli("run", str(script), "--memory", ":memory:")
+    assert out.stdout.splitlines() == ["> Say 'hello'", "  (I say 'hello')"]
+
+
+def test_run_reports_refusals_and_exits_zero(tmp_path: Path) -> None:
+    result = run_script(
+        tmp_path,
+        ["Go to the copy room.", "Pick up the stapler.", "Pick up the papers."],
+        "--memory",
+        ":memory:",
+    )
+    errors = [e["text"] for e in result["events"] if e["type"] == "error"]
+    assert errors == ["I can't pick up the papers: I am holding the stapler."]
+
+
+def test_tour_taught_in_one_process_runs_in_another(tmp_path: Path) -> None:
+    memory = str(tmp_path / "m.sqlite")
+    taught = run_script(tmp_path, TOUR, "--memory", memory)
+    assert json_questions(taught) == [GOAL_Q, NEXT_Q, NEXT_Q, NEXT_Q, NEXT_Q]
+    again = run_script(tmp_path, ["Lead a tour."], "--memory", memory, name="again.txt")
+    assert json_questions(again) == []
+    assert json_actions(again) == [
+        "go-to(main-office)",
+        "say(This is the main office.)",
+        "go-to(copy-room)",
+        "say(Here is where you can print papers.)",
+    ]
+
+
+def test_deliver_across_two_processes(tmp_path: Path) -> None:
+    memory = str(tmp_path / "m.sqlite")
+    options = ("--memory", memory, "--without-model", "pick-up")
+    taught = run_script(tmp_path, DELIVER, *options)
+    assert json_questions(taught) == [GOAL_Q, NEXT_Q]
+    assert json_actions(taught) == ["pick-up(package)", "find(david)", "give(package,david)"]
+    again = run_script(
+        tmp_path, ["Go to the copy room.", "Deliver the soda to Bethany."], *options, name="b.txt"
+    )
+    assert json_questions(again) == []
+    assert "holding(bethany,soda)" in again["state"]
+
+
+def test_discard_across_two_processes_with_search_depth(tmp_path: Path) -> None:
+    memory = str(tmp_path / "m.sqlite")
+    taught = run_script(
+        tmp_path, [*DISCARD, "Pick up the soda."], "--memory", memory, "--search-depth", "2"
+    )
+    assert json_questions(taught) == [GOAL_Q, NEXT_Q]
+    again = run_script(tmp_path, ["Discard the mug."], "--memory", memory, name="b.txt")
+    assert json_questions(again) == []
+    assert "in(mug,garbage)" in again["state"]
+
+
+def test_tasks_and_show_print_what_was_learned(tmp_path: Path) -> None:
+    memory = str(tmp_path / "m.sqlite")
+    run_script(tmp_path, DELIVER, "--memory", memory, "--without-model", "pick-up")
+    listing = run_cli("tasks", "--memory", memory).stdout
+    assert "deliver(entity, to:entity)" in listing and "blended" in listing
+    shown = run_cli("show", "deliver", "--memory", memory).stdout
+    assert "1. perform pick-up(arg1)" in shown
+    assert "if task=deliver(e1, e2) and grabbed(e1) and not visible(e2) then do find(e2)" in shown
+    missing = run_cli("show", "juggle", "--memory", memory, check=False)
+    assert missing.returncode == 1
+    assert "No task 'juggle' has been learned. The learned tasks are: deliver." in missing.stderr
+
+
+def test_tasks_with_an_empty_memory(tmp_path: Path) -> None:
+    assert run_cli("tasks", "--memory", str(tmp_path / "m.sqlite")).stdout == (
+        "No tasks learned yet.\n"
+    )
+
+
+def test_chat_reads_lines_until_end_of_input(tmp_path: Path) -> None:
+    out = run_cli("chat", "--memory", str(tmp_path / "m.sqlite"), stdin="Discard the soda.\nquit\n")
+    assert "What is the goal or first subtask?" in out.stdout
+
+
+def test_missing_script_world_and_memory_give_one_line_and_status_two(tmp_path: Path) -> None:
+    cases = [
+        (["run", str(tmp_path / "none.txt")], "none.txt: no such script file"),
+        (["run", __file__, "--world", str(tmp_path / "w.toml")], "w.toml"),
+        (["run", __file__, "--world", "atlantis"], "atlantis"),
+    ]
+    bad_memory = tmp_path / "bad.sqlite"
+    bad_memory.write_bytes(b"this is not a database" * 100)
+    cases.append((["run", __file__, "--memory", str(bad_memory)], "not a usable teachable memory"))
+    for args, needle in cases:
+        done = run_cli(*args, check=False)
+        assert done.returncode == 2, (args, done.stderr)
+        lines = done.stderr.strip().splitlines()
+        assert len(lines) == 1 and lines[0].startswith("teachable: ") and needle in lines[0]
+        assert "Traceback" not in done.stderr
+
+
+def test_malformed_world_file_names_file_entry_and_fault(tmp_path: Path) -> None:
+    world = tmp_path / "w.toml"
+    world.write_text(
+        'domain = "office"\n[robot]\nstart = "kitchen"\n[[location]]\nid = "kitchen"\n'
+        '[[object]]\nid = "soda"\nin = "kichen"\n',
+        encoding="utf-8",
+    )
+    done = run_cli("run", __file__, "--world", str(world), check=False)
+    assert done.returncode == 2
+    assert "w.toml" in done.stderr and "soda" in done.stderr and "kichen" in done.stderr
+
+
+def test_unknown_without_model_is_a_clear_error(tmp_path: Path) -> None:
+    done = run_cli("run", __file__, "--without-model", "fly", check=False)
+    assert done.returncode == 2
+    assert "no primitive task 'fly'" in done.stderr
