@@ -48,7 +48,9 @@ def errors(events: Iterable[Event]) -> list[str]:
     return [e.text for e in events if e.type == "error"]
 
 
-def run_cli(*args: str, stdin: str | None = None, check: bool = True) -> subprocess.CompletedProcess[str]:
+def run_cli(
+    *args: str, stdin: str | None = None, check: bool = True
+) -> subprocess.CompletedProcess[str]:
     """`teachable ...` in a new process, as a user would run it."""
     done = subprocess.run(
         [sys.executable, "-m", "teachable", *args],
@@ -75,7 +77,9 @@ def json_questions(result: dict) -> list[str]:
 
 
 def json_actions(result: dict) -> list[str]:
-    return [f"{e['name']}({','.join(e['args'])})" for e in result["events"] if e["type"] == "action"]
+    return [
+        f"{e['name']}({','.join(e['args'])})" for e in result["events"] if e["type"] == "action"
+    ]
 
 
 @pytest.fixture

@@ -88,12 +88,9 @@ def test_deliver_learns_the_papers_subgoals_and_rules() -> None:
     assert "1. perform pick-up(arg1)" in shown
     assert "2. holding(arg2, arg1)" in shown
     assert (
-        "if task=deliver(e1, e2) and grabbed(e1) and visible(e2) then do give(e1, to: e2)"
-        in shown
+        "if task=deliver(e1, e2) and grabbed(e1) and visible(e2) then do give(e1, to: e2)" in shown
     )
-    assert (
-        "if task=deliver(e1, e2) and grabbed(e1) and not visible(e2) then do find(e2)" in shown
-    )
+    assert "if task=deliver(e1, e2) and grabbed(e1) and not visible(e2) then do find(e2)" in shown
 
 
 def test_deliver_generalizes_to_soda_and_bethany() -> None:
