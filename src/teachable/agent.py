@@ -11,6 +11,7 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
+from teachable.beliefs import WorkingMemory
 from teachable.domains import load_domain
 from teachable.errors import DomainError, ParseFailure
 from teachable.events import Event
@@ -105,6 +106,7 @@ class Agent:
         )
         self.primitive_signatures = frozenset(m.signature for m in self.domain.models)
         self.simulator = self.domain.make_simulator(self.world)
+        self.working_memory = WorkingMemory(self.world.static_state())
         self.memory = memory if isinstance(memory, Memory) else Memory(memory)
         self.search_depth = max(0, search_depth)
         self.tcns: dict[Signature, TCN] = {}
@@ -129,8 +131,8 @@ class Agent:
 
     @property
     def beliefs(self) -> State:
-        """What the agent perceives and knows now."""
-        return self.simulator.perceive()
+        """What the agent perceives now, and remembers of what is out of view."""
+        return self.working_memory.update(self.simulator.perceive())
 
     @property
     def waiting(self) -> bool:

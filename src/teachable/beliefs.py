@@ -1,0 +1,43 @@
+"""Working memory: what the agent perceives now, and what it last saw of things out of view.
+
+Perception only shows what is in view; the agent remembers where it last saw the rest (the
+milk it put in the pantry stays in the pantry after the door is closed). A memory is dropped
+when the thing comes into view again, or when the agent looks where the thing was and it is
+no longer there. The words of perception that every domain shares are used here: visible,
+and the placing relations in and on, and closed."""
+
+from __future__ import annotations
+
+from teachable.world.atoms import Atom, State
+from teachable.world.entities import SELF
+
+PLACING = frozenset({"in", "on"})
+
+
+class WorkingMemory:
+    def __init__(self, static: State) -> None:
+        self.static = static
+        self.remembered: frozenset[Atom] = frozenset()
+
+    def update(self, perceived: State) -> State:
+        """The beliefs now: the perception, plus the memories it does not contradict."""
+        visible = {a.args[0] for a in perceived if a.pred == "visible"}
+        here = {a.args[1] for a in perceived if a.pred == "at" and a.args[0] == SELF}
+        closed = {a.args[0] for a in perceived if a.pred == "closed"}
+
+        def still_believed(a: Atom) -> bool:
+            if a.args[0] in visible:
+                return False  # perception says what holds of it now
+            if a.pred in PLACING and len(a.args) == 2:
+                place = a.args[1]
+                looked = place in here or (place in visible and place not in closed)
+                return not looked  # it would be in view if it were still there
+            return True
+
+        fresh = {
+            a
+            for a in perceived
+            if a not in self.static and a.pred != "visible" and SELF not in a.args and a.args
+        }
+        self.remembered = frozenset(fresh | {a for a in self.remembered if still_believed(a)})
+        return perceived | self.remembered
