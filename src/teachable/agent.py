@@ -39,6 +39,7 @@ log = logging.getLogger(__name__)
 
 MAX_LENGTH = 1000  # characters in one utterance
 MAX_STEPS = 60  # steps the agent takes on its own before it stops to ask
+SATISFIED = "satisfied"
 
 
 @dataclass
@@ -340,11 +341,12 @@ class Agent:
                     return self._ask("next")
                 run.seen.add((run.index, beliefs))
             chosen = self._decide(run, subgoal, beliefs)
+            if chosen == SATISFIED:
+                run.index += 1
+                continue
             if chosen is None:
-                if subgoal.perform is None and self._holds(run, subgoal, beliefs):
-                    run.index += 1
-                    continue
                 return self._ask("next")
+            assert not isinstance(chosen, str)
             call, completes = chosen
             taken += 1
             result = self._do(run, call, subgoal.key(), completes)
@@ -360,17 +362,19 @@ class Agent:
 
     def _decide(
         self, run: TaskRun, subgoal: Subgoal, beliefs: State
-    ) -> tuple[TaskCall, bool] | None:
-        """The next subtask for the current subgoal, and whether doing it completes the
-        subgoal; None when the subgoal already holds or the agent does not know."""
+    ) -> tuple[TaskCall, bool] | str | None:
+        """The next subtask for the current subgoal and whether doing it completes the
+        subgoal; SATISFIED when there is nothing to do; None when the agent does not know."""
         key = subgoal.key()
         if subgoal.perform is None:
             if self._holds(run, subgoal, beliefs):
-                return None
+                return SATISFIED
             target = tuple(lit.substitute(run.binding) for lit in subgoal.atoms)
             call = self._by_policy(run, key, beliefs) or self._by_search(run, target, beliefs)
             return (call, False) if call else None
         wanted = subgoal.perform.substitute(run.binding)
+        if self.library().achieved(wanted, beliefs):
+            return SATISFIED  # e.g. go to the main office when already there
         required = self.library().required(wanted)
         if required is None or all(lit.holds(beliefs) for lit in required):
             return wanted, True

@@ -54,3 +54,13 @@ class ModelLibrary:
             for lit in model.pre
             if all(v in binding for v in lit.atom.variables)
         )
+
+    def achieved(self, call: TaskCall, state: State) -> bool:
+        """Whether what the call is for already holds: everything its model adds is true
+        now (going to the room the robot is in, finding what is in view)."""
+        model = self.for_call(call)
+        if model is None or not model.add or model.extra:
+            return False
+        binding = model.binding_for(call)
+        assert binding is not None
+        return all(a.substitute(binding) in state for a in model.add)
