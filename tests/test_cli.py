@@ -142,3 +142,19 @@ def test_unknown_without_model_is_a_clear_error(tmp_path: Path) -> None:
     done = run_cli("run", __file__, "--without-model", "fly", check=False)
     assert done.returncode == 2
     assert "no primitive task 'fly'" in done.stderr
+
+
+def test_a_procedure_built_of_a_learned_task_across_two_processes(tmp_path: Path) -> None:
+    memory = str(tmp_path / "m.sqlite")
+    run_script(tmp_path, DISCARD, "--memory", memory)
+    taught = run_script(
+        tmp_path,
+        ["Clean the kitchen.", "Discard the mug.", "Discard the package.", "You are done."],
+        "--memory",
+        memory,
+        name="clean.txt",
+    )
+    assert json_questions(taught) == [GOAL_Q, NEXT_Q, NEXT_Q]
+    again = run_script(tmp_path, ["Clean the kitchen."], "--memory", memory, name="again.txt")
+    assert json_questions(again) == []
+    assert {"in(mug,garbage)", "in(package,garbage)"} <= set(again["state"])

@@ -181,7 +181,7 @@ def test_learned_task_as_a_step_of_a_procedure_repeated_without_questions() -> N
     agent2 = Agent(memory=agent.memory)
     assert {t.name for t in agent2.learned_tasks()} == {"discard", "clean"}
     (clean,) = [t for t in agent2.learned_tasks() if t.name == "clean"]
-    assert [sg.key() for sg in clean.subgoals][0] == "perform discard(mug)"
+    assert next(sg.key() for sg in clean.subgoals) == "perform discard(mug)"
 
 
 def test_learned_task_lets_a_bounded_search_reach_further() -> None:
@@ -205,3 +205,29 @@ def test_learned_task_lets_a_bounded_search_reach_further() -> None:
     again = tell_all(agent, ["Approach the fridge.", "Tidy the package."])
     assert questions(again) == []
     assert "in(package,garbage)" in state_of(agent)
+
+
+def test_a_task_with_two_arguments_generalizes_to_both() -> None:
+    agent = Agent()
+    events = tell_all(
+        agent,
+        [
+            "Bring the red box to the main office.",
+            "The goal is that the box is in the main office.",
+        ],
+    )
+    assert questions(events) == [GOAL_Q]
+    assert "in(box,main-office)" in state_of(agent)
+    (tcn,) = agent.learned_tasks()
+    assert [(s.role, s.kind) for s in tcn.explicit_slots] == [("", "entity"), ("to", "entity")]
+    again = tell_all(agent, ["Bring the stapler to the conference room."])
+    assert questions(again) == []
+    assert "in(stapler,conference-room)" in state_of(agent)
+
+
+def test_a_procedural_step_already_done_is_skipped() -> None:
+    agent = Agent()
+    tell_all(agent, [*TOUR, "Go to the main office."])
+    again = agent.tell("Lead a tour.")
+    assert questions(again) == []
+    assert actions(again) == TOUR_ACTIONS[1:]

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import sys
 from collections.abc import Sequence
@@ -153,10 +154,8 @@ def _line_editing() -> None:
 
 
 def _save_history(readline: object, history: Path) -> None:
-    try:
+    with contextlib.suppress(OSError):
         readline.write_history_file(str(history))  # type: ignore[attr-defined]
-    except OSError:
-        pass
 
 
 def cmd_tasks(args: argparse.Namespace) -> int:

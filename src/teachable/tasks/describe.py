@@ -39,9 +39,8 @@ def describe(
 ) -> str:
     lines = [f"task {plain(str(tcn.head()))}", "  slots:"]
     lines += [f"    {slot_line(s)}" for s in tcn.slots]
-    lines.append(
-        f"  goal: {plain(' and '.join(lit.readable() for lit in tcn.goal)) if tcn.goal else 'none (a procedure)'}"
-    )
+    goal = plain(" and ".join(lit.readable() for lit in tcn.goal)) if tcn.goal else ""
+    lines.append(f"  goal: {goal or 'none (a procedure)'}")
     lines.append("  subgoals:")
     lines += [f"    {i}. {subgoal_line(sg)}" for i, sg in enumerate(tcn.subgoals, start=1)] or [
         "    none"
@@ -54,12 +53,11 @@ def describe(
     else:
         pre = ", ".join(plain(lit.readable()) for lit in tcn.preconditions) or "none"
         lines.append(f"  preconditions: {pre}")
-    post = plain(" and ".join(lit.readable() for lit in tcn.goal)) if tcn.goal else "none"
-    lines.append(f"  postconditions: {post}")
+    lines.append(f"  postconditions: {goal or 'none'}")
     lines.append("  rules:")
-    goal = goal_text(tcn)
-    if goal:
-        lines.append(f"    {goal}")
+    goal_rule = goal_text(tcn)
+    if goal_rule:
+        lines.append(f"    {goal_rule}")
     pre_rule = precondition_text(tcn)
     if pre_rule:
         lines.append(f"    {pre_rule}")

@@ -35,7 +35,7 @@ class Atom:
         return (
             self.pred == ground.pred
             and len(self.args) == len(ground.args)
-            and all(a == WILDCARD or a == g for a, g in zip(self.args, ground.args, strict=True))
+            and all(a in (WILDCARD, g) for a, g in zip(self.args, ground.args, strict=True))
         )
 
     @property
