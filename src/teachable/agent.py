@@ -519,7 +519,9 @@ class Agent:
         template = self.domain.lexicon.phrase(call.name, tuple(a.role for a in call.args))
         if template is not None and call.signature in self.primitive_signatures:
             try:
-                return template.format(*(self._value(a.value, a.kind, bare=True) for a in call.args))
+                return template.format(
+                    *(self._value(a.value, a.kind, bare=True) for a in call.args)
+                )
             except (IndexError, KeyError):
                 pass
         shown = [self._value(a.value, a.kind) for a in call.args]
