@@ -231,3 +231,15 @@ def test_a_procedural_step_already_done_is_skipped() -> None:
     again = agent.tell("Lead a tour.")
     assert questions(again) == []
     assert actions(again) == TOUR_ACTIONS[1:]
+
+
+def test_a_goal_that_already_holds_is_learned_and_used_later() -> None:
+    agent = Agent()
+    events = tell_all(agent, ["Secure the fridge.", "The goal is that the fridge is closed."])
+    assert questions(events) == [GOAL_Q]
+    assert actions(events) == []
+    assert events[-1].text == READY
+    again = tell_all(agent, ["Approach the fridge.", "Open the fridge.", "Secure the fridge."])
+    assert questions(again) == []
+    assert actions(again)[-1] == "close(fridge)"
+    assert "closed(fridge)" in state_of(agent)

@@ -111,6 +111,7 @@ class Agent:
         self.memory = memory if isinstance(memory, Memory) else Memory(memory)
         self.search_depth = max(0, search_depth)
         self.tcns: dict[Signature, TCN] = {}
+        self._library: ModelLibrary | None = None
         self.policy: list[PolicyRule] = []
         self.proposals: list[ProposalRule] = []
         self.reload()
@@ -143,14 +144,18 @@ class Agent:
     def reload(self) -> None:
         """Read the learned tasks and rules of this domain from memory."""
         self.tcns = {t.signature: t for t in self.memory.tcns(self.domain.name)}
+        self._library = None
         self.policy = self.memory.policy(self.domain.name)
         self.proposals = self.memory.proposals(self.domain.name)
 
     def library(self, exclude: Iterable[Signature] = ()) -> ModelLibrary:
         """The models to plan with: the primitives', and those of the learned tasks."""
-        learned = (task_model(t) for t in self.tcns.values())
-        models = (*self.primitive_models, *(m for m in learned if m is not None))
-        return ModelLibrary(models).excluding(exclude)
+        if self._library is None:
+            learned = (task_model(t) for t in self.tcns.values())
+            models = (*self.primitive_models, *(m for m in learned if m is not None))
+            self._library = ModelLibrary(models)
+        exclude = tuple(exclude)
+        return self._library.excluding(exclude) if exclude else self._library
 
     # -- the dialog --------------------------------------------------------------------------
 
@@ -496,7 +501,7 @@ class Agent:
 
     def _learn(self, run: TaskRun) -> None:
         episode = Episode(task_key(run.tcn), run.call, run.start_state, tuple(run.steps))
-        if not run.steps and not run.tcn.subgoals:
+        if not run.steps and not run.tcn.subgoals and not run.tcn.goal:
             self.memory.record(self.domain.name, episode)
             return
         library = self.library([*self._stack_signatures(), run.tcn.signature])
@@ -509,6 +514,7 @@ class Agent:
         proposals = tuple(p for p in run.proposals if p not in self.proposals)
         self.memory.learn(Lesson(tcn, rules, proposals, episode))
         self.tcns[tcn.signature] = tcn
+        self._library = None
         self.policy.extend(rules)
         self.proposals.extend(proposals)
 
