@@ -187,7 +187,7 @@ class Agent:
     def _hear(self, text: str) -> None:
         stripped = text.strip()
         if not stripped:
-            self._emit("error", messages.say("empty"))
+            self._emit("error", messages.say("empty", **self.domain.lexicon.examples))
             return self._repeat_question()
         if len(stripped) > MAX_LENGTH:
             self._emit("error", messages.say("too_long", length=len(stripped), limit=MAX_LENGTH))
@@ -199,9 +199,17 @@ class Agent:
         except ParseFailure as e:
             shown = stripped if len(stripped) <= 80 else stripped[:77] + "..."
             if e.word:
-                self._emit("error", messages.say("not_understood_at", text=shown, word=e.word))
+                self._emit(
+                    "error",
+                    messages.say(
+                        "not_understood_at", text=shown, word=e.word, **self.domain.lexicon.examples
+                    ),
+                )
             else:
-                self._emit("error", messages.say("not_understood", text=shown))
+                self._emit(
+                    "error",
+                    messages.say("not_understood", text=shown, **self.domain.lexicon.examples),
+                )
             return self._repeat_question()
         self.clarifying = None
         self._dispatch(frame, {})
@@ -248,7 +256,7 @@ class Agent:
     def _dispatch(self, frame: Frame, overrides: Overrides) -> None:
         if isinstance(frame, DoneFrame):
             if not self.stack:
-                self._emit("message", messages.say("no_task"))
+                self._emit("message", messages.say("no_task", **self.domain.lexicon.examples))
                 return
             self._finish(self.stack[-1])
             self._advance()

@@ -13,6 +13,15 @@ from typing import Any
 from teachable.errors import DomainError
 
 
+# Sentences the agent offers as examples in its help; a domain gives its own in its
+# lexicon's [examples] table, with the names of its world's things.
+EXAMPLES = {
+    "command": "<verb> the <thing>.",
+    "goal": "The goal is that the <thing> is in the <place>.",
+    "task": "<new verb> the <thing>.",
+}
+
+
 def _frozen(d: Mapping[str, str]) -> Mapping[str, str]:
     return MappingProxyType(dict(d))
 
@@ -34,6 +43,7 @@ class Lexicon:
     prepositions: Mapping[str, str]
     relations: Mapping[str, str]
     robot_relations: Mapping[str, str]
+    examples: Mapping[str, str] = field(default_factory=lambda: _frozen(EXAMPLES))
 
     def senses(self, verb_phrase: str) -> list[VerbSense]:
         return [v for v in self.verbs if verb_phrase in v.words]
@@ -87,4 +97,5 @@ def load_lexicon(path: Path) -> Lexicon:
         prepositions=_frozen(data.get("prepositions", {})),
         relations=_frozen(data.get("relations", {})),
         robot_relations=_frozen(data.get("robot_relations", {})),
+        examples=_frozen({**EXAMPLES, **data.get("examples", {})}),
     )

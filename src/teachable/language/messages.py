@@ -15,20 +15,19 @@ TEMPLATES = {
     "which": "Which one do you mean: {options}?",
     "still_which": "I still don't know which one you mean: {options}?",
     "not_understood": (
-        "I don't understand '{text}'. Give me a command such as 'Pick up the soda.', "
-        "a goal such as 'The goal is that the soda is in the garbage.', or 'You are done.'"
+        "I don't understand '{text}'. Give me a command such as '{command}', "
+        "a goal such as '{goal}', or 'You are done.'"
     ),
     "not_understood_at": (
         "I don't understand '{text}' from the word '{word}' on. Give me a command such as "
-        "'Pick up the soda.', a goal such as 'The goal is that the soda is in the garbage.', "
-        "or 'You are done.'"
+        "'{command}', a goal such as '{goal}', or 'You are done.'"
     ),
-    "empty": "Please tell me something: a command such as 'Pick up the soda.'",
+    "empty": "Please tell me something: a command such as '{command}'",
     "too_long": (
         "That is {length} characters long; I understand one sentence of at most {limit} "
         "characters at a time."
     ),
-    "no_task": "I am not doing a task right now. Give me a command such as 'Discard the soda.'",
+    "no_task": "I am not doing a task right now. Give me a command such as '{task}'",
     "goal_no_task": "There is no task to set a goal for. Give me a command first.",
     "no_such": "I don't know of any {what}, so I can't {phrase}.",
     "cannot_use": "I can't use {what} here: {why}.",
