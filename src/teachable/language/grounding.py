@@ -88,10 +88,25 @@ def ground_noun_phrase(
         return Grounded(candidates[0].id)
     if np.determiner not in DEFINITE and among is None:
         return Concept(np.head if not np.modifiers else "-".join(np.words))
+    if among is None and _plural_of_known(words, pool):  # "the blocks": a kind, as a concept
+        return Concept("-".join(words))
     for w in words:
         if w not in vocabulary and not is_english(w):
             return UnknownWord(w)
     return Unseen(np)
+
+
+def _plural_of_known(words: list[str], pool: Collection[Entity]) -> bool:
+    """Whether the words name known things in the plural: "blocks", "red blocks"."""
+    *rest, head = words
+    singulars = []
+    if head.endswith("ies"):
+        singulars.append(head[:-3] + "y")  # bodies
+    if head.endswith("es"):
+        singulars.append(head[:-2])  # boxes
+    if head.endswith("s"):
+        singulars.append(head[:-1])  # blocks
+    return any(_fits(e, [*rest, s]) for s in singulars if s for e in pool)
 
 
 def distinguishing(ids: Collection[str], entities: Mapping[str, Entity]) -> list[str]:
@@ -100,8 +115,11 @@ def distinguishing(ids: Collection[str], entities: Mapping[str, Entity]) -> list
     out = []
     for i in sorted(ids):
         e = entities[i]
-        extra = [p for p in e.properties if p not in shared and p not in _AFFORDANCES]
         base = e.describe()
+        named = set(base.lower().split())  # "the red block" needs no second "red"
+        extra = [
+            p for p in e.properties if p not in shared and p not in _AFFORDANCES and p not in named
+        ]
         if extra and base.startswith("the "):
             base = "the " + " ".join(extra) + " " + base[4:]
         out.append(base if extra or base not in out else f"{base} ({e.id})")

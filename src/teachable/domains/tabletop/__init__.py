@@ -1,0 +1,1 @@
+"""The tabletop domain: a fixed arm over a table of coloured blocks."""

@@ -1,0 +1,280 @@
+"""The true dynamics of the tabletop arm: a fixed arm over a table of blocks, with a pantry
+and a garbage beside it, all within its reach.
+
+The simulator keeps the world's dynamic facts (on, in, grabbed, open, closed, and the arm's
+fixed at(self, workspace)) as a frozenset of atoms, changed immutably: `(state - delete) |
+add`. Three facts are derived from them, never stored:
+
+- visible(x): x is not inside a closed container;
+- clear(x): x is a surface with room on it: a block with nothing on it that the arm does not
+  hold, or the table, which always has room;
+- arm-free(self): the arm holds nothing.
+
+The agent sees only what `perceive` gives it: everything outside the closed pantry.
+Refusals are Outcomes with a short reason in the robot's voice ("the yellow block is on the
+red block"); `execute` never raises."""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable, Mapping
+from dataclasses import dataclass
+
+from teachable.world.atoms import WILDCARD, Atom, State
+from teachable.world.calls import TaskCall
+from teachable.world.entities import SELF, World
+from teachable.world.simulator import Outcome, Pose
+
+DERIVED = frozenset({"visible", "clear", "arm-free"})
+
+_SEEN_FACTS = frozenset({"on", "in", "open", "closed"})
+_Form = tuple[tuple[str, str], ...]  # the (role, kind) of each argument, as TaskCall.signature
+_THING: _Form = (("", "entity"),)
+
+
+def _atom(pred: str, *args: str) -> Atom:
+    return Atom(pred, args)
+
+
+def _refuse(reason: str) -> Outcome:
+    return Outcome(ok=False, reason=reason)
+
+
+_OK = Outcome(ok=True)
+
+
+class TabletopSimulator:
+    """The tabletop world's truth and dynamics; implements the Simulator protocol."""
+
+    def __init__(self, world: World) -> None:
+        self.world = world
+        self._static = world.static_state()
+        self._state: State = frozenset(a for a in world.initial if a.pred not in DERIVED)
+        self.pointed: list[str] = []  # what the arm pointed to, in order
+        # the rooms the robot has been in, as the office's: the arm stays in its workspace
+        self.trail: list[str] = [a.args[1] for a in self._state if a.pred == "at"]
+
+    # -- the Simulator protocol ------------------------------------------------------------
+
+    @property
+    def pose(self) -> Pose:
+        """The arm is fixed: its base never moves."""
+        return Pose()
+
+    def primitives(self) -> frozenset[str]:
+        return frozenset(PRIMITIVES)
+
+    def true_state(self) -> State:
+        return self._static | self._state | self._derived(self.world.entities)
+
+    def perceive(self) -> State:
+        seen = self.visible()
+        beliefs = {a for a in self._state if a.pred in ("at", "grabbed")}
+        beliefs |= {a for a in self._state if a.pred in _SEEN_FACTS and a.args[0] in seen}
+        return self._static | frozenset(beliefs) | self._derived(seen)
+
+    def execute(self, call: TaskCall) -> Outcome:
+        primitive = PRIMITIVES.get(call.name)
+        if primitive is None or call.signature[1] not in primitive.forms:
+            return _refuse(f"I don't know how to do {call}")
+        unknown = [e for e in call.entities() if e not in self.world.entities]
+        if unknown:
+            return _refuse(f"I don't know what '{unknown[0]}' is")
+        return primitive.run(self, call)
+
+    def copy(self) -> TabletopSimulator:
+        """A simulator in the same state, to try calls on without changing this one."""
+        twin = TabletopSimulator(self.world)
+        twin._state = self._state
+        twin.pointed = list(self.pointed)
+        twin.trail = list(self.trail)
+        return twin
+
+    # -- what is where -----------------------------------------------------------------------
+
+    def grabbed(self) -> str | None:
+        return next((a.args[0] for a in self._state if a.pred == "grabbed"), None)
+
+    def support(self, x: str) -> str | None:
+        """What x is directly on or in."""
+        return next(
+            (a.args[1] for a in self._state if a.pred in ("on", "in") and a.args[0] == x), None
+        )
+
+    def on_top_of(self, x: str) -> str | None:
+        """What stands directly on x."""
+        return next((a.args[0] for a in self._state if a.pred == "on" and a.args[1] == x), None)
+
+    def table(self) -> str | None:
+        """Where "put down" puts a block: the surface that cannot be picked up."""
+        return next(
+            (
+                e.id
+                for e in self.world.entities.values()
+                if self._has(e.id, "surface") and not self._has(e.id, "grabbable")
+            ),
+            None,
+        )
+
+    def is_closed(self, x: str) -> bool:
+        return _atom("closed", x) in self._state
+
+    def hidden(self, x: str) -> bool:
+        """Whether x is (directly or not) inside a closed container."""
+        seen = {x}
+        current = self.support(x)
+        below = x
+        while current is not None and current not in seen:
+            if _atom("in", below, current) in self._state and self.is_closed(current):
+                return True
+            seen.add(current)
+            below, current = current, self.support(current)
+        return False
+
+    def visible(self) -> frozenset[str]:
+        """The objects not hidden in a closed container (the arm's load included)."""
+        return frozenset(
+            e.id
+            for e in self.world.entities.values()
+            if e.kind == "object" and not self.hidden(e.id)
+        )
+
+    def clear(self, x: str) -> bool:
+        """Whether something can be put on x."""
+        if not self._has(x, "surface"):
+            return False
+        if not self._has(x, "grabbable"):
+            return True  # the table always has room
+        return self.on_top_of(x) is None and self.grabbed() != x
+
+    def _derived(self, among: Iterable[str]) -> frozenset[Atom]:
+        """visible, clear and arm-free, for the entities in `among`."""
+        seen = self.visible()
+        out = {_atom("visible", x) for x in among if x in seen}
+        out |= {_atom("clear", x) for x in among if self.clear(x)}
+        if self.grabbed() is None:
+            out.add(_atom("arm-free", SELF))
+        return frozenset(out)
+
+    def _describe(self, x: str) -> str:
+        return self.world.entities[x].describe()
+
+    def _has(self, x: str, prop: str) -> bool:
+        return _atom(prop, x) in self._static
+
+    def _change(self, *, delete: Iterable[Atom] = (), add: Iterable[Atom] = ()) -> None:
+        """state = (state - delete) | add; a delete may use the wildcard (on(x, _))."""
+        patterns = list(delete)
+        kept = frozenset(a for a in self._state if not any(p.matches(a) for p in patterns))
+        self._state = kept | frozenset(add)
+
+    # -- the primitives: one function each --------------------------------------------------
+
+    def _pick_up(self, call: TaskCall) -> Outcome:
+        o = call.args[0].value
+        held = self.grabbed()
+        if held == o:
+            return _refuse(f"I am already holding {self._describe(o)}")
+        if not self._has(o, "grabbable"):
+            return _refuse(f"{self._describe(o)} can't be picked up")
+        if self.hidden(o):
+            return _refuse(f"I don't see {self._describe(o)}")
+        above = self.on_top_of(o)
+        if above is not None:
+            return _refuse(f"{self._describe(above)} is on {self._describe(o)}")
+        if held is not None:
+            return _refuse(f"I am holding {self._describe(held)}")
+        self._change(
+            delete=[_atom("on", o, WILDCARD), _atom("in", o, WILDCARD)],
+            add=[_atom("grabbed", o)],
+        )
+        return _OK
+
+    def _put_down(self, call: TaskCall) -> Outcome:
+        o = call.args[0].value
+        if self.grabbed() != o:
+            return _refuse(f"I am not holding {self._describe(o)}")
+        if len(call.args) == 1:
+            table = self.table()
+            if table is None:
+                return _refuse("there is no table to put it on")
+            return self._leave(o, "on", table)
+        relation, d = call.args[1].role, call.args[1].value
+        if d == o:
+            return _refuse(f"I can't put {self._describe(o)} {relation} itself")
+        if relation == "on":
+            return self._put_on(o, d)
+        return self._put_in(o, d)
+
+    def _put_on(self, o: str, d: str) -> Outcome:
+        if not self._has(d, "surface"):
+            return _refuse(f"{self._describe(d)} is not a surface")
+        if self.hidden(d):
+            return _refuse(f"I don't see {self._describe(d)}")
+        above = self.on_top_of(d)
+        if above is not None and not self.clear(d):
+            return _refuse(f"{self._describe(above)} is on {self._describe(d)}")
+        return self._leave(o, "on", d)
+
+    def _put_in(self, o: str, d: str) -> Outcome:
+        if not self._has(d, "receptacle"):
+            return _refuse(f"{self._describe(d)} is not a container")
+        if self.hidden(d):
+            return _refuse(f"I don't see {self._describe(d)}")
+        if self.is_closed(d):
+            return _refuse(f"{self._describe(d)} is closed")
+        return self._leave(o, "in", d)
+
+    def _leave(self, o: str, relation: str, d: str) -> Outcome:
+        self._change(delete=[_atom("grabbed", o)], add=[_atom(relation, o, d)])
+        return _OK
+
+    def _open(self, call: TaskCall) -> Outcome:
+        return self._open_or_close(call.args[0].value, "open")
+
+    def _close(self, call: TaskCall) -> Outcome:
+        return self._open_or_close(call.args[0].value, "closed")
+
+    def _open_or_close(self, x: str, becomes: str) -> Outcome:
+        verb = "opened" if becomes == "open" else "closed"
+        was = "closed" if becomes == "open" else "open"
+        if not self._has(x, "openable"):
+            return _refuse(f"{self._describe(x)} can't be {verb}")
+        if _atom(becomes, x) in self._state:
+            return _refuse(f"{self._describe(x)} is already {becomes}")
+        held = self.grabbed()
+        if held is not None:
+            return _refuse(f"I am holding {self._describe(held)}")
+        self._change(delete=[_atom(was, x)], add=[_atom(becomes, x)])
+        return _OK
+
+    def _point(self, call: TaskCall) -> Outcome:
+        x = call.args[0].value
+        kind = self.world.entities[x].kind
+        if kind == "robot":
+            return _refuse("I can't point to myself")
+        if kind != "object":
+            return _refuse(f"I can only point to things; {self._describe(x)} is all around me")
+        if self.hidden(x):
+            return _refuse(f"I don't see {self._describe(x)}")
+        self.pointed.append(x)
+        return _OK
+
+
+@dataclass(frozen=True, slots=True)
+class Primitive:
+    """A primitive task: the argument forms it accepts and the function that runs it."""
+
+    forms: tuple[_Form, ...]
+    run: Callable[[TabletopSimulator, TaskCall], Outcome]
+
+
+PRIMITIVES: Mapping[str, Primitive] = {
+    "pick-up": Primitive((_THING,), TabletopSimulator._pick_up),
+    "put-down": Primitive(
+        (_THING, (*_THING, ("on", "entity")), (*_THING, ("in", "entity"))),
+        TabletopSimulator._put_down,
+    ),
+    "open": Primitive((_THING,), TabletopSimulator._open),
+    "close": Primitive((_THING,), TabletopSimulator._close),
+    "point": Primitive((_THING,), TabletopSimulator._point),
+}
