@@ -108,6 +108,9 @@ class Agent:
         self.primitive_signatures = frozenset(m.signature for m in self.domain.models)
         self.simulator = self.domain.make_simulator(self.world)
         self.working_memory = WorkingMemory(self.world.static_state())
+        self.kinds = {
+            e.id: (e.kind, *e.categories) for e in self.world.entities.values() if e.kind != "robot"
+        }
         self.memory = memory if isinstance(memory, Memory) else Memory(memory)
         self.search_depth = max(0, search_depth)
         self.tcns: dict[Signature, TCN] = {}
@@ -513,7 +516,9 @@ class Agent:
             self.memory.record(self.domain.name, episode)
             return
         library = self.library([*self._stack_signatures(), run.tcn.signature])
-        learned = learn_policy(run.tcn, episode, run.binding, library, self.search_depth)
+        learned = learn_policy(
+            run.tcn, episode, run.binding, library, self.search_depth, self.kinds
+        )
         tcn = learned.tcn
         if tcn.preconditions is None:
             pre = learn_preconditions(tcn, episode, run.binding, library)

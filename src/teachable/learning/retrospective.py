@@ -12,7 +12,7 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
 
-from teachable.learning.variables import general_call, general_literals
+from teachable.learning.variables import general_call, general_literals, general_rule
 from teachable.memory.store import Episode, EpisodeStep, task_key
 from teachable.reasoning.library import ModelLibrary
 from teachable.reasoning.models import Step
@@ -21,6 +21,7 @@ from teachable.reasoning.search import search
 from teachable.tasks.rules import PolicyRule
 from teachable.tasks.tcn import TCN, Subgoal
 from teachable.world.atoms import Literal, State
+from teachable.world.entities import SELF
 
 
 @dataclass(frozen=True, slots=True)
@@ -71,7 +72,9 @@ def learn_policy(
     binding: Mapping[str, str],
     models: ModelLibrary,
     depth: int,
+    kinds: Mapping[str, tuple[str, ...]],
 ) -> Learned:
+    """`kinds` says what kind of thing each entity is, for the variables of the rules."""
     subgoals: list[Subgoal] = list(tcn.subgoals)
     if not subgoals and tcn.goal:
         subgoals = [Subgoal(atoms=tcn.goal)]
@@ -88,12 +91,13 @@ def learn_policy(
         explained = explain_subtask(step, wanted, models, depth) if target else None
         if explained is not None and target is not None:
             conditions, distance = explained
+            general, action = general_rule(conditions, step.subtask, binding, kinds)
             rules.append(
                 PolicyRule(
                     task=key,
                     subgoal=target.key(),
-                    conditions=general_literals(conditions, binding),
-                    action=subtask,
+                    conditions=general,
+                    action=action,
                     distance=distance,
                     procedural_subgoal=target.procedural,
                 )
@@ -115,8 +119,9 @@ def learn_preconditions(
     tcn: TCN, episode: Episode, binding: Mapping[str, str], models: ModelLibrary
 ) -> tuple[Literal, ...] | None:
     """When the task as a whole can be done: simulate it from its initial state with the
-    models; if that reaches the goal, regress the goal to the start. None when the models
-    cannot explain the whole task (a procedure, or a blend with a missing model)."""
+    models; if that reaches the goal, regress the goal to the start, and keep what it says
+    of the task's slots. None when the models cannot explain the whole task (a procedure,
+    or a blend with a missing model)."""
     if not tcn.goal or not episode.steps:
         return None
     goal = tuple(lit.substitute(binding) for lit in tcn.goal)
@@ -133,7 +138,10 @@ def learn_preconditions(
     explanation = explain(goal, trajectory)
     if explanation is None:
         return None
-    return general_literals(explanation.conditions, binding)
+    # What the task needs of its own arguments: a condition on some other thing (the block
+    # that happened to sit on the one to stack) is the policy's business, not the task's.
+    general = general_literals(explanation.conditions, binding)
+    return tuple(lit for lit in general if all(a in binding or a == SELF for a in lit.atom.args))
 
 
 def merge_rules(old: Sequence[PolicyRule], new: Sequence[PolicyRule]) -> tuple[PolicyRule, ...]:

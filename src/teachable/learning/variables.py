@@ -1,11 +1,18 @@
-"""Variabilization: entities replaced by the slots they fill."""
+"""Variabilization: entities replaced by the slots they fill.
+
+In a TCN's subtasks and subgoals, an entity that fills no slot stays a constant (the tour
+goes to the main office, whatever tour it is). In a policy rule it becomes a variable of
+the rule, described by what kind of thing it is (`block(?x1)`), so that the rule applies to
+any such thing: "pick up what sits on the block to stack" rather than "pick up the yellow
+block"."""
 
 from __future__ import annotations
 
 from collections.abc import Iterable, Mapping
 
-from teachable.world.atoms import Literal
+from teachable.world.atoms import Atom, Literal
 from teachable.world.calls import Arg, TaskCall
+from teachable.world.entities import SELF
 
 
 def inverse(binding: Mapping[str, str]) -> dict[str, str]:
@@ -17,17 +24,12 @@ def inverse(binding: Mapping[str, str]) -> dict[str, str]:
 
 
 def general_call(call: TaskCall, binding: Mapping[str, str]) -> TaskCall:
-    """A subtask over slots: entities and concepts that fill a slot become that slot;
-    anything else (main-office, a text to say) stays a constant."""
+    """A subtask over slots: an argument that fills a slot becomes that slot; anything
+    else (main-office, a text to say) stays a constant."""
     back = inverse(binding)
     return TaskCall(
         call.name,
-        tuple(
-            Arg(a.role, back[a.value], a.kind)
-            if a.kind in ("entity", "concept") and a.value in back
-            else a
-            for a in call.args
-        ),
+        tuple(Arg(a.role, back[a.value], a.kind) if a.value in back else a for a in call.args),
     )
 
 
@@ -36,3 +38,29 @@ def general_literals(
 ) -> tuple[Literal, ...]:
     back = inverse(binding)
     return tuple(sorted({lit.substitute(back) for lit in literals}))
+
+
+def general_rule(
+    conditions: Iterable[Literal],
+    action: TaskCall,
+    binding: Mapping[str, str],
+    kinds: Mapping[str, tuple[str, ...]],
+) -> tuple[tuple[Literal, ...], TaskCall]:
+    """A rule's conditions and action over slots and rule variables (`?x1`, ...): every
+    entity that fills no slot becomes a variable, with what kind of thing it is (`kinds`:
+    entity -> its kind and categories, such as ("object", "block")) as conditions."""
+    conditions = tuple(conditions)
+    mapping = inverse(binding)
+    extra: set[Literal] = set()
+    entities = [e for lit in conditions for e in lit.atom.args] + [
+        a.value for a in action.args if a.kind == "entity"
+    ]
+    count = 0
+    for e in entities:
+        if e in mapping or e == SELF or e not in kinds:
+            continue
+        count += 1
+        var = mapping[e] = f"?x{count}"
+        extra.update(Literal(Atom(p, (var,))) for p in kinds[e])
+    general = {lit.substitute(mapping) for lit in conditions} | extra
+    return tuple(sorted(general)), action.substitute(mapping)

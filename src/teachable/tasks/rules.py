@@ -10,6 +10,7 @@ from teachable.world.atoms import Literal
 from teachable.world.calls import TaskCall
 
 _SLOT = re.compile(r"\?arg(\d+)")
+_VARIABLE = re.compile(r"\?(x\d+)")
 
 
 @dataclass(frozen=True, slots=True)
@@ -38,7 +39,7 @@ class ProposalRule:
 
 def slot_names(text: str) -> str:
     """The rule variables as the paper writes them: ?arg1 -> e1."""
-    return _SLOT.sub(lambda m: f"e{m.group(1)}", text)
+    return _VARIABLE.sub(r"\1", _SLOT.sub(lambda m: f"e{m.group(1)}", text))
 
 
 def _task_head(tcn: TCN) -> str:

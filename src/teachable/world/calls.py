@@ -19,7 +19,8 @@ class Arg:
     kind: str = "entity"
 
     def readable(self) -> str:
-        shown = f"'{self.value}'" if self.kind == "text" else self.value
+        quoted = self.kind == "text" and not self.value.startswith("?")
+        shown = f"'{self.value}'" if quoted else self.value
         return f"{self.role}: {shown}" if self.role else shown
 
 
