@@ -7,7 +7,7 @@ learns from the episode (retrospective learning) and writes what it learned to m
 from __future__ import annotations
 
 import logging
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
@@ -125,6 +125,7 @@ class Agent:
         self.pending: str | None = None  # the open question: "goal", "next" or None
         self.clarifying: Clarification | None = None
         self.transcript: list[Event] = []
+        self.listeners: list[Callable[[Event], None]] = []  # told of each event as it happens
         self._events: list[Event] = []
 
     # -- what can be read ------------------------------------------------------------------
@@ -183,9 +184,12 @@ class Agent:
 
     def _emit(self, kind: str, text: str, call: TaskCall | None = None) -> None:
         if call is None:
-            self._events.append(Event(kind, text))
+            event = Event(kind, text)
         else:
-            self._events.append(Event(kind, text, call.name, tuple(a.value for a in call.args)))
+            event = Event(kind, text, call.name, tuple(a.value for a in call.args))
+        self._events.append(event)
+        for listener in self.listeners:
+            listener(event)
 
     def _hear(self, text: str) -> None:
         stripped = text.strip()

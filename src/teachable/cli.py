@@ -164,12 +164,7 @@ def cmd_tasks(args: argparse.Namespace) -> int:
     if not tcns:
         print("No tasks learned yet.")
     for t in tcns:
-        kind = (
-            "goal"
-            if t.goal and not any(sg.procedural for sg in t.subgoals)
-            else ("blended" if t.goal else "procedural")
-        )
-        print(f"{task_key(t)}  [{t.domain}, {kind}, {len(t.subgoals)} subgoal(s)]")
+        print(f"{task_key(t)}  [{t.domain}, {t.kind}, {len(t.subgoals)} subgoal(s)]")
     return 0
 
 

@@ -12,7 +12,6 @@ from typing import Any
 
 from teachable.errors import DomainError
 
-
 # Sentences the agent offers as examples in its help; a domain gives its own in its
 # lexicon's [examples] table, with the names of its world's things.
 EXAMPLES = {

@@ -69,6 +69,14 @@ class TCN:
         return tuple(s for s in self.slots if not s.explicit)
 
     @property
+    def kind(self) -> str:
+        """goal (every subgoal a state), procedural (no goal) or blended (a goal reached
+        partly by procedure, where the models could not explain every step)."""
+        if not self.goal:
+            return "procedural"
+        return "blended" if any(sg.procedural for sg in self.subgoals) else "goal"
+
+    @property
     def learned(self) -> bool:
         """Whether a run has completed and left subgoals to follow next time."""
         return bool(self.subgoals)

@@ -32,6 +32,7 @@ class Simulator(Protocol):
     """What every domain's simulator offers the agent."""
 
     world: World
+    trail: list[str]  # the locations the robot has been in, in order: its path on a map
 
     def true_state(self) -> State:
         """The world's full truth: static facts and dynamic ones."""

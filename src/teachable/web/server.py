@@ -1,0 +1,283 @@
+"""The web server: the page, the JSON API and the websocket, for one agent.
+
+It listens on 127.0.0.1 unless told otherwise, and it guards a local server the way a browser
+needs: a page on another site may not drive the robot (the Origin of a websocket or a POST must
+be this server), a DNS-rebound name is refused (on loopback, only loopback host names are
+served), and the page runs under a Content-Security-Policy that allows no inline script and
+nothing from the network."""
+
+from __future__ import annotations
+
+import asyncio
+import ipaddress
+import logging
+import socket
+import sys
+from collections.abc import Collection
+from contextlib import suppress
+from pathlib import Path
+from typing import Any
+from urllib.parse import urlsplit
+
+import uvicorn
+from fastapi import FastAPI, HTTPException, Request, WebSocket
+from fastapi.responses import FileResponse, JSONResponse
+from fastapi.staticfiles import StaticFiles
+from starlette.datastructures import Headers
+from starlette.exceptions import HTTPException as StarletteHTTPException
+from starlette.types import ASGIApp, Message, Receive, Scope, Send
+
+from teachable import __version__
+from teachable.agent import Agent
+from teachable.web import views
+from teachable.web.protocol import BadFrame, encode, error, read_frame
+from teachable.web.schema import (
+    ErrorOut,
+    EventOut,
+    StateView,
+    TaskDetails,
+    TaskSummary,
+    TellIn,
+    TellOut,
+)
+from teachable.web.session import Session
+
+log = logging.getLogger(__name__)
+
+STATIC = Path(__file__).with_name("static")
+LOOPBACK_NAMES = frozenset({"localhost", "127.0.0.1", "::1"})
+WS_MAX_BYTES = 1 << 20  # bigger websocket frames close the connection (code 1009)
+PAGE_POLICY = (
+    "default-src 'none'; script-src 'self'; style-src 'self'; img-src 'self' data:; "
+    "connect-src 'self'; base-uri 'none'; form-action 'self'; frame-ancestors 'none'"
+)
+
+# -- guards ------------------------------------------------------------------------------------
+
+
+def host_name(host_header: str) -> str:
+    """The name in a Host header, without the port: "[::1]:8000" -> "::1"."""
+    if host_header.startswith("["):
+        return host_header[1:].partition("]")[0]
+    return host_header.rpartition(":")[0] if host_header.count(":") == 1 else host_header
+
+
+def same_origin(headers: Headers) -> bool:
+    """Whether a browser request comes from this server's own page (non-browser clients
+    send no Origin and are let through: they could send any header anyway)."""
+    origin = headers.get("origin")
+    if origin is None:
+        return True
+    return urlsplit(origin).netloc.lower() == headers.get("host", "").lower()
+
+
+class Guard:
+    """ASGI middleware: refuse unknown Host names (when given a list), and give every page
+    response the headers that keep it from running anything but its own scripts."""
+
+    def __init__(self, app: ASGIApp, allowed_hosts: Collection[str] | None) -> None:
+        self.app = app
+        self.allowed = None if allowed_hosts is None else {h.lower() for h in allowed_hosts}
+
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        if scope["type"] not in ("http", "websocket"):
+            return await self.app(scope, receive, send)
+        host = host_name(Headers(scope=scope).get("host", "")).lower()
+        if self.allowed is not None and host not in self.allowed:
+            if scope["type"] == "websocket":
+                return await send({"type": "websocket.close", "code": 1008})
+            response = JSONResponse({"error": f"unknown host '{host}'"}, status_code=400)
+            return await response(scope, receive, send)
+        page = scope["type"] == "http" and not scope["path"].startswith(("/docs", "/redoc"))
+
+        async def send_with_headers(message: Message) -> None:
+            if message["type"] == "http.response.start":
+                headers = list(message.get("headers", []))
+                headers += [
+                    (b"x-content-type-options", b"nosniff"),
+                    (b"referrer-policy", b"no-referrer"),
+                ]
+                if page:
+                    headers += [
+                        (b"content-security-policy", PAGE_POLICY.encode()),
+                        (b"cache-control", b"no-cache"),
+                    ]
+                message = {**message, "headers": headers}
+            await send(message)
+
+        await self.app(scope, receive, send_with_headers)
+
+
+# -- the app -----------------------------------------------------------------------------------
+
+
+def create_app(agent: Agent, allowed_hosts: Collection[str] | None = None) -> FastAPI:
+    """The app for one agent. `allowed_hosts`: the Host names served (None: any)."""
+    session = Session(agent)
+    app = FastAPI(
+        title="teachable",
+        summary="Teach a simulated office robot new tasks in plain English.",
+        version=__version__,
+        telemetry={"tracing": False, "metrics": False, "logs": False},
+    )
+
+    @app.exception_handler(StarletteHTTPException)  # FastAPI's and the router's (404, 405)
+    async def error_json(request: Request, exc: StarletteHTTPException) -> JSONResponse:
+        return JSONResponse({"error": str(exc.detail)}, status_code=exc.status_code)
+
+    @app.get("/", include_in_schema=False)
+    async def page() -> FileResponse:
+        return FileResponse(STATIC / "index.html", media_type="text/html")
+
+    @app.get("/api/state", response_model=StateView, summary="The world, the beliefs, the robot")
+    async def state() -> StateView:
+        return session.snapshot.state
+
+    @app.get("/api/tasks", response_model=list[TaskSummary], summary="The learned tasks")
+    async def tasks() -> list[TaskSummary]:
+        return session.snapshot.tasks
+
+    @app.get(
+        "/api/tasks/{name}",
+        response_model=TaskDetails,
+        responses={404: {"model": ErrorOut, "description": "No task of that name"}},
+        summary="A learned task: its TCN, its rules, and its graph",
+    )
+    async def task(name: str) -> TaskDetails:
+        found = session.snapshot.details.get(name)
+        if found is None:
+            raise HTTPException(404, f"No task '{name}' has been learned.")
+        return found
+
+    @app.get("/api/transcript", response_model=list[EventOut], summary="Everything said so far")
+    async def transcript() -> list[EventOut]:
+        return views.events_out(session.transcript)
+
+    @app.post(
+        "/api/tell",
+        response_model=TellOut,
+        responses={403: {"model": ErrorOut, "description": "Sent by another site's page"}},
+        summary="Say one utterance to the agent; its events are also sent to every page",
+    )
+    async def tell(body: TellIn, request: Request) -> TellOut:
+        if not same_origin(request.headers):
+            raise HTTPException(403, "Requests from other sites' pages are not accepted.")
+        events = await session.tell(body.text)
+        return TellOut(
+            events=views.events_out(e.to_json() for e in events), state=session.snapshot.state
+        )
+
+    @app.websocket("/ws")
+    async def ws(websocket: WebSocket) -> None:
+        if not same_origin(websocket.headers):
+            await websocket.close(code=1008)
+            return
+        await websocket.accept()
+        queue = session.join()
+        sender = asyncio.create_task(_send_all(websocket, queue))
+        try:
+            await _hear_all(websocket, session, queue)
+        finally:
+            session.leave(queue)
+            sender.cancel()
+            with suppress(asyncio.CancelledError):
+                await sender
+
+    app.mount("/static", StaticFiles(directory=STATIC), name="static")
+    app.add_middleware(Guard, allowed_hosts=allowed_hosts)
+    return app
+
+
+async def _hear_all(
+    websocket: WebSocket, session: Session, queue: asyncio.Queue[dict[str, Any]]
+) -> None:
+    """Read utterances until the page goes; a bad frame gets an error on this socket only."""
+    while True:
+        message = await websocket.receive()
+        if message["type"] == "websocket.disconnect":
+            return
+        utterance = read_frame(message.get("text"))
+        if isinstance(utterance, BadFrame):
+            queue.put_nowait(utterance.message())
+            continue
+        try:
+            await session.tell(utterance)
+        except Exception:  # a fault of the web layer: tell this page, keep serving
+            log.exception("could not handle %r", utterance[:200])
+            queue.put_nowait(error("The web server failed on that message; see its log."))
+
+
+async def _send_all(websocket: WebSocket, queue: asyncio.Queue[dict[str, Any]]) -> None:
+    while True:
+        message = await queue.get()
+        try:
+            await websocket.send_text(encode(message))
+        except Exception:  # the page has gone; its reader sees the disconnect
+            log.debug("websocket send failed", exc_info=True)
+            return
+
+
+# -- serving -----------------------------------------------------------------------------------
+
+
+def _is_loopback(host: str) -> bool:
+    if host.lower() == "localhost":
+        return True
+    try:
+        return ipaddress.ip_address(host).is_loopback
+    except ValueError:
+        return False
+
+
+def _listen(host: str, port: int) -> socket.socket:
+    family, kind, proto, _, address = socket.getaddrinfo(
+        host, port, type=socket.SOCK_STREAM, flags=socket.AI_PASSIVE
+    )[0]
+    sock = socket.socket(family, kind, proto)
+    sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+    try:
+        sock.bind(address)
+        sock.listen(2048)  # connections wait in the backlog from the moment the address is printed
+    except OSError:
+        sock.close()
+        raise
+    return sock
+
+
+def _url(sock: socket.socket) -> str:
+    host, port = sock.getsockname()[:2]
+    shown = f"[{host}]" if ":" in host else host
+    return f"http://{shown}:{port}/"
+
+
+def serve(agent: Agent, host: str = "127.0.0.1", port: int = 8000) -> int:
+    """Serve the page for this agent until Ctrl-C; print the address first. Port 0 picks a
+    free port. Returns the exit status."""
+    try:
+        sock = _listen(host, port)
+    except OSError as e:
+        print(f"teachable: cannot listen on {host}:{port}: {e.strerror or e}", file=sys.stderr)
+        return 2
+    loopback = _is_loopback(host)
+    app = create_app(agent, allowed_hosts=LOOPBACK_NAMES | {host} if loopback else None)
+    config = uvicorn.Config(
+        app,
+        log_level="warning",
+        ws_max_size=WS_MAX_BYTES,
+        lifespan="off",
+        timeout_graceful_shutdown=5,  # an open page must not hold Ctrl-C up
+    )
+    print(
+        f"teachable: the {agent.world.name} world at {_url(sock)}  "
+        f"(memory {agent.memory.path}; Ctrl-C stops)",
+        flush=True,
+    )
+    if not loopback:
+        print(
+            "teachable: warning: this page has no password; anyone who can reach "
+            f"{_url(sock)} can teach and move the robot.",
+            file=sys.stderr,
+        )
+    with suppress(KeyboardInterrupt):  # uvicorn shuts down on Ctrl-C, then raises it again
+        uvicorn.Server(config).run(sockets=[sock])
+    return 0

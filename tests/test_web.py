@@ -1,0 +1,409 @@
+"""The web API and websocket, through FastAPI's TestClient: what the page reads, how an utterance
+travels to every open page, and what happens to frames that are not utterances."""
+
+from __future__ import annotations
+
+import json
+import re
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import pytest
+from fastapi.testclient import TestClient
+from starlette.testclient import WebSocketTestSession
+from starlette.websockets import WebSocketDisconnect
+
+from teachable import Agent
+from teachable.web import views
+from teachable.web.protocol import MAX_FRAME
+from teachable.web.schema import MAX_TEXT
+from teachable.web.server import LOOPBACK_NAMES, create_app, host_name
+from teachable.world.atoms import atom
+from teachable.world.entities import SELF
+
+DISCARD = ["Discard the soda.", "The goal is that the soda is in the garbage."]
+XSS = "Say '<script>alert(1)</script>'"
+STATIC = Path(__file__).resolve().parent.parent / "src" / "teachable" / "web" / "static"
+DOC = Path(__file__).resolve().parent.parent / "docs" / "web.md"
+
+
+@pytest.fixture
+def client() -> Iterator[TestClient]:
+    with TestClient(create_app(Agent())) as c:
+        yield c
+
+
+def hello(ws: WebSocketTestSession) -> tuple[dict[str, Any], dict[str, Any]]:
+    """The two messages a page gets on connecting: the transcript so far, the state."""
+    first, second = ws.receive_json(), ws.receive_json()
+    assert first["type"] == "transcript" and second["type"] == "state"
+    return first, second
+
+
+def say(ws: WebSocketTestSession, text: str) -> tuple[list[dict[str, Any]], dict[str, Any]]:
+    """Send one utterance; its events, and the state message that ends them."""
+    ws.send_text(json.dumps({"text": text}))
+    return until_state(ws)
+
+
+def until_state(ws: WebSocketTestSession) -> tuple[list[dict[str, Any]], dict[str, Any]]:
+    """The events of an utterance, and the final state message that ends it."""
+    events = []
+    while True:
+        m = ws.receive_json()
+        if m["type"] == "state":
+            if m["final"]:
+                return events, m
+            continue
+        assert m["type"] == "event", m
+        events.append(m)
+
+
+def texts(messages: list[dict[str, Any]]) -> list[tuple[str, str]]:
+    return [(m["event"]["type"], m["event"]["text"]) for m in messages]
+
+
+# -- reading -------------------------------------------------------------------------------------
+
+
+def test_state_has_the_world_the_views_and_the_robot(client: TestClient) -> None:
+    s = client.get("/api/state").json()
+    assert s["world"] == "office" and s["robot_room"] == "kitchen"
+    assert s["trail"] == ["kitchen"]
+    assert s["pose"] == {"x": 0.0, "y": 0.0, "heading": 0.0}
+    rooms = {r["id"]: (r["x"], r["y"]) for r in s["rooms"]}
+    assert rooms["kitchen"] == (0.0, 0.0) and rooms["main-office"] == (4.0, 4.0)
+    assert ["hallway", "kitchen"] in s["connections"]
+    kinds = {e["id"]: e["kind"] for e in s["entities"]}
+    assert kinds["soda"] == "object" and kinds["david"] == "person" and kinds[SELF] == "robot"
+    david = next(e for e in s["entities"] if e["id"] == "david")
+    assert david["label"] == "David" and david["names"] == ["David"]
+    assert "at(self,kitchen)" in s["truth"]["atoms"]
+    assert "in(milk,fridge)" in s["truth"]["atoms"]
+    placed = {p["entity"]: p for p in s["truth"]["placements"]}
+    assert placed["milk"] == {
+        "entity": "milk",
+        "relation": "in",
+        "parent": "fridge",
+        "room": "kitchen",
+    }
+    assert placed["book"]["relation"] == "on" and placed["book"]["room"] == "main-office"
+    assert s["truth"]["closed"] == ["fridge", "pantry"]
+    # the robot cannot see into the closed fridge, nor into rooms it has not been in
+    believed = {p["entity"] for p in s["beliefs"]["placements"]}
+    assert "milk" not in believed and "soda" in believed
+    assert "milk" in s["beliefs"]["unplaced"] and s["truth"]["unplaced"] == []
+
+
+def test_no_tasks_at_first_and_an_unknown_task_is_a_json_404(client: TestClient) -> None:
+    assert client.get("/api/tasks").json() == []
+    r = client.get("/api/tasks/discard")
+    assert r.status_code == 404
+    assert r.json() == {"error": "No task 'discard' has been learned."}
+    assert client.get("/api/transcript").json() == []
+    assert client.get("/api/nothing").json() == {"error": "Not Found"}
+
+
+def test_openapi_documents_the_models(client: TestClient) -> None:
+    schema = client.get("/openapi.json").json()
+    for path in ("/api/state", "/api/tasks", "/api/tasks/{name}", "/api/transcript", "/api/tell"):
+        assert path in schema["paths"], path
+    models = schema["components"]["schemas"]
+    for name in ("StateView", "Scene", "Placement", "TaskDetails", "TaskGraph", "ErrorOut"):
+        assert name in models, name
+    assert "404" in schema["paths"]["/api/tasks/{name}"]["get"]["responses"]
+
+
+def test_the_page_is_served_with_a_strict_policy(client: TestClient) -> None:
+    r = client.get("/")
+    assert r.status_code == 200 and r.headers["content-type"].startswith("text/html")
+    page = r.text
+    assert '<label for="instruction">Instruction</label>' in page
+    assert 'id="instruction"' in page and 'role="log"' in page
+    policy = r.headers["content-security-policy"]
+    assert "script-src 'self'" in policy and "default-src 'none'" in policy
+    assert r.headers["x-content-type-options"] == "nosniff"
+    for name in ("app.js", "map.js", "tcn.js", "dom.js", "style.css"):
+        got = client.get(f"/static/{name}")
+        assert got.status_code == 200, name
+    assert not re.search(r"https?://(?!www\.w3\.org/2000/svg)", page), "nothing from the network"
+
+
+def test_the_scripts_never_write_markup() -> None:
+    """Texts reach the page through textContent only: no innerHTML, no eval, no markup."""
+    for path in STATIC.glob("*.js"):
+        code = path.read_text(encoding="utf-8")
+        for bad in ("innerHTML", "outerHTML", "insertAdjacentHTML", "document.write", "eval("):
+            assert bad not in code, f"{path.name} uses {bad}"
+        assert not re.search(r"https?://(?!www\.w3\.org/2000/svg)", code), path.name
+
+
+# -- teaching over the websocket -----------------------------------------------------------------
+
+
+def test_teaching_discard_over_the_websocket(client: TestClient) -> None:
+    with client.websocket_connect("/ws") as ws:
+        transcript, state = hello(ws)
+        assert transcript["events"] == [] and state["tasks"] == []
+        first, _ = say(ws, DISCARD[0])
+        assert texts(first) == [
+            ("instructor", "Discard the soda."),
+            ("question", "What is the goal or first subtask?"),
+        ]
+        assert [m["index"] for m in first] == [0, 1]
+        events, state = say(ws, DISCARD[1])
+    acts = [
+        (m["event"]["name"], m["event"]["args"]) for m in events if m["event"]["type"] == "action"
+    ]
+    assert acts == [
+        ("pick-up", ["soda"]),
+        ("approach", ["garbage"]),
+        ("put-down", ["soda", "garbage"]),
+    ]
+    truth = {p["entity"]: p for p in state["state"]["truth"]["placements"]}
+    assert truth["soda"]["parent"] == "garbage" and truth["soda"]["relation"] == "in"
+    assert state["state"]["truth"]["near"] == "garbage"
+    assert [t["name"] for t in state["tasks"]] == ["discard"]
+    assert client.get("/api/tasks").json() == state["tasks"]
+    assert len(client.get("/api/transcript").json()) == len(first) + len(events)
+
+    found = client.get("/api/tasks/discard").json()
+    assert found["name"] == "discard" and len(found["tasks"]) == 1
+    task = found["tasks"][0]
+    assert task["summary"]["kind"] == "goal" and task["summary"]["head"] == "discard(arg1)"
+    assert task["rules"]["goal"] == "if task=discard(e1) and garbage(e2) then goal=in(e1, e2)"
+    assert any("then do put-down(e1, in: e2)" in r for r in task["rules"]["policy"])
+    assert task["text"].startswith("task discard(arg1)")
+    assert task["tcn"]["goal"] == ["in(?arg1,?arg2)"]
+    graph = task["graph"]
+    assert [(s["var"], s["explicit"], s["note"]) for s in graph["slots"]] == [
+        ("arg1", True, "entity"),
+        ("arg2", False, "garbage"),
+    ]
+    assert [g["label"] for g in graph["subgoals"]] == ["in(arg1, arg2)"]
+    assert [t["label"] for t in graph["subtasks"]] == [
+        "pick-up(arg1)",
+        "approach(arg2)",
+        "put-down(arg1, in: arg2)",
+    ]
+
+
+def test_every_page_sees_every_utterance_in_order(client: TestClient) -> None:
+    with client.websocket_connect("/ws") as a, client.websocket_connect("/ws") as b:
+        hello(a)
+        hello(b)
+        a.send_text(json.dumps({"text": "Pick up the soda."}))
+        b.send_text(json.dumps({"text": XSS}))
+        seen = []
+        for ws in (a, b):
+            first, _ = until_state(ws)
+            second, _ = until_state(ws)
+            seen.append(texts(first) + texts(second))
+    assert seen[0] == seen[1]
+    assert seen[0] == [
+        ("instructor", "Pick up the soda."),
+        ("action", "I pick up the soda."),
+        ("instructor", XSS),
+        ("action", "I say '<script>alert(1)</script>'"),
+    ]
+
+
+def test_a_new_page_gets_the_transcript_so_far(client: TestClient) -> None:
+    with client.websocket_connect("/ws") as ws:
+        hello(ws)
+        for line in DISCARD:
+            say(ws, line)
+    with client.websocket_connect("/ws") as again:
+        transcript, state = hello(again)
+    assert [e["text"] for e in transcript["events"]][:2] == [
+        "Discard the soda.",
+        "What is the goal or first subtask?",
+    ]
+    over_http = client.get("/api/transcript").json()
+    assert transcript["events"] == [
+        {k: v for k, v in e.items() if v is not None} for e in over_http
+    ]
+    assert [t["name"] for t in state["tasks"]] == ["discard"]
+
+
+def test_texts_come_back_verbatim(client: TestClient) -> None:
+    """What is typed and said is data: the server neither runs nor escapes it."""
+    with client.websocket_connect("/ws") as ws:
+        hello(ws)
+        events, _ = say(ws, XSS)
+    assert texts(events) == [
+        ("instructor", XSS),
+        ("action", "I say '<script>alert(1)</script>'"),
+    ]
+    assert events[1]["event"]["args"] == ["<script>alert(1)</script>"]
+    assert client.get("/api/transcript").json()[0]["text"] == XSS
+
+
+# -- frames that are not utterances --------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("frame", "says"),
+    [
+        ("Discard the soda.", "not JSON"),
+        ("{'text': 'single quotes'}", "not JSON"),
+        ("[" * 5000, "not JSON"),
+        ('["Discard the soda."]', 'no "text"'),
+        ('{"say": "Discard the soda."}', 'no "text"'),
+        ('{"text": 3}', "not a number"),
+        ('{"text": null}', "not null"),
+        ('{"text": ["a"]}', "not an array"),
+        (json.dumps({"text": "x" * (MAX_TEXT + 1)}), "too long"),
+        ("x" * (MAX_FRAME + 1), "too long"),
+    ],
+)
+def test_a_bad_frame_gets_an_error_on_that_socket_and_the_server_goes_on(
+    client: TestClient, frame: str, says: str
+) -> None:
+    with client.websocket_connect("/ws") as ws, client.websocket_connect("/ws") as other:
+        hello(ws)
+        hello(other)
+        ws.send_text(frame)
+        reply = ws.receive_json()
+        assert reply["type"] == "error" and says in reply["error"], reply
+        events, _ = say(ws, "Pick up the soda.")
+        assert texts(events)[0] == ("instructor", "Pick up the soda.")
+        # the other page saw the utterance, not the error
+        assert texts(until_state(other)[0]) == texts(events)
+    assert client.get("/api/transcript").json()[0]["text"] == "Pick up the soda."
+
+
+def test_a_binary_frame_gets_an_error(client: TestClient) -> None:
+    with client.websocket_connect("/ws") as ws:
+        hello(ws)
+        ws.send_bytes(b'{"text": "Discard the soda."}')
+        reply = ws.receive_json()
+        assert reply["type"] == "error" and "binary" in reply["error"]
+
+
+def test_the_agent_refuses_an_utterance_longer_than_its_limit(client: TestClient) -> None:
+    """Within the frame limit, the text goes to the agent, whose own 1,000-character limit
+    answers with an error event that every page sees."""
+    with client.websocket_connect("/ws") as ws:
+        hello(ws)
+        events, _ = say(ws, "a" * 5000)
+    assert [t for t, _ in texts(events)] == ["instructor", "error"]
+    assert "5000" in events[1]["event"]["text"].replace(",", "")
+
+
+def test_a_page_of_another_site_may_not_connect(client: TestClient) -> None:
+    with (
+        pytest.raises(WebSocketDisconnect),
+        client.websocket_connect("/ws", headers={"origin": "http://evil.example"}) as ws,
+    ):
+        ws.receive_json()
+    with client.websocket_connect("/ws", headers={"origin": "http://testserver"}) as ws:
+        hello(ws)
+
+
+# -- POST /api/tell ------------------------------------------------------------------------------
+
+
+def test_post_tell_answers_and_reaches_the_pages(client: TestClient) -> None:
+    with client.websocket_connect("/ws") as ws:
+        hello(ws)
+        r = client.post("/api/tell", json={"text": "Pick up the soda."})
+        assert r.status_code == 200
+        body = r.json()
+        assert [e["type"] for e in body["events"]] == ["instructor", "action"]
+        assert body["events"][1]["name"] == "pick-up"
+        assert body["state"]["truth"]["grabbed"] == "soda"
+        events, _ = until_state(ws)
+        assert texts(events) == [(e["type"], e["text"]) for e in body["events"]]
+
+
+def test_post_tell_refuses_bad_bodies_and_other_sites(client: TestClient) -> None:
+    assert client.post("/api/tell", json={"text": "x" * (MAX_TEXT + 1)}).status_code == 422
+    assert client.post("/api/tell", json={"say": "hello"}).status_code == 422
+    plain = client.post(
+        "/api/tell", content='{"text": "Pick up the soda."}', headers={"content-type": "text/plain"}
+    )
+    assert plain.status_code == 422
+    r = client.post(
+        "/api/tell", json={"text": "Pick up the soda."}, headers={"origin": "http://evil.example"}
+    )
+    assert r.status_code == 403 and "other sites" in r.json()["error"]
+    assert client.get("/api/transcript").json() == []
+
+
+def test_on_loopback_only_loopback_names_are_served() -> None:
+    app = create_app(Agent(), allowed_hosts=LOOPBACK_NAMES)
+    with TestClient(app, base_url="http://rebound.example") as c:
+        r = c.get("/api/state")
+        assert r.status_code == 400 and "unknown host" in r.json()["error"]
+    with TestClient(app, base_url="http://127.0.0.1:8000") as c:
+        assert c.get("/api/state").status_code == 200
+    assert host_name("[::1]:8000") == "::1" and host_name("localhost:80") == "localhost"
+    assert host_name("localhost") == "localhost"
+
+
+# -- the views -----------------------------------------------------------------------------------
+
+
+def test_a_scene_places_what_is_held_and_grabbed() -> None:
+    agent = Agent()
+    state = agent.state | {atom("holding", "david", "book"), atom("grabbed", "mug")}
+    state -= {atom("on", "book", "desk"), atom("in", "mug", "kitchen")}
+    placed = {p.entity: p for p in views.scene(state, agent.world).placements}
+    assert (placed["book"].relation, placed["book"].parent) == ("holding", "david")
+    assert placed["book"].room == "main-office"
+    assert (placed["mug"].relation, placed["mug"].parent, placed["mug"].room) == (
+        "grabbed",
+        SELF,
+        "kitchen",
+    )
+
+
+def test_the_graph_of_a_procedure_links_each_subgoal_to_its_subtask() -> None:
+    agent = Agent()
+    for line in ["Lead a tour.", "Go to the main office.", "Say 'Hello.'", "You are done."]:
+        agent.tell(line)
+    (tcn,) = agent.learned_tasks()
+    g = views.graph(tcn, agent.tcns.keys())
+    assert [(s.label, s.procedural) for s in g.subgoals] == [
+        ("go-to(main-office)", True),
+        ("say('Hello.')", True),
+    ]
+    assert [g.subtasks[s.subtask].label for s in g.subgoals if s.subtask is not None] == [
+        "go-to(main-office)",
+        "say('Hello.')",
+    ]
+    assert views.task_kind(tcn) == "procedural"
+
+
+def test_the_python_examples_in_the_web_doc_run() -> None:
+    fence = re.compile(r"^```python\n(.*?)^```", re.MULTILINE | re.DOTALL)
+    found = fence.findall(DOC.read_text(encoding="utf-8"))
+    assert found, "docs/web.md has no python example"
+    for body in found:
+        exec(compile(body, str(DOC), "exec"), {})
+
+
+def test_each_action_is_followed_by_the_state_as_it_happens(client: TestClient) -> None:
+    """The map is redrawn after every action, not only after the utterance."""
+    with client.websocket_connect("/ws") as ws:
+        hello(ws)
+        say(ws, DISCARD[0])
+        ws.send_text(json.dumps({"text": DISCARD[1]}))
+        seen: list[str] = []
+        while True:
+            m = ws.receive_json()
+            if m["type"] == "state" and m["final"]:
+                break
+            seen.append(m["event"]["type"] if m["type"] == "event" else "state")
+    assert seen == [
+        "instructor",
+        "action",
+        "state",
+        "action",
+        "state",
+        "action",
+        "state",
+        "message",
+    ]
