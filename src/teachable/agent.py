@@ -22,7 +22,7 @@ from teachable.language.grounding import Grounded, ground_noun_phrase
 from teachable.language.parser import parse, parse_noun_phrase
 from teachable.learning.hierarchy import task_model
 from teachable.learning.retrospective import learn_policy, learn_preconditions, merge_rules
-from teachable.learning.variables import general_call, general_literals
+from teachable.learning.variables import general_call, general_literals, rule_kinds
 from teachable.memory.store import IN_MEMORY, Episode, EpisodeStep, Lesson, Memory, task_key
 from teachable.reasoning.library import ModelLibrary
 from teachable.reasoning.match import match
@@ -108,9 +108,7 @@ class Agent:
         self.primitive_signatures = frozenset(m.signature for m in self.domain.models)
         self.simulator = self.domain.make_simulator(self.world)
         self.working_memory = WorkingMemory(self.world.static_state())
-        self.kinds = {
-            e.id: (e.kind, *e.categories) for e in self.world.entities.values() if e.kind != "robot"
-        }
+        self.kinds = rule_kinds(self.world)
         self.memory = memory if isinstance(memory, Memory) else Memory(memory)
         self.search_depth = max(0, search_depth)
         self.tcns: dict[Signature, TCN] = {}
@@ -288,6 +286,13 @@ class Agent:
             self.world.static_state(),
         )
         run.tcn, run.binding, run.index = tcn, binding, 0
+        run.seen.clear()
+        # What was done before the goal was given served the goal all along.
+        key = run.current_key()
+        run.steps = [
+            s if s.subgoal is not None else EpisodeStep(s.subtask, key, s.start_state)
+            for s in run.steps
+        ]
         self._advance()
         return None
 
@@ -496,7 +501,7 @@ class Agent:
         rule = ProposalRule(
             task_key(run.tcn),
             general_literals(required, run.binding),
-            general_call(call, run.binding),
+            general_call(call, run.binding, {s.var: s.kind for s in run.tcn.slots}),
         )
         if rule not in run.proposals:
             run.proposals.append(rule)

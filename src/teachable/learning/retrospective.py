@@ -79,19 +79,20 @@ def learn_policy(
     if not subgoals and tcn.goal:
         subgoals = [Subgoal(atoms=tcn.goal)]
     by_key = {sg.key(): sg for sg in subgoals}
+    slot_kinds = {s.var: s.kind for s in tcn.slots}
     front: dict[str | None, Subgoal] = {}  # the procedural subgoal now in front of each one
     rules: list[PolicyRule] = []
     key = task_key(tcn)
     for step in reversed(episode.steps):
         target = front.get(step.subgoal) or by_key.get(step.subgoal or "")
-        subtask = general_call(step.subtask, binding)
+        subtask = general_call(step.subtask, binding, slot_kinds)
         if target is not None and target.perform == subtask:
             continue  # this was the procedural subgoal itself being performed
         wanted = subgoal_target(target, binding, models) if target else ()
         explained = explain_subtask(step, wanted, models, depth) if target else None
         if explained is not None and target is not None:
             conditions, distance = explained
-            general, action = general_rule(conditions, step.subtask, binding, kinds)
+            general, action = general_rule(conditions, step.subtask, binding, kinds, slot_kinds)
             rules.append(
                 PolicyRule(
                     task=key,
@@ -109,7 +110,7 @@ def learn_policy(
         front[step.subgoal] = new
     subtasks = list(tcn.subtasks)
     for step in episode.steps:
-        g = general_call(step.subtask, binding)
+        g = general_call(step.subtask, binding, slot_kinds)
         if g not in subtasks:
             subtasks.append(g)
     return Learned(replace(tcn, subgoals=tuple(subgoals), subtasks=tuple(subtasks)), tuple(rules))

@@ -8,29 +8,39 @@ block"."""
 
 from __future__ import annotations
 
+from collections import Counter
 from collections.abc import Iterable, Mapping
 
 from teachable.world.atoms import Atom, Literal
 from teachable.world.calls import Arg, TaskCall
-from teachable.world.entities import SELF
+from teachable.world.entities import SELF, World
 
 
 def inverse(binding: Mapping[str, str]) -> dict[str, str]:
-    """entity -> slot, the first slot winning when one entity fills two."""
+    """entity -> slot, the first slot winning when one entity fills two; the robot itself
+    is never a slot's value."""
     out: dict[str, str] = {}
     for var, value in binding.items():
-        out.setdefault(value, var)
+        if value != SELF:
+            out.setdefault(value, var)
     return out
 
 
-def general_call(call: TaskCall, binding: Mapping[str, str]) -> TaskCall:
-    """A subtask over slots: an argument that fills a slot becomes that slot; anything
-    else (main-office, a text to say) stays a constant."""
+def general_call(
+    call: TaskCall, binding: Mapping[str, str], kinds: Mapping[str, str] | None = None
+) -> TaskCall:
+    """A subtask over slots: an argument that fills a slot (a value of the slot's kind,
+    given by `kinds`: slot -> kind) becomes that slot; anything else (main-office, a text to
+    say) stays a constant."""
     back = inverse(binding)
-    return TaskCall(
-        call.name,
-        tuple(Arg(a.role, back[a.value], a.kind) if a.value in back else a for a in call.args),
-    )
+
+    def general(a: Arg) -> Arg:
+        var = back.get(a.value)
+        if var is None or (kinds is not None and kinds.get(var, a.kind) != a.kind):
+            return a
+        return Arg(a.role, var, a.kind)
+
+    return TaskCall(call.name, tuple(general(a) for a in call.args))
 
 
 def general_literals(
@@ -45,6 +55,7 @@ def general_rule(
     action: TaskCall,
     binding: Mapping[str, str],
     kinds: Mapping[str, tuple[str, ...]],
+    slot_kinds: Mapping[str, str] | None = None,
 ) -> tuple[tuple[Literal, ...], TaskCall]:
     """A rule's conditions and action over slots and rule variables (`?x1`, ...): every
     entity that fills no slot becomes a variable, with what kind of thing it is (`kinds`:
@@ -63,4 +74,15 @@ def general_rule(
         var = mapping[e] = f"?x{count}"
         extra.update(Literal(Atom(p, (var,))) for p in kinds[e])
     general = {lit.substitute(mapping) for lit in conditions} | extra
-    return tuple(sorted(general)), action.substitute(mapping)
+    others = {e: v for e, v in mapping.items() if v.startswith("?x")}
+    return tuple(sorted(general)), general_call(action, binding, slot_kinds).substitute(others)
+
+
+def rule_kinds(world: World) -> dict[str, tuple[str, ...]]:
+    """What kind of thing each entity is, to describe a rule variable it becomes: its kind
+    (object, person, location) and the categories it shares with other things (block,
+    room). A category no other thing has is a name (milk, kitchen): a rule that required it
+    would serve that one thing only."""
+    things = [e for e in world.entities.values() if e.kind != "robot"]
+    count = Counter(c for e in things for c in set(e.categories))
+    return {e.id: (e.kind, *(c for c in e.categories if count[c] > 1)) for e in things}

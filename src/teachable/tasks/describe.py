@@ -3,6 +3,7 @@ the paper's readable form."""
 
 from __future__ import annotations
 
+import re
 from collections.abc import Sequence
 
 from teachable.tasks.rules import (
@@ -15,10 +16,12 @@ from teachable.tasks.rules import (
 )
 from teachable.tasks.tcn import TCN, Slot, Subgoal
 
+_VARIABLE = re.compile(r"\?(arg\d+|x\d+)")
+
 
 def plain(text: str) -> str:
-    """Slots as the TCN names them: ?arg1 -> arg1."""
-    return text.replace("?", "")
+    """Slots as the TCN names them: ?arg1 -> arg1 (a question mark in a text stays)."""
+    return _VARIABLE.sub(r"\1", text)
 
 
 def slot_line(slot: Slot) -> str:

@@ -46,10 +46,11 @@ def add_goal(
     """The goal over slots. Parameters that are arguments of the command are explicit; the
     others become implicit slots described by the words that named them, or stay constants
     when no such words describe them (a room named by its name)."""
-    back = {v: k for k, v in binding.items()}
-    out = dict(binding)
-    implicit: list[Slot] = list(tcn.implicit_slots)
-    n = len(tcn.slots)
+    explicit = tcn.explicit_slots
+    out = {s.var: binding[s.var] for s in explicit}
+    back = {out[s.var]: s.var for s in reversed(explicit) if s.kind == "entity"}
+    implicit: list[Slot] = []  # a goal said again replaces the one before, slots and all
+    n = len(explicit)
     for lit in goal:
         for e in lit.atom.args:
             if e in back or e == SELF:
