@@ -243,3 +243,37 @@ def test_a_goal_that_already_holds_is_learned_and_used_later() -> None:
     assert questions(again) == []
     assert actions(again)[-1] == "close(fridge)"
     assert "closed(fridge)" in state_of(agent)
+
+
+def test_stop_gives_up_the_task_and_learns_nothing() -> None:
+    agent = Agent()
+    events = tell_all(agent, ["Clean the fridge.", "Open the fridge.", "Stop."])
+    assert events[-1].text == (
+        "I have stopped trying to clean the fridge. I am ready for a new task."
+    )
+    assert agent.learned_tasks() == []
+    assert questions(agent.tell("Clean the fridge.")) == [GOAL_Q]
+
+
+def test_stop_answers_a_which_question_too() -> None:
+    agent = Agent()
+    tell_all(agent, ["Discard the soda.", "Go to the room."])
+    events = agent.tell("Never mind.")
+    assert events[-1].text.startswith("I have stopped trying to discard the soda.")
+    assert agent.clarifying is None and not agent.stack
+
+
+def test_a_subtask_that_taught_nothing_is_no_step_of_its_parent() -> None:
+    agent = Agent()
+    tell_all(
+        agent,
+        [
+            "Clean the kitchen.",
+            "Inspect the fridge.",
+            "You are done.",
+            "Approach the fridge.",
+            "You are done.",
+        ],
+    )
+    (clean,) = agent.learned_tasks()
+    assert [sg.key() for sg in clean.subgoals] == ["perform approach(fridge)"]

@@ -17,7 +17,14 @@ from teachable.errors import DomainError, ParseFailure
 from teachable.events import Event
 from teachable.interpret import Command, Interpreter, Overrides, Problem, Which
 from teachable.language import messages
-from teachable.language.frames import CommandFrame, DoneFrame, Frame, GoalFrame, NounPhrase
+from teachable.language.frames import (
+    CommandFrame,
+    DoneFrame,
+    Frame,
+    GoalFrame,
+    NounPhrase,
+    StopFrame,
+)
 from teachable.language.grounding import Grounded, ground_noun_phrase
 from teachable.language.parser import parse, parse_noun_phrase
 from teachable.learning.hierarchy import task_model
@@ -197,7 +204,7 @@ class Agent:
         if len(stripped) > MAX_LENGTH:
             self._emit("error", messages.say("too_long", length=len(stripped), limit=MAX_LENGTH))
             return self._repeat_question()
-        if self.clarifying is not None and self._clarify(stripped):
+        if self.clarifying is not None and not _is_stop(stripped) and self._clarify(stripped):
             return None
         try:
             frame = parse(stripped)
@@ -259,7 +266,9 @@ class Agent:
             self._repeat_question()
 
     def _dispatch(self, frame: Frame, overrides: Overrides) -> None:
-        if isinstance(frame, DoneFrame):
+        if isinstance(frame, StopFrame):
+            self._stop()
+        elif isinstance(frame, DoneFrame):
             if not self.stack:
                 self._emit("message", messages.say("no_task", **self.domain.lexicon.examples))
                 return
@@ -269,6 +278,16 @@ class Agent:
             self._hear_goal(frame, overrides)
         else:
             self._hear_command(frame, overrides)
+
+    def _stop(self) -> None:
+        """Give up every task at hand, learning nothing from them."""
+        if not self.stack:
+            self._emit("message", messages.say("no_task", **self.domain.lexicon.examples))
+            return
+        top = self.stack[0]
+        self.stack.clear()
+        self.pending = None
+        self._emit("message", messages.say("stopped", phrase=self._phrase(top.call)))
 
     def _hear_goal(self, frame: GoalFrame, overrides: Overrides) -> None:
         if not self.stack:
@@ -509,21 +528,23 @@ class Agent:
     def _finish(self, run: TaskRun) -> None:
         """The task is over: learn from it, and return to the task that called it."""
         self.stack.remove(run)
-        self._learn(run)
+        learned = self._learn(run)
         if self.stack:
             parent = self.stack[-1]
-            parent.steps.append(EpisodeStep(run.call, run.parent_subgoal, run.start_state))
+            if learned:  # a subtask that did and taught nothing is no step of its parent
+                parent.steps.append(EpisodeStep(run.call, run.parent_subgoal, run.start_state))
             if run.advances_parent:
                 parent.index += 1
         else:
             self.pending = None
             self._emit("message", messages.say("ready"))
 
-    def _learn(self, run: TaskRun) -> None:
+    def _learn(self, run: TaskRun) -> bool:
+        """Learn from the run and keep it in memory; False if there was nothing to learn."""
         episode = Episode(task_key(run.tcn), run.call, run.start_state, tuple(run.steps))
         if not run.steps and not run.tcn.subgoals and not run.tcn.goal:
             self.memory.record(self.domain.name, episode)
-            return
+            return False
         library = self.library([*self._stack_signatures(), run.tcn.signature])
         learned = learn_policy(
             run.tcn, episode, run.binding, library, self.search_depth, self.kinds
@@ -539,6 +560,7 @@ class Agent:
         self._library = None
         self.policy.extend(rules)
         self.proposals.extend(proposals)
+        return True
 
     # -- words -------------------------------------------------------------------------------
 
@@ -580,3 +602,10 @@ class Agent:
         if not found:
             return None
         return "\n\n".join(describe(t, self.policy, self.proposals, task_key(t)) for t in found)
+
+
+def _is_stop(text: str) -> bool:
+    try:
+        return isinstance(parse(text), StopFrame)
+    except ParseFailure:
+        return False

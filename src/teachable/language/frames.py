@@ -91,4 +91,11 @@ class DoneFrame:
     text: str
 
 
-Frame = CommandFrame | GoalFrame | DoneFrame
+@dataclass(frozen=True, slots=True)
+class StopFrame:
+    """ "Stop." gives up the task at hand without learning from it."""
+
+    text: str
+
+
+Frame = CommandFrame | GoalFrame | DoneFrame | StopFrame

@@ -8,6 +8,7 @@ TEMPLATES = {
     "ask_goal": "What is the goal or first subtask?",
     "ask_next": "What do I do next?",
     "ready": "I am ready for a new task.",
+    "stopped": "I have stopped trying to {phrase}. I am ready for a new task.",
     "action": "I {phrase}.",
     "cannot": "I can't {phrase}: {reason}.",
     "unknown_word": "I don't know the word '{word}'.",

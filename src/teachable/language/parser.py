@@ -22,6 +22,7 @@ from teachable.language.frames import (
     Clause,
     CommandFrame,
     DoneFrame,
+    StopFrame,
     Frame,
     FrameArg,
     GoalFrame,
@@ -138,6 +139,9 @@ class _ToFrames(Transformer[Token, object]):
     def done(self, *words: Token) -> DoneFrame:
         return DoneFrame(self.text.strip())
 
+    def stop(self, *words: Token) -> StopFrame:
+        return StopFrame(self.text.strip())
+
 
 def _failure(text: str, error: LarkError) -> ParseFailure:
     """The ParseFailure for a lark error, naming the column and word where parsing stopped."""
@@ -165,7 +169,7 @@ def _parse(text: str, start: str) -> object:
 def parse(text: str) -> Frame:
     """One sentence to a frame: "Pick up the soda." -> CommandFrame(verb "pick", particle "up")."""
     frame = _parse(text, "sentence")
-    if not isinstance(frame, CommandFrame | GoalFrame | DoneFrame):
+    if not isinstance(frame, CommandFrame | GoalFrame | DoneFrame | StopFrame):
         raise ParseFailure(text)
     return frame
 

@@ -7,7 +7,7 @@ from dataclasses import dataclass
 
 from teachable.reasoning.match import StateIndex, match
 from teachable.reasoning.models import ActionModel, Step, ground, type_literals
-from teachable.world.atoms import Literal, State
+from teachable.world.atoms import Atom, Literal, State
 from teachable.world.calls import TaskCall
 
 
@@ -25,12 +25,19 @@ class ModelLibrary:
 
     def step(self, call: TaskCall, state: State) -> Step | None:
         """The call as a ground step in `state` (its extra variables bound by the state), or
-        None if there is no model for it or its preconditions do not hold."""
+        None if there is no model for it, or its arguments are not of the model's types (a
+        printer is not a person to give things to), or its preconditions do not hold."""
         model = self.for_call(call)
         if model is None:
             return None
         binding = model.binding_for(call)
         assert binding is not None
+        if not all(
+            any(Atom(t, (binding[p.var],)) in state for t in p.types)
+            for p in model.params
+            if p.types
+        ):
+            return None
         index = StateIndex(state)
         if model.extra:
             literals = [*type_literals(model.extra), *model.pre]
