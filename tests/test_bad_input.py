@@ -64,7 +64,7 @@ def test_an_unhelpful_answer_repeats_the_question_and_a_new_command_moves_on() -
     agent = Agent()
     agent.tell("Go to the room.")
     assert questions(agent.tell("the purple one")) == [
-        "Which one do you mean: the conference room or the copy room?"
+        "I still don't know which one you mean: the conference room or the copy room?"
     ]
     events = agent.tell("Pick up the soda.")
     assert [e.name for e in events if e.type == "action"] == ["pick-up"]
@@ -178,3 +178,23 @@ def test_random_input_never_raises_and_memory_changes_only_by_learning(
             assert now == before, line
         before = now
     agent.memory.close()
+
+
+@pytest.mark.parametrize(
+    ("line", "expected"),
+    [
+        ("Say hello.", "Put the words to say in quotes, as in: say 'hello'."),
+        ("Pick up it.", "I don't know what 'it' is; please name the thing."),
+        ("Pick up the mug in the kitchen.", "I know how to pick up, but not like that."),
+    ],
+)
+def test_near_misses_of_a_primitive_say_what_to_change(line: str, expected: str) -> None:
+    assert errors(Agent().tell(line)) == [expected]
+
+
+def test_an_answer_that_fits_no_candidate_says_so() -> None:
+    agent = Agent()
+    agent.tell("Go to the room.")
+    assert questions(agent.tell("the purple one")) == [
+        "I still don't know which one you mean: the conference room or the copy room?"
+    ]

@@ -25,7 +25,7 @@ from teachable.language.frames import (
     NounPhrase,
     StopFrame,
 )
-from teachable.language.grounding import Grounded, ground_noun_phrase
+from teachable.language.grounding import Grounded, distinguishing, ground_noun_phrase
 from teachable.language.parser import parse, parse_noun_phrase
 from teachable.learning.hierarchy import task_model
 from teachable.learning.retrospective import learn_policy, learn_preconditions, merge_rules
@@ -249,7 +249,8 @@ class Agent:
             np, self.world.entities, set(), self.interpreter.vocabulary, among=c.candidates
         )
         if not isinstance(g, Grounded):
-            self._emit("question", c.question)
+            options = messages.alternatives(distinguishing(c.candidates, self.world.entities))
+            self._emit("question", messages.say("still_which", options=options))
             return True
         self.clarifying = None
         self._dispatch(c.frame, {**c.overrides, c.phrase: g.entity})

@@ -83,6 +83,7 @@ class Interpreter:
         self.models = models
         self.learned = learned
         self.signatures = {m.signature for m in models}
+        self.primitive_names = {m.name for m in models}
         self.arity: dict[str, int] = {}
         for m in models:
             for lit in (*m.pre, *(Literal(a) for a in (*m.add, *m.delete))):
@@ -133,6 +134,9 @@ class Interpreter:
             return Command(call, "learned")
         if near_miss is not None:
             return near_miss
+        if name in self.primitive_names:
+            # "Pick up the mug in the kitchen": not a new task named like a primitive.
+            return Problem(messages.say("not_like_that", verb=phrase))
         if not is_english(frame.verb) and frame.verb not in self.vocabulary:
             return Problem(messages.say("unknown_word", word=frame.verb))
         return Command(call, "new")
@@ -144,6 +148,8 @@ class Interpreter:
             return Arg(role, value.text, "text")
         if isinstance(value, Number):
             return Arg(role, f"{value.value:g}", "number")
+        if value.words == ("it",):
+            return Problem(messages.say("pronoun"))  # no dialog history to resolve it from
         g = self.ground(value, beliefs, overrides)
         if isinstance(g, Grounded):
             return Arg(role, g.entity, "entity")
@@ -172,16 +178,21 @@ class Interpreter:
             roles = tuple(a.role for a in shaped)
             for name, sig in self.signatures:
                 if name == sense.task and tuple(r for r, _ in sig) == roles and near_miss is None:
-                    concept = next(
-                        (a for a, (_, k) in zip(shaped, sig, strict=True) if a.kind != k), None
-                    )
-                    if concept is not None and concept.kind == "concept":
-                        near_miss = Problem(
-                            messages.say(
-                                "unseen", what=messages.indefinite(concept.value.split("-"))
-                            )
-                        )
+                    near_miss = self._kind_miss(phrase, shaped, sig)
         return None, near_miss
+
+    def _kind_miss(
+        self, verb: str, args: list[Arg], sig: tuple[tuple[str, str], ...]
+    ) -> Problem | None:
+        """Why words that fit a primitive's roles do not fit its kinds: a concept where a
+        thing is needed ("Pick up a unicorn"), or where words to say are ("Say hello")."""
+        for a, (_, kind) in zip(args, sig, strict=True):
+            if a.kind != "concept" or kind == "concept":
+                continue
+            if kind == "text":
+                return Problem(messages.say("quote", verb=verb, words=a.value.replace("-", " ")))
+            return Problem(messages.say("unseen", what=messages.indefinite(a.value.split("-"))))
+        return None
 
     # -- goals -----------------------------------------------------------------------------
 

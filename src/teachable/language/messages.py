@@ -31,11 +31,12 @@ TEMPLATES = {
     "no_task": "I am not doing a task right now. Give me a command such as '{task}'",
     "goal_no_task": "There is no task to set a goal for. Give me a command first.",
     "no_such": "I don't know of any {what}, so I can't {phrase}.",
-    "cannot_use": "I can't use {what} here: {why}.",
     "circles": "I have done {count} steps without reaching the goal.",
     "loop": "I am back where I was before, and the goal still does not hold.",
+    "quote": "Put the words to {verb} in quotes, as in: {verb} '{words}'.",
+    "pronoun": "I don't know what 'it' is; please name the thing.",
+    "not_like_that": "I know how to {verb}, but not like that.",
     "too_few": "I know how to {verb}, but you did not say what to {verb}.",
-    "goal_concept": "I don't know which thing '{text}' is; name something I can see or know.",
 }
 
 
