@@ -69,3 +69,32 @@ def test_a_text_argument_is_a_slot_of_the_procedure() -> None:
     events = agent.tell("Announce 'The meeting starts.'")
     assert questions(events) == []
     assert actions(events) == ["go-to(main-office)", "say(The meeting starts.)"]
+
+
+def test_a_procedural_subgoal_already_brought_about_is_not_redone() -> None:
+    """Without a model of pick-up, the agent keeps what pick-up was seen to do."""
+    agent = Agent(without_models=["pick-up"])
+    tell_all(
+        agent,
+        [
+            "Deliver the package to David.",
+            "The goal is that David is holding the package.",
+            "Pick up the package.",
+        ],
+    )
+    (tcn,) = agent.learned_tasks()
+    assert [str(lit) for lit in tcn.subgoals[0].expect] == ["grabbed(?arg1)"]
+    tell_all(agent, ["Go to the kitchen.", "Pick up the soda."])
+    events = agent.tell("Deliver the soda to Bethany.")
+    assert actions(events) == ["find(bethany)", "give(soda,bethany)"]
+
+
+def test_preconditions_leave_out_the_guards_of_steps() -> None:
+    agent = Agent()
+    tell_all(
+        agent,
+        ["Serve the mug to Bethany.", "The goal is that Bethany is holding the mug."],
+    )
+    (tcn,) = agent.learned_tasks()
+    assert tcn.preconditions is not None
+    assert "not visible(?arg2)" not in [str(lit) for lit in tcn.preconditions]

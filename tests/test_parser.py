@@ -25,6 +25,7 @@ from teachable.language.frames import (
     NounPhrase,
     Number,
     Quoted,
+    StopFrame,
 )
 from teachable.language.parser import parse, parse_noun_phrase
 
@@ -220,7 +221,7 @@ COMMANDS = [
         FrameArg("to", NounPhrase("David's office", "office", ("david's",))),
     ),
     cmd("Go home.", "go", obj(bare("home"))),
-    cmd("Stop.", "stop"),
+    cmd("Halt.", "halt"),
     cmd(
         "Find the red mug in the kitchen.",
         "find",
@@ -515,3 +516,8 @@ def test_the_grammar_has_only_the_intended_conflicts(caplog: pytest.LogCaptureFi
 
 def test_the_lark_parser_is_built_once() -> None:
     assert parser._lark() is parser._lark()
+
+
+@pytest.mark.parametrize("text", ["Stop.", "cancel", "Never mind.", "Please abort"])
+def test_stop(text: str) -> None:
+    assert parse(text) == StopFrame(text)

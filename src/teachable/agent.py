@@ -418,6 +418,9 @@ class Agent:
             call = self._by_policy(run, key, beliefs) or self._by_search(run, target, beliefs)
             return (call, False) if call else None
         wanted = subgoal.perform.substitute(run.binding)
+        seen_before = [lit.substitute(run.binding) for lit in subgoal.expect]
+        if seen_before and all(lit.holds(beliefs) for lit in seen_before):
+            return SATISFIED  # what performing it brought about last time holds already
         if self.library().achieved(wanted, beliefs):
             return SATISFIED  # e.g. go to the main office when already there
         required = self.library().required(wanted)
@@ -512,7 +515,7 @@ class Agent:
         start = self.beliefs
         scratch = TaskRun(TCN(call.name, self.domain.name, ()), call, {}, start)
         self._do(scratch, call, None, False)
-        episode = Episode(call.name, call, start, tuple(scratch.steps))
+        episode = Episode(call.name, call, start, tuple(scratch.steps), self.beliefs)
         self.memory.record(self.domain.name, episode)
 
     def _note_proposal(self, run: TaskRun, call: TaskCall) -> None:
@@ -542,7 +545,9 @@ class Agent:
 
     def _learn(self, run: TaskRun) -> bool:
         """Learn from the run and keep it in memory; False if there was nothing to learn."""
-        episode = Episode(task_key(run.tcn), run.call, run.start_state, tuple(run.steps))
+        episode = Episode(
+            task_key(run.tcn), run.call, run.start_state, tuple(run.steps), self.beliefs
+        )
         if not run.steps and not run.tcn.subgoals and not run.tcn.goal:
             self.memory.record(self.domain.name, episode)
             return False
@@ -551,9 +556,11 @@ class Agent:
             run.tcn, episode, run.binding, library, self.search_depth, self.kinds
         )
         tcn = learned.tcn
-        if tcn.preconditions is None:
-            pre = learn_preconditions(tcn, episode, run.binding, library)
-            tcn = replace(tcn, preconditions=pre)
+        pre = learn_preconditions(tcn, episode, run.binding, library)
+        if pre is not None and tcn.preconditions is not None:
+            # Each run shows conditions enough for the task; what they share is needed.
+            pre = tuple(lit for lit in tcn.preconditions if lit in set(pre))
+        tcn = replace(tcn, preconditions=pre if pre is not None else tcn.preconditions)
         rules = merge_rules(self.policy, learned.policy)
         proposals = tuple(p for p in run.proposals if p not in self.proposals)
         self.memory.learn(Lesson(tcn, rules, proposals, episode))

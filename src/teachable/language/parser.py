@@ -22,13 +22,13 @@ from teachable.language.frames import (
     Clause,
     CommandFrame,
     DoneFrame,
-    StopFrame,
     Frame,
     FrameArg,
     GoalFrame,
     NounPhrase,
     Number,
     Quoted,
+    StopFrame,
 )
 
 MAX_LENGTH = 2000

@@ -21,6 +21,7 @@ from teachable.reasoning.search import search
 from teachable.tasks.rules import PolicyRule
 from teachable.tasks.tcn import TCN, Subgoal
 from teachable.world.atoms import Literal, State
+from teachable.world.calls import TaskCall
 from teachable.world.entities import SELF
 
 
@@ -83,7 +84,7 @@ def learn_policy(
     front: dict[str | None, Subgoal] = {}  # the procedural subgoal now in front of each one
     rules: list[PolicyRule] = []
     key = task_key(tcn)
-    for step in reversed(episode.steps):
+    for i, step in reversed(list(enumerate(episode.steps))):
         target = front.get(step.subgoal) or by_key.get(step.subgoal or "")
         subtask = general_call(step.subtask, binding, slot_kinds)
         if target is not None and target.perform == subtask:
@@ -104,7 +105,7 @@ def learn_policy(
                 )
             )
             continue
-        new = Subgoal(perform=subtask)
+        new = Subgoal(perform=subtask, expect=observed(episode, i, subtask, binding))
         at = subgoals.index(target) if target in subgoals else 0
         subgoals.insert(at, new)
         front[step.subgoal] = new
@@ -114,6 +115,18 @@ def learn_policy(
         if g not in subtasks:
             subtasks.append(g)
     return Learned(replace(tcn, subgoals=tuple(subgoals), subtasks=tuple(subtasks)), tuple(rules))
+
+
+def observed(
+    episode: Episode, i: int, subtask: TaskCall, binding: Mapping[str, str]
+) -> tuple[Literal, ...]:
+    """What step i was seen to bring about, over the slots: the atoms it made true that
+    speak only of the slots, the robot and the subtask's own arguments."""
+    step = episode.steps[i]
+    made = episode.after(i) - step.start_state
+    general = general_literals((Literal(a) for a in made), binding)
+    known = {*binding, SELF, *(a.value for a in subtask.args)}
+    return tuple(lit for lit in general if all(x in known for x in lit.atom.args))
 
 
 def learn_preconditions(
@@ -141,7 +154,11 @@ def learn_preconditions(
         return None
     # What the task needs of its own arguments: a condition on some other thing (the block
     # that happened to sit on the one to stack) is the policy's business, not the task's.
-    general = general_literals(explanation.conditions, binding)
+    # A step's guard (find needs the thing out of view, which it then brings into view)
+    # says when the step is needed, not when the task can be done.
+    made = {a for step, before in trajectory for a in step.effects_in(before)[0]}
+    needed = (c for c in explanation.conditions if c.positive or c.atom not in made)
+    general = general_literals(needed, binding)
     return tuple(lit for lit in general if all(a in binding or a == SELF for a in lit.atom.args))
 
 

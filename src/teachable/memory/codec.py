@@ -40,13 +40,13 @@ def call_in(data: JSON) -> TaskCall:
 
 def subgoal_out(sg: Subgoal) -> JSON:
     if sg.perform is not None:
-        return {"perform": call_out(sg.perform)}
+        return {"perform": call_out(sg.perform), "expect": literals_out(sg.expect)}
     return {"atoms": literals_out(sg.atoms)}
 
 
 def subgoal_in(data: JSON) -> Subgoal:
     if "perform" in data:
-        return Subgoal(perform=call_in(data["perform"]))
+        return Subgoal(perform=call_in(data["perform"]), expect=literals_in(data["expect"]))
     return Subgoal(atoms=literals_in(data["atoms"]))
 
 

@@ -37,7 +37,7 @@ CREATE TABLE IF NOT EXISTS rule (
     body TEXT NOT NULL, UNIQUE (domain, task, kind, body));
 CREATE TABLE IF NOT EXISTS episode (
     id INTEGER PRIMARY KEY, domain TEXT NOT NULL, task TEXT NOT NULL, call TEXT NOT NULL,
-    started TEXT NOT NULL, start_state TEXT NOT NULL);
+    started TEXT NOT NULL, start_state TEXT NOT NULL, end_state TEXT NOT NULL);
 CREATE TABLE IF NOT EXISTS episode_step (
     episode INTEGER NOT NULL REFERENCES episode(id), seq INTEGER NOT NULL,
     subtask TEXT NOT NULL, subgoal TEXT, start_state TEXT NOT NULL,
@@ -65,6 +65,11 @@ class Episode:
     call: TaskCall
     start_state: State
     steps: tuple[EpisodeStep, ...]
+    end_state: State = frozenset()  # the beliefs when the task ended
+
+    def after(self, i: int) -> State:
+        """The beliefs when step i had finished: at the start of the next, or at the end."""
+        return self.steps[i + 1].start_state if i + 1 < len(self.steps) else self.end_state
 
 
 @dataclass(frozen=True, slots=True)
@@ -188,13 +193,15 @@ class Memory:
 
     def _add_episode(self, domain: str, episode: Episode) -> None:
         cur = self.db.execute(
-            "INSERT INTO episode (domain, task, call, started, start_state) VALUES (?,?,?,?,?)",
+            "INSERT INTO episode (domain, task, call, started, start_state, end_state) "
+            "VALUES (?, ?, ?, ?, ?, ?)",
             (
                 domain,
                 episode.task,
                 _dump(codec.call_out(episode.call)),
                 _now(),
                 _dump(codec.state_out(episode.start_state)),
+                _dump(codec.state_out(episode.end_state)),
             ),
         )
         for seq, step in enumerate(episode.steps):
@@ -212,13 +219,14 @@ class Memory:
     # -- episodic memory ------------------------------------------------------------------
 
     def episodes(self, domain: str, task: str | None = None) -> list[Episode]:
-        query = "SELECT id, task, call, start_state FROM episode WHERE domain=?"
+        query = "SELECT id, task, call, start_state, end_state FROM episode WHERE domain=?"
         params: Sequence[str] = (domain,)
         if task is not None:
             query += " AND task=?"
             params = (domain, task)
         out = []
-        for eid, name, call, start in self.db.execute(query + " ORDER BY id", params).fetchall():
+        rows = self.db.execute(query + " ORDER BY id", params).fetchall()
+        for eid, name, call, start, end in rows:
             steps = tuple(
                 EpisodeStep(codec.call_in(json.loads(sub)), goal, codec.state_in(json.loads(state)))
                 for sub, goal, state in self.db.execute(
@@ -229,7 +237,11 @@ class Memory:
             )
             out.append(
                 Episode(
-                    name, codec.call_in(json.loads(call)), codec.state_in(json.loads(start)), steps
+                    name,
+                    codec.call_in(json.loads(call)),
+                    codec.state_in(json.loads(start)),
+                    steps,
+                    codec.state_in(json.loads(end)),
                 )
             )
         return out

@@ -34,7 +34,10 @@ def slot_line(slot: Slot) -> str:
 
 
 def subgoal_line(sg: Subgoal) -> str:
-    return plain(sg.key())
+    if not sg.expect:
+        return plain(sg.key())
+    seen = " and ".join(lit.readable() for lit in sg.expect)
+    return plain(f"{sg.key()} (done once {seen})")
 
 
 def describe(

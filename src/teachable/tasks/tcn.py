@@ -32,6 +32,9 @@ class Subgoal:
 
     atoms: tuple[Literal, ...] = ()
     perform: TaskCall | None = None
+    # What performing the subtask was seen to bring about: when it already holds, there is
+    # nothing to perform (the package is already grabbed), even without a model.
+    expect: tuple[Literal, ...] = ()
 
     @property
     def procedural(self) -> bool:
