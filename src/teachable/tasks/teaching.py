@@ -5,6 +5,7 @@ any new arguments."""
 from __future__ import annotations
 
 from collections.abc import Mapping
+import itertools
 from dataclasses import dataclass
 
 from teachable.language.frames import NounPhrase
@@ -75,25 +76,29 @@ class Unbound:
 
 def elaborate(tcn: TCN, call: TaskCall, beliefs: State) -> dict[str, str] | Unbound:
     """The binding of every slot for a call: explicit slots from the arguments, implicit
-    ones by matching their descriptions against the beliefs. Where several things fit, one
-    that already satisfies the goal wins, then one in view."""
+    ones by matching their descriptions against the beliefs, all together. Where several
+    things fit, a choice under which the goal already holds wins, then one with more of
+    its things in view."""
     binding = {s.var: a.value for s, a in zip(tcn.explicit_slots, call.args, strict=True)}
-    visible = {a.args[0] for a in beliefs if a.pred == "visible"}
-    for slot in tcn.implicit_slots:
-        options = sorted(
-            {b[slot.var] for b in match(slot.description_literals(), beliefs, binding)}
-        )
-        if not options:
+    implicit = tcn.implicit_slots
+    if not implicit:
+        return binding
+    for slot in implicit:  # say which slot fits nothing, when one does
+        if next(match(slot.description_literals(), beliefs, binding), None) is None:
             return Unbound(slot)
+    described = [lit for slot in implicit for lit in slot.description_literals()]
+    choices = list(itertools.islice(match(described, beliefs, binding), MAX_CHOICES))
+    if not choices:
+        return Unbound(implicit[0])
+    visible = {a.args[0] for a in beliefs if a.pred == "visible"}
+    goal = tcn.goal or ()
 
-        def rank(e: str, slot: Slot = slot) -> tuple[bool, bool, str]:
-            trial = {**binding, slot.var: e}
-            satisfied = tcn.goal is not None and all(
-                lit.substitute(trial).holds(beliefs)
-                for lit in tcn.goal
-                if slot.var in lit.atom.args
-            )
-            return (not satisfied, e not in visible, e)
+    def rank(choice: dict[str, str]) -> tuple[bool, int, list[str]]:
+        satisfied = bool(goal) and all(lit.substitute(choice).holds(beliefs) for lit in goal)
+        unseen = sum(1 for s in implicit if choice[s.var] not in visible)
+        return (not satisfied, unseen, [choice[s.var] for s in implicit])
 
-        binding[slot.var] = min(options, key=rank)
-    return binding
+    return min(choices, key=rank)
+
+
+MAX_CHOICES = 1000  # bindings of the implicit slots considered
