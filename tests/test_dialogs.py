@@ -277,3 +277,13 @@ def test_a_subtask_that_taught_nothing_is_no_step_of_its_parent() -> None:
     )
     (clean,) = agent.learned_tasks()
     assert [sg.key() for sg in clean.subgoals] == ["perform approach(fridge)"]
+
+
+def test_a_concept_argument_names_a_task_of_its_own() -> None:
+    agent = Agent()
+    tell_all(agent, TOUR)
+    events = agent.tell("Lead a visit.")
+    assert questions(events) == [GOAL_Q]
+    tell_all(agent, ["Go to the conference room.", "You are done.", "Go to the kitchen."])
+    assert actions(agent.tell("Lead a tour.")) == TOUR_ACTIONS
+    assert actions(agent.tell("Lead a visit.")) == ["go-to(conference-room)"]

@@ -114,6 +114,6 @@ def test_a_process_killed_while_learning_leaves_memory_intact(memory_file: Path)
     after = Memory(memory_file)  # readable: a damaged file would raise here
     assert after.all_tcns() == tasks_before
     assert after.proposals("office") == rules_before
-    assert [e.task for e in after.episodes("office")] == ["lead(concept)"]
+    assert [e.task for e in after.episodes("office")] == ["lead(concept:tour)"]
     again = Agent(memory=after).tell("Lead a tour.")
     assert [e.type for e in again].count("action") == 4

@@ -35,7 +35,7 @@ from teachable.reasoning.library import ModelLibrary
 from teachable.reasoning.match import match
 from teachable.reasoning.search import DEFAULT_DEPTH, search
 from teachable.tasks.rules import PolicyRule, ProposalRule
-from teachable.tasks.tcn import TCN, Signature, Subgoal
+from teachable.tasks.tcn import TCN, Signature, Subgoal, identity_of
 from teachable.tasks.teaching import Unbound, add_goal, elaborate, new_tcn
 from teachable.world.atoms import Literal, State
 from teachable.world.calls import TaskCall
@@ -152,7 +152,7 @@ class Agent:
 
     def reload(self) -> None:
         """Read the learned tasks and rules of this domain from memory."""
-        self.tcns = {t.signature: t for t in self.memory.tcns(self.domain.name)}
+        self.tcns = {t.identity: t for t in self.memory.tcns(self.domain.name)}
         self._library = None
         self.policy = self.memory.policy(self.domain.name)
         self.proposals = self.memory.proposals(self.domain.name)
@@ -343,7 +343,7 @@ class Agent:
         if command.kind == "new":
             tcn, binding = new_tcn(command.call, self.domain.name)
         else:
-            tcn = self.tcns[command.call.signature]
+            tcn = self.tcns[identity_of(command.call)]
             bound = elaborate(tcn, command.call, beliefs)
             if isinstance(bound, Unbound):
                 what = " ".join(bound.slot.description)
@@ -469,7 +469,7 @@ class Agent:
         """Execute a primitive in the world, or push a learned task: "done", "refused" or
         "pushed"."""
         if call.signature not in self.primitive_signatures:
-            learned = call.signature in self.tcns
+            learned = identity_of(call) in self.tcns
             if not learned:
                 self._emit(
                     "error",
@@ -564,7 +564,7 @@ class Agent:
         rules = merge_rules(self.policy, learned.policy)
         proposals = tuple(p for p in run.proposals if p not in self.proposals)
         self.memory.learn(Lesson(tcn, rules, proposals, episode))
-        self.tcns[tcn.signature] = tcn
+        self.tcns[tcn.identity] = tcn
         self._library = None
         self.policy.extend(rules)
         self.proposals.extend(proposals)

@@ -31,7 +31,7 @@ from teachable.language.grounding import (
 )
 from teachable.language.lexicon import Lexicon
 from teachable.reasoning.models import ActionModel
-from teachable.tasks.tcn import TCN
+from teachable.tasks.tcn import TCN, identity_of
 from teachable.world.atoms import Atom, Literal, State
 from teachable.world.calls import Arg, TaskCall
 from teachable.world.entities import SELF, World
@@ -130,7 +130,7 @@ class Interpreter:
             return Command(fitted, "primitive")
         name = phrase.replace(" ", "-")
         call = TaskCall(name, tuple(args))
-        if call.signature in self.learned():
+        if identity_of(call) in self.learned():
             return Command(call, "learned")
         if near_miss is not None:
             return near_miss

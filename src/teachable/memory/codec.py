@@ -61,6 +61,7 @@ def tcn_out(tcn: TCN) -> JSON:
                 "role": s.role,
                 "explicit": s.explicit,
                 "description": list(s.description),
+                "concept": s.concept,
             }
             for s in tcn.slots
         ],
@@ -76,7 +77,9 @@ def tcn_in(data: JSON) -> TCN:
         name=data["name"],
         domain=data["domain"],
         slots=tuple(
-            Slot(s["var"], s["kind"], s["role"], s["explicit"], tuple(s["description"]))
+            Slot(
+                s["var"], s["kind"], s["role"], s["explicit"], tuple(s["description"]), s["concept"]
+            )
             for s in data["slots"]
         ),
         goal=None if data["goal"] is None else literals_in(data["goal"]),

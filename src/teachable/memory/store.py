@@ -248,8 +248,9 @@ class Memory:
 
 
 def task_key(tcn: TCN) -> str:
-    """The task's name and argument structure: `deliver(entity, to:entity)`."""
-    name, roles = tcn.signature
+    """The task's name and argument structure: `deliver(entity, to:entity)`,
+    `lead(concept:tour)`."""
+    name, roles = tcn.identity
     return signature_key(name, roles)
 
 

@@ -21,6 +21,7 @@ class Slot:
     role: str = ""  # the command's preposition for an explicit slot
     explicit: bool = True
     description: tuple[str, ...] = ()  # implicit slots: one-argument predicates to match
+    concept: str = ""  # a concept slot's word ("tour"): part of what names the task
 
     def description_literals(self) -> tuple[Literal, ...]:
         return tuple(Literal(Atom(p, (self.var,))) for p in self.description)
@@ -61,7 +62,17 @@ class TCN:
 
     @property
     def signature(self) -> Signature:
+        """Name and argument structure, as an action model of the task has it."""
         return self.name, tuple((s.role, s.kind) for s in self.explicit_slots)
+
+    @property
+    def identity(self) -> Signature:
+        """What names the task: the signature, with the word of each concept argument.
+        "Lead a tour." and "Lead a visit." are two tasks, as "lead" alone says nothing."""
+        return self.name, tuple(
+            (s.role, f"concept:{s.concept}" if s.kind == "concept" else s.kind)
+            for s in self.explicit_slots
+        )
 
     @property
     def explicit_slots(self) -> tuple[Slot, ...]:
@@ -95,3 +106,10 @@ class TCN:
 
     def slot(self, var: str) -> Slot | None:
         return next((s for s in self.slots if s.var == var), None)
+
+
+def identity_of(call: TaskCall) -> Signature:
+    """The identity of the task a call names (see TCN.identity)."""
+    return call.name, tuple(
+        (a.role, f"concept:{a.value}" if a.kind == "concept" else a.kind) for a in call.args
+    )

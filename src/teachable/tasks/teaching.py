@@ -4,8 +4,8 @@ any new arguments."""
 
 from __future__ import annotations
 
-from collections.abc import Mapping
 import itertools
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 from teachable.language.frames import NounPhrase
@@ -19,7 +19,13 @@ from teachable.world.entities import SELF
 def new_tcn(call: TaskCall, domain: str) -> tuple[TCN, dict[str, str]]:
     """A TCN with one explicit slot per argument of the command, and the binding."""
     slots = tuple(
-        Slot(var=f"?arg{i}", kind=a.kind, role=a.role, explicit=True)
+        Slot(
+            var=f"?arg{i}",
+            kind=a.kind,
+            role=a.role,
+            explicit=True,
+            concept=a.value if a.kind == "concept" else "",
+        )
         for i, a in enumerate(call.args, start=1)
     )
     return TCN(call.name, domain, slots), {

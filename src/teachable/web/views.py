@@ -12,7 +12,7 @@ from teachable.memory.codec import tcn_out
 from teachable.memory.store import task_key
 from teachable.tasks.describe import describe, plain, subgoal_line
 from teachable.tasks.rules import goal_text, policy_text, precondition_text, proposal_text
-from teachable.tasks.tcn import TCN, Slot
+from teachable.tasks.tcn import TCN, Slot, identity_of
 from teachable.web.schema import (
     EntityOut,
     EventOut,
@@ -239,7 +239,7 @@ def graph(tcn: TCN, learned: Iterable[tuple[str, tuple[tuple[str, str], ...]]]) 
         subtasks=[
             GraphSubtask(
                 label=plain(str(c)),
-                learned=c.signature in learned_signatures,
+                learned=identity_of(c) in learned_signatures,
                 slots=_mentions(plain(str(c)), tcn),
             )
             for c in calls
