@@ -249,7 +249,9 @@ class Agent:
             np, self.world.entities, set(), self.interpreter.vocabulary, among=c.candidates
         )
         if not isinstance(g, Grounded):
-            options = messages.alternatives(distinguishing(c.candidates, self.world.entities))
+            options = messages.alternatives(
+                distinguishing(c.candidates, self.world.entities, self.interpreter.affordances)
+            )
             self._emit("question", messages.say("still_which", options=options))
             return True
         self.clarifying = None

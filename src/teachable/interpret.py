@@ -84,6 +84,11 @@ class Interpreter:
         self.learned = learned
         self.signatures = {m.signature for m in models}
         self.primitive_names = {m.name for m in models}
+        # Properties the models test: what things afford, not how they look.
+        self.affordances = frozenset(
+            {lit.atom.pred for m in models for lit in m.pre if len(lit.atom.args) == 1}
+            | {t for m in models for p in (*m.params, *m.extra) for t in p.types}
+        )
         self.arity: dict[str, int] = {}
         for m in models:
             for lit in (*m.pre, *(Literal(a) for a in (*m.add, *m.delete))):
@@ -109,7 +114,9 @@ class Interpreter:
         if isinstance(g, Unseen):
             return Problem(messages.say("unseen", what=messages.indefinite(g.phrase.words)))
         if isinstance(g, Ambiguous):
-            options = messages.alternatives(distinguishing(g.candidates, self.world.entities))
+            options = messages.alternatives(
+                distinguishing(g.candidates, self.world.entities, self.affordances)
+            )
             return Which(g.phrase, g.candidates, messages.say("which", options=options))
         return None
 

@@ -109,21 +109,20 @@ def _plural_of_known(words: list[str], pool: Collection[Entity]) -> bool:
     return any(_fits(e, [*rest, s]) for s in singulars if s for e in pool)
 
 
-def distinguishing(ids: Collection[str], entities: Mapping[str, Entity]) -> list[str]:
-    """How to tell the candidates apart in a question: "the red box", "the blue box"."""
+def distinguishing(
+    ids: Collection[str], entities: Mapping[str, Entity], unseen: Collection[str] = ()
+) -> list[str]:
+    """How to tell the candidates apart in a question: "the red box", "the blue box".
+    `unseen` are properties one cannot see (grabbable, openable: what the models test),
+    which would not help the instructor tell which is which."""
     shared = set.intersection(*(set(entities[i].properties) for i in ids)) if ids else set()
     out = []
     for i in sorted(ids):
         e = entities[i]
         base = e.describe()
         named = set(base.lower().split())  # "the red block" needs no second "red"
-        extra = [
-            p for p in e.properties if p not in shared and p not in _AFFORDANCES and p not in named
-        ]
+        extra = [p for p in e.properties if p not in shared and p not in unseen and p not in named]
         if extra and base.startswith("the "):
             base = "the " + " ".join(extra) + " " + base[4:]
         out.append(base if extra or base not in out else f"{base} ({e.id})")
     return out
-
-
-_AFFORDANCES = frozenset({"grabbable", "openable", "receptacle", "surface"})

@@ -9,7 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 
 from teachable.world.atoms import Atom, Literal
-from teachable.world.calls import TaskCall
+from teachable.world.calls import Arg, TaskCall
 
 Signature = tuple[str, tuple[tuple[str, str], ...]]
 
@@ -90,22 +90,12 @@ class TCN:
             return "procedural"
         return "blended" if any(sg.procedural for sg in self.subgoals) else "goal"
 
-    @property
-    def learned(self) -> bool:
-        """Whether a run has completed and left subgoals to follow next time."""
-        return bool(self.subgoals)
-
     def head(self) -> TaskCall:
         """The task over its explicit slots: `deliver(?arg1, to: ?arg2)`."""
-        from teachable.world.calls import Arg
-
         return TaskCall(self.name, tuple(Arg(s.role, s.var, s.kind) for s in self.explicit_slots))
 
     def with_goal(self, goal: tuple[Literal, ...], implicit: tuple[Slot, ...]) -> TCN:
         return replace(self, goal=goal, slots=(*self.explicit_slots, *implicit))
-
-    def slot(self, var: str) -> Slot | None:
-        return next((s for s in self.slots if s.var == var), None)
 
 
 def identity_of(call: TaskCall) -> Signature:

@@ -47,6 +47,3 @@ class TaskCall:
             self.name,
             tuple(Arg(a.role, binding.get(a.value, a.value), a.kind) for a in self.args),
         )
-
-    def arg(self, role: str) -> Arg | None:
-        return next((a for a in self.args if a.role == role), None)
