@@ -16,6 +16,7 @@ from teachable.domains import load_domain
 from teachable.errors import DomainError, ParseFailure
 from teachable.events import Event
 from teachable.interpret import Command, Interpreter, Overrides, Problem, Which
+from teachable.knowledge import Knowledge
 from teachable.language import messages
 from teachable.language.frames import (
     CommandFrame,
@@ -27,7 +28,7 @@ from teachable.language.frames import (
 )
 from teachable.language.grounding import Grounded, distinguishing, ground_noun_phrase
 from teachable.language.parser import parse, parse_noun_phrase
-from teachable.learning.hierarchy import task_model
+from teachable.language.phrasing import Phrasing
 from teachable.learning.retrospective import learn_policy, learn_preconditions, merge_rules
 from teachable.learning.variables import general_call, general_literals, rule_kinds
 from teachable.memory.store import IN_MEMORY, Episode, EpisodeStep, Lesson, Memory, task_key
@@ -118,11 +119,8 @@ class Agent:
         self.kinds = rule_kinds(self.world)
         self.memory = memory if isinstance(memory, Memory) else Memory(memory)
         self.search_depth = max(0, search_depth)
-        self.tcns: dict[Signature, TCN] = {}
-        self._library: ModelLibrary | None = None
-        self.policy: list[PolicyRule] = []
-        self.proposals: list[ProposalRule] = []
-        self.reload()
+        self.knowledge = Knowledge(self.memory, self.domain.name, self.primitive_models)
+        self.phrasing = Phrasing(self.world, self.domain.lexicon, self.primitive_signatures)
         self.interpreter = Interpreter(
             self.world, self.domain.lexicon, self.domain.models, lambda: self.tcns
         )
@@ -150,21 +148,27 @@ class Agent:
         """Whether the agent is in the middle of a task, waiting for an answer."""
         return bool(self.stack) or self.clarifying is not None
 
-    def reload(self) -> None:
-        """Read the learned tasks and rules of this domain from memory."""
-        self.tcns = {t.identity: t for t in self.memory.tcns(self.domain.name)}
-        self._library = None
-        self.policy = self.memory.policy(self.domain.name)
-        self.proposals = self.memory.proposals(self.domain.name)
+    @property
+    def tcns(self) -> dict[Signature, TCN]:
+        return self.knowledge.tcns
+
+    @property
+    def policy(self) -> list[PolicyRule]:
+        return self.knowledge.policy
+
+    @property
+    def proposals(self) -> list[ProposalRule]:
+        return self.knowledge.proposals
 
     def library(self, exclude: Iterable[Signature] = ()) -> ModelLibrary:
-        """The models to plan with: the primitives', and those of the learned tasks."""
-        if self._library is None:
-            learned = (task_model(t) for t in self.tcns.values())
-            models = (*self.primitive_models, *(m for m in learned if m is not None))
-            self._library = ModelLibrary(models)
-        exclude = tuple(exclude)
-        return self._library.excluding(exclude) if exclude else self._library
+        return self.knowledge.library(exclude)
+
+    def learned_tasks(self) -> list[TCN]:
+        return self.knowledge.learned_tasks()
+
+    def show(self, name: str) -> str | None:
+        """The TCN and rules of every learned task with this name, or None."""
+        return self.knowledge.show(name)
 
     # -- the dialog --------------------------------------------------------------------------
 
@@ -290,7 +294,7 @@ class Agent:
         top = self.stack[0]
         self.stack.clear()
         self.pending = None
-        self._emit("message", messages.say("stopped", phrase=self._phrase(top.call)))
+        self._emit("message", messages.say("stopped", phrase=self.phrasing.phrase(top.call)))
 
     def _hear_goal(self, frame: GoalFrame, overrides: Overrides) -> None:
         if not self.stack:
@@ -350,7 +354,8 @@ class Agent:
             if isinstance(bound, Unbound):
                 what = " ".join(bound.slot.description)
                 self._emit(
-                    "error", messages.say("no_such", what=what, phrase=self._phrase(command.call))
+                    "error",
+                    messages.say("no_such", what=what, phrase=self.phrasing.phrase(command.call)),
                 )
                 return False
             binding = bound
@@ -475,7 +480,9 @@ class Agent:
             if not learned:
                 self._emit(
                     "error",
-                    messages.say("cannot", phrase=self._phrase(call), reason="I don't know how"),
+                    messages.say(
+                        "cannot", phrase=self.phrasing.phrase(call), reason="I don't know how"
+                    ),
                 )
                 return "refused"
             if not self._push(Command(call, "learned"), key, advances=completes):
@@ -485,12 +492,11 @@ class Agent:
         outcome = self.simulator.execute(call)
         if not outcome.ok:
             self._emit(
-                "error", messages.say("cannot", phrase=self._phrase(call), reason=outcome.reason)
+                "error",
+                messages.say("cannot", phrase=self.phrasing.phrase(call), reason=outcome.reason),
             )
             return "refused"
-        phrase = self._phrase(call)
-        text = messages.say("action", phrase=phrase) if phrase[-1:].isalnum() else f"I {phrase}"
-        self._emit("action", text, call)
+        self._emit("action", self.phrasing.action(call), call)
         if run is not None:
             run.steps.append(EpisodeStep(call, key, before))
         return "done"
@@ -565,53 +571,8 @@ class Agent:
         tcn = replace(tcn, preconditions=pre if pre is not None else tcn.preconditions)
         rules = merge_rules(self.policy, learned.policy)
         proposals = tuple(p for p in run.proposals if p not in self.proposals)
-        self.memory.learn(Lesson(tcn, rules, proposals, episode))
-        self.tcns[tcn.identity] = tcn
-        self._library = None
-        self.policy.extend(rules)
-        self.proposals.extend(proposals)
+        self.knowledge.keep(Lesson(tcn, rules, proposals, episode))
         return True
-
-    # -- words -------------------------------------------------------------------------------
-
-    def _phrase(self, call: TaskCall) -> str:
-        """A call in English: "put the soda in the garbage", "deliver the package to David"."""
-        template = self.domain.lexicon.phrase(call.name, tuple(a.role for a in call.args))
-        if template is not None and call.signature in self.primitive_signatures:
-            try:
-                return template.format(
-                    *(self._value(a.value, a.kind, bare=True) for a in call.args)
-                )
-            except (IndexError, KeyError):
-                pass
-        shown = [self._value(a.value, a.kind) for a in call.args]
-        words = [call.name.replace("-", " ")]
-        for a, text in zip(call.args, shown, strict=True):
-            words.append(f"{a.role} {text}" if a.role else text)
-        return " ".join(words)
-
-    def _value(self, value: str, kind: str, bare: bool = False) -> str:
-        if kind == "text":
-            return f"'{value}'"
-        if kind == "entity" and value in self.world.entities:
-            return self.world.entities[value].describe()
-        if kind == "concept" and not bare:
-            return messages.indefinite(value.split("-"))
-        return value
-
-    # -- what was learned --------------------------------------------------------------------
-
-    def learned_tasks(self) -> list[TCN]:
-        return sorted(self.tcns.values(), key=lambda t: (t.name, task_key(t)))
-
-    def show(self, name: str) -> str | None:
-        """The TCN and rules of every learned task with this name, or None."""
-        from teachable.tasks.describe import describe
-
-        found = [t for t in self.learned_tasks() if t.name == name]
-        if not found:
-            return None
-        return "\n\n".join(describe(t, self.policy, self.proposals, task_key(t)) for t in found)
 
 
 def _is_stop(text: str) -> bool:
