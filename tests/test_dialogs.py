@@ -287,3 +287,24 @@ def test_a_concept_argument_names_a_task_of_its_own() -> None:
     tell_all(agent, ["Go to the conference room.", "You are done.", "Go to the kitchen."])
     assert actions(agent.tell("Lead a tour.")) == TOUR_ACTIONS
     assert actions(agent.tell("Lead a visit.")) == ["go-to(conference-room)"]
+
+
+def test_a_patrol_through_rooms_is_repeated_in_order() -> None:
+    """Each go-to only sets up the next by leaving a room: no reason, so a procedure."""
+    agent = Agent()
+    route = ["Go to the copy room.", "Go to the main office.", "Go to the kitchen."]
+    tell_all(agent, ["Patrol the hallway.", *route, "You are done."])
+    (patrol,) = agent.learned_tasks()
+    assert len(patrol.subgoals) == 3 and all(sg.procedural for sg in patrol.subgoals)
+    assert actions(agent.tell("Patrol the hallway.")) == [
+        "go-to(copy-room)",
+        "go-to(main-office)",
+        "go-to(kitchen)",
+    ]
+
+
+def test_an_instructed_step_whose_purpose_holds_is_done_as_told() -> None:
+    agent = Agent()
+    tell_all(agent, ["Go to the main office.", "Greet David."])
+    events = agent.tell("Find David.")
+    assert actions(events) == ["find(david)"]

@@ -50,7 +50,8 @@ class ModelLibrary:
 
     def required(self, call: TaskCall) -> tuple[Literal, ...] | None:
         """The ground preconditions of a call: what must hold before it can be done; None
-        when no model says (the agent then just tries)."""
+        when no model says (the agent then just tries). A guard is left out: "not at(self,
+        ?l)" of go-to says when going is needed, and is nothing to bring about first."""
         model = self.for_call(call)
         if model is None:
             return None
@@ -60,6 +61,7 @@ class ModelLibrary:
             lit.substitute(binding)
             for lit in model.pre
             if all(v in binding for v in lit.atom.variables)
+            and (lit.positive or lit.atom not in model.add)
         )
 
     def achieved(self, call: TaskCall, state: State) -> bool:

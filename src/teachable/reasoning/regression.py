@@ -42,7 +42,9 @@ def regress_step(
         a = lit.atom
         made = a in add if lit.positive else _deleted(a, delete) and a not in add
         if made:
-            used = True
+            # The step served the goal only if it changed this: a wildcard delete of
+            # at(self, _) does not bring about "not at(self, kitchen)" away from the kitchen.
+            used = used or not lit.holds(before)
             for when, c_add, c_del in fired:
                 if (lit.positive and a in c_add) or (not lit.positive and _deleted(a, c_del)):
                     extra.update(when)
