@@ -98,3 +98,33 @@ def test_preconditions_leave_out_the_guards_of_steps() -> None:
     (tcn,) = agent.learned_tasks()
     assert tcn.preconditions is not None
     assert "not visible(?arg2)" not in [str(lit) for lit in tcn.preconditions]
+
+
+def test_each_instructed_step_of_a_procedure_stays_a_step() -> None:
+    """The put-down frees the arm that close needs, but the instructor named it as a step
+    of its own: it is not explained away as a way to make closing possible."""
+    agent = Agent(world="tabletop")
+    tell_all(
+        agent,
+        [
+            "Hide the red block.",
+            "Open the pantry.",
+            "Put the red block in the pantry.",
+            "Close the pantry.",
+            "You are done.",
+        ],
+    )
+    (hide,) = agent.learned_tasks()
+    assert [sg.key() for sg in hide.subgoals] == [
+        "perform open(pantry)",
+        "perform put-down(?arg1, in: pantry)",
+        "perform close(pantry)",
+    ]
+    events = agent.tell("Hide the blue block.")
+    assert questions(events) == []
+    assert actions(events) == [
+        "open(pantry)",
+        "pick-up(blue-block)",
+        "put-down(blue-block,pantry)",
+        "close(pantry)",
+    ]

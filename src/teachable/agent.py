@@ -63,6 +63,7 @@ class TaskRun:
     proposals: list[ProposalRule] = field(default_factory=list)
     parent_subgoal: str | None = None
     advances_parent: bool = False  # finishing it satisfies the parent's procedural subgoal
+    instructed: bool = False  # the instructor named it (else the agent chose it)
     seen: set[tuple[int, State]] = field(default_factory=set)  # to notice going in circles
 
     def subgoals(self) -> tuple[Subgoal, ...]:
@@ -315,10 +316,7 @@ class Agent:
         run.seen.clear()
         # What was done before the goal was given served the goal all along.
         key = run.current_key()
-        run.steps = [
-            s if s.subgoal is not None else EpisodeStep(s.subtask, key, s.start_state)
-            for s in run.steps
-        ]
+        run.steps = [s if s.subgoal is not None else replace(s, subgoal=key) for s in run.steps]
         self._advance()
         return None
 
@@ -337,14 +335,18 @@ class Agent:
                 self._with_prerequisites(run, command.call, run.current_key())
                 self._advance()
             return None
-        if not self._push(command, run.current_key() if run else None, advances=False):
+        if not self._push(command, run.current_key() if run else None, False, True):
             return self._repeat_question()
         self._advance()
         return None
 
     # -- running tasks -----------------------------------------------------------------------
 
-    def _push(self, command: Command, parent_key: str | None, advances: bool) -> bool:
+    def _push(
+        self, command: Command, parent_key: str | None, advances: bool, instructed: bool
+    ) -> bool:
+        """Start a task run on top of the stack; False (with the reason said) if a slot
+        cannot be filled here."""
         beliefs = self.beliefs
         if command.kind == "new":
             tcn, binding = new_tcn(command.call, self.domain.name)
@@ -367,6 +369,7 @@ class Agent:
                 beliefs,
                 parent_subgoal=parent_key,
                 advances_parent=advances,
+                instructed=instructed,
             )
         )
         return True
@@ -472,7 +475,14 @@ class Agent:
         found = search(beliefs, target, library.models, self.search_depth)
         return found.plan[0].call if found.found and found.plan else None
 
-    def _do(self, run: TaskRun | None, call: TaskCall, key: str | None, completes: bool) -> str:
+    def _do(
+        self,
+        run: TaskRun | None,
+        call: TaskCall,
+        key: str | None,
+        completes: bool,
+        instructed: bool = False,
+    ) -> str:
         """Execute a primitive in the world, or push a learned task: "done", "refused" or
         "pushed"."""
         if call.signature not in self.primitive_signatures:
@@ -485,7 +495,7 @@ class Agent:
                     ),
                 )
                 return "refused"
-            if not self._push(Command(call, "learned"), key, advances=completes):
+            if not self._push(Command(call, "learned"), key, completes, instructed):
                 return "refused"
             return "pushed"
         before = self.beliefs
@@ -498,7 +508,7 @@ class Agent:
             return "refused"
         self._emit("action", self.phrasing.action(call), call)
         if run is not None:
-            run.steps.append(EpisodeStep(call, key, before))
+            run.steps.append(EpisodeStep(call, key, before, instructed))
         return "done"
 
     def _with_prerequisites(self, run: TaskRun | None, call: TaskCall, key: str | None) -> str:
@@ -515,14 +525,14 @@ class Agent:
                 break
             if self._do(run, found.plan[0].call, key, False) != "done":
                 return "refused"
-        return self._do(run, call, key, False)
+        return self._do(run, call, key, False, instructed=True)
 
     def _top_level_primitive(self, call: TaskCall) -> None:
         """A primitive commanded outside any task is done as it is, or refused with the
         reason: with no task there is no goal to serve by doing other things first."""
         start = self.beliefs
         scratch = TaskRun(TCN(call.name, self.domain.name, ()), call, {}, start)
-        self._do(scratch, call, None, False)
+        self._do(scratch, call, None, False, instructed=True)
         episode = Episode(call.name, call, start, tuple(scratch.steps), self.beliefs)
         self.memory.record(self.domain.name, episode)
 
@@ -544,7 +554,9 @@ class Agent:
         if self.stack:
             parent = self.stack[-1]
             if learned:  # a subtask that did and taught nothing is no step of its parent
-                parent.steps.append(EpisodeStep(run.call, run.parent_subgoal, run.start_state))
+                parent.steps.append(
+                    EpisodeStep(run.call, run.parent_subgoal, run.start_state, run.instructed)
+                )
             if run.advances_parent:
                 parent.index += 1
         else:

@@ -89,8 +89,11 @@ def learn_policy(
         subtask = general_call(step.subtask, binding, slot_kinds)
         if target is not None and target.perform == subtask:
             continue  # this was the procedural subgoal itself being performed
+        # What the instructor named in a procedure is a step of it in its own right; what
+        # the agent chose to make a procedural step possible is explained by that step.
+        explicable = target is not None and not (target.procedural and step.instructed)
         wanted = subgoal_target(target, binding, models) if target else ()
-        explained = explain_subtask(step, wanted, models, depth) if target else None
+        explained = explain_subtask(step, wanted, models, depth) if explicable else None
         if explained is not None and target is not None:
             conditions, distance = explained
             general, action = general_rule(conditions, step.subtask, binding, kinds, slot_kinds)

@@ -40,7 +40,7 @@ CREATE TABLE IF NOT EXISTS episode (
     started TEXT NOT NULL, start_state TEXT NOT NULL, end_state TEXT NOT NULL);
 CREATE TABLE IF NOT EXISTS episode_step (
     episode INTEGER NOT NULL REFERENCES episode(id), seq INTEGER NOT NULL,
-    subtask TEXT NOT NULL, subgoal TEXT, start_state TEXT NOT NULL,
+    subtask TEXT NOT NULL, subgoal TEXT, start_state TEXT NOT NULL, instructed INTEGER NOT NULL,
     PRIMARY KEY (episode, seq));
 """
 
@@ -57,6 +57,7 @@ class EpisodeStep:
     subtask: TaskCall
     subgoal: str | None
     start_state: State
+    instructed: bool = False  # named by the instructor, not chosen by the agent
 
 
 @dataclass(frozen=True, slots=True)
@@ -206,13 +207,14 @@ class Memory:
         )
         for seq, step in enumerate(episode.steps):
             self.db.execute(
-                "INSERT INTO episode_step VALUES (?, ?, ?, ?, ?)",
+                "INSERT INTO episode_step VALUES (?, ?, ?, ?, ?, ?)",
                 (
                     cur.lastrowid,
                     seq,
                     _dump(codec.call_out(step.subtask)),
                     step.subgoal,
                     _dump(codec.state_out(step.start_state)),
+                    int(step.instructed),
                 ),
             )
 
@@ -228,9 +230,14 @@ class Memory:
         rows = self.db.execute(query + " ORDER BY id", params).fetchall()
         for eid, name, call, start, end in rows:
             steps = tuple(
-                EpisodeStep(codec.call_in(json.loads(sub)), goal, codec.state_in(json.loads(state)))
-                for sub, goal, state in self.db.execute(
-                    "SELECT subtask, subgoal, start_state FROM episode_step "
+                EpisodeStep(
+                    codec.call_in(json.loads(sub)),
+                    goal,
+                    codec.state_in(json.loads(state)),
+                    bool(instructed),
+                )
+                for sub, goal, state, instructed in self.db.execute(
+                    "SELECT subtask, subgoal, start_state, instructed FROM episode_step "
                     "WHERE episode=? ORDER BY seq",
                     (eid,),
                 )
