@@ -11,11 +11,11 @@ from __future__ import annotations
 
 import math
 from collections import deque
-from collections.abc import Callable, Iterable, Mapping
-from dataclasses import dataclass
+from collections.abc import Iterable, Mapping
 
-from teachable.world.atoms import WILDCARD, Atom, State
+from teachable.world.atoms import WILDCARD, Atom, State, atom
 from teachable.world.calls import TaskCall
+from teachable.world.dynamics import OK, THING, Primitive, dispatch, refuse
 from teachable.world.entities import SELF, World
 from teachable.world.simulator import Outcome, Pose
 
@@ -25,19 +25,6 @@ TURNS: Mapping[str, float] = {"left": 90.0, "right": -90.0, "around": 180.0}
 DRIVES: Mapping[str, float] = {"forward": 1.0, "backward": -1.0}
 
 _SEEN_FACTS = frozenset({"in", "on", "open", "closed", "holding"})
-_Form = tuple[tuple[str, str], ...]  # the (role, kind) of each argument, as TaskCall.signature
-_THING: _Form = (("", "entity"),)
-
-
-def _atom(pred: str, *args: str) -> Atom:
-    return Atom(pred, args)
-
-
-def _refuse(reason: str) -> Outcome:
-    return Outcome(ok=False, reason=reason)
-
-
-_OK = Outcome(ok=True)
 
 
 class OfficeSimulator:
@@ -66,29 +53,23 @@ class OfficeSimulator:
         return frozenset(PRIMITIVES)
 
     def true_state(self) -> State:
-        derived = {_atom("visible", x) for x in self.visible()}
+        derived = {atom("visible", x) for x in self.visible()}
         if self.grabbed() is None:
-            derived.add(_atom("arm-free", SELF))
+            derived.add(atom("arm-free", SELF))
         return self._static | self._state | derived
 
     def perceive(self) -> State:
         seen = self.visible()
         beliefs = {a for a in self._state if a.pred in ("at", "near", "grabbed")}
         if self.grabbed() is None:
-            beliefs.add(_atom("arm-free", SELF))
+            beliefs.add(atom("arm-free", SELF))
         # where each visible thing is, whether it is open, and what visible persons hold
         beliefs |= {a for a in self._state if a.pred in _SEEN_FACTS and a.args[0] in seen}
-        beliefs |= {_atom("visible", x) for x in seen}
+        beliefs |= {atom("visible", x) for x in seen}
         return self._static | frozenset(beliefs)
 
     def execute(self, call: TaskCall) -> Outcome:
-        primitive = PRIMITIVES.get(call.name)
-        if primitive is None or call.signature[1] not in primitive.forms:
-            return _refuse(f"I don't know how to do {call}")
-        unknown = [e for e in call.entities() if e not in self.world.entities]
-        if unknown:
-            return _refuse(f"I don't know what '{unknown[0]}' is")
-        return primitive.run(self, call)
+        return dispatch(self, PRIMITIVES, self.world, call)
 
     # -- what is where -----------------------------------------------------------------------
 
@@ -122,7 +103,7 @@ class OfficeSimulator:
             up = self._up(current)
             if up is None or up in seen:  # the loader forbids this; be safe anyway
                 return "", tuple(closed)
-            if _atom("in", current, up) in self._state and self.is_closed(up):
+            if atom("in", current, up) in self._state and self.is_closed(up):
                 closed.append(up)
             seen.add(up)
             current = up
@@ -139,7 +120,7 @@ class OfficeSimulator:
         )
 
     def is_closed(self, x: str) -> bool:
-        return _atom("closed", x) in self._state
+        return atom("closed", x) in self._state
 
     def inside(self, x: str, container: str) -> bool:
         """Whether x is (directly or not) in or on `container`."""
@@ -172,7 +153,7 @@ class OfficeSimulator:
 
     def _up(self, x: str) -> str | None:
         """What x is directly in or on, the person holding it, or the robot if grabbed."""
-        if _atom("grabbed", x) in self._state:
+        if atom("grabbed", x) in self._state:
             return SELF
         for a in self._state:
             if a.pred in ("in", "on") and a.args[0] == x:
@@ -186,7 +167,7 @@ class OfficeSimulator:
         return self.world.entities[x].describe()
 
     def _has(self, x: str, prop: str) -> bool:
-        return _atom(prop, x) in self._static
+        return atom(prop, x) in self._static
 
     def _change(self, *, delete: Iterable[Atom] = (), add: Iterable[Atom] = ()) -> None:
         """state = (state - delete) | add; a delete may use the wildcard (near(self, _))."""
@@ -198,8 +179,8 @@ class OfficeSimulator:
         if not path:
             return
         self._change(
-            delete=[_atom("at", SELF, WILDCARD), _atom("near", SELF, WILDCARD)],
-            add=[_atom("at", SELF, path[-1])],
+            delete=[atom("at", SELF, WILDCARD), atom("near", SELF, WILDCARD)],
+            add=[atom("at", SELF, path[-1])],
         )
         self.trail.extend(path)
 
@@ -209,69 +190,67 @@ class OfficeSimulator:
         o = call.args[0].value
         held = self.grabbed()
         if held == o:
-            return _refuse(f"I am already holding {self._describe(o)}")
+            return refuse(f"I am already holding {self._describe(o)}")
         if self.world.entities[o].kind != "object" or not self._has(o, "grabbable"):
-            return _refuse(f"{self._describe(o)} can't be picked up")
+            return refuse(f"{self._describe(o)} can't be picked up")
         if o not in self.visible():
-            return _refuse(f"I don't see {self._describe(o)}")
+            return refuse(f"I don't see {self._describe(o)}")
         person = self.holder(o)
         if person is not None:
-            return _refuse(f"{self._describe(person)} is holding {self._describe(o)}")
+            return refuse(f"{self._describe(person)} is holding {self._describe(o)}")
         if held is not None:
-            return _refuse(f"I am holding {self._describe(held)}")
+            return refuse(f"I am holding {self._describe(held)}")
         self._change(
-            delete=[_atom("in", o, WILDCARD), _atom("on", o, WILDCARD)],
-            add=[_atom("grabbed", o)],
+            delete=[atom("in", o, WILDCARD), atom("on", o, WILDCARD)],
+            add=[atom("grabbed", o)],
         )
-        return _OK
+        return OK
 
     def _put_down(self, call: TaskCall) -> Outcome:
         o = call.args[0].value
         if self.grabbed() != o:
-            return _refuse(f"I am not holding {self._describe(o)}")
+            return refuse(f"I am not holding {self._describe(o)}")
         if len(call.args) == 1:
             return self._leave(o, "in", self.room)
         relation, d = call.args[1].role, call.args[1].value
         if relation == "in" and self.world.entities[d].kind == "location":
             if d != self.room:
-                return _refuse(f"I am not in {self._describe(d)}")
+                return refuse(f"I am not in {self._describe(d)}")
             return self._leave(o, "in", d)
         if d == o or self.inside(d, o):
-            return _refuse(f"I can't put {self._describe(o)} {relation} itself")
+            return refuse(f"I can't put {self._describe(o)} {relation} itself")
         if relation == "in" and not self._has(d, "receptacle"):
-            return _refuse(f"{self._describe(d)} is not a container")
+            return refuse(f"{self._describe(d)} is not a container")
         if relation == "on" and not self._has(d, "surface"):
-            return _refuse(f"{self._describe(d)} is not a surface")
+            return refuse(f"{self._describe(d)} is not a surface")
         if d not in self.visible():
-            return _refuse(f"I don't see {self._describe(d)}")
+            return refuse(f"I don't see {self._describe(d)}")
         if self.near() != d:
-            return _refuse(f"I am not near {self._describe(d)}")
+            return refuse(f"I am not near {self._describe(d)}")
         if relation == "in" and self.is_closed(d):
-            return _refuse(f"{self._describe(d)} is closed")
+            return refuse(f"{self._describe(d)} is closed")
         return self._leave(o, relation, d)
 
     def _leave(self, o: str, relation: str, d: str) -> Outcome:
-        self._change(delete=[_atom("grabbed", o)], add=[_atom(relation, o, d)])
-        return _OK
+        self._change(delete=[atom("grabbed", o)], add=[atom(relation, o, d)])
+        return OK
 
     def _approach(self, call: TaskCall) -> Outcome:
         x = call.args[0].value
         if self.world.entities[x].kind == "location":
-            return _refuse(f"{self._describe(x)} is a location; I can go to it")
+            return refuse(f"{self._describe(x)} is a location; I can go to it")
         if x not in self.visible():
-            return _refuse(f"I don't see {self._describe(x)}")
-        self._change(delete=[_atom("near", SELF, WILDCARD)], add=[_atom("near", SELF, x)])
-        return _OK
+            return refuse(f"I don't see {self._describe(x)}")
+        self._change(delete=[atom("near", SELF, WILDCARD)], add=[atom("near", SELF, x)])
+        return OK
 
     def _go_to(self, call: TaskCall) -> Outcome:
         goal = call.args[0].value
         if self.world.entities[goal].kind != "location":
-            return _refuse(f"{self._describe(goal)} is not a location")
+            return refuse(f"{self._describe(goal)} is not a location")
         path = self.route(self.room, goal)
         if path is None:
-            return _refuse(
-                f"I can't get from {self._describe(self.room)} to {self._describe(goal)}"
-            )
+            return refuse(f"I can't get from {self._describe(self.room)} to {self._describe(goal)}")
         self._move_along(path)
         return Outcome(ok=True, path=tuple(path))
 
@@ -281,31 +260,31 @@ class OfficeSimulator:
         if kind == "location":
             return self._go_to(call)
         if kind == "robot":
-            return _refuse("I can't find myself")
+            return refuse("I can't find myself")
         if x in self.visible():
-            return _OK
+            return OK
         room, closed = self.place(x)
         path = self.route(self.room, room)
         if path is None:
-            return _refuse(f"I can't get to {self._describe(x)}")
+            return refuse(f"I can't get to {self._describe(x)}")
         self._move_along(path)
         for container in reversed(closed):  # the outermost first
             self._change(
-                delete=[_atom("near", SELF, WILDCARD), _atom("closed", container)],
-                add=[_atom("near", SELF, container), _atom("open", container)],
+                delete=[atom("near", SELF, WILDCARD), atom("closed", container)],
+                add=[atom("near", SELF, container), atom("open", container)],
             )
         return Outcome(ok=True, path=tuple(path))
 
     def _give(self, call: TaskCall) -> Outcome:
         o, p = call.args[0].value, call.args[1].value
         if self.grabbed() != o:
-            return _refuse(f"I am not holding {self._describe(o)}")
+            return refuse(f"I am not holding {self._describe(o)}")
         if self.world.entities[p].kind != "person":
-            return _refuse(f"{self._describe(p)} is not a person")
+            return refuse(f"{self._describe(p)} is not a person")
         if p not in self.visible():
-            return _refuse(f"I don't see {self._describe(p)}")
-        self._change(delete=[_atom("grabbed", o)], add=[_atom("holding", p, o)])
-        return _OK
+            return refuse(f"I don't see {self._describe(p)}")
+        self._change(delete=[atom("grabbed", o)], add=[atom("holding", p, o)])
+        return OK
 
     def _open(self, call: TaskCall) -> Outcome:
         return self._open_or_close(call.args[0].value, "open")
@@ -317,28 +296,28 @@ class OfficeSimulator:
         verb = "opened" if becomes == "open" else "closed"
         was = "closed" if becomes == "open" else "open"
         if not self._has(x, "openable"):
-            return _refuse(f"{self._describe(x)} can't be {verb}")
+            return refuse(f"{self._describe(x)} can't be {verb}")
         if self.near() != x:
-            return _refuse(f"I am not near {self._describe(x)}")
-        if _atom(becomes, x) in self._state:
-            return _refuse(f"{self._describe(x)} is already {becomes}")
-        self._change(delete=[_atom(was, x)], add=[_atom(becomes, x)])
-        return _OK
+            return refuse(f"I am not near {self._describe(x)}")
+        if atom(becomes, x) in self._state:
+            return refuse(f"{self._describe(x)} is already {becomes}")
+        self._change(delete=[atom(was, x)], add=[atom(becomes, x)])
+        return OK
 
     def _say(self, call: TaskCall) -> Outcome:
         self.said.append(call.args[0].value)
-        return _OK
+        return OK
 
     def _drive(self, call: TaskCall) -> Outcome:
         direction, amount = call.args[0].value, call.args[1].value
         if direction not in DRIVES:
-            return _refuse("I can only drive forward or backward")
+            return refuse("I can only drive forward or backward")
         try:
             distance = float(amount)
         except ValueError:
-            return _refuse(f"'{amount}' is not a distance")
+            return refuse(f"'{amount}' is not a distance")
         if not math.isfinite(distance):
-            return _refuse(f"'{amount}' is not a distance")
+            return refuse(f"'{amount}' is not a distance")
         step = DRIVES[direction] * distance
         rad = math.radians(self._pose.heading)
         self._pose = Pose(
@@ -346,38 +325,30 @@ class OfficeSimulator:
             y=round(self._pose.y + step * math.sin(rad), 9),
             heading=self._pose.heading,
         )
-        return _OK
+        return OK
 
     def _turn(self, call: TaskCall) -> Outcome:
         direction = call.args[0].value
         if direction not in TURNS:
-            return _refuse("I can only turn left, right or around")
+            return refuse("I can only turn left, right or around")
         heading = (self._pose.heading + TURNS[direction]) % 360.0
         self._pose = Pose(self._pose.x, self._pose.y, heading)
-        return _OK
+        return OK
 
 
-@dataclass(frozen=True, slots=True)
-class Primitive:
-    """A primitive task: the argument forms it accepts and the function that runs it."""
-
-    forms: tuple[_Form, ...]
-    run: Callable[[OfficeSimulator, TaskCall], Outcome]
-
-
-PRIMITIVES: Mapping[str, Primitive] = {
-    "pick-up": Primitive((_THING,), OfficeSimulator._pick_up),
+PRIMITIVES: Mapping[str, Primitive[OfficeSimulator]] = {
+    "pick-up": Primitive((THING,), OfficeSimulator._pick_up),
     "put-down": Primitive(
-        (_THING, (*_THING, ("in", "entity")), (*_THING, ("on", "entity"))),
+        (THING, (*THING, ("in", "entity")), (*THING, ("on", "entity"))),
         OfficeSimulator._put_down,
     ),
-    "approach": Primitive((_THING,), OfficeSimulator._approach),
-    "go-to": Primitive((_THING,), OfficeSimulator._go_to),
-    "find": Primitive((_THING,), OfficeSimulator._find),
-    "give": Primitive(((*_THING, ("to", "entity")),), OfficeSimulator._give),
+    "approach": Primitive((THING,), OfficeSimulator._approach),
+    "go-to": Primitive((THING,), OfficeSimulator._go_to),
+    "find": Primitive((THING,), OfficeSimulator._find),
+    "give": Primitive(((*THING, ("to", "entity")),), OfficeSimulator._give),
     "say": Primitive(((("", "text"),),), OfficeSimulator._say),
-    "open": Primitive((_THING,), OfficeSimulator._open),
-    "close": Primitive((_THING,), OfficeSimulator._close),
+    "open": Primitive((THING,), OfficeSimulator._open),
+    "close": Primitive((THING,), OfficeSimulator._close),
     "drive": Primitive(((("", "concept"), ("", "number")),), OfficeSimulator._drive),
     "turn": Primitive(((("", "concept"),),), OfficeSimulator._turn),
 }

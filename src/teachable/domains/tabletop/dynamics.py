@@ -16,30 +16,17 @@ red block"); `execute` never raises."""
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Mapping
-from dataclasses import dataclass
+from collections.abc import Iterable, Mapping
 
-from teachable.world.atoms import WILDCARD, Atom, State
+from teachable.world.atoms import WILDCARD, Atom, State, atom
 from teachable.world.calls import TaskCall
+from teachable.world.dynamics import OK, THING, Primitive, dispatch, refuse
 from teachable.world.entities import SELF, World
 from teachable.world.simulator import Outcome, Pose
 
 DERIVED = frozenset({"visible", "clear", "arm-free"})
 
 _SEEN_FACTS = frozenset({"on", "in", "open", "closed"})
-_Form = tuple[tuple[str, str], ...]  # the (role, kind) of each argument, as TaskCall.signature
-_THING: _Form = (("", "entity"),)
-
-
-def _atom(pred: str, *args: str) -> Atom:
-    return Atom(pred, args)
-
-
-def _refuse(reason: str) -> Outcome:
-    return Outcome(ok=False, reason=reason)
-
-
-_OK = Outcome(ok=True)
 
 
 class TabletopSimulator:
@@ -73,13 +60,7 @@ class TabletopSimulator:
         return self._static | frozenset(beliefs) | self._derived(seen)
 
     def execute(self, call: TaskCall) -> Outcome:
-        primitive = PRIMITIVES.get(call.name)
-        if primitive is None or call.signature[1] not in primitive.forms:
-            return _refuse(f"I don't know how to do {call}")
-        unknown = [e for e in call.entities() if e not in self.world.entities]
-        if unknown:
-            return _refuse(f"I don't know what '{unknown[0]}' is")
-        return primitive.run(self, call)
+        return dispatch(self, PRIMITIVES, self.world, call)
 
     def copy(self) -> TabletopSimulator:
         """A simulator in the same state, to try calls on without changing this one."""
@@ -116,7 +97,7 @@ class TabletopSimulator:
         )
 
     def is_closed(self, x: str) -> bool:
-        return _atom("closed", x) in self._state
+        return atom("closed", x) in self._state
 
     def hidden(self, x: str) -> bool:
         """Whether x is (directly or not) inside a closed container."""
@@ -124,7 +105,7 @@ class TabletopSimulator:
         current = self.support(x)
         below = x
         while current is not None and current not in seen:
-            if _atom("in", below, current) in self._state and self.is_closed(current):
+            if atom("in", below, current) in self._state and self.is_closed(current):
                 return True
             seen.add(current)
             below, current = current, self.support(current)
@@ -149,17 +130,17 @@ class TabletopSimulator:
     def _derived(self, among: Iterable[str]) -> frozenset[Atom]:
         """visible, clear and arm-free, for the entities in `among`."""
         seen = self.visible()
-        out = {_atom("visible", x) for x in among if x in seen}
-        out |= {_atom("clear", x) for x in among if self.clear(x)}
+        out = {atom("visible", x) for x in among if x in seen}
+        out |= {atom("clear", x) for x in among if self.clear(x)}
         if self.grabbed() is None:
-            out.add(_atom("arm-free", SELF))
+            out.add(atom("arm-free", SELF))
         return frozenset(out)
 
     def _describe(self, x: str) -> str:
         return self.world.entities[x].describe()
 
     def _has(self, x: str, prop: str) -> bool:
-        return _atom(prop, x) in self._static
+        return atom(prop, x) in self._static
 
     def _change(self, *, delete: Iterable[Atom] = (), add: Iterable[Atom] = ()) -> None:
         """state = (state - delete) | add; a delete may use the wildcard (on(x, _))."""
@@ -173,60 +154,60 @@ class TabletopSimulator:
         o = call.args[0].value
         held = self.grabbed()
         if held == o:
-            return _refuse(f"I am already holding {self._describe(o)}")
+            return refuse(f"I am already holding {self._describe(o)}")
         if not self._has(o, "grabbable"):
-            return _refuse(f"{self._describe(o)} can't be picked up")
+            return refuse(f"{self._describe(o)} can't be picked up")
         if self.hidden(o):
-            return _refuse(f"I don't see {self._describe(o)}")
+            return refuse(f"I don't see {self._describe(o)}")
         above = self.on_top_of(o)
         if above is not None:
-            return _refuse(f"{self._describe(above)} is on {self._describe(o)}")
+            return refuse(f"{self._describe(above)} is on {self._describe(o)}")
         if held is not None:
-            return _refuse(f"I am holding {self._describe(held)}")
+            return refuse(f"I am holding {self._describe(held)}")
         self._change(
-            delete=[_atom("on", o, WILDCARD), _atom("in", o, WILDCARD)],
-            add=[_atom("grabbed", o)],
+            delete=[atom("on", o, WILDCARD), atom("in", o, WILDCARD)],
+            add=[atom("grabbed", o)],
         )
-        return _OK
+        return OK
 
     def _put_down(self, call: TaskCall) -> Outcome:
         o = call.args[0].value
         if self.grabbed() != o:
-            return _refuse(f"I am not holding {self._describe(o)}")
+            return refuse(f"I am not holding {self._describe(o)}")
         if len(call.args) == 1:
             table = self.table()
             if table is None:
-                return _refuse("there is no table to put it on")
+                return refuse("there is no table to put it on")
             return self._leave(o, "on", table)
         relation, d = call.args[1].role, call.args[1].value
         if d == o:
-            return _refuse(f"I can't put {self._describe(o)} {relation} itself")
+            return refuse(f"I can't put {self._describe(o)} {relation} itself")
         if relation == "on":
             return self._put_on(o, d)
         return self._put_in(o, d)
 
     def _put_on(self, o: str, d: str) -> Outcome:
         if not self._has(d, "surface"):
-            return _refuse(f"{self._describe(d)} is not a surface")
+            return refuse(f"{self._describe(d)} is not a surface")
         if self.hidden(d):
-            return _refuse(f"I don't see {self._describe(d)}")
+            return refuse(f"I don't see {self._describe(d)}")
         above = self.on_top_of(d)
         if above is not None and not self.clear(d):
-            return _refuse(f"{self._describe(above)} is on {self._describe(d)}")
+            return refuse(f"{self._describe(above)} is on {self._describe(d)}")
         return self._leave(o, "on", d)
 
     def _put_in(self, o: str, d: str) -> Outcome:
         if not self._has(d, "receptacle"):
-            return _refuse(f"{self._describe(d)} is not a container")
+            return refuse(f"{self._describe(d)} is not a container")
         if self.hidden(d):
-            return _refuse(f"I don't see {self._describe(d)}")
+            return refuse(f"I don't see {self._describe(d)}")
         if self.is_closed(d):
-            return _refuse(f"{self._describe(d)} is closed")
+            return refuse(f"{self._describe(d)} is closed")
         return self._leave(o, "in", d)
 
     def _leave(self, o: str, relation: str, d: str) -> Outcome:
-        self._change(delete=[_atom("grabbed", o)], add=[_atom(relation, o, d)])
-        return _OK
+        self._change(delete=[atom("grabbed", o)], add=[atom(relation, o, d)])
+        return OK
 
     def _open(self, call: TaskCall) -> Outcome:
         return self._open_or_close(call.args[0].value, "open")
@@ -238,43 +219,35 @@ class TabletopSimulator:
         verb = "opened" if becomes == "open" else "closed"
         was = "closed" if becomes == "open" else "open"
         if not self._has(x, "openable"):
-            return _refuse(f"{self._describe(x)} can't be {verb}")
-        if _atom(becomes, x) in self._state:
-            return _refuse(f"{self._describe(x)} is already {becomes}")
+            return refuse(f"{self._describe(x)} can't be {verb}")
+        if atom(becomes, x) in self._state:
+            return refuse(f"{self._describe(x)} is already {becomes}")
         held = self.grabbed()
         if held is not None:
-            return _refuse(f"I am holding {self._describe(held)}")
-        self._change(delete=[_atom(was, x)], add=[_atom(becomes, x)])
-        return _OK
+            return refuse(f"I am holding {self._describe(held)}")
+        self._change(delete=[atom(was, x)], add=[atom(becomes, x)])
+        return OK
 
     def _point(self, call: TaskCall) -> Outcome:
         x = call.args[0].value
         kind = self.world.entities[x].kind
         if kind == "robot":
-            return _refuse("I can't point to myself")
+            return refuse("I can't point to myself")
         if kind != "object":
-            return _refuse(f"I can only point to things; {self._describe(x)} is all around me")
+            return refuse(f"I can only point to things; {self._describe(x)} is all around me")
         if self.hidden(x):
-            return _refuse(f"I don't see {self._describe(x)}")
+            return refuse(f"I don't see {self._describe(x)}")
         self.pointed.append(x)
-        return _OK
+        return OK
 
 
-@dataclass(frozen=True, slots=True)
-class Primitive:
-    """A primitive task: the argument forms it accepts and the function that runs it."""
-
-    forms: tuple[_Form, ...]
-    run: Callable[[TabletopSimulator, TaskCall], Outcome]
-
-
-PRIMITIVES: Mapping[str, Primitive] = {
-    "pick-up": Primitive((_THING,), TabletopSimulator._pick_up),
+PRIMITIVES: Mapping[str, Primitive[TabletopSimulator]] = {
+    "pick-up": Primitive((THING,), TabletopSimulator._pick_up),
     "put-down": Primitive(
-        (_THING, (*_THING, ("on", "entity")), (*_THING, ("in", "entity"))),
+        (THING, (*THING, ("on", "entity")), (*THING, ("in", "entity"))),
         TabletopSimulator._put_down,
     ),
-    "open": Primitive((_THING,), TabletopSimulator._open),
-    "close": Primitive((_THING,), TabletopSimulator._close),
-    "point": Primitive((_THING,), TabletopSimulator._point),
+    "open": Primitive((THING,), TabletopSimulator._open),
+    "close": Primitive((THING,), TabletopSimulator._close),
+    "point": Primitive((THING,), TabletopSimulator._point),
 }
