@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import json
+import re
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -14,7 +15,7 @@ from teachable.errors import ScriptFileError, TeachableError
 from teachable.events import Event
 from teachable.memory.store import Memory, default_memory_path, task_key
 from teachable.reasoning.search import DEFAULT_DEPTH
-from teachable.world.atoms import format_state
+from teachable.world.atoms import format_state, parse_literal
 from teachable.world.worldfile import DEFAULT_WORLD
 
 
@@ -77,6 +78,27 @@ def parser() -> argparse.ArgumentParser:
     _agent_options(web)
     web.add_argument("--host", default="127.0.0.1")
     web.add_argument("--port", type=int, default=8000)
+    pddl = sub.add_parser(
+        "export-pddl", help="write the agent's search problem as PDDL domain and problem files"
+    )
+    _agent_options(pddl)
+    pddl.add_argument("--goal", required=True, help='literals, e.g. "in(soda, garbage)"')
+    pddl.add_argument(
+        "--profile",
+        choices=("adl", "strips"),
+        default="adl",
+        help="adl (Fast Downward; the default) or strips (pyperplan)",
+    )
+    pddl.add_argument("outdir", help="the folder for domain.pddl and problem.pddl")
+    gen = sub.add_parser("generate-world", help="write a generated office world file")
+    gen.add_argument("--rooms", type=int, default=None)
+    gen.add_argument("--objects", type=int, default=None)
+    gen.add_argument("--people", type=int, default=None)
+    gen.add_argument(
+        "--entities", type=int, default=None, help="a total, split into rooms, objects, people"
+    )
+    gen.add_argument("--seed", type=int, default=0)
+    gen.add_argument("out", help="the world file to write, e.g. big.toml")
     return top
 
 
@@ -191,7 +213,66 @@ def cmd_web(args: argparse.Namespace) -> int:
     return serve(_make_agent(args), args.host, args.port)
 
 
-COMMANDS = {"chat": cmd_chat, "run": cmd_run, "tasks": cmd_tasks, "show": cmd_show, "web": cmd_web}
+_LITERAL = re.compile(r"(?:not\s+)?[A-Za-z][\w-]*\s*\([^()]*\)")
+
+
+def cmd_export_pddl(args: argparse.Namespace) -> int:
+    from teachable.pddl import export
+
+    text = args.goal.strip()
+    found = _LITERAL.findall(text)
+    rest = _LITERAL.sub(" ", text).replace(",", " ").replace(";", " ").split()
+    if not found or any(w.lower() != "and" for w in rest):
+        print(
+            f"teachable: the goal {text!r} is not a list of literals such as "
+            '"in(soda, garbage), not closed(fridge)"',
+            file=sys.stderr,
+        )
+        return 2
+    goal = tuple(parse_literal(lit) for lit in found)
+    agent = _make_agent(args)
+    ex = export(agent.beliefs, goal, agent.library().models, args.profile)
+    out = Path(args.outdir)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "domain.pddl").write_text(ex.domain, encoding="utf-8")
+    (out / "problem.pddl").write_text(ex.problem, encoding="utf-8")
+    print(f"wrote {out / 'domain.pddl'} and {out / 'problem.pddl'} ({len(ex.actions)} actions)")
+    for why in ex.left_out:
+        print(f"left out: {why}")
+    return 0
+
+
+def cmd_generate_world(args: argparse.Namespace) -> int:
+    from teachable.worldgen import split_entities, write_world
+
+    try:
+        if args.entities is not None:
+            rooms, objects, people = split_entities(args.entities)
+        else:
+            rooms, objects, people = 5, 15, 2
+        rooms = args.rooms if args.rooms is not None else rooms
+        objects = args.objects if args.objects is not None else objects
+        people = args.people if args.people is not None else people
+        path = write_world(args.out, rooms, objects, people, args.seed)
+    except ValueError as e:
+        print(f"teachable: {e}", file=sys.stderr)
+        return 2
+    except OSError as e:
+        print(f"teachable: cannot write {args.out}: {e}", file=sys.stderr)
+        return 2
+    print(f"wrote {path}: {rooms} rooms, {objects} objects, {people} people (seed {args.seed})")
+    return 0
+
+
+COMMANDS = {
+    "chat": cmd_chat,
+    "run": cmd_run,
+    "tasks": cmd_tasks,
+    "show": cmd_show,
+    "web": cmd_web,
+    "export-pddl": cmd_export_pddl,
+    "generate-world": cmd_generate_world,
+}
 
 
 def main(argv: Sequence[str] | None = None) -> int:

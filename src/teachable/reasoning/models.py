@@ -116,13 +116,18 @@ def remove_matching(state: State, delete: frozenset[Atom]) -> State:
     patterns = [d for d in delete if WILDCARD in d.args]
     if not patterns:
         return state - exact
-    return frozenset(a for a in state if a not in exact and not any(p.matches(a) for p in patterns))
+    # Only atoms of a pattern's predicate can match it: test those alone, since beliefs hold
+    # thousands of static atoms that no delete ever touches.
+    preds = {p.pred for p in patterns}
+    doomed = {a for a in state if a.pred in preds and any(p.matches(a) for p in patterns)}
+    return state - exact - doomed
 
 
 def ground(model: ActionModel, binding: Mapping[str, str], state: State | StateIndex) -> Step:
     """The step for one full binding; conditional effects are expanded over the state."""
-    index = state if isinstance(state, StateIndex) else StateIndex(state)
     conditional = []
+    if model.conditional:  # the index costs a pass over the state: build it only if needed
+        index = state if isinstance(state, StateIndex) else StateIndex(state)
     for eff in model.conditional:
         for b in match([lit.substitute(binding) for lit in eff.when], index):
             full = {**binding, **b}

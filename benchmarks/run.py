@@ -1,0 +1,604 @@
+"""teachable's benchmarks: instructions needed, response time as the world grows, search
+against pyperplan and Fast Downward, and a memory of 1,000 learned tasks.
+
+    python benchmarks/run.py [--quick] [--out results.json] [--only search,...]
+
+prints Markdown tables and writes the figures as JSON (docs/benchmarks.md explains each
+part and holds the latest table). `--quick` uses small sizes and fewer runs, to finish in
+under a minute; it is what CI runs."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import multiprocessing as mp
+import os
+import platform
+import resource
+import statistics
+import sys
+import tempfile
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, replace
+from pathlib import Path
+from typing import Any
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+import dialogs
+import gripper
+import planners
+
+from teachable.agent import Agent
+from teachable.language.frames import CommandFrame
+from teachable.language.parser import parse
+from teachable.memory.store import Lesson, Memory, task_key
+from teachable.pddl import Export, ExportedAction, TooLarge, export, read_plan, replay
+from teachable.reasoning.models import ActionModel
+from teachable.world.atoms import Literal, State, parse_literal
+from teachable.world.entities import World
+from teachable.world.worldfile import find_world, load_world, parse_world
+from teachable.worldgen import generate_world, split_entities
+
+JSON = dict[str, Any]
+
+# -- settings -------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Settings:
+    response_sizes: tuple[int, ...] = (10, 100, 1000, 10_000)
+    response_runs: dict[int, int] | None = None  # runs per size (default 3; 1 for 10,000)
+    search_sizes: tuple[int, ...] = (10, 100, 1000)
+    gripper_balls: tuple[int, ...] = (10, 20, 40)
+    search_runs: int = 5
+    timeout: float = 300.0  # seconds one planner run may take
+    budget: float = 60.0  # seconds of runs per planner and problem before it stops repeating
+    memory_tasks: int = 1000
+    memory_runs: int = 5
+    seed: int = 1
+
+    def runs_for(self, size: int) -> int:
+        if self.response_runs and size in self.response_runs:
+            return self.response_runs[size]
+        return 1 if size >= 10_000 else 3
+
+
+FULL = Settings()
+QUICK = Settings(
+    response_sizes=(10, 100),
+    response_runs={10: 1, 100: 1},
+    search_sizes=(10, 100),
+    gripper_balls=(10,),
+    search_runs=1,
+    timeout=20.0,
+    budget=20.0,
+    memory_tasks=50,
+    memory_runs=2,
+)
+
+
+def generated(size: int, seed: int) -> World:
+    rooms, objects, people = split_entities(size)
+    return parse_world(generate_world(rooms, objects, people, seed), f"generated-{size}.toml")
+
+
+def office() -> World:
+    return load_world(find_world("office"))
+
+
+def _median(xs: Sequence[float]) -> float | None:
+    return statistics.median(xs) if xs else None
+
+
+def _p95(xs: Sequence[float]) -> float | None:
+    if not xs:
+        return None
+    ordered = sorted(xs)
+    return ordered[min(len(ordered) - 1, round(0.95 * (len(ordered) - 1)))]
+
+
+# -- 1. instruction efficiency --------------------------------------------------------------
+
+
+def bench_dialogs(world: World | None = None) -> list[JSON]:
+    """Utterances to teach each dialog of the suite and to repeat it (goal: 0)."""
+    world = world or office()
+    rows = []
+    for d in dialogs.DIALOGS:
+        if not d.fits(world):
+            continue
+        played = dialogs.play(d, world)
+        rows.append(
+            {
+                "dialog": d.name,
+                "teach_utterances": len(d.teach),
+                "paper_utterances": d.paper,
+                "figure": d.figure,
+                "taught": played.taught,
+                "repeat_same_utterances": played.same_questions,
+                "repeat_same_done": played.same_done,
+                "repeat_new_utterances": played.new_questions,
+                "repeat_new_done": played.new_done if d.new is not None else None,
+            }
+        )
+    return rows
+
+
+# -- 2. response time -----------------------------------------------------------------------
+
+
+def _response_in(world: World, runs: int) -> JSON:
+    times: list[float] = []
+    per_dialog: dict[str, list[float]] = {}
+    for _ in range(runs):
+        for d in dialogs.DIALOGS:
+            if d.fits(world):
+                played = dialogs.play(d, world)
+                times += played.times
+                per_dialog.setdefault(d.name, []).extend(played.times)
+    peak_kib = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    return {
+        "tells": len(times),
+        "median_s": _median(times),
+        "p95_s": _p95(times),
+        "max_s": max(times) if times else None,
+        "peak_rss_mib": round(peak_kib / 1024, 1),
+        "dialog_medians_s": {k: _median(v) for k, v in per_dialog.items()},
+    }
+
+
+def _child(target: Callable[..., JSON], args: tuple[Any, ...], out: Any) -> None:
+    out.put(target(*args))
+
+
+def _in_child(target: Callable[..., JSON], *args: Any) -> JSON:
+    """Run in a fresh forked process, so that its peak memory is its own."""
+    ctx = mp.get_context("fork")
+    queue = ctx.Queue()
+    proc = ctx.Process(target=_child, args=(target, args, queue))
+    proc.start()
+    result: JSON = queue.get()
+    proc.join()
+    return result
+
+
+def bench_response(settings: Settings) -> list[JSON]:
+    """Median and 95th percentile of Agent.tell over every dialog that fits the world."""
+    baseline = round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, 1)
+    worlds: list[tuple[str, int, Callable[[], World]]] = [("office", 0, office)]
+    for size in settings.response_sizes:
+        worlds.append((f"generated-{size}", size, lambda s=size: generated(s, settings.seed)))
+    rows = []
+    for name, size, make in worlds:
+        world = make()
+        runs = settings.runs_for(size) if size else settings.runs_for(20)
+        start = time.perf_counter()
+        row = _in_child(_response_in, world, runs)
+        rows.append(
+            {
+                "world": name,
+                "entities": len(world.entities) - 1,
+                "runs": runs,
+                **row,
+                "baseline_rss_mib": baseline,
+                "wall_s": round(time.perf_counter() - start, 1),
+            }
+        )
+        print(f"  response: {name} done in {rows[-1]['wall_s']} s", file=sys.stderr)
+    return rows
+
+
+# -- 3. search ------------------------------------------------------------------------------
+
+OFFICE_GOALS: tuple[tuple[str, tuple[str, ...]], ...] = (
+    ("discard", ("in(soda, garbage)",)),
+    ("deliver", ("holding(david, package)",)),
+    ("fetch", ("holding(bethany, milk)",)),
+    ("tidy", ("in(soda, garbage)", "in(mug, garbage)", "holding(david, package)")),
+    (
+        "errands",
+        (
+            "in(soda, garbage)",
+            "in(mug, garbage)",
+            "holding(david, package)",
+            "holding(bethany, milk)",
+        ),
+    ),
+)
+OFFICE_DEPTH = 16
+
+
+@dataclass(frozen=True)
+class Problem:
+    name: str
+    family: str  # "office" | "gripper"
+    entities: int
+    state: State
+    goal: tuple[Literal, ...]
+    models: tuple[ActionModel, ...]
+    strips: Export | None  # for pyperplan; None when the compilation is too large
+    adl: Export  # for Fast Downward
+    strategy: str
+    max_depth: int
+
+
+STRIPS_LIMIT = 400_000  # literals: past this pyperplan is not given the problem
+
+
+def _strips(
+    state: State, goal: tuple[Literal, ...], models: Sequence[ActionModel]
+) -> Export | None:
+    try:
+        return export(state, goal, models, "strips", limit=STRIPS_LIMIT)
+    except TooLarge:
+        return None
+
+
+def office_problems(sizes: Sequence[int], seed: int) -> list[Problem]:
+    out = []
+    for size in sizes:
+        world = generated(size, seed)
+        agent = Agent(world=world)
+        beliefs = agent.beliefs
+        models = agent.library().models
+        for name, texts in OFFICE_GOALS:
+            ids = {x for t in texts for x in parse_literal(t).atom.args}
+            if not ids <= set(world.entities):
+                continue
+            goal = tuple(parse_literal(t) for t in texts)
+            out.append(
+                Problem(
+                    f"office-{size}/{name}",
+                    "office",
+                    size,
+                    beliefs,
+                    goal,
+                    models,
+                    _strips(beliefs, goal, models),
+                    export(beliefs, goal, models, "adl"),
+                    "astar",
+                    OFFICE_DEPTH,
+                )
+            )
+    return out
+
+
+def gripper_problems(ns: Sequence[int]) -> list[Problem]:
+    out = []
+    for n in ns:
+        state, goal = gripper.state(n), gripper.goal(n)
+        actions = {
+            m.name: ExportedAction(m.name, m, tuple(p.var for p in m.params))
+            for m in gripper.MODELS
+        }
+        classic = Export(gripper.DOMAIN, gripper.problem(n), "strips", actions, (), {})
+        out.append(
+            Problem(
+                f"gripper-{n}",
+                "gripper",
+                2 * n + 4,
+                state,
+                goal,
+                gripper.MODELS,
+                classic,
+                replace(classic, profile="adl"),
+                "greedy",
+                10_000,
+            )
+        )
+    return out
+
+
+def _again(done: Sequence[planners.Run], budget: float) -> bool:
+    return all(r.plan is not None for r in done) and sum(r.seconds for r in done) < budget
+
+
+def _valid(p: Problem, ex: Export, lines: list[str] | None) -> bool | None:
+    """Whether an external plan is valid for teachable: replayed with teachable's models
+    from the same state, the goal holds."""
+    if lines is None:
+        return None
+    try:
+        return replay(p.state, p.goal, read_plan(ex, lines)) is not None
+    except ValueError:
+        return False
+
+
+def bench_search(settings: Settings, problems: Sequence[Problem] | None = None) -> list[JSON]:
+    """Each problem solved by the three planners in turn, several rounds: medians."""
+    if problems is None:
+        problems = [
+            *office_problems(settings.search_sizes, settings.seed),
+            *gripper_problems(settings.gripper_balls),
+        ]
+    rows = []
+    for p in problems:
+        runs: dict[str, list[planners.Run]] = {"teachable": [], "pyperplan": [], "fd": []}
+        for _ in range(settings.search_runs):
+            # alternating, so that a slow phase of the machine hits all three alike; a
+            # planner that found no plan (in time) is not run again on the problem, nor one
+            # that has already spent its time budget on it (its median is then of fewer runs)
+            runs["teachable"].append(
+                planners.teachable(p.state, p.goal, p.models, p.max_depth, p.strategy)
+            )
+            if p.strips is None:
+                note = f"the STRIPS compilation exceeds {STRIPS_LIMIT} literals"
+                runs["pyperplan"] = [planners.Run(0.0, None, note)]
+            elif _again(runs["pyperplan"], settings.budget):
+                runs["pyperplan"].append(
+                    planners.pyperplan(
+                        p.strips.domain, p.strips.problem, p.strategy, settings.timeout
+                    )
+                )
+            if _again(runs["fd"], settings.budget):
+                runs["fd"].append(
+                    planners.fast_downward(
+                        p.adl.domain, p.adl.problem, p.strategy, settings.timeout
+                    )
+                )
+        row: JSON = {"problem": p.name, "family": p.family, "entities": p.entities}
+        row["runs"] = {k: len([r for r in v if r.plan is not None]) for k, v in runs.items()}
+        row["algorithm"] = "A* + FF" if p.strategy == "astar" else "lazy greedy + FF"
+        for key, label in (
+            ("teachable", "teachable"),
+            ("pyperplan", "pyperplan"),
+            ("fd", "fast_downward"),
+        ):
+            solved = [r for r in runs[key] if r.plan is not None]
+            row[f"{label}_s"] = _median([r.seconds for r in solved]) if solved else None
+            row[f"{label}_plan_length"] = (
+                len(solved[0].plan) if solved and solved[0].plan is not None else None
+            )
+            if not solved:
+                row[f"{label}_note"] = runs[key][-1].note
+        strips_plan = runs["pyperplan"][-1].plan
+        row["pyperplan_plan_valid"] = _valid(p, p.strips, strips_plan) if p.strips else None
+        row["fast_downward_plan_valid"] = _valid(p, p.adl, runs["fd"][-1].plan)
+        if p.strips is not None and p.strips.left_out:
+            row["pyperplan_left_out"] = list(p.strips.left_out)
+        t = row["teachable_s"]
+        for label in ("pyperplan", "fast_downward"):
+            other = row[f"{label}_s"]
+            row[f"ratio_{label}"] = round(t / other, 3) if t is not None and other else None
+        rows.append(row)
+        print(f"  search: {p.name} done", file=sys.stderr)
+    return rows
+
+
+# -- 4. memory scale ------------------------------------------------------------------------
+
+
+def _memory_with(path: Path, tasks: int, world: World) -> None:
+    """A memory file holding `tasks` learned tasks: discard, taught once, and renamed
+    copies of it (each with its own rules and episode), as many tasks as a long-used robot
+    might know."""
+    memory = Memory(path)
+    agent = Agent(world=world, memory=memory)
+    for line in dialogs.DISCARD:
+        agent.tell(line)
+    (tcn,) = memory.tcns("office")
+    policy, proposals = memory.policy("office"), memory.proposals("office")
+    episode = memory.episodes("office", task_key(tcn))[0]
+    for i in range(1, tasks):
+        copy = replace(tcn, name=f"chore-{i}")
+        key = task_key(copy)
+        memory.learn(
+            Lesson(
+                copy,
+                tuple(replace(r, task=key) for r in policy if r.task == task_key(tcn)),
+                tuple(replace(r, task=key) for r in proposals if r.task == task_key(tcn)),
+                replace(episode, task=key),
+            )
+        )
+    memory.close()
+
+
+def _measure_memory(path: Path, world: World, runs: int) -> JSON:
+    startup, retrieval, decision = [], [], []
+    frame = parse("Discard the mug.")
+    assert isinstance(frame, CommandFrame)
+    for _ in range(runs):
+        start = time.perf_counter()
+        agent = Agent(world=world, memory=str(path))
+        startup.append(time.perf_counter() - start)
+        start = time.perf_counter()
+        command = agent.interpreter.command(frame, agent.beliefs, {})
+        found = agent.tcns.get(command.call.signature) if hasattr(command, "call") else None
+        retrieval.append(time.perf_counter() - start)
+        if found is not None:
+            start = time.perf_counter()
+            events = agent.tell("Discard the mug.")
+            took = time.perf_counter() - start
+            acts = sum(1 for e in events if e.type == "action")
+            decision.append(took / max(1, acts))
+        agent.memory.close()
+    return {
+        "startup_s": _median(startup),
+        "retrieval_s": _median(retrieval),
+        "decision_s": _median(decision),
+        "tasks": len(Memory(str(path)).tcns("office")),
+    }
+
+
+def bench_memory(settings: Settings) -> list[JSON]:
+    world = office()
+    with tempfile.TemporaryDirectory() as tmp:
+        big, one, empty = (
+            Path(tmp, "big.sqlite"),
+            Path(tmp, "one.sqlite"),
+            Path(tmp, "empty.sqlite"),
+        )
+        start = time.perf_counter()
+        _memory_with(big, settings.memory_tasks, world)
+        built = time.perf_counter() - start
+        _memory_with(one, 1, world)
+        Memory(empty).close()
+        m_big = _measure_memory(big, world, settings.memory_runs)
+        m_one = _measure_memory(one, world, settings.memory_runs)
+        m_empty = _measure_memory(empty, world, settings.memory_runs)
+    rows = []
+    for what, base, label in (
+        ("startup_s", m_empty, "empty memory"),
+        ("retrieval_s", m_empty, "empty memory"),
+        ("decision_s", m_one, "memory holding only discard"),
+    ):
+        value, reference = m_big[what], base[what]
+        rows.append(
+            {
+                "measure": what.removesuffix("_s"),
+                "tasks": m_big["tasks"],
+                "seconds": value,
+                "baseline": label,
+                "baseline_seconds": reference,
+                "ratio": round(value / reference, 2) if value and reference else None,
+            }
+        )
+    rows.append({"measure": "build", "tasks": m_big["tasks"], "seconds": built})
+    return rows
+
+
+# -- output ---------------------------------------------------------------------------------
+
+
+def machine() -> JSON:
+    cpu = platform.processor() or "unknown"
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return {
+        "nproc": os.cpu_count(),
+        "cpu": cpu,
+        "python": platform.python_version(),
+        "platform": platform.platform(),
+    }
+
+
+def _s(x: float | None) -> str:
+    if x is None:
+        return "–"
+    return f"{x * 1000:.1f} ms" if x < 1 else f"{x:.2f} s"
+
+
+def _n(x: object) -> str:
+    return "–" if x is None else str(x)
+
+
+def _repeat(utterances: int | None, done: bool | None) -> str:
+    if done is None:
+        return "–"
+    return f"{_n(utterances)}{'' if done else ' (not done)'}"
+
+
+def markdown(results: JSON) -> str:
+    m = results["machine"]
+    out = [
+        f"Measured on {m['nproc']} cores, {m['cpu']}, Python {m['python']} "
+        f"({'quick' if results['quick'] else 'full'} run).",
+        "",
+    ]
+    if results.get("dialogs"):
+        out += [
+            "### Instruction efficiency (office world)",
+            "",
+            "| dialog | utterances to teach | paper | to repeat, same arguments "
+            "| to repeat, new arguments |",
+            "|---|---|---|---|---|",
+        ]
+        for r in results["dialogs"]:
+            same = _repeat(r["repeat_same_utterances"], r["repeat_same_done"])
+            new = _repeat(r["repeat_new_utterances"], r["repeat_new_done"])
+            paper = f"{r['paper_utterances']} ({r['figure']})" if r["paper_utterances"] else "–"
+            out.append(f"| {r['dialog']} | {r['teach_utterances']} | {paper} | {same} | {new} |")
+        out.append("")
+    if results.get("response"):
+        out += [
+            "### Response time of Agent.tell (learning included), every dialog that fits",
+            "",
+            "| world | entities | tells | median | 95th percentile | max | peak RSS |",
+            "|---|---|---|---|---|---|---|",
+        ]
+        for r in results["response"]:
+            out.append(
+                f"| {r['world']} | {r['entities']} | {r['tells']} | {_s(r['median_s'])} | "
+                f"{_s(r['p95_s'])} | {_s(r['max_s'])} | {r['peak_rss_mib']} MiB |"
+            )
+        out.append("")
+    if results.get("search"):
+        out += [
+            "### Search: median time (plan length)",
+            "",
+            "| problem | algorithm | teachable | pyperplan | Fast Downward | teachable/pyperplan "
+            "| teachable/FD |",
+            "|---|---|---|---|---|---|---|",
+        ]
+        for r in results["search"]:
+            cells = []
+            for label in ("teachable", "pyperplan", "fast_downward"):
+                cells.append(f"{_s(r[label + '_s'])} ({_n(r[label + '_plan_length'])})")
+            out.append(
+                f"| {r['problem']} | {r['algorithm']} | {' | '.join(cells)} | "
+                f"{_n(r['ratio_pyperplan'])} | {_n(r['ratio_fast_downward'])} |"
+            )
+        out.append("")
+    if results.get("memory_scale"):
+        out += [
+            "### Memory scale",
+            "",
+            "| measure | tasks | time | baseline | baseline time | ratio |",
+            "|---|---|---|---|---|---|",
+        ]
+        for r in results["memory_scale"]:
+            out.append(
+                f"| {r['measure']} | {r['tasks']} | {_s(r['seconds'])} | {r.get('baseline', '–')} "
+                f"| {_s(r.get('baseline_seconds'))} | {_n(r.get('ratio'))} |"
+            )
+        out.append("")
+    return "\n".join(out)
+
+
+PARTS = ("dialogs", "response", "search", "memory_scale")
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--quick", action="store_true", help="small sizes and fewer runs (CI)")
+    ap.add_argument("--out", default=None, help="write the results as JSON to this file")
+    ap.add_argument("--only", default=",".join(PARTS), help=f"parts to run, of {','.join(PARTS)}")
+    args = ap.parse_args(argv)
+    settings = QUICK if args.quick else FULL
+    wanted = [p.strip() for p in args.only.split(",") if p.strip()]
+    unknown = [p for p in wanted if p not in PARTS]
+    if unknown:
+        ap.error(f"unknown part {unknown[0]!r}; the parts are {', '.join(PARTS)}")
+    results: JSON = {"machine": machine(), "quick": args.quick}
+    started = time.perf_counter()
+    for part in PARTS:
+        if part not in wanted:
+            results[part] = []
+            continue
+        print(f"{part} ...", file=sys.stderr)
+        if part == "dialogs":
+            results[part] = bench_dialogs()
+        elif part == "response":
+            results[part] = bench_response(settings)
+        elif part == "search":
+            results[part] = bench_search(settings)
+        else:
+            results[part] = bench_memory(settings)
+    results["seconds"] = round(time.perf_counter() - started, 1)
+    print(markdown(results))
+    if args.out:
+        out = Path(args.out)
+        out.parent.mkdir(parents=True, exist_ok=True)
+        out.write_text(json.dumps(results, indent=2) + "\n", encoding="utf-8")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
