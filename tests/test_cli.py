@@ -158,3 +158,16 @@ def test_a_procedure_built_of_a_learned_task_across_two_processes(tmp_path: Path
     again = run_script(tmp_path, ["Clean the kitchen."], "--memory", memory, name="again.txt")
     assert json_questions(again) == []
     assert {"in(mug,garbage)", "in(package,garbage)"} <= set(again["state"])
+
+
+def test_chat_is_the_default_command_with_options(tmp_path: Path) -> None:
+    out = run_cli("--world", "tabletop", "--memory", str(tmp_path / "m.sqlite"), stdin="quit\n")
+    assert "tabletop" in out.stdout
+    assert "Stack the red block on the blue block." in out.stdout
+
+
+def test_tasks_and_show_do_not_create_a_memory_file(tmp_path: Path) -> None:
+    missing = tmp_path / "none.sqlite"
+    assert run_cli("tasks", "--memory", str(missing)).stdout == "No tasks learned yet.\n"
+    assert run_cli("show", "discard", "--memory", str(missing), check=False).returncode == 1
+    assert not missing.exists()

@@ -15,6 +15,7 @@ from teachable.errors import ScriptFileError, TeachableError
 from teachable.events import Event
 from teachable.memory.store import Memory, default_memory_path, task_key
 from teachable.reasoning.search import DEFAULT_DEPTH
+from teachable.tasks.describe import describe
 from teachable.world.atoms import format_state, parse_literal
 from teachable.world.worldfile import DEFAULT_WORLD
 
@@ -145,7 +146,8 @@ def cmd_chat(args: argparse.Namespace) -> int:
     agent = _make_agent(args)
     _line_editing()
     print(f"teachable: the {agent.world.name} world; memory in {agent.memory.path}.")
-    print("Teach me a task, e.g. 'Discard the soda.'  Ctrl-D or 'quit' ends the chat.")
+    example = agent.domain.lexicon.examples["task"]
+    print(f"Teach me a task, e.g. '{example}'  Ctrl-D or 'quit' ends the chat.")
     while True:
         try:
             line = input("> ")
@@ -180,8 +182,19 @@ def _save_history(readline: object, history: Path) -> None:
         readline.write_history_file(str(history))  # type: ignore[attr-defined]
 
 
+def _existing_memory(args: argparse.Namespace) -> Memory | None:
+    """The memory to read from, or None when there is no file yet (nothing is created)."""
+    path = _memory_path(args)
+    if path != ":memory:" and not Path(path).expanduser().exists():
+        return None
+    return Memory(path)
+
+
 def cmd_tasks(args: argparse.Namespace) -> int:
-    memory = Memory(_memory_path(args))
+    memory = _existing_memory(args)
+    if memory is None:
+        print("No tasks learned yet.")
+        return 0
     tcns = memory.all_tcns()
     if not tcns:
         print("No tasks learned yet.")
@@ -191,12 +204,10 @@ def cmd_tasks(args: argparse.Namespace) -> int:
 
 
 def cmd_show(args: argparse.Namespace) -> int:
-    from teachable.tasks.describe import describe
-
-    memory = Memory(_memory_path(args))
-    found = [t for t in memory.all_tcns() if t.name == args.task]
-    if not found:
-        known = sorted({t.name for t in memory.all_tcns()})
+    memory = _existing_memory(args)
+    found = [t for t in memory.all_tcns() if t.name == args.task] if memory else []
+    if memory is None or not found:
+        known = sorted({t.name for t in memory.all_tcns()}) if memory else []
         hint = f" The learned tasks are: {', '.join(known)}." if known else ""
         print(f"No task '{args.task}' has been learned.{hint}", file=sys.stderr)
         return 1
@@ -276,9 +287,10 @@ COMMANDS = {
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    args = parser().parse_args(argv)
-    if args.command is None:
-        args = parser().parse_args(["chat", *(argv or sys.argv[1:])])
+    words = list(sys.argv[1:] if argv is None else argv)
+    if not words or (words[0].startswith("-") and words[0] not in ("-h", "--help")):
+        words = ["chat", *words]  # chat is the default: `teachable --world tabletop`
+    args = parser().parse_args(words)
     try:
         return COMMANDS[args.command](args)
     except TeachableError as e:

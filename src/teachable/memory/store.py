@@ -87,7 +87,7 @@ class Memory:
     """A teachable memory file (or `:memory:`, which keeps nothing)."""
 
     def __init__(self, path: str | Path = IN_MEMORY) -> None:
-        self.path = str(path)
+        self.path = str(path) if str(path) == IN_MEMORY else str(Path(path).expanduser())
         if self.path != IN_MEMORY:
             parent = Path(self.path).expanduser().parent
             try:
