@@ -7,6 +7,7 @@ learns from the episode (retrospective learning) and writes what it learned to m
 from __future__ import annotations
 
 import logging
+import typing
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -48,6 +49,8 @@ log = logging.getLogger(__name__)
 MAX_LENGTH = 1000  # characters in one utterance
 MAX_STEPS = 60  # steps the agent takes on its own before it stops to ask
 SATISFIED = "satisfied"
+Result = typing.Literal["done", "refused", "pushed"]  # what became of a subtask it did
+Question = typing.Literal["goal", "next"]  # "What is the goal...?", "What do I do next?"
 
 
 @dataclass
@@ -67,9 +70,7 @@ class TaskRun:
     seen: set[tuple[int, State]] = field(default_factory=set)  # to notice going in circles
 
     def subgoals(self) -> tuple[Subgoal, ...]:
-        if self.tcn.subgoals:
-            return self.tcn.subgoals
-        return (Subgoal(atoms=self.tcn.goal),) if self.tcn.goal else ()
+        return self.tcn.current_subgoals()
 
     def current_key(self) -> str | None:
         subgoals = self.subgoals()
@@ -126,7 +127,7 @@ class Agent:
             self.world, self.domain.lexicon, self.domain.models, lambda: self.tcns
         )
         self.stack: list[TaskRun] = []
-        self.pending: str | None = None  # the open question: "goal", "next" or None
+        self.pending: Question | None = None  # the question waiting for its answer
         self.clarifying: Clarification | None = None
         self.transcript: list[Event] = []
         self.listeners: list[Callable[[Event], None]] = []  # told of each event as it happens
@@ -238,7 +239,7 @@ class Agent:
         elif self.pending is not None:
             self._ask(self.pending)
 
-    def _ask(self, kind: str) -> None:
+    def _ask(self, kind: Question) -> None:
         self.pending = kind
         self._emit("question", messages.say("ask_goal" if kind == "goal" else "ask_next"))
 
@@ -482,7 +483,7 @@ class Agent:
         key: str | None,
         completes: bool,
         instructed: bool = False,
-    ) -> str:
+    ) -> Result:
         """Execute a primitive in the world, or push a learned task: "done", "refused" or
         "pushed"."""
         if call.signature not in self.primitive_signatures:
@@ -511,7 +512,7 @@ class Agent:
             run.steps.append(EpisodeStep(call, key, before, instructed))
         return "done"
 
-    def _with_prerequisites(self, run: TaskRun | None, call: TaskCall, key: str | None) -> str:
+    def _with_prerequisites(self, run: TaskRun | None, call: TaskCall, key: str | None) -> Result:
         """Do an instructed primitive; first, if its preconditions do not hold yet, what
         makes them hold (approach the fridge before opening it), found by search."""
         primitives = ModelLibrary(self.primitive_models)

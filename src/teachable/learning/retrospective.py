@@ -76,9 +76,7 @@ def learn_policy(
     kinds: Mapping[str, tuple[str, ...]],
 ) -> Learned:
     """`kinds` says what kind of thing each entity is, for the variables of the rules."""
-    subgoals: list[Subgoal] = list(tcn.subgoals)
-    if not subgoals and tcn.goal:
-        subgoals = [Subgoal(atoms=tcn.goal)]
+    subgoals: list[Subgoal] = list(tcn.current_subgoals())
     by_key = {sg.key(): sg for sg in subgoals}
     slot_kinds = {s.var: s.kind for s in tcn.slots}
     front: dict[str | None, Subgoal] = {}  # the procedural subgoal now in front of each one

@@ -90,6 +90,13 @@ class TCN:
             return "procedural"
         return "blended" if any(sg.procedural for sg in self.subgoals) else "goal"
 
+    def current_subgoals(self) -> tuple[Subgoal, ...]:
+        """The subgoals to work through: those learned, or before any are learned the goal
+        as the one subgoal (none for a task taught without a goal)."""
+        if self.subgoals:
+            return self.subgoals
+        return (Subgoal(atoms=self.goal),) if self.goal else ()
+
     def head(self) -> TaskCall:
         """The task over its explicit slots: `deliver(?arg1, to: ?arg2)`."""
         return TaskCall(self.name, tuple(Arg(s.role, s.var, s.kind) for s in self.explicit_slots))
