@@ -39,6 +39,8 @@ class OfficeSimulator:
         for a, b in sorted(world.connections):
             self._neighbours.setdefault(a, []).append(b)
             self._neighbours.setdefault(b, []).append(a)
+        self._links_cache: dict[str, str] = {}
+        self._links_for: State | None = None
         self.trail: list[str] = [self.room]
         self.said: list[str] = []
 
@@ -153,12 +155,24 @@ class OfficeSimulator:
 
     def _up(self, x: str) -> str | None:
         """What x is directly in or on, the person holding it, or the robot if grabbed."""
-        if atom("grabbed", x) in self._state:
-            return SELF
-        for a in self._state:
-            if a.pred in ("in", "on") and a.args[0] == x:
-                return a.args[1]
-        return self.holder(x)
+        return self._links().get(x)
+
+    def _links(self) -> dict[str, str]:
+        """_up for every entity at once, indexed once per state: perception asks for each
+        entity, and scanning the whole state each time grows with the square of the world."""
+        if self._links_for is not self._state:
+            links: dict[str, str] = {}
+            for a in self._state:
+                if a.pred == "holding":
+                    links[a.args[1]] = a.args[0]
+            for a in self._state:
+                if a.pred in ("in", "on"):
+                    links[a.args[0]] = a.args[1]
+            for a in self._state:
+                if a.pred == "grabbed":
+                    links[a.args[0]] = SELF
+            self._links_cache, self._links_for = links, self._state
+        return self._links_cache
 
     def _first(self, pred: str, subject: str) -> str:
         return next(a.args[1] for a in self._state if a.pred == pred and a.args[0] == subject)
