@@ -64,7 +64,7 @@ DIALOGS: tuple[Dialog, ...] = (
         Repeat(("Discard the soda.",), "in(soda, garbage)"),
         Repeat(("Discard the mug.",), "in(mug, garbage)"),
         paper=3,
-        figure="Figure 2 (with the default search depth the agent plans the pick-up itself)",
+        figure="Figure 2, at search depth 2",  # at the default depth the pick-up is planned
         needs=("soda", "garbage", "mug"),
     ),
     Dialog(

@@ -361,7 +361,7 @@ def bench_search(settings: Settings, problems: Sequence[Problem] | None = None) 
         t = row["teachable_s"]
         for label in ("pyperplan", "fast_downward"):
             other = row[f"{label}_s"]
-            row[f"ratio_{label}"] = round(t / other, 3) if t is not None and other else None
+            row[f"ratio_{label}"] = float(f"{t / other:.3g}") if t is not None and other else None
         rows.append(row)
         print(f"  search: {p.name} done", file=sys.stderr)
     return rows
@@ -452,7 +452,7 @@ def bench_memory(settings: Settings) -> list[JSON]:
                 "seconds": value,
                 "baseline": label,
                 "baseline_seconds": reference,
-                "ratio": round(value / reference, 2) if value and reference else None,
+                "ratio": float(f"{value / reference:.3g}") if value and reference else None,
             }
         )
     rows.append({"measure": "build", "tasks": m_big["tasks"], "seconds": built})
