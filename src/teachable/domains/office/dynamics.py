@@ -41,6 +41,8 @@ class OfficeSimulator:
             self._neighbours.setdefault(b, []).append(a)
         self._links_cache: dict[str, str] = {}
         self._links_for: State | None = None
+        self._visible_cache: frozenset[str] = frozenset()
+        self._visible_for: State | None = None
         self.trail: list[str] = [self.room]
         self.said: list[str] = []
 
@@ -114,12 +116,15 @@ class OfficeSimulator:
     def visible(self) -> frozenset[str]:
         """Objects and persons in the robot's room not hidden in a closed container (the
         robot's own load and what visible persons hold included)."""
-        here = self.room
-        return frozenset(
-            e.id
-            for e in self.world.entities.values()
-            if e.kind in ("object", "person") and self.place(e.id) == (here, ())
-        )
+        if self._visible_for is not self._state:  # asked several times per step
+            here = self.room
+            self._visible_cache = frozenset(
+                e.id
+                for e in self.world.entities.values()
+                if e.kind in ("object", "person") and self.place(e.id) == (here, ())
+            )
+            self._visible_for = self._state
+        return self._visible_cache
 
     def is_closed(self, x: str) -> bool:
         return atom("closed", x) in self._state
