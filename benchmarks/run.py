@@ -31,15 +31,16 @@ import gripper
 import planners
 
 from teachable.agent import Agent
+from teachable.domains.office.worldgen import generate_world, split_entities
 from teachable.language.frames import CommandFrame
 from teachable.language.parser import parse
-from teachable.memory.store import Lesson, Memory, task_key
+from teachable.memory.store import Memory
 from teachable.pddl import Export, ExportedAction, TooLarge, export, read_plan, replay
 from teachable.reasoning.models import ActionModel
+from teachable.tasks.episode import Lesson
 from teachable.world.atoms import Literal, State, parse_literal
 from teachable.world.entities import World
 from teachable.world.worldfile import find_world, load_world, parse_world
-from teachable.worldgen import generate_world, split_entities
 
 JSON = dict[str, Any]
 
@@ -380,15 +381,15 @@ def _memory_with(path: Path, tasks: int, world: World) -> None:
         agent.tell(line)
     (tcn,) = memory.tcns("office")
     policy, proposals = memory.policy("office"), memory.proposals("office")
-    episode = memory.episodes("office", task_key(tcn))[0]
+    episode = memory.episodes("office", tcn.key)[0]
     for i in range(1, tasks):
         copy = replace(tcn, name=f"chore-{i}")
-        key = task_key(copy)
+        key = copy.key
         memory.learn(
             Lesson(
                 copy,
-                tuple(replace(r, task=key) for r in policy if r.task == task_key(tcn)),
-                tuple(replace(r, task=key) for r in proposals if r.task == task_key(tcn)),
+                tuple(replace(r, task=key) for r in policy if r.task == tcn.key),
+                tuple(replace(r, task=key) for r in proposals if r.task == tcn.key),
                 replace(episode, task=key),
             )
         )

@@ -22,8 +22,8 @@ import pytest
 
 from teachable import Agent
 from teachable.domains import Domain, available, load_domain, load_models, make_domain
-from teachable.interpret import Command, Interpreter
 from teachable.language.frames import CommandFrame, NounPhrase
+from teachable.language.interpret import Command, Interpreter
 from teachable.language.lexicon import EXAMPLES, load_lexicon
 from teachable.language.parser import parse
 from teachable.memory.store import Memory

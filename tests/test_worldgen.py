@@ -10,8 +10,7 @@ from hypothesis import strategies as st
 
 from teachable import Agent
 from teachable.cli import main
-from teachable.world.worldfile import load_world, parse_world
-from teachable.worldgen import (
+from teachable.domains.office.worldgen import (
     MIN_OBJECTS,
     MIN_PEOPLE,
     MIN_ROOMS,
@@ -19,6 +18,7 @@ from teachable.worldgen import (
     split_entities,
     write_world,
 )
+from teachable.world.worldfile import load_world, parse_world
 
 DIALOG_IDS = {"kitchen", "main-office", "copy-room", "soda", "garbage", "mug", "package"}
 DIALOG_IDS |= {"david", "bethany"}

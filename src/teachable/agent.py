@@ -12,12 +12,9 @@ from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
-from teachable.beliefs import WorkingMemory
 from teachable.domains import load_domain
 from teachable.errors import DomainError, ParseFailure
 from teachable.events import Event
-from teachable.interpret import Command, Interpreter, Overrides, Problem, Which
-from teachable.knowledge import Knowledge
 from teachable.language import messages
 from teachable.language.frames import (
     CommandFrame,
@@ -28,14 +25,18 @@ from teachable.language.frames import (
     StopFrame,
 )
 from teachable.language.grounding import Grounded, distinguishing, ground_noun_phrase
+from teachable.language.interpret import Command, Interpreter, Overrides, Problem, Which
 from teachable.language.parser import parse, parse_noun_phrase
 from teachable.language.phrasing import Phrasing
 from teachable.learning.retrospective import learn_policy, learn_preconditions, merge_rules
 from teachable.learning.variables import general_call, general_literals, rule_kinds
-from teachable.memory.store import IN_MEMORY, Episode, EpisodeStep, Lesson, Memory, task_key
+from teachable.memory.knowledge import Knowledge
+from teachable.memory.store import IN_MEMORY, Memory
+from teachable.memory.working import WorkingMemory
 from teachable.reasoning.library import ModelLibrary
 from teachable.reasoning.match import match
 from teachable.reasoning.search import DEFAULT_DEPTH, search
+from teachable.tasks.episode import Episode, EpisodeStep, Lesson
 from teachable.tasks.rules import PolicyRule, ProposalRule
 from teachable.tasks.tcn import TCN, Signature, Subgoal, identity_of
 from teachable.tasks.teaching import Unbound, add_goal, elaborate, new_tcn
@@ -446,7 +447,7 @@ class Agent:
     def _by_policy(self, run: TaskRun, key: str, beliefs: State) -> TaskCall | None:
         """The applicable policy rule nearest the subgoal."""
         best: tuple[int, str, TaskCall] | None = None
-        task = task_key(run.tcn)
+        task = run.tcn.key
         for rule in self.policy:
             if rule.task != task or rule.subgoal != key:
                 continue
@@ -541,7 +542,7 @@ class Agent:
         """Keep the instructed subtask with the constraints its own model puts on it."""
         required = self.library().required(call) or ()
         rule = ProposalRule(
-            task_key(run.tcn),
+            run.tcn.key,
             general_literals(required, run.binding),
             general_call(call, run.binding, {s.var: s.kind for s in run.tcn.slots}),
         )
@@ -566,9 +567,7 @@ class Agent:
 
     def _learn(self, run: TaskRun) -> bool:
         """Learn from the run and keep it in memory; False if there was nothing to learn."""
-        episode = Episode(
-            task_key(run.tcn), run.call, run.start_state, tuple(run.steps), self.beliefs
-        )
+        episode = Episode(run.tcn.key, run.call, run.start_state, tuple(run.steps), self.beliefs)
         if not run.steps and not run.tcn.subgoals and not run.tcn.goal:
             self.memory.record(self.domain.name, episode)
             return False

@@ -13,7 +13,7 @@ from pathlib import Path
 from teachable.agent import Agent
 from teachable.errors import ScriptFileError, TeachableError
 from teachable.events import Event
-from teachable.memory.store import Memory, default_memory_path, task_key
+from teachable.memory.store import Memory, default_memory_path
 from teachable.reasoning.search import DEFAULT_DEPTH
 from teachable.tasks.describe import describe
 from teachable.world.atoms import format_state, parse_literal
@@ -199,7 +199,7 @@ def cmd_tasks(args: argparse.Namespace) -> int:
     if not tcns:
         print("No tasks learned yet.")
     for t in tcns:
-        print(f"{task_key(t)}  [{t.domain}, {t.kind}, {len(t.subgoals)} subgoal(s)]")
+        print(f"{t.key}  [{t.domain}, {t.kind}, {len(t.subgoals)} subgoal(s)]")
     return 0
 
 
@@ -211,9 +211,7 @@ def cmd_show(args: argparse.Namespace) -> int:
         hint = f" The learned tasks are: {', '.join(known)}." if known else ""
         print(f"No task '{args.task}' has been learned.{hint}", file=sys.stderr)
         return 1
-    texts = [
-        describe(t, memory.policy(t.domain), memory.proposals(t.domain), task_key(t)) for t in found
-    ]
+    texts = [describe(t, memory.policy(t.domain), memory.proposals(t.domain), t.key) for t in found]
     print("\n\n".join(texts))
     return 0
 
@@ -254,7 +252,7 @@ def cmd_export_pddl(args: argparse.Namespace) -> int:
 
 
 def cmd_generate_world(args: argparse.Namespace) -> int:
-    from teachable.worldgen import split_entities, write_world
+    from teachable.domains.office.worldgen import split_entities, write_world
 
     try:
         if args.entities is not None:

@@ -13,11 +13,11 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
 
 from teachable.learning.variables import general_call, general_literals, general_rule
-from teachable.memory.store import Episode, EpisodeStep, task_key
 from teachable.reasoning.library import ModelLibrary
 from teachable.reasoning.models import Step
 from teachable.reasoning.regression import explain
 from teachable.reasoning.search import search
+from teachable.tasks.episode import Episode, EpisodeStep
 from teachable.tasks.rules import PolicyRule
 from teachable.tasks.tcn import TCN, Subgoal
 from teachable.world.atoms import Literal, State
@@ -81,7 +81,7 @@ def learn_policy(
     slot_kinds = {s.var: s.kind for s in tcn.slots}
     front: dict[str | None, Subgoal] = {}  # the procedural subgoal now in front of each one
     rules: list[PolicyRule] = []
-    key = task_key(tcn)
+    key = tcn.key
     for i, step in reversed(list(enumerate(episode.steps))):
         target = front.get(step.subgoal) or by_key.get(step.subgoal or "")
         subtask = general_call(step.subtask, binding, slot_kinds)

@@ -11,7 +11,6 @@ import json
 import sqlite3
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
-from dataclasses import dataclass
 from datetime import UTC, datetime
 from pathlib import Path
 
@@ -19,10 +18,9 @@ from platformdirs import user_data_dir
 
 from teachable.errors import MemoryFileError
 from teachable.memory import codec
+from teachable.tasks.episode import Episode, EpisodeStep, Lesson
 from teachable.tasks.rules import PolicyRule, ProposalRule
 from teachable.tasks.tcn import TCN
-from teachable.world.atoms import State
-from teachable.world.calls import TaskCall
 
 SCHEMA_VERSION = 1
 IN_MEMORY = ":memory:"
@@ -47,40 +45,6 @@ CREATE TABLE IF NOT EXISTS episode_step (
 
 def default_memory_path() -> Path:
     return Path(user_data_dir("teachable", appauthor=False)) / "memory.sqlite"
-
-
-@dataclass(frozen=True, slots=True)
-class EpisodeStep:
-    """One subtask executed during a task run, the subgoal it served and the beliefs at its
-    start."""
-
-    subtask: TaskCall
-    subgoal: str | None
-    start_state: State
-    instructed: bool = False  # named by the instructor, not chosen by the agent
-
-
-@dataclass(frozen=True, slots=True)
-class Episode:
-    task: str
-    call: TaskCall
-    start_state: State
-    steps: tuple[EpisodeStep, ...]
-    end_state: State = frozenset()  # the beliefs when the task ended
-
-    def after(self, i: int) -> State:
-        """The beliefs when step i had finished: at the start of the next, or at the end."""
-        return self.steps[i + 1].start_state if i + 1 < len(self.steps) else self.end_state
-
-
-@dataclass(frozen=True, slots=True)
-class Lesson:
-    """Everything one task run teaches, written together."""
-
-    tcn: TCN
-    policy: tuple[PolicyRule, ...]
-    proposals: tuple[ProposalRule, ...]
-    episode: Episode
 
 
 class Memory:
@@ -173,7 +137,7 @@ class Memory:
         with self.transaction():
             self.db.execute(
                 "INSERT OR REPLACE INTO tcn VALUES (?, ?, ?, ?, ?)",
-                (tcn.domain, task_key(tcn), tcn.name, _dump(codec.tcn_out(tcn)), _now()),
+                (tcn.domain, tcn.key, tcn.name, _dump(codec.tcn_out(tcn)), _now()),
             )
             for rule in lesson.policy:
                 self._add_rule(tcn.domain, rule.task, "policy", codec.policy_out(rule))
@@ -252,17 +216,6 @@ class Memory:
                 )
             )
         return out
-
-
-def task_key(tcn: TCN) -> str:
-    """The task's name and argument structure: `deliver(entity, to:entity)`,
-    `lead(concept:tour)`."""
-    name, roles = tcn.identity
-    return signature_key(name, roles)
-
-
-def signature_key(name: str, roles: tuple[tuple[str, str], ...]) -> str:
-    return f"{name}({', '.join(f'{r}:{k}' if r else k for r, k in roles)})"
 
 
 def _dump(data: object) -> str:

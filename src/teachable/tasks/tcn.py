@@ -75,6 +75,12 @@ class TCN:
         )
 
     @property
+    def key(self) -> str:
+        """The task's name and argument structure as text: `deliver(entity, to:entity)`,
+        `lead(concept:tour)`; what rules and episodes name the task by."""
+        return signature_key(*self.identity)
+
+    @property
     def explicit_slots(self) -> tuple[Slot, ...]:
         return tuple(s for s in self.slots if s.explicit)
 
@@ -110,3 +116,8 @@ def identity_of(call: TaskCall) -> Signature:
     return call.name, tuple(
         (a.role, f"concept:{a.value}" if a.kind == "concept" else a.kind) for a in call.args
     )
+
+
+def signature_key(name: str, roles: tuple[tuple[str, str], ...]) -> str:
+    """`deliver(entity, to:entity)` for the name and the (role, kind) of each argument."""
+    return f"{name}({', '.join(f'{r}:{k}' if r else k for r, k in roles)})"

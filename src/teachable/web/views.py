@@ -9,7 +9,6 @@ from collections.abc import Iterable
 
 from teachable.agent import Agent
 from teachable.memory.codec import tcn_out
-from teachable.memory.store import task_key
 from teachable.tasks.describe import describe, plain, subgoal_line
 from teachable.tasks.rules import goal_text, policy_text, precondition_text, proposal_text
 from teachable.tasks.tcn import TCN, Slot, identity_of
@@ -190,7 +189,7 @@ def task_kind(tcn: TCN) -> TaskKind:
 def summary(tcn: TCN) -> TaskSummary:
     return TaskSummary(
         name=tcn.name,
-        key=task_key(tcn),
+        key=tcn.key,
         kind=task_kind(tcn),
         head=plain(str(tcn.head())),
         subgoals=len(tcn.subgoals),
@@ -248,7 +247,7 @@ def graph(tcn: TCN, learned: Iterable[tuple[str, tuple[tuple[str, str], ...]]]) 
 
 
 def detail(agent: Agent, tcn: TCN) -> TaskDetail:
-    key = task_key(tcn)
+    key = tcn.key
     mine = sorted(
         (r for r in agent.policy if r.task == key),
         key=lambda r: (r.subgoal, r.distance, str(r.action)),

@@ -6,10 +6,11 @@ from __future__ import annotations
 from collections.abc import Iterable
 
 from teachable.learning.hierarchy import task_model
-from teachable.memory.store import Lesson, Memory, task_key
+from teachable.memory.store import Memory
 from teachable.reasoning.library import ModelLibrary
 from teachable.reasoning.models import ActionModel
 from teachable.tasks.describe import describe
+from teachable.tasks.episode import Lesson
 from teachable.tasks.rules import PolicyRule, ProposalRule
 from teachable.tasks.tcn import TCN, Signature
 
@@ -50,11 +51,11 @@ class Knowledge:
         self._library = None
 
     def learned_tasks(self) -> list[TCN]:
-        return sorted(self.tcns.values(), key=lambda t: (t.name, task_key(t)))
+        return sorted(self.tcns.values(), key=lambda t: (t.name, t.key))
 
     def show(self, name: str) -> str | None:
         """The TCN and rules of every learned task with this name, or None."""
         found = [t for t in self.learned_tasks() if t.name == name]
         if not found:
             return None
-        return "\n\n".join(describe(t, self.policy, self.proposals, task_key(t)) for t in found)
+        return "\n\n".join(describe(t, self.policy, self.proposals, t.key) for t in found)
