@@ -3,7 +3,8 @@ CLI and web boundary; inside the agent, outcomes such as "no plan" are values, n
 
 
 class TeachableError(Exception):
-    """Base class: something the user can fix (a file, an option), with a message saying how."""
+    """Base class of every error teachable raises on purpose, with a message saying what
+    was wrong and how to fix it (a file, an option, a sentence)."""
 
 
 class WorldFileError(TeachableError):
@@ -31,7 +32,7 @@ class ScriptFileError(TeachableError):
     """A script given to `teachable run` cannot be read."""
 
 
-class ParseFailure(Exception):
+class ParseFailure(TeachableError):
     """Raised inside the language layer when a sentence matches no sentence form.
 
     The agent turns it into an "I don't understand" message; it never reaches the user as a

@@ -31,8 +31,9 @@ from teachable.language.frames import (
     StopFrame,
 )
 
-MAX_LENGTH = 2000
-"""Longer texts are rejected without parsing: no sentence is that long."""
+MAX_LENGTH = 1000
+"""Characters in one utterance: longer texts are rejected without parsing (the dialog says
+so before it parses); no sentence is that long."""
 
 _NUMBER_WORDS = {
     "one": 1,

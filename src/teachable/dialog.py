@@ -1,0 +1,222 @@
+"""The dialog: hearing an utterance, saying what was not understood, the question waiting
+for its answer, "Which one do you mean?", and the events it all makes.
+
+The dialog turns words into meanings (with the interpreter) and hands them to the
+executive; the executive says what it needs to know next, and the dialog asks it."""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from teachable.errors import ParseFailure
+from teachable.events import Event
+from teachable.executive import Executive, Question
+from teachable.language import messages
+from teachable.language.frames import (
+    CommandFrame,
+    DoneFrame,
+    Frame,
+    GoalFrame,
+    NounPhrase,
+    StopFrame,
+)
+from teachable.language.grounding import Grounded, distinguishing, ground_noun_phrase
+from teachable.language.interpret import Interpreter, Overrides, Problem, Which
+from teachable.language.lexicon import Lexicon
+from teachable.language.parser import MAX_LENGTH, parse, parse_noun_phrase
+from teachable.language.phrasing import Phrasing
+from teachable.world.calls import TaskCall
+
+log = logging.getLogger(__name__)
+
+
+@dataclass
+class Clarification:
+    """An open "Which one do you mean?" question and the sentence it holds up."""
+
+    frame: Frame
+    phrase: NounPhrase
+    candidates: tuple[str, ...]
+    question: str
+    overrides: dict[NounPhrase, str]
+
+
+class Dialog:
+    """One conversation with the instructor, over one executive."""
+
+    def __init__(
+        self,
+        executive: Executive,
+        interpreter: Interpreter,
+        lexicon: Lexicon,
+        phrasing: Phrasing,
+    ) -> None:
+        self.executive = executive
+        self.interpreter = interpreter
+        self.lexicon = lexicon
+        self.phrasing = phrasing
+        self.pending: Question | None = None  # the question waiting for its answer
+        self.clarifying: Clarification | None = None
+        self.transcript: list[Event] = []
+        self.listeners: list[Callable[[Event], None]] = []  # told of each event as it happens
+        self._events: list[Event] = []
+
+    @property
+    def waiting(self) -> bool:
+        """Whether the agent is in the middle of a task, waiting for an answer."""
+        return bool(self.executive.stack) or self.clarifying is not None
+
+    def tell(self, text: str) -> list[Event]:
+        """Hear one utterance; act, learn and answer. Returns what happened, in order."""
+        self._events = []
+        self.emit("instructor", text)
+        try:
+            self.executive.perceive()  # the world may have changed since the last utterance
+            self._hear(text)
+        except Exception:  # the last guard: a bug must not end the session
+            log.exception("internal error on %r", text)
+            self.executive.stack.clear()
+            self.pending = None
+            self.clarifying = None
+            self.emit(
+                "error",
+                "Something went wrong inside me while I handled that; I have stopped the task. "
+                "What I learned before is safe. Please give me a new task.",
+            )
+        self.transcript.extend(self._events)
+        return self._events
+
+    def emit(self, kind: str, text: str, call: TaskCall | None = None) -> None:
+        if call is None:
+            event = Event(kind, text)
+        else:
+            event = Event(kind, text, call.name, tuple(a.value for a in call.args))
+        self._events.append(event)
+        for listener in self.listeners:
+            listener(event)
+
+    # -- hearing ------------------------------------------------------------------------------
+
+    def _hear(self, text: str) -> None:
+        stripped = text.strip()
+        if not stripped:
+            self.emit("error", messages.say("empty", **self.lexicon.examples))
+            return self._repeat_question()
+        if len(stripped) > MAX_LENGTH:
+            self.emit("error", messages.say("too_long", length=len(stripped), limit=MAX_LENGTH))
+            return self._repeat_question()
+        if self.clarifying is not None and not _is_stop(stripped) and self._clarify(stripped):
+            return None
+        try:
+            frame = parse(stripped)
+        except ParseFailure as e:
+            shown = stripped if len(stripped) <= 80 else stripped[:77] + "..."
+            if e.word:
+                text = messages.say(
+                    "not_understood_at", text=shown, word=e.word, **self.lexicon.examples
+                )
+            else:
+                text = messages.say("not_understood", text=shown, **self.lexicon.examples)
+            self.emit("error", text)
+            return self._repeat_question()
+        self.clarifying = None
+        self._dispatch(frame, {})
+        return None
+
+    def _repeat_question(self) -> None:
+        if self.clarifying is not None:
+            self.emit("question", self.clarifying.question)
+        elif self.pending is not None:
+            self._ask(self.pending)
+
+    def _ask(self, kind: Question | None) -> None:
+        """Ask what the executive needs to know, or wait for a new task when it needs nothing."""
+        self.pending = kind
+        if kind is not None:
+            self.emit("question", messages.say("ask_goal" if kind == "goal" else "ask_next"))
+
+    def _clarify(self, text: str) -> bool:
+        """Take the answer to "Which one do you mean?"; False if it is not an answer."""
+        c = self.clarifying
+        assert c is not None
+        try:
+            np = parse_noun_phrase(text)
+        except ParseFailure:
+            return False
+        world = self.executive.world
+        g = ground_noun_phrase(
+            np, world.entities, set(), self.interpreter.vocabulary, among=c.candidates
+        )
+        if not isinstance(g, Grounded):
+            options = messages.alternatives(
+                distinguishing(c.candidates, world.entities, self.interpreter.affordances)
+            )
+            self.emit("question", messages.say("still_which", options=options))
+            return True
+        self.clarifying = None
+        self._dispatch(c.frame, {**c.overrides, c.phrase: g.entity})
+        return True
+
+    def _problem(self, outcome: Problem | Which, frame: Frame, overrides: Overrides) -> None:
+        if isinstance(outcome, Which):
+            self.clarifying = Clarification(
+                frame, outcome.phrase, outcome.candidates, outcome.question, dict(overrides)
+            )
+            self.emit("question", outcome.question)
+        else:
+            self.emit("error", outcome.text)
+            self._repeat_question()
+
+    # -- what the sentence means ------------------------------------------------------------
+
+    def _dispatch(self, frame: Frame, overrides: Overrides) -> None:
+        executive = self.executive
+        if isinstance(frame, StopFrame):
+            self._stop()
+        elif isinstance(frame, DoneFrame):
+            if not executive.stack:
+                self.emit("message", messages.say("no_task", **self.lexicon.examples))
+                return
+            self._ask(executive.done())
+        elif isinstance(frame, GoalFrame):
+            self._hear_goal(frame, overrides)
+        else:
+            self._hear_command(frame, overrides)
+
+    def _stop(self) -> None:
+        if not self.executive.stack:
+            self.emit("message", messages.say("no_task", **self.lexicon.examples))
+            return
+        top = self.executive.stop()
+        self.pending = None
+        self.emit("message", messages.say("stopped", phrase=self.phrasing.phrase(top.call)))
+
+    def _hear_goal(self, frame: GoalFrame, overrides: Overrides) -> None:
+        if not self.executive.stack:
+            self.emit("error", messages.say("goal_no_task"))
+            return
+        goal = self.interpreter.goal(frame, self.executive.beliefs, overrides)
+        if isinstance(goal, Problem | Which):
+            return self._problem(goal, frame, overrides)
+        self._ask(self.executive.set_goal(goal))
+        return None
+
+    def _hear_command(self, frame: CommandFrame, overrides: Overrides) -> None:
+        self.executive.unsee()  # an instruction is new knowledge
+        command = self.interpreter.command(frame, self.executive.beliefs, overrides)
+        if isinstance(command, Problem | Which):
+            return self._problem(command, frame, overrides)
+        asked = self.executive.instruct(command)
+        if asked == "refused":
+            return self._repeat_question()
+        self._ask(asked)
+        return None
+
+
+def _is_stop(text: str) -> bool:
+    try:
+        return isinstance(parse(text), StopFrame)
+    except ParseFailure:
+        return False
