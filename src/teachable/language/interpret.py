@@ -64,10 +64,11 @@ class Command:
 @dataclass(frozen=True, slots=True)
 class Goal:
     literals: tuple[Literal, ...]
-    phrases: Mapping[str, NounPhrase]  # entity -> the words that named it in the goal
+    phrases: Mapping[str, tuple[str, ...]]  # entity -> the words that named it in the goal
 
 
 Overrides = Mapping[NounPhrase, str]
+Phrases = dict[str, tuple[str, ...]]  # entity -> the words that named it
 
 
 class Interpreter:
@@ -207,7 +208,7 @@ class Interpreter:
         self, frame: GoalFrame, beliefs: State, overrides: Overrides
     ) -> Goal | Problem | Which:
         literals: list[Literal] = []
-        phrases: dict[str, NounPhrase] = {}
+        phrases: Phrases = {}
         for clause in frame.clauses:
             lit = self._clause(clause, beliefs, overrides, phrases)
             if not isinstance(lit, Literal):
@@ -216,11 +217,15 @@ class Interpreter:
         return Goal(tuple(literals), phrases)
 
     def _entity(
-        self, np: NounPhrase, beliefs: State, overrides: Overrides, phrases: dict[str, NounPhrase]
+        self,
+        np: NounPhrase,
+        beliefs: State,
+        overrides: Overrides,
+        phrases: dict[str, tuple[str, ...]],
     ) -> str | Problem | Which:
         g = self.ground(np, beliefs, overrides)
         if isinstance(g, Grounded):
-            phrases.setdefault(g.entity, np)
+            phrases.setdefault(g.entity, np.words)
             return g.entity
         if isinstance(g, Concept):
             if not is_english(g.word) and g.word not in self.vocabulary:
@@ -231,7 +236,11 @@ class Interpreter:
         return problem
 
     def _clause(
-        self, clause: Clause, beliefs: State, overrides: Overrides, phrases: dict[str, NounPhrase]
+        self,
+        clause: Clause,
+        beliefs: State,
+        overrides: Overrides,
+        phrases: dict[str, tuple[str, ...]],
     ) -> Literal | Problem | Which:
         subject = self._entity(clause.subject, beliefs, overrides, phrases)
         if not isinstance(subject, str):

@@ -5,10 +5,9 @@ any new arguments."""
 from __future__ import annotations
 
 import itertools
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
-from teachable.language.frames import NounPhrase
 from teachable.reasoning.match import match
 from teachable.tasks.tcn import TCN, Slot
 from teachable.world.atoms import Atom, Literal, State
@@ -33,12 +32,10 @@ def new_tcn(call: TaskCall, domain: str) -> tuple[TCN, dict[str, str]]:
     }
 
 
-def description(entity: str, phrase: NounPhrase | None, static: State) -> tuple[str, ...]:
+def description(entity: str, words: Sequence[str], static: State) -> tuple[str, ...]:
     """The words that described an implicit parameter, as predicates true of it:
     "the garbage" -> (garbage,); "the green mug" -> (green, mug)."""
-    if phrase is None:
-        return ()
-    words = list(phrase.words)
+    words = list(words)
     candidates = [*words, "-".join(words)]
     return tuple(dict.fromkeys(w for w in candidates if Atom(w, (entity,)) in static))
 
@@ -47,7 +44,7 @@ def add_goal(
     tcn: TCN,
     binding: Mapping[str, str],
     goal: tuple[Literal, ...],
-    phrases: Mapping[str, NounPhrase],
+    phrases: Mapping[str, Sequence[str]],
     static: State,
 ) -> tuple[TCN, dict[str, str]]:
     """The goal over slots. Parameters that are arguments of the command are explicit; the
@@ -62,7 +59,7 @@ def add_goal(
         for e in lit.atom.args:
             if e in back or e == SELF:
                 continue
-            desc = description(e, phrases.get(e), static)
+            desc = description(e, phrases.get(e, ()), static)
             if desc:
                 n += 1
                 slot = Slot(var=f"?arg{n}", explicit=False, description=desc)
