@@ -10,7 +10,7 @@ from pathlib import Path
 
 from teachable.dialog import Clarification, Dialog
 from teachable.domains import load_domain
-from teachable.errors import DomainError
+from teachable.errors import DomainError, WorldFileError
 from teachable.events import Event
 from teachable.executive import Executive, Question, TaskRun
 from teachable.language.interpret import Interpreter
@@ -44,7 +44,10 @@ class Agent:
         search_depth: int = DEFAULT_DEPTH,
     ) -> None:
         self.world = world if isinstance(world, World) else load_world(find_world(str(world)))
-        self.domain = load_domain(self.world.domain)
+        try:
+            self.domain = load_domain(self.world.domain)
+        except DomainError as e:
+            raise WorldFileError(self.world.source, "domain", str(e)) from None
         missing = set(without_models) - self.domain.primitives
         if missing:
             raise DomainError(

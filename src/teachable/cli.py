@@ -5,14 +5,18 @@ from __future__ import annotations
 import argparse
 import contextlib
 import json
+import logging
+import os
 import re
 import sys
+import tempfile
 from collections.abc import Sequence
 from pathlib import Path
 
 from teachable.agent import Agent
 from teachable.errors import ScriptFileError, TeachableError
 from teachable.events import Event
+from teachable.memory.knowledge import Kept
 from teachable.memory.store import Memory, default_memory_path
 from teachable.reasoning.search import DEFAULT_DEPTH
 from teachable.tasks.describe import describe
@@ -56,6 +60,12 @@ def _memory_option(p: argparse.ArgumentParser) -> None:
         default=None,
         metavar="PATH",
         help=f"the memory file (default {default_memory_path()}; ':memory:' keeps nothing)",
+    )
+    p.add_argument(
+        "--read-only",
+        action="store_true",
+        help="use the tasks of an existing memory file without writing to it: what is "
+        "learned is kept only until the agent stops",
     )
 
 
@@ -108,12 +118,33 @@ def _memory_path(args: argparse.Namespace) -> str:
 
 
 def _make_agent(args: argparse.Namespace) -> Agent:
+    memory = _open_memory(_memory_path(args), args.read_only)
     return Agent(
         world=args.world,
-        memory=_memory_path(args),
+        memory=memory,
         without_models=args.without_model,
         search_depth=args.search_depth,
     )
+
+
+def _open_memory(path: str, read_only: bool) -> Memory:
+    """The memory, after saying on stderr what was done to it or found damaged in it."""
+    memory = Memory(path, read_only=read_only)
+    for notice in memory.notices:
+        print(f"teachable: {notice}", file=sys.stderr)
+    if memory.read_only:
+        print(
+            f"teachable: {memory.path} is open read-only: I will use what it holds, and "
+            "forget what I learn when I stop.",
+            file=sys.stderr,
+        )
+    _warn(memory)
+    return memory
+
+
+def _warn(memory: Memory) -> None:
+    for problem in memory.problems:
+        print(f"teachable: warning: {problem}; the rest of the memory is in use.", file=sys.stderr)
 
 
 def read_script(path: str) -> list[str]:
@@ -133,6 +164,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     events: list[Event] = []
     for line in lines:
         events.extend(agent.tell(line))
+    _unsaved(agent)
     if args.json:
         out = {"events": [e.to_json() for e in events], "state": format_state(agent.state)}
         print(json.dumps(out, ensure_ascii=False))
@@ -143,6 +175,9 @@ def cmd_run(args: argparse.Namespace) -> int:
 
 
 def cmd_chat(args: argparse.Namespace) -> int:
+    # Bytes that are not UTF-8 reach the agent as lone surrogates, which it refuses clearly.
+    if hasattr(sys.stdin, "reconfigure"):
+        sys.stdin.reconfigure(errors="surrogateescape")
     agent = _make_agent(args)
     _line_editing()
     print(f"teachable: the {agent.world.name} world; memory in {agent.memory.path}.")
@@ -153,11 +188,25 @@ def cmd_chat(args: argparse.Namespace) -> int:
             line = input("> ")
         except (EOFError, KeyboardInterrupt):
             print()
-            return 0
+            return _unsaved(agent)
         if line.strip().lower() in {"quit", "exit", "bye"}:
-            return 0
+            return _unsaved(agent)
         for e in agent.tell(line)[1:]:
             print(render(e))
+
+
+def _unsaved(agent: Agent) -> int:
+    """At the end: write what still waits for a locked memory file, or say it is lost."""
+    knowledge = agent.knowledge
+    if knowledge.waiting and knowledge.flush() is not Kept.SAVED:
+        tasks = ", ".join(sorted({lesson.tcn.key for lesson in knowledge.waiting}))
+        print(
+            f"teachable: {agent.memory.path} is still locked by another process: what I "
+            f"learned of {tasks} could not be written and is lost.",
+            file=sys.stderr,
+        )
+        return 1
+    return 0
 
 
 def _line_editing() -> None:
@@ -187,7 +236,7 @@ def _existing_memory(args: argparse.Namespace) -> Memory | None:
     path = _memory_path(args)
     if path != ":memory:" and not Path(path).expanduser().exists():
         return None
-    return Memory(path)
+    return Memory(path, read_only=path != ":memory:")  # looking changes nothing
 
 
 def cmd_tasks(args: argparse.Namespace) -> int:
@@ -196,6 +245,7 @@ def cmd_tasks(args: argparse.Namespace) -> int:
         print("No tasks learned yet.")
         return 0
     tcns = memory.all_tcns()
+    _warn(memory)
     if not tcns:
         print("No tasks learned yet.")
     for t in tcns:
@@ -212,6 +262,7 @@ def cmd_show(args: argparse.Namespace) -> int:
         print(f"No task '{args.task}' has been learned.{hint}", file=sys.stderr)
         return 1
     texts = [describe(t, memory.policy(t.domain), memory.proposals(t.domain), t.key) for t in found]
+    _warn(memory)
     print("\n\n".join(texts))
     return 0
 
@@ -289,11 +340,36 @@ def main(argv: Sequence[str] | None = None) -> int:
     if not words or (words[0].startswith("-") and words[0] not in ("-h", "--help")):
         words = ["chat", *words]  # chat is the default: `teachable --world tabletop`
     args = parser().parse_args(words)
+    log_file = _log_to_file()
     try:
         return COMMANDS[args.command](args)
     except TeachableError as e:
         print(f"teachable: {e}", file=sys.stderr)
         return 2
+    except Exception as e:  # a bug: one line here, the traceback in the log
+        logging.getLogger("teachable").exception("internal error in %s", words)
+        print(
+            f"teachable: internal error ({type(e).__name__}: {e}). The details are in "
+            f"{log_file}; please report them.",
+            file=sys.stderr,
+        )
+        return 1
+
+
+def _log_to_file() -> Path:
+    """Send teachable's log (internal errors, with their tracebacks) to a file, not the
+    terminal; the file is made only when something is written to it."""
+    path = Path(os.environ.get("TEACHABLE_LOG") or default_memory_path().with_name("errors.log"))
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+    except OSError:
+        path = Path(tempfile.gettempdir()) / "teachable-errors.log"
+    handler = logging.FileHandler(path, delay=True, encoding="utf-8")
+    handler.setFormatter(logging.Formatter("%(asctime)s %(name)s: %(message)s"))
+    root = logging.getLogger("teachable")
+    root.handlers = [handler]
+    root.propagate = False
+    return path
 
 
 if __name__ == "__main__":

@@ -7,6 +7,7 @@ executive; the executive says what it needs to know next, and the dialog asks it
 from __future__ import annotations
 
 import logging
+import re
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -27,6 +28,7 @@ from teachable.language.interpret import Interpreter, Overrides, Problem, Which
 from teachable.language.lexicon import Lexicon
 from teachable.language.parser import MAX_LENGTH, parse, parse_noun_phrase
 from teachable.language.phrasing import Phrasing
+from teachable.memory.knowledge import Kept
 from teachable.world.calls import TaskCall
 
 log = logging.getLogger(__name__)
@@ -71,10 +73,16 @@ class Dialog:
     def tell(self, text: str) -> list[Event]:
         """Hear one utterance; act, learn and answer. Returns what happened, in order."""
         self._events = []
-        self.emit("instructor", text)
+        clean = _valid_text(text)
+        self.emit("instructor", clean)
         try:
-            self.executive.perceive()  # the world may have changed since the last utterance
-            self._hear(text)
+            self._flush_memory()
+            if clean != text:  # never let text that cannot be stored reach memory
+                self.emit("error", messages.say("bad_text"))
+                self._repeat_question()
+            else:
+                self.executive.perceive()  # the world may have changed since the last utterance
+                self._hear(text)
         except Exception:  # the last guard: a bug must not end the session
             log.exception("internal error on %r", text)
             self.executive.stack.clear()
@@ -87,6 +95,12 @@ class Dialog:
             )
         self.transcript.extend(self._events)
         return self._events
+
+    def _flush_memory(self) -> None:
+        """Write lessons that had to wait for a locked memory file, and say so once done."""
+        knowledge = self.executive.knowledge
+        if knowledge.waiting and knowledge.flush() is Kept.SAVED:
+            self.emit("message", messages.say("memory_saved"))
 
     def emit(self, kind: str, text: str, call: TaskCall | None = None) -> None:
         if call is None:
@@ -213,6 +227,15 @@ class Dialog:
             return self._repeat_question()
         self._ask(asked)
         return None
+
+
+def _valid_text(text: str) -> str:
+    """The text with every character that has no UTF-8 form (a lone surrogate, as a broken
+    emoji or an undecodable byte gives) replaced by U+FFFD."""
+    return _SURROGATE.sub("\ufffd", text)
+
+
+_SURROGATE = re.compile("[\ud800-\udfff]")
 
 
 def _is_stop(text: str) -> bool:

@@ -28,6 +28,14 @@ class MemoryFileError(TeachableError):
     """The memory database cannot be opened, is not a teachable memory, or is damaged."""
 
 
+class MemoryBusy(MemoryFileError):
+    """Another process holds the memory file locked for longer than the agent waits."""
+
+
+class MemoryReadOnly(MemoryFileError):
+    """The memory file (or its folder) cannot be written."""
+
+
 class ScriptFileError(TeachableError):
     """A script given to `teachable run` cannot be read."""
 

@@ -19,7 +19,7 @@ from teachable.language.interpret import Command, Goal
 from teachable.language.phrasing import Phrasing
 from teachable.learning.lesson import learn
 from teachable.learning.variables import general_call, general_literals
-from teachable.memory.knowledge import Knowledge
+from teachable.memory.knowledge import Kept, Knowledge
 from teachable.memory.store import Memory
 from teachable.memory.working import WorkingMemory
 from teachable.reasoning.library import ModelLibrary
@@ -358,7 +358,7 @@ class Executive:
         scratch = TaskRun(TCN(call.name, self.domain, ()), call, {}, start)
         self._do(scratch, call, None, False, instructed=True)
         episode = Episode(call.name, call, start, tuple(scratch.steps), self.beliefs)
-        self.memory.record(self.domain, episode)
+        self.knowledge.record(episode)
 
     def _note_proposal(self, run: TaskRun, call: TaskCall) -> None:
         """Keep the instructed subtask with the constraints its own model puts on it."""
@@ -390,7 +390,7 @@ class Executive:
         """Learn from the run and keep it in memory; False if there was nothing to learn."""
         episode = Episode(run.tcn.key, run.call, run.start_state, tuple(run.steps), self.beliefs)
         if not run.steps and not run.tcn.subgoals and not run.tcn.goal:
-            self.memory.record(self.domain, episode)
+            self.knowledge.record(episode)
             return False
         library = self.library([*self._stack_signatures(), run.tcn.signature])
         lesson = learn(
@@ -404,5 +404,16 @@ class Executive:
             self.knowledge.proposals,
             run.proposals,
         )
-        self.knowledge.keep(lesson)
+        self._say_kept(self.knowledge.keep(lesson), run.call)
         return True
+
+    def _say_kept(self, kept: Kept, call: TaskCall) -> None:
+        """Tell the instructor when a lesson is not (yet) in the memory file."""
+        phrase = self.phrasing.phrase(call)
+        if kept is Kept.WAITING:
+            self.emit("message", messages.say("memory_busy", phrase=phrase), None)
+        elif kept is Kept.UNSAVED and self.memory.read_only:
+            self.emit("message", messages.say("memory_read_only", phrase=phrase), None)
+        elif kept is Kept.UNSAVED:
+            error = self.knowledge.write_error or "the write failed"
+            self.emit("error", messages.say("memory_failed", phrase=phrase, error=error), None)

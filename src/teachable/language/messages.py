@@ -37,6 +37,22 @@ TEMPLATES = {
     "pronoun": "I don't know what 'it' is; please name the thing.",
     "not_like_that": "I know how to {verb}, but not like that.",
     "too_few": "I know how to {verb}, but you did not say what to {verb}.",
+    "memory_busy": (
+        "I know now how to {phrase}, but another process holds the memory file locked, so I "
+        "could not write it down yet. I will write it as soon as I can."
+    ),
+    "memory_saved": "I have now written what I learned to the memory file.",
+    "memory_read_only": (
+        "I know now how to {phrase} until I stop: the memory is read-only, so I will not keep it."
+    ),
+    "memory_failed": (
+        "I know now how to {phrase} until I stop, but I could not write it to the memory "
+        "file: {error}."
+    ),
+    "bad_text": (
+        "Your message holds a character that is not valid text (shown as \ufffd), so I "
+        "ignored it. Please type it again."
+    ),
 }
 
 

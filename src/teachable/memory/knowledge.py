@@ -1,18 +1,34 @@
 """What the agent has learned in its domain: the TCNs, the policy and proposal rules, and the
-action models they give, read from the memory at start and kept in step with it."""
+action models they give, read from the memory at start and kept in step with it.
+
+A lesson is known at once; writing it to the memory file may have to wait (another process
+holds the file locked): such lessons are kept in order and written at the next chance, and
+the caller is told which happened. With a read-only memory, lessons are known only while the
+agent runs."""
 
 from __future__ import annotations
 
+import enum
 from collections.abc import Iterable
+from contextlib import suppress
 
+from teachable.errors import MemoryBusy, MemoryFileError
 from teachable.learning.hierarchy import task_model
 from teachable.memory.store import Memory
 from teachable.reasoning.library import ModelLibrary
 from teachable.reasoning.models import ActionModel
 from teachable.tasks.describe import describe
-from teachable.tasks.episode import Lesson
+from teachable.tasks.episode import Episode, Lesson
 from teachable.tasks.rules import PolicyRule, ProposalRule
 from teachable.tasks.tcn import TCN, Signature
+
+
+class Kept(enum.Enum):
+    """What became of a lesson in the memory file."""
+
+    SAVED = "saved"
+    WAITING = "waiting"  # the file is locked: it will be written later
+    UNSAVED = "unsaved"  # read-only, or the write failed: known only while the agent runs
 
 
 class Knowledge:
@@ -23,6 +39,8 @@ class Knowledge:
         self.tcns: dict[Signature, TCN] = {}
         self.policy: list[PolicyRule] = []
         self.proposals: list[ProposalRule] = []
+        self.waiting: list[Lesson] = []  # known, not yet written: the file was locked
+        self.write_error: str | None = None  # why the last write failed for good
         self._library: ModelLibrary | None = None
         self.reload()
 
@@ -42,13 +60,38 @@ class Knowledge:
         exclude = tuple(exclude)
         return self._library.excluding(exclude) if exclude else self._library
 
-    def keep(self, lesson: Lesson) -> None:
-        """Write what a task taught to memory (one transaction), then know it."""
-        self.memory.learn(lesson)
+    def keep(self, lesson: Lesson) -> Kept:
+        """Know what a task taught, and write it to memory (one transaction) if it can."""
         self.tcns[lesson.tcn.identity] = lesson.tcn
         self.policy.extend(lesson.policy)
         self.proposals.extend(lesson.proposals)
         self._library = None
+        if self.memory.read_only:
+            return Kept.UNSAVED
+        self.waiting.append(lesson)
+        return self.flush()
+
+    def flush(self) -> Kept:
+        """Write the lessons that wait, oldest first."""
+        while self.waiting:
+            try:
+                self.memory.learn(self.waiting[0])
+            except MemoryBusy:
+                return Kept.WAITING
+            except MemoryFileError as e:
+                self.write_error = str(e)
+                self.waiting.clear()
+                return Kept.UNSAVED
+            self.waiting.pop(0)
+        return Kept.SAVED
+
+    def record(self, episode: Episode) -> None:
+        """Keep the episode of a run that taught nothing (a primitive command), if the file
+        can take it now: it teaches nothing, so it is not worth waiting for."""
+        if self.memory.read_only or self.waiting:
+            return
+        with suppress(MemoryFileError):
+            self.memory.record(self.domain, episode)
 
     def learned_tasks(self) -> list[TCN]:
         return sorted(self.tcns.values(), key=lambda t: (t.name, t.key))

@@ -9,38 +9,24 @@ from __future__ import annotations
 
 import json
 import sqlite3
-from collections.abc import Iterator, Sequence
-from contextlib import contextmanager
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager, suppress
 from datetime import UTC, datetime
 from pathlib import Path
+from typing import Any, TypeVar
 
 from platformdirs import user_data_dir
 
-from teachable.errors import MemoryFileError
-from teachable.memory import codec
+from teachable.errors import MemoryBusy, MemoryFileError, MemoryReadOnly, TeachableError
+from teachable.memory import codec, schema
+from teachable.memory.schema import BUSY_WAIT, SCHEMA_VERSION
 from teachable.tasks.episode import Episode, EpisodeStep, Lesson
 from teachable.tasks.rules import PolicyRule, ProposalRule
 from teachable.tasks.tcn import TCN
 
-SCHEMA_VERSION = 1
 IN_MEMORY = ":memory:"
-
-_SCHEMA = """
-CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
-CREATE TABLE IF NOT EXISTS tcn (
-    domain TEXT NOT NULL, key TEXT NOT NULL, name TEXT NOT NULL, body TEXT NOT NULL,
-    updated TEXT NOT NULL, PRIMARY KEY (domain, key));
-CREATE TABLE IF NOT EXISTS rule (
-    id INTEGER PRIMARY KEY, domain TEXT NOT NULL, task TEXT NOT NULL, kind TEXT NOT NULL,
-    body TEXT NOT NULL, UNIQUE (domain, task, kind, body));
-CREATE TABLE IF NOT EXISTS episode (
-    id INTEGER PRIMARY KEY, domain TEXT NOT NULL, task TEXT NOT NULL, call TEXT NOT NULL,
-    started TEXT NOT NULL, start_state TEXT NOT NULL, end_state TEXT NOT NULL);
-CREATE TABLE IF NOT EXISTS episode_step (
-    episode INTEGER NOT NULL REFERENCES episode(id), seq INTEGER NOT NULL,
-    subtask TEXT NOT NULL, subgoal TEXT, start_state TEXT NOT NULL, instructed INTEGER NOT NULL,
-    PRIMARY KEY (episode, seq));
-"""
+__all__ = ["IN_MEMORY", "SCHEMA_VERSION", "Memory", "default_memory_path"]
+R = TypeVar("R")
 
 
 def default_memory_path() -> Path:
@@ -48,63 +34,50 @@ def default_memory_path() -> Path:
 
 
 class Memory:
-    """A teachable memory file (or `:memory:`, which keeps nothing)."""
+    """A teachable memory file (or `:memory:`, which keeps nothing).
 
-    def __init__(self, path: str | Path = IN_MEMORY) -> None:
+    `read_only` opens an existing memory to use what it holds without writing to it (the
+    agent then keeps what it learns only while it runs). `problems` lists what was found
+    damaged and worked around; `notices` what was done on the user's behalf."""
+
+    def __init__(
+        self, path: str | Path = IN_MEMORY, read_only: bool = False, busy_wait: float = BUSY_WAIT
+    ) -> None:
         self.path = str(path) if str(path) == IN_MEMORY else str(Path(path).expanduser())
-        if self.path != IN_MEMORY:
-            parent = Path(self.path).expanduser().parent
-            try:
-                parent.mkdir(parents=True, exist_ok=True)
-            except OSError as e:
-                raise MemoryFileError(f"cannot create the folder {parent} for memory: {e}") from e
-        try:
-            self.db = sqlite3.connect(self.path, isolation_level=None, check_same_thread=False)
-            self.db.execute("PRAGMA busy_timeout = 5000")
-            self._check_and_create()
-        except sqlite3.DatabaseError as e:
-            raise MemoryFileError(
-                f"{self.path} is not a usable teachable memory file ({e}). "
-                "Name another file with --memory, or move this one away to start afresh."
-            ) from e
-
-    def _check_and_create(self) -> None:
-        tables = {
-            r[0] for r in self.db.execute("SELECT name FROM sqlite_master WHERE type='table'")
-        }
-        if tables and "meta" not in tables:
-            raise MemoryFileError(
-                f"{self.path} is an SQLite database, but not a teachable memory "
-                f"(it holds the tables {', '.join(sorted(tables))}). "
-                "Name another file with --memory."
-            )
-        if "meta" in tables:
-            row = self.db.execute("SELECT value FROM meta WHERE key='schema_version'").fetchone()
-            version = int(row[0]) if row and str(row[0]).isdigit() else None
-            if version != SCHEMA_VERSION:
-                raise MemoryFileError(
-                    f"{self.path} has memory schema version {version}, and this teachable "
-                    f"reads version {SCHEMA_VERSION}. Name another file with --memory."
-                )
-            check = self.db.execute("PRAGMA quick_check").fetchone()
-            if check is None or check[0] != "ok":
-                raise MemoryFileError(f"{self.path} is damaged ({check}). Restore a copy.")
-            return
-        with self.transaction():
-            for statement in _SCHEMA.split(";"):
-                if statement.strip():
-                    self.db.execute(statement)
-            self.db.execute("INSERT INTO meta VALUES ('schema_version', ?)", (str(SCHEMA_VERSION),))
+        self.read_only = read_only and self.path != IN_MEMORY
+        self.problems: list[str] = []
+        self.notices: list[str] = []
+        if self.path != IN_MEMORY and not self.read_only:
+            parent = Path(self.path).parent
+            if not parent.exists():
+                try:
+                    parent.mkdir(parents=True)
+                except OSError as e:
+                    raise MemoryFileError(
+                        f"cannot create the folder {parent} for memory: {e.strerror or e}"
+                    ) from e
+                self.notices.append(f"I created the folder {parent} for the memory file.")
+        self.db = schema.connect(self.path, self.read_only, busy_wait)
+        self.problems.extend(schema.restore_tables(self.db, self.read_only))
 
     @contextmanager
     def transaction(self) -> Iterator[None]:
-        self.db.execute("BEGIN IMMEDIATE")
+        """One write, all or nothing; a lock held by another process is MemoryBusy."""
+        if self.read_only:
+            raise MemoryReadOnly(f"{self.path} was opened read-only")
+        try:
+            self.db.execute("BEGIN IMMEDIATE")
+        except sqlite3.OperationalError as e:
+            raise _write_error(self.path, e) from e
         try:
             yield
-        except BaseException:
-            self.db.execute("ROLLBACK")
+            self.db.execute("COMMIT")
+        except BaseException as e:
+            with suppress(sqlite3.Error):
+                self.db.execute("ROLLBACK")
+            if isinstance(e, sqlite3.OperationalError):
+                raise _write_error(self.path, e) from e
             raise
-        self.db.execute("COMMIT")
 
     def close(self) -> None:
         self.db.close()
@@ -112,24 +85,64 @@ class Memory:
     # -- semantic and procedural memory --------------------------------------------------
 
     def tcns(self, domain: str) -> list[TCN]:
-        rows = self.db.execute("SELECT body FROM tcn WHERE domain=? ORDER BY name, key", (domain,))
-        return [codec.tcn_in(json.loads(r[0])) for r in rows]
+        return self._tcns("WHERE domain=? ORDER BY name, key", (domain,))
 
     def all_tcns(self) -> list[TCN]:
-        rows = self.db.execute("SELECT body FROM tcn ORDER BY domain, name, key")
-        return [codec.tcn_in(json.loads(r[0])) for r in rows]
+        return self._tcns("ORDER BY domain, name, key", ())
+
+    def _tcns(self, where: str, params: Sequence[str]) -> list[TCN]:
+        """The TCNs that can be read; each one that cannot is named in `problems`."""
+        out = []
+        for domain, key, body in self._rows(f"SELECT domain, key, body FROM tcn {where}", params):
+            try:
+                tcn = codec.tcn_in(json.loads(body))
+                if tcn.key != key or tcn.domain != domain:
+                    raise ValueError("its description does not match its name")
+            except (ValueError, TypeError, KeyError, AttributeError, TeachableError) as e:
+                self._damaged(f"the learned task {key} ({domain}) is damaged ({_fault(e)})")
+                continue
+            out.append(tcn)
+        return out
 
     def policy(self, domain: str) -> list[PolicyRule]:
-        return [codec.policy_in(b) for b in self._rules(domain, "policy")]
+        return self._decoded(domain, "policy", codec.policy_in)
 
     def proposals(self, domain: str) -> list[ProposalRule]:
-        return [codec.proposal_in(b) for b in self._rules(domain, "proposal")]
+        return self._decoded(domain, "proposal", codec.proposal_in)
+
+    def _decoded(self, domain: str, kind: str, decode: Callable[[codec.JSON], R]) -> list[R]:
+        out = []
+        for body in self._rules(domain, kind):
+            try:
+                out.append(decode(body))
+            except (ValueError, TypeError, KeyError, AttributeError, TeachableError) as e:
+                self._damaged(f"a {kind} rule is damaged ({_fault(e)})")
+        return out
 
     def _rules(self, domain: str, kind: str) -> list[codec.JSON]:
-        rows = self.db.execute(
-            "SELECT body FROM rule WHERE domain=? AND kind=? ORDER BY id", (domain, kind)
+        rows = self._rows(
+            "SELECT id, task, body FROM rule WHERE domain=? AND kind=? ORDER BY id", (domain, kind)
         )
-        return [json.loads(r[0]) for r in rows]
+        out = []
+        for rid, task, body in rows:
+            try:
+                data = json.loads(body)
+            except ValueError as e:
+                self._damaged(f"a {kind} rule of {task} (number {rid}) is damaged ({_fault(e)})")
+                continue
+            out.append(data)
+        return out
+
+    def _rows(self, query: str, params: Sequence[str]) -> list[tuple[Any, ...]]:
+        try:
+            return self.db.execute(query, params).fetchall()
+        except sqlite3.DatabaseError as e:
+            self._damaged(f"part of the memory cannot be read ({e})")
+            return []
+
+    def _damaged(self, problem: str) -> None:
+        if problem not in self.problems:
+            self.problems.append(problem)
 
     def learn(self, lesson: Lesson) -> None:
         """Write a task's TCN, its new rules and its episode in one transaction."""
@@ -216,6 +229,17 @@ class Memory:
                 )
             )
         return out
+
+
+def _write_error(path: str, e: sqlite3.OperationalError) -> MemoryFileError:
+    if "locked" in str(e) or "busy" in str(e):
+        return MemoryBusy(f"{path} is locked by another process")
+    return MemoryReadOnly(f"{path} cannot be written ({e})")
+
+
+def _fault(e: Exception) -> str:
+    text = str(e)
+    return f"{type(e).__name__}: {text}" if text else type(e).__name__
 
 
 def _dump(data: object) -> str:

@@ -1,0 +1,209 @@
+"""Opening a memory file: knowing it for a teachable memory, creating it, migrating it from
+an older schema, and saying plainly when it cannot be used.
+
+A teachable memory is marked with SQLite's `application_id`. A file that is neither marked
+nor empty is another program's and is refused unchanged, with one exception: memories of
+schema version 1 predate the mark and are known by their tables and version, then migrated.
+Every open checks, in this order, that the file is a database, that it is ours, that it is
+not locked by another process, that it can be written (unless opened read-only on purpose),
+and that its tables are all there."""
+
+from __future__ import annotations
+
+import sqlite3
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+from teachable.errors import MemoryBusy, MemoryFileError, MemoryReadOnly
+
+APPLICATION_ID = 0x54544348  # "TTCH": what marks a teachable memory
+SCHEMA_VERSION = 2
+BUSY_WAIT = 10.0  # seconds to wait for another process that holds the file locked
+
+TABLES = {
+    "meta": "CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL)",
+    "tcn": """CREATE TABLE tcn (
+        domain TEXT NOT NULL, key TEXT NOT NULL, name TEXT NOT NULL, body TEXT NOT NULL,
+        updated TEXT NOT NULL, PRIMARY KEY (domain, key))""",
+    "rule": """CREATE TABLE rule (
+        id INTEGER PRIMARY KEY, domain TEXT NOT NULL, task TEXT NOT NULL, kind TEXT NOT NULL,
+        body TEXT NOT NULL, UNIQUE (domain, task, kind, body))""",
+    "episode": """CREATE TABLE episode (
+        id INTEGER PRIMARY KEY, domain TEXT NOT NULL, task TEXT NOT NULL, call TEXT NOT NULL,
+        started TEXT NOT NULL, start_state TEXT NOT NULL, end_state TEXT NOT NULL)""",
+    "episode_step": """CREATE TABLE episode_step (
+        episode INTEGER NOT NULL REFERENCES episode(id), seq INTEGER NOT NULL,
+        subtask TEXT NOT NULL, subgoal TEXT, start_state TEXT NOT NULL,
+        instructed INTEGER NOT NULL, PRIMARY KEY (episode, seq))""",
+}
+WHAT = {
+    "tcn": "the learned tasks",
+    "rule": "the learned rules",
+    "episode": "the episodes",
+    "episode_step": "the steps of the episodes",
+}
+INDEXES = ("CREATE INDEX IF NOT EXISTS rule_by_domain ON rule (domain, kind)",)
+
+
+def _v1_to_v2(db: sqlite3.Connection) -> None:
+    """Version 2 marks the file as teachable's and indexes the rules by domain."""
+    for statement in INDEXES:
+        db.execute(statement)
+
+
+MIGRATIONS: dict[int, Callable[[sqlite3.Connection], None]] = {1: _v1_to_v2}
+
+
+def connect(path: str, read_only: bool, busy_wait: float) -> sqlite3.Connection:
+    """The connection to a memory file (or ":memory:"), checked, created or migrated;
+    raises MemoryFileError (MemoryBusy, MemoryReadOnly) saying what to do otherwise."""
+    try:
+        if read_only:
+            uri = Path(path).resolve().as_uri() + "?mode=ro"
+            db = sqlite3.connect(uri, uri=True, isolation_level=None, check_same_thread=False)
+        else:
+            db = sqlite3.connect(path, isolation_level=None, check_same_thread=False)
+    except sqlite3.Error as e:
+        raise MemoryFileError(f"{path} cannot be opened as a memory file ({e}).") from e
+    deadline = time.monotonic() + busy_wait
+    while True:
+        try:
+            db.execute(f"PRAGMA busy_timeout = {int(min(busy_wait, 1.0) * 1000)}")
+            _check(db, path, read_only)
+            db.execute(f"PRAGMA busy_timeout = {int(min(busy_wait, 2.0) * 1000)}")
+            return db
+        except sqlite3.OperationalError as e:
+            if not _busy(e):
+                db.close()
+                raise _unusable(path, e) from e
+            if time.monotonic() >= deadline:
+                db.close()
+                raise MemoryBusy(
+                    f"{path} is in use: another process has held it locked for "
+                    f"{busy_wait:g} s. Close the other program that uses it (another "
+                    "teachable?), or name another file with --memory."
+                ) from e
+            time.sleep(0.05)
+        except sqlite3.DatabaseError as e:
+            db.close()
+            raise _unusable(path, e) from e
+        except MemoryFileError:
+            db.close()
+            raise
+
+
+def _busy(e: sqlite3.OperationalError) -> bool:
+    return "locked" in str(e) or "busy" in str(e)
+
+
+def _unusable(path: str, e: sqlite3.Error) -> MemoryFileError:
+    return MemoryFileError(
+        f"{path} is not a usable teachable memory file ({e}). "
+        "Name another file with --memory, or move this one away to start afresh."
+    )
+
+
+def _check(db: sqlite3.Connection, path: str, read_only: bool) -> None:
+    objects = db.execute("SELECT type, name FROM sqlite_master").fetchall()
+    tables = {name for kind, name in objects if kind == "table"}
+    app_id = db.execute("PRAGMA application_id").fetchone()[0]
+    user_version = db.execute("PRAGMA user_version").fetchone()[0]
+    version = _version(db) if "meta" in tables else None
+    legacy = app_id == 0 and version == 1 and {"meta", "tcn"} <= tables
+    if app_id != APPLICATION_ID and not legacy:
+        if objects or app_id or user_version:
+            held = ", ".join(sorted(f"{k} {n}" for k, n in objects)) or "no tables"
+            raise MemoryFileError(
+                f"{path} is an SQLite database, but not a teachable memory (it holds {held}"
+                f"{f', application id {app_id}' if app_id else ''}). "
+                "Name another file with --memory."
+            )
+        if read_only:
+            raise MemoryFileError(f"{path} is empty, and read-only: there is nothing to use.")
+        return _create(db)
+    if version is None or version > SCHEMA_VERSION:
+        shown = "unknown" if version is None else str(version)
+        raise MemoryFileError(
+            f"{path} has memory schema version {shown}, and this teachable reads versions "
+            f"up to {SCHEMA_VERSION}. Use a newer teachable, or name another file with --memory."
+        )
+    check = db.execute("PRAGMA quick_check").fetchone()
+    if check is None or check[0] != "ok":
+        raise MemoryFileError(f"{path} is damaged ({check[0] if check else '?'}). Restore a copy.")
+    if read_only:
+        return None
+    _probe_write(db, path)
+    if version < SCHEMA_VERSION:
+        _migrate(db, version)
+    return None
+
+
+def _version(db: sqlite3.Connection) -> int | None:
+    try:
+        row = db.execute("SELECT value FROM meta WHERE key='schema_version'").fetchone()
+    except sqlite3.DatabaseError:
+        return None
+    return int(row[0]) if row and str(row[0]).isdigit() else None
+
+
+def _probe_write(db: sqlite3.Connection, path: str) -> None:
+    """Write and take it back, so that a file that cannot be written is known now, before
+    anything is taught, rather than when a lesson is lost."""
+    try:
+        db.execute("BEGIN IMMEDIATE")
+        try:
+            db.execute("INSERT OR REPLACE INTO meta VALUES ('write-probe', '1')")
+        finally:
+            db.execute("ROLLBACK")
+    except sqlite3.OperationalError as e:
+        if _busy(e):
+            raise
+        raise MemoryReadOnly(
+            f"{path} cannot be written ({e}): what I learn would be lost. Make the file and "
+            "its folder writable, name another file with --memory, or pass --read-only to "
+            "use its tasks without keeping anything new."
+        ) from e
+
+
+def _create(db: sqlite3.Connection) -> None:
+    db.execute("BEGIN IMMEDIATE")
+    try:
+        for statement in (*TABLES.values(), *INDEXES):
+            db.execute(statement)
+        db.execute("INSERT INTO meta VALUES ('schema_version', ?)", (str(SCHEMA_VERSION),))
+        db.execute(f"PRAGMA application_id = {APPLICATION_ID}")
+    except BaseException:
+        db.execute("ROLLBACK")
+        raise
+    db.execute("COMMIT")
+
+
+def _migrate(db: sqlite3.Connection, version: int) -> None:
+    """Bring an older memory up to this schema in one transaction."""
+    db.execute("BEGIN IMMEDIATE")
+    try:
+        for v in range(version, SCHEMA_VERSION):
+            MIGRATIONS[v](db)
+        db.execute("UPDATE meta SET value=? WHERE key='schema_version'", (str(SCHEMA_VERSION),))
+        db.execute(f"PRAGMA application_id = {APPLICATION_ID}")
+    except BaseException:
+        db.execute("ROLLBACK")
+        raise
+    db.execute("COMMIT")
+
+
+def restore_tables(db: sqlite3.Connection, read_only: bool) -> list[str]:
+    """Make anew (empty) any table a damaged memory has lost, and say what was lost."""
+    tables = {r[0] for r in db.execute("SELECT name FROM sqlite_master WHERE type='table'")}
+    lost = [name for name in TABLES if name not in tables]
+    problems = []
+    for name in lost:
+        if read_only:
+            problems.append(f"the memory has lost its table of {WHAT.get(name, name)}")
+            continue
+        db.execute(TABLES[name])
+        problems.append(
+            f"the memory had lost its table of {WHAT.get(name, name)}; I made it anew, empty"
+        )
+    return problems
