@@ -32,6 +32,7 @@ import planners
 
 from teachable.agent import Agent
 from teachable.domains.office.worldgen import generate_world, split_entities
+from teachable.domains.worlds import find_world
 from teachable.language.frames import CommandFrame
 from teachable.language.parser import parse
 from teachable.memory.store import Memory
@@ -40,7 +41,7 @@ from teachable.reasoning.models import ActionModel
 from teachable.tasks.episode import Lesson
 from teachable.world.atoms import Literal, State, parse_literal
 from teachable.world.entities import World
-from teachable.world.worldfile import find_world, load_world, parse_world
+from teachable.world.worldfile import load_world, parse_world
 
 JSON = dict[str, Any]
 

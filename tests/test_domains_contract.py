@@ -22,6 +22,7 @@ import pytest
 
 from teachable import Agent
 from teachable.domains import Domain, available, load_domain, load_models, make_domain
+from teachable.domains.worlds import DEFAULT_WORLD, find_world
 from teachable.language.frames import CommandFrame, NounPhrase
 from teachable.language.interpret import Command, Interpreter
 from teachable.language.lexicon import EXAMPLES, load_lexicon
@@ -35,7 +36,7 @@ from teachable.world.atoms import WILDCARD, State
 from teachable.world.calls import TaskCall
 from teachable.world.entities import World
 from teachable.world.simulator import Outcome, Pose, Simulator
-from teachable.world.worldfile import DEFAULT_WORLD, find_world, load_world, parse_world
+from teachable.world.worldfile import load_world, parse_world
 
 ROOT = Path(__file__).resolve().parent.parent
 DOMAINS = available()

@@ -9,11 +9,12 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from teachable.domains.office.dynamics import OfficeSimulator
+from teachable.domains.worlds import find_world
 from teachable.world.atoms import atom
 from teachable.world.calls import Arg, TaskCall
 from teachable.world.entities import SELF, World
 from teachable.world.simulator import Outcome, Pose, Simulator
-from teachable.world.worldfile import find_world, load_world
+from teachable.world.worldfile import load_world
 
 OK = Outcome(ok=True)
 

@@ -19,6 +19,7 @@ from teachable import Agent
 from teachable.cli import main
 from teachable.domains import load_domain
 from teachable.domains.tabletop.dynamics import TabletopSimulator
+from teachable.domains.worlds import find_world
 from teachable.language.grounding import (
     Concept,
     Grounded,
@@ -34,7 +35,7 @@ from teachable.world.atoms import State, atom
 from teachable.world.calls import Arg, TaskCall
 from teachable.world.entities import SELF, World
 from teachable.world.simulator import Outcome, Pose
-from teachable.world.worldfile import find_world, load_world
+from teachable.world.worldfile import load_world
 
 GOAL_Q = "What is the goal or first subtask?"
 NEXT_Q = "What do I do next?"

@@ -11,17 +11,14 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+import teachable.domains
+from teachable.domains.worlds import DEFAULT_WORLD, find_world, shipped_worlds
 from teachable.errors import WorldFileError
 from teachable.world.atoms import atom, parse_atom
 from teachable.world.entities import SELF, World
-from teachable.world.worldfile import (
-    DEFAULT_WORLD,
-    DOMAINS_DIR,
-    find_world,
-    load_world,
-    parse_world,
-    shipped_worlds,
-)
+from teachable.world.worldfile import load_world, parse_world
+
+DOMAINS_DIR = Path(teachable.domains.__file__).resolve().parent
 
 ROOMS = ("kitchen", "main-office", "copy-room", "conference-room", "hallway")
 

@@ -13,6 +13,7 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 from teachable.domains import load_domain
+from teachable.domains.worlds import DEFAULT_WORLD, find_world
 from teachable.errors import DomainError, ParseFailure
 from teachable.events import Event
 from teachable.language import messages
@@ -43,7 +44,7 @@ from teachable.tasks.teaching import Unbound, add_goal, elaborate, new_tcn
 from teachable.world.atoms import Literal, State
 from teachable.world.calls import TaskCall
 from teachable.world.entities import World
-from teachable.world.worldfile import DEFAULT_WORLD, find_world, load_world
+from teachable.world.worldfile import load_world
 
 log = logging.getLogger(__name__)
 

@@ -11,13 +11,13 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from teachable.agent import Agent
+from teachable.domains.worlds import DEFAULT_WORLD
 from teachable.errors import ScriptFileError, TeachableError
 from teachable.events import Event
 from teachable.memory.store import Memory, default_memory_path
 from teachable.reasoning.search import DEFAULT_DEPTH
 from teachable.tasks.describe import describe
 from teachable.world.atoms import format_state, parse_literal
-from teachable.world.worldfile import DEFAULT_WORLD
 
 
 def render(event: Event) -> str:

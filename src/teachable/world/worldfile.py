@@ -37,8 +37,6 @@ from teachable.errors import WorldFileError
 from teachable.world.atoms import Atom
 from teachable.world.entities import SELF, Entity, World
 
-DEFAULT_WORLD = "office"
-DOMAINS_DIR = Path(__file__).resolve().parent.parent / "domains"
 ROBOT_NAMES = ("you", "robot", "yourself")
 
 ID_RULE = 'ids are lower-case words joined by hyphens, such as "main-office"'
@@ -74,39 +72,7 @@ RESERVED = frozenset(
 
 
 # ---------------------------------------------------------------------------------------------
-# Finding and loading
-
-
-def shipped_worlds() -> dict[str, list[Path]]:
-    """Shipped world files by name: `domains/<domain>/worlds/<name>.toml`."""
-    found: dict[str, list[Path]] = {}
-    for path in sorted(DOMAINS_DIR.glob("*/worlds/*.toml")):
-        found.setdefault(path.stem, []).append(path)
-    return found
-
-
-def find_world(name_or_path: str) -> Path:
-    """The world file for a path to an existing file, or for the name of a shipped world."""
-    path = Path(name_or_path)
-    if path.is_file():
-        return path
-    shipped = shipped_worlds()
-    matches = shipped.get(name_or_path, [])
-    if len(matches) == 1:
-        return matches[0]
-    if matches:
-        where = ", ".join(str(m) for m in matches)
-        raise WorldFileError(
-            name_or_path, "", f"several domains ship a world of that name ({where}); give a path"
-        )
-    names = ", ".join(sorted(shipped)) or "none"
-    if path.is_dir():
-        problem = "is a directory, not a world file"
-    elif path.suffix == ".toml" or len(path.parts) > 1:
-        problem = "no such file"
-    else:
-        problem = "no world file or shipped world of that name" + _suggest(name_or_path, shipped)
-    raise WorldFileError(name_or_path, "", f"{problem}; shipped worlds: {names}")
+# Loading
 
 
 def load_world(path: str | Path) -> World:
@@ -176,7 +142,7 @@ class _Reader:
             if key not in TOP_LEVEL_KEYS:
                 raise self.fail(
                     "top level",
-                    f"unknown key '{key}'{_suggest(key, TOP_LEVEL_KEYS)}; "
+                    f"unknown key '{key}'{suggest(key, TOP_LEVEL_KEYS)}; "
                     f"the keys are {', '.join(TOP_LEVEL_KEYS)}",
                 )
         name = self.string(doc, "name", "top level")
@@ -282,7 +248,7 @@ class _Reader:
             if key not in allowed:
                 raise self.fail(
                     label,
-                    f"unknown field '{key}'{_suggest(key, allowed)}; "
+                    f"unknown field '{key}'{suggest(key, allowed)}; "
                     f"{_an(kind)} has the fields {', '.join(allowed)}",
                 )
 
@@ -343,7 +309,7 @@ class _Reader:
         target = self.entries.get(ref)
         if target is None:
             candidates = [e.id for e in self.entries.values() if e.kind in kinds]
-            raise self.fail(label, f"no {what} '{ref}' exists{_suggest(ref, candidates)}")
+            raise self.fail(label, f"no {what} '{ref}' exists{suggest(ref, candidates)}")
         if target.kind not in kinds:
             raise self.fail(
                 label, f"'{key}' names '{ref}', which is {_an(target.kind)}, not {_an(what)}"
@@ -379,7 +345,7 @@ class _Reader:
                 if x.kind == "location" or "receptacle" in x.entity.properties
             ]
             raise self.fail(
-                e.label, f"no location or receptacle '{ref}' exists{_suggest(ref, containers)}"
+                e.label, f"no location or receptacle '{ref}' exists{suggest(ref, containers)}"
             )
         if target.kind == "person":
             raise self.fail(
@@ -399,7 +365,7 @@ class _Reader:
         surfaces = [x.id for x in self.entries.values() if "surface" in x.entity.properties]
         target = self.entries.get(ref)
         if target is None:
-            raise self.fail(e.label, f"no surface '{ref}' exists{_suggest(ref, surfaces)}")
+            raise self.fail(e.label, f"no surface '{ref}' exists{suggest(ref, surfaces)}")
         if target.kind != "object" or "surface" not in target.entity.properties:
             hint = (
                 f'use in = "{ref}"'
@@ -603,7 +569,7 @@ def default_layout(
 # Words for messages
 
 
-def _suggest(word: str, candidates: Iterable[str]) -> str:
+def suggest(word: str, candidates: Iterable[str]) -> str:
     close = difflib.get_close_matches(word, list(candidates), n=1, cutoff=0.6)
     return f" (did you mean '{close[0]}'?)" if close else ""
 
