@@ -178,7 +178,7 @@ def test_office_kitchen_holds_only_soda_package_mug_in_the_open(office: World) -
 
 
 def test_office_positions(office: World) -> None:
-    positions = office.extras["positions"]
+    positions = office.positions
     assert isinstance(positions, dict)
     assert set(positions) == set(ROOMS)
     assert all(isinstance(p, tuple) and len(p) == 2 for p in positions.values())
@@ -258,7 +258,7 @@ def test_name_defaults_to_the_file_name(tmp_path: Path) -> None:
 
 def test_default_layout_when_no_position_is_given(tmp_path: Path) -> None:
     text = TINY + '\n[[location]]\nid = "lab"\nconnects = ["hallway"]\n'
-    positions = load_world(write(tmp_path, text)).extras["positions"]
+    positions = load_world(write(tmp_path, text)).positions
     assert isinstance(positions, dict)
     assert positions["kitchen"] == (0.0, 0.0)
     assert positions["hallway"][0] == 1.0
@@ -291,7 +291,7 @@ def test_holding_open_and_positions(tmp_path: Path) -> None:
     world = load_world(write(tmp_path, text))
     assert atom("holding", "david", "cup") in world.initial
     assert atom("open", "fridge") in world.initial
-    assert world.extras["positions"] == {"kitchen": (0.0, 0.0), "hallway": (2.5, -1.0)}
+    assert world.positions == {"kitchen": (0.0, 0.0), "hallway": (2.5, -1.0)}
 
 
 def test_parse_world_names_its_source() -> None:

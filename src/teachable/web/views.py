@@ -110,14 +110,7 @@ def scene(state: State, world: World) -> Scene:
 
 
 def _positions(world: World) -> dict[str, tuple[float, float]]:
-    raw = world.extras.get("positions")
-    if not isinstance(raw, dict):
-        return {}
-    out: dict[str, tuple[float, float]] = {}
-    for k, v in raw.items():
-        if isinstance(k, str) and isinstance(v, tuple | list) and len(v) == 2:
-            out[k] = (float(v[0]), float(v[1]))
-    return out
+    return dict(world.positions)
 
 
 def _trail(agent: Agent) -> list[str]:
@@ -136,11 +129,10 @@ def state_view(agent: Agent) -> StateView:
     world = agent.world
     positions = _positions(world)
     truth = scene(agent.state, world)
-    description = world.extras.get("description")
     pose = agent.simulator.pose
     return StateView(
         world=world.name,
-        description=description if isinstance(description, str) else "",
+        description=world.description,
         robot_room=truth.robot_room,
         trail=_trail(agent),
         pose=PoseOut(x=pose.x, y=pose.y, heading=pose.heading),

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass, field
-from types import MappingProxyType
 
 from teachable.world.atoms import Atom, State
 
@@ -53,7 +52,8 @@ class Entity:
 @dataclass(frozen=True)
 class World:
     """A world as a world file describes it: its entities, how rooms connect, and the true
-    initial state (dynamic atoms such as in, on, at, closed, holding)."""
+    initial state (dynamic atoms such as in, on, at, closed, holding); for people, where each
+    room is drawn on a map (`positions`, id -> (x, y)) and a line about the world."""
 
     name: str
     domain: str
@@ -61,7 +61,8 @@ class World:
     entities: Mapping[str, Entity]
     connections: frozenset[tuple[str, str]]
     initial: State
-    extras: Mapping[str, object] = field(default_factory=lambda: MappingProxyType({}))
+    positions: Mapping[str, tuple[float, float]] = field(default_factory=dict)
+    description: str = ""
 
     def static_state(self) -> State:
         """Facts that never change: kinds, categories, properties, connected(a, b)."""

@@ -165,9 +165,6 @@ class _Reader:
         self.check_cycles()
 
         entities = {SELF: robot} | {e.id: e.entity for e in self.entries.values()}
-        extras: dict[str, object] = {"positions": self.positions(start)}
-        if description is not None:
-            extras["description"] = description
         return World(
             name=name if name is not None else Path(self.source).stem,
             domain=domain,
@@ -175,7 +172,8 @@ class _Reader:
             entities=MappingProxyType(entities),
             connections=frozenset(self.connections()),
             initial=frozenset(self.initial(start)),
-            extras=MappingProxyType(extras),
+            positions=self.positions(start),
+            description=description or "",
         )
 
     def tables(self, doc: Mapping[str, object], kind: str) -> list[Mapping[str, object]]:
