@@ -17,6 +17,7 @@ from teachable.errors import WorldFileError
 from teachable.world.atoms import atom, parse_atom
 from teachable.world.entities import SELF, World
 from teachable.world.worldfile import load_world, parse_world
+from teachable.world.worldfile.wording import an
 
 DOMAINS_DIR = Path(teachable.domains.__file__).resolve().parent
 
@@ -635,6 +636,15 @@ def test_object_written_as_one_table(tmp_path: Path) -> None:
     err = fault(tmp_path, text)
     assert err.entry == "top level"
     assert "'object' must be written as [[object]] tables, one per object" in str(err)
+
+
+def test_articles_in_messages_follow_the_sound_of_the_word() -> None:
+    assert [an(w) for w in ("object", "location", "unicorn", "hour")] == [
+        "an object",
+        "a location",
+        "a unicorn",
+        "an hour",
+    ]
 
 
 # --- find_world ---------------------------------------------------------------------------------

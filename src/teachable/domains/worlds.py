@@ -11,7 +11,7 @@ from pathlib import Path
 
 from teachable.domains import available
 from teachable.errors import WorldFileError
-from teachable.world.worldfile import suggest
+from teachable.world.worldfile.wording import suggest
 
 DEFAULT_WORLD = "office"
 
