@@ -1,13 +1,15 @@
 """What every domain's dynamics share: a table of primitives, each with the argument forms
-it accepts and the function that runs it, the dispatch of a call through that table, and
-refusals as values (never exceptions)."""
+it accepts and the function that runs it, the dispatch of a call through that table,
+refusals as values (never exceptions), and `FactSimulator`, the base of a simulator that
+keeps the world's dynamic facts as a set of atoms."""
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 from typing import Generic, TypeVar
 
+from teachable.world.atoms import Atom, State, atom
 from teachable.world.calls import TaskCall
 from teachable.world.entities import World
 from teachable.world.simulator import Outcome
@@ -43,3 +45,71 @@ def dispatch(
     if unknown:
         return refuse(f"I don't know what '{unknown[0]}' is")
     return primitive.run(simulator, call)
+
+
+class FactSimulator:
+    """The world's truth as facts: the static ones (`_static`: kinds, categories, properties,
+    connections) and the dynamic ones (`_state`: in, on, grabbed, open, closed, ...), a
+    frozenset of atoms changed immutably, `(state - delete) | add`. Facts a domain derives
+    from the others (visible, arm-free, ...) are `derived`: never stored, so left out of the
+    world's initial state.
+
+    A domain's simulator subclasses it and adds perception, the primitives and the Simulator
+    protocol; the helpers here are those every arm with one gripper needs."""
+
+    def __init__(self, world: World, derived: frozenset[str] = frozenset()) -> None:
+        self.world = world
+        self._static = world.static_state()
+        self._state: State = frozenset(a for a in world.initial if a.pred not in derived)
+
+    def grabbed(self) -> str | None:
+        """What the arm holds, if anything."""
+        return next((a.args[0] for a in self._state if a.pred == "grabbed"), None)
+
+    def is_closed(self, x: str) -> bool:
+        return atom("closed", x) in self._state
+
+    def _describe(self, x: str) -> str:
+        return self.world.entities[x].describe()
+
+    def _has(self, x: str, prop: str) -> bool:
+        """Whether x has a static property (grabbable, openable, receptacle, ...)."""
+        return atom(prop, x) in self._static
+
+    def _change(self, *, delete: Iterable[Atom] = (), add: Iterable[Atom] = ()) -> None:
+        """state = (state - delete) | add; a delete may use the wildcard (near(self, _))."""
+        patterns = list(delete)
+        kept = frozenset(a for a in self._state if not any(p.matches(a) for p in patterns))
+        self._state = kept | frozenset(add)
+
+    def _leave(self, o: str, relation: str, d: str) -> Outcome:
+        """Let go of o, leaving it `relation` (in, on) d."""
+        self._change(delete=[atom("grabbed", o)], add=[atom(relation, o, d)])
+        return OK
+
+    def _open_or_close(self, x: str, becomes: str) -> Outcome:
+        """Make x open or closed (`becomes`). It is refused, in this order: when x is not
+        openable, when `_out_of_reach(x)` says why, when x is already so, and when
+        `_hand_busy()` says why."""
+        verb = "opened" if becomes == "open" else "closed"
+        was = "closed" if becomes == "open" else "open"
+        if not self._has(x, "openable"):
+            return refuse(f"{self._describe(x)} can't be {verb}")
+        out_of_reach = self._out_of_reach(x)
+        if out_of_reach is not None:
+            return out_of_reach
+        if atom(becomes, x) in self._state:
+            return refuse(f"{self._describe(x)} is already {becomes}")
+        busy = self._hand_busy()
+        if busy is not None:
+            return busy
+        self._change(delete=[atom(was, x)], add=[atom(becomes, x)])
+        return OK
+
+    def _out_of_reach(self, x: str) -> Outcome | None:
+        """The refusal when the robot cannot reach x from where it is, or None (it can)."""
+        return None
+
+    def _hand_busy(self) -> Outcome | None:
+        """The refusal when the hand is needed to open or close but is busy, or None."""
+        return None

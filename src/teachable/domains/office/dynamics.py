@@ -1,8 +1,9 @@
 """The true dynamics of the office robot: a mobile robot with one arm in a building of rooms.
 
 The simulator keeps the world's dynamic facts (at, in, on, open, closed, holding, grabbed,
-near) as a frozenset of atoms, changed immutably: `(state - delete) | add`. Visibility and a
-free arm are derived from them. The agent sees only what `perceive` gives it.
+near) as a frozenset of atoms, changed immutably: `(state - delete) | add`, with the helpers
+of `teachable.world.dynamics.FactSimulator`. Visibility and a free arm are derived from them.
+The agent sees only what `perceive` gives it.
 
 Refusals are Outcomes with a short reason in the robot's voice ("I don't see the soda");
 `execute` never raises."""
@@ -11,11 +12,11 @@ from __future__ import annotations
 
 import math
 from collections import deque
-from collections.abc import Iterable, Mapping
+from collections.abc import Mapping
 
-from teachable.world.atoms import WILDCARD, Atom, State, atom
+from teachable.world.atoms import WILDCARD, State, atom
 from teachable.world.calls import TaskCall
-from teachable.world.dynamics import OK, THING, Primitive, dispatch, refuse
+from teachable.world.dynamics import OK, THING, FactSimulator, Primitive, dispatch, refuse
 from teachable.world.entities import SELF, World
 from teachable.world.simulator import Outcome, Pose
 
@@ -27,13 +28,11 @@ DRIVES: Mapping[str, float] = {"forward": 1.0, "backward": -1.0}
 _SEEN_FACTS = frozenset({"in", "on", "open", "closed", "holding"})
 
 
-class OfficeSimulator:
+class OfficeSimulator(FactSimulator):
     """The office world's truth and dynamics; implements the Simulator protocol."""
 
     def __init__(self, world: World) -> None:
-        self.world = world
-        self._static = world.static_state()
-        self._state: State = frozenset(a for a in world.initial if a.pred not in DERIVED)
+        super().__init__(world, DERIVED)
         self._pose = Pose()
         self._neighbours: dict[str, list[str]] = {}
         for a, b in sorted(world.connections):
@@ -82,9 +81,6 @@ class OfficeSimulator:
         """The room the robot is in."""
         return self._first("at", SELF)
 
-    def grabbed(self) -> str | None:
-        return next((a.args[0] for a in self._state if a.pred == "grabbed"), None)
-
     def near(self) -> str | None:
         return next((a.args[1] for a in self._state if a.pred == "near"), None)
 
@@ -125,9 +121,6 @@ class OfficeSimulator:
             )
             self._visible_for = self._state
         return self._visible_cache
-
-    def is_closed(self, x: str) -> bool:
-        return atom("closed", x) in self._state
 
     def inside(self, x: str, container: str) -> bool:
         """Whether x is (directly or not) in or on `container`."""
@@ -181,18 +174,6 @@ class OfficeSimulator:
 
     def _first(self, pred: str, subject: str) -> str:
         return next(a.args[1] for a in self._state if a.pred == pred and a.args[0] == subject)
-
-    def _describe(self, x: str) -> str:
-        return self.world.entities[x].describe()
-
-    def _has(self, x: str, prop: str) -> bool:
-        return atom(prop, x) in self._static
-
-    def _change(self, *, delete: Iterable[Atom] = (), add: Iterable[Atom] = ()) -> None:
-        """state = (state - delete) | add; a delete may use the wildcard (near(self, _))."""
-        patterns = list(delete)
-        kept = frozenset(a for a in self._state if not any(p.matches(a) for p in patterns))
-        self._state = kept | frozenset(add)
 
     def _move_along(self, path: list[str]) -> None:
         if not path:
@@ -249,10 +230,6 @@ class OfficeSimulator:
         if relation == "in" and self.is_closed(d):
             return refuse(f"{self._describe(d)} is closed")
         return self._leave(o, relation, d)
-
-    def _leave(self, o: str, relation: str, d: str) -> Outcome:
-        self._change(delete=[atom("grabbed", o)], add=[atom(relation, o, d)])
-        return OK
 
     def _approach(self, call: TaskCall) -> Outcome:
         x = call.args[0].value
@@ -311,17 +288,11 @@ class OfficeSimulator:
     def _close(self, call: TaskCall) -> Outcome:
         return self._open_or_close(call.args[0].value, "closed")
 
-    def _open_or_close(self, x: str, becomes: str) -> Outcome:
-        verb = "opened" if becomes == "open" else "closed"
-        was = "closed" if becomes == "open" else "open"
-        if not self._has(x, "openable"):
-            return refuse(f"{self._describe(x)} can't be {verb}")
+    def _out_of_reach(self, x: str) -> Outcome | None:
+        """The office robot opens and closes only what it is near."""
         if self.near() != x:
             return refuse(f"I am not near {self._describe(x)}")
-        if atom(becomes, x) in self._state:
-            return refuse(f"{self._describe(x)} is already {becomes}")
-        self._change(delete=[atom(was, x)], add=[atom(becomes, x)])
-        return OK
+        return None
 
     def _say(self, call: TaskCall) -> Outcome:
         self.said.append(call.args[0].value)

@@ -3,7 +3,8 @@ and a garbage beside it, all within its reach.
 
 The simulator keeps the world's dynamic facts (on, in, grabbed, open, closed, and the arm's
 fixed at(self, workspace)) as a frozenset of atoms, changed immutably: `(state - delete) |
-add`. Three facts are derived from them, never stored:
+add`, with the helpers of `teachable.world.dynamics.FactSimulator`. Three facts are derived
+from them, never stored:
 
 - visible(x): x is not inside a closed container;
 - clear(x): x is a surface with room on it: a block with nothing on it that the arm does not
@@ -20,7 +21,7 @@ from collections.abc import Iterable, Mapping
 
 from teachable.world.atoms import WILDCARD, Atom, State, atom
 from teachable.world.calls import TaskCall
-from teachable.world.dynamics import OK, THING, Primitive, dispatch, refuse
+from teachable.world.dynamics import OK, THING, FactSimulator, Primitive, dispatch, refuse
 from teachable.world.entities import SELF, World
 from teachable.world.simulator import Outcome, Pose
 
@@ -29,13 +30,11 @@ DERIVED = frozenset({"visible", "clear", "arm-free"})
 _SEEN_FACTS = frozenset({"on", "in", "open", "closed"})
 
 
-class TabletopSimulator:
+class TabletopSimulator(FactSimulator):
     """The tabletop world's truth and dynamics; implements the Simulator protocol."""
 
     def __init__(self, world: World) -> None:
-        self.world = world
-        self._static = world.static_state()
-        self._state: State = frozenset(a for a in world.initial if a.pred not in DERIVED)
+        super().__init__(world, DERIVED)
         self.pointed: list[str] = []  # what the arm pointed to, in order
         # the rooms the robot has been in, as the office's: the arm stays in its workspace
         self.trail: list[str] = [a.args[1] for a in self._state if a.pred == "at"]
@@ -72,9 +71,6 @@ class TabletopSimulator:
 
     # -- what is where -----------------------------------------------------------------------
 
-    def grabbed(self) -> str | None:
-        return next((a.args[0] for a in self._state if a.pred == "grabbed"), None)
-
     def support(self, x: str) -> str | None:
         """What x is directly on or in."""
         return next(
@@ -95,9 +91,6 @@ class TabletopSimulator:
             ),
             None,
         )
-
-    def is_closed(self, x: str) -> bool:
-        return atom("closed", x) in self._state
 
     def hidden(self, x: str) -> bool:
         """Whether x is (directly or not) inside a closed container."""
@@ -135,18 +128,6 @@ class TabletopSimulator:
         if self.grabbed() is None:
             out.add(atom("arm-free", SELF))
         return frozenset(out)
-
-    def _describe(self, x: str) -> str:
-        return self.world.entities[x].describe()
-
-    def _has(self, x: str, prop: str) -> bool:
-        return atom(prop, x) in self._static
-
-    def _change(self, *, delete: Iterable[Atom] = (), add: Iterable[Atom] = ()) -> None:
-        """state = (state - delete) | add; a delete may use the wildcard (on(x, _))."""
-        patterns = list(delete)
-        kept = frozenset(a for a in self._state if not any(p.matches(a) for p in patterns))
-        self._state = kept | frozenset(add)
 
     # -- the primitives: one function each --------------------------------------------------
 
@@ -205,28 +186,18 @@ class TabletopSimulator:
             return refuse(f"{self._describe(d)} is closed")
         return self._leave(o, "in", d)
 
-    def _leave(self, o: str, relation: str, d: str) -> Outcome:
-        self._change(delete=[atom("grabbed", o)], add=[atom(relation, o, d)])
-        return OK
-
     def _open(self, call: TaskCall) -> Outcome:
         return self._open_or_close(call.args[0].value, "open")
 
     def _close(self, call: TaskCall) -> Outcome:
         return self._open_or_close(call.args[0].value, "closed")
 
-    def _open_or_close(self, x: str, becomes: str) -> Outcome:
-        verb = "opened" if becomes == "open" else "closed"
-        was = "closed" if becomes == "open" else "open"
-        if not self._has(x, "openable"):
-            return refuse(f"{self._describe(x)} can't be {verb}")
-        if atom(becomes, x) in self._state:
-            return refuse(f"{self._describe(x)} is already {becomes}")
+    def _hand_busy(self) -> Outcome | None:
+        """The arm opens and closes the pantry with its gripper: it must hold nothing."""
         held = self.grabbed()
         if held is not None:
             return refuse(f"I am holding {self._describe(held)}")
-        self._change(delete=[atom(was, x)], add=[atom(becomes, x)])
-        return OK
+        return None
 
     def _point(self, call: TaskCall) -> Outcome:
         x = call.args[0].value
