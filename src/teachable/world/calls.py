@@ -5,8 +5,6 @@ from __future__ import annotations
 from collections.abc import Mapping
 from dataclasses import dataclass
 
-VALUE_KINDS = ("entity", "concept", "text", "number")
-
 
 @dataclass(frozen=True, order=True, slots=True)
 class Arg:

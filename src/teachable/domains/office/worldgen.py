@@ -24,6 +24,17 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from teachable.domains.office.worldwords import (
+    COLOURS,
+    FIXTURES,
+    ITEMS,
+    LOCKABLE,
+    PEOPLE,
+    RECEPTACLES,
+    ROOM_NOUNS,
+    SURFACES,
+)
+
 MIN_ROOMS = 3  # kitchen, main office, copy room: the rooms the dialogs go to
 MIN_OBJECTS = 4  # soda, garbage, mug, package: the things the dialogs handle
 MIN_PEOPLE = 2  # David and Bethany: whom deliver gives things to
@@ -102,65 +113,6 @@ _CORE_PEOPLE: tuple[tuple[str, str, tuple[str, ...]], ...] = (
     ("bethany", "Bethany", ("conference-room", "main-office")),
 )
 
-# Words for the random part. None of them is a word of the core entities or the dialogs, so
-# that "the soda", "the garbage", "the copy room" or "David" keep naming one entity each.
-_ROOM_NOUNS = ("lab", "studio", "lounge", "storage", "closet", "workshop", "library", "lobby")
-_ITEMS = (
-    "pen",
-    "pencil",
-    "cup",
-    "notebook",
-    "folder",
-    "bottle",
-    "plate",
-    "bowl",
-    "phone",
-    "charger",
-    "bag",
-    "keyboard",
-    "marker",
-    "tape",
-    "ball",
-    "key",
-    "jar",
-    "battery",
-    "cable",
-    "glove",
-    "hat",
-    "towel",
-    "spoon",
-    "sponge",
-)
-_RECEPTACLES = ("crate", "basket", "bucket", "tray")
-_LOCKABLE = ("cabinet", "drawer", "locker")  # openable receptacles
-_SURFACES = ("shelf", "bench", "counter", "stand")
-_FIXTURES = ("chair", "plant", "couch", "whiteboard", "clock", "poster", "monitor", "lamp")
-_COLOURS = ("red", "blue", "yellow", "white", "black", "orange", "purple", "grey")
-_PEOPLE = (
-    "alice",
-    "carol",
-    "erin",
-    "frank",
-    "grace",
-    "henry",
-    "ivan",
-    "julia",
-    "kevin",
-    "laura",
-    "maria",
-    "nora",
-    "oscar",
-    "paul",
-    "quinn",
-    "rosa",
-    "sam",
-    "tina",
-    "victor",
-    "wendy",
-    "yara",
-    "zoe",
-)
-
 
 def split_entities(entities: int) -> tuple[int, int, int]:
     """Rooms, objects and people for a world of `entities` entities: about one room and one
@@ -223,7 +175,7 @@ def _rooms(n: int, rng: random.Random) -> list[_Room]:
     rooms = list(core)
     counters: dict[str, int] = {}
     for _ in range(n - len(core)):
-        noun = rng.choice(_ROOM_NOUNS)
+        noun = rng.choice(ROOM_NOUNS)
         counters[noun] = counters.get(noun, 0) + 1
         room = _Room(f"{noun}-{counters[noun]}", (f"{noun} {counters[noun]}",), (noun,))
         _connect(room, rng.choice(rooms))
@@ -267,22 +219,22 @@ def _objects(n: int, rooms: Sequence[_Room], rng: random.Random) -> list[_Thing]
         properties: list[str] = []
         closed: bool | None = None
         if roll < 0.08:
-            noun = rng.choice(_RECEPTACLES)
+            noun = rng.choice(RECEPTACLES)
             properties.append("receptacle")
         elif roll < 0.12:
-            noun = rng.choice(_LOCKABLE)
+            noun = rng.choice(LOCKABLE)
             properties += ["openable", "receptacle"]
             closed = rng.random() < 0.5
         elif roll < 0.18:
-            noun = rng.choice(_SURFACES)
+            noun = rng.choice(SURFACES)
             properties.append("surface")
         elif roll < 0.28:
-            noun = rng.choice(_FIXTURES)
+            noun = rng.choice(FIXTURES)
         else:
-            noun = rng.choice(_ITEMS)
+            noun = rng.choice(ITEMS)
             properties.append("grabbable")
         if rng.random() < 0.3:
-            properties.append(rng.choice(_COLOURS))
+            properties.append(rng.choice(COLOURS))
         counters[noun] = counters.get(noun, 0) + 1
         k = counters[noun]
         thing = _Thing(f"{noun}-{k}", "object", (f"{noun} {k}",), (noun,), tuple(properties))
@@ -327,7 +279,7 @@ def _people(
     ]
     ordered_rooms = [r.id for r in rooms]
     for _ in range(n - len(persons)):
-        first = rng.choice(_PEOPLE)
+        first = rng.choice(PEOPLE)
         counters[first] = counters.get(first, 0) + 1
         k = counters[first]
         person = _Thing(
