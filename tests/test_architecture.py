@@ -111,15 +111,21 @@ def test_rooms_import_only_rooms_below_them() -> None:
 
 def test_the_core_imports_no_domain() -> None:
     """Only a domain's own package (and the front ends' tools) names a domain."""
+    domains = {p.parent.name for p in (SRC / "domains").glob("*/__init__.py")}
+
+    def domain_of(module: str) -> str | None:
+        parts = module.split(".")
+        return (
+            parts[2] if parts[1:2] == ["domains"] and parts[2:3] and parts[2] in domains else None
+        )
+
     found = sorted(
         f"{module} -> {target}"
         for module, targets in GRAPH.items()
         for target in targets
-        if target.count(".") >= 2
-        and target.startswith("teachable.domains.")
-        and not module.startswith(".".join(target.split(".")[:3]))
-        and _room(module) not in FRONT_ENDS
+        if domain_of(target) not in (None, domain_of(module)) and _room(module) not in FRONT_ENDS
     )
+    assert domains >= {"office", "tabletop"}
     assert found == []
 
 

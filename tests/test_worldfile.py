@@ -11,17 +11,15 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+import teachable.domains
+from teachable.domains.worlds import DEFAULT_WORLD, find_world, shipped_worlds
 from teachable.errors import WorldFileError
 from teachable.world.atoms import atom, parse_atom
 from teachable.world.entities import SELF, World
-from teachable.world.worldfile import (
-    DEFAULT_WORLD,
-    DOMAINS_DIR,
-    find_world,
-    load_world,
-    parse_world,
-    shipped_worlds,
-)
+from teachable.world.worldfile import load_world, parse_world
+from teachable.world.worldfile.wording import an
+
+DOMAINS_DIR = Path(teachable.domains.__file__).resolve().parent
 
 ROOMS = ("kitchen", "main-office", "copy-room", "conference-room", "hallway")
 
@@ -181,7 +179,7 @@ def test_office_kitchen_holds_only_soda_package_mug_in_the_open(office: World) -
 
 
 def test_office_positions(office: World) -> None:
-    positions = office.extras["positions"]
+    positions = office.positions
     assert isinstance(positions, dict)
     assert set(positions) == set(ROOMS)
     assert all(isinstance(p, tuple) and len(p) == 2 for p in positions.values())
@@ -261,7 +259,7 @@ def test_name_defaults_to_the_file_name(tmp_path: Path) -> None:
 
 def test_default_layout_when_no_position_is_given(tmp_path: Path) -> None:
     text = TINY + '\n[[location]]\nid = "lab"\nconnects = ["hallway"]\n'
-    positions = load_world(write(tmp_path, text)).extras["positions"]
+    positions = load_world(write(tmp_path, text)).positions
     assert isinstance(positions, dict)
     assert positions["kitchen"] == (0.0, 0.0)
     assert positions["hallway"][0] == 1.0
@@ -294,7 +292,7 @@ def test_holding_open_and_positions(tmp_path: Path) -> None:
     world = load_world(write(tmp_path, text))
     assert atom("holding", "david", "cup") in world.initial
     assert atom("open", "fridge") in world.initial
-    assert world.extras["positions"] == {"kitchen": (0.0, 0.0), "hallway": (2.5, -1.0)}
+    assert world.positions == {"kitchen": (0.0, 0.0), "hallway": (2.5, -1.0)}
 
 
 def test_parse_world_names_its_source() -> None:
@@ -638,6 +636,15 @@ def test_object_written_as_one_table(tmp_path: Path) -> None:
     err = fault(tmp_path, text)
     assert err.entry == "top level"
     assert "'object' must be written as [[object]] tables, one per object" in str(err)
+
+
+def test_articles_in_messages_follow_the_sound_of_the_word() -> None:
+    assert [an(w) for w in ("object", "location", "unicorn", "hour")] == [
+        "an object",
+        "a location",
+        "a unicorn",
+        "an hour",
+    ]
 
 
 # --- find_world ---------------------------------------------------------------------------------

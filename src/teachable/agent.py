@@ -10,6 +10,7 @@ from pathlib import Path
 
 from teachable.dialog import Clarification, Dialog
 from teachable.domains import load_domain
+from teachable.domains.worlds import DEFAULT_WORLD, find_world
 from teachable.errors import DomainError, WorldFileError
 from teachable.events import Event
 from teachable.executive import Executive, Question, TaskRun
@@ -25,7 +26,7 @@ from teachable.tasks.rules import PolicyRule, ProposalRule
 from teachable.tasks.tcn import TCN, Signature
 from teachable.world.atoms import State
 from teachable.world.entities import World
-from teachable.world.worldfile import DEFAULT_WORLD, find_world, load_world
+from teachable.world.worldfile import load_world
 
 
 class Agent:
