@@ -3,8 +3,12 @@ exit status and one-line messages for bad files."""
 
 from __future__ import annotations
 
+import os
+import subprocess
+import sys
 from pathlib import Path
 
+import pytest
 from conftest import DELIVER, DISCARD, TOUR, json_actions, json_questions, run_cli, run_script
 
 GOAL_Q = "What is the goal or first subtask?"
@@ -171,3 +175,39 @@ def test_tasks_and_show_do_not_create_a_memory_file(tmp_path: Path) -> None:
     assert run_cli("tasks", "--memory", str(missing)).stdout == "No tasks learned yet.\n"
     assert run_cli("show", "discard", "--memory", str(missing), check=False).returncode == 1
     assert not missing.exists()
+
+
+def _into_a_reader_that_left(*args: str) -> subprocess.CompletedProcess[str]:
+    """`teachable ARGS | head -1`, with the reader gone before teachable writes: a process
+    exits without reading its end of the pipe, so every write to stdout finds the pipe
+    closed (with a real `head -1`, whether a write comes after it left depends on timing)."""
+    read, write = os.pipe()
+    try:
+        reader = subprocess.Popen([sys.executable, "-c", "pass"], stdin=read)
+        os.close(read)
+        assert reader.wait(timeout=60) == 0
+        return subprocess.run(
+            [sys.executable, "-m", "teachable", *args],
+            stdout=write,
+            stderr=subprocess.PIPE,
+            text=True,
+            timeout=300,
+        )
+    finally:
+        os.close(write)
+
+
+@pytest.mark.parametrize("command", ["show", "run --json"])
+def test_output_into_a_closed_pipe_stops_quietly_with_status_one(
+    tmp_path: Path, command: str
+) -> None:
+    memory = str(tmp_path / "m.sqlite")
+    script = tmp_path / "discard.txt"
+    script.write_text("\n".join(DISCARD) + "\n", encoding="utf-8")
+    if command == "show":
+        run_cli("run", str(script), "--memory", memory)
+        done = _into_a_reader_that_left("show", "discard", "--memory", memory)
+    else:
+        done = _into_a_reader_that_left("run", str(script), "--json", "--memory", ":memory:")
+    assert done.stderr == ""
+    assert done.returncode == 1

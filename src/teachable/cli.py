@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import json
+import os
 import re
 import sys
 from collections.abc import Sequence
@@ -285,6 +286,25 @@ COMMANDS = {
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    """The `teachable` command. Its exit status is 0 when done, 1 when `show` knows no such
+    task, 2 for a user's error (a missing script, a bad world file, ...).
+
+    When the reader of the output goes away early (`teachable show X | head -1`), the command
+    stops quietly with status 1, as Python's documentation recommends for a closed pipe
+    (https://docs.python.org/3/library/signal.html#note-on-sigpipe): no traceback, and the
+    rest of the output goes to devnull so that the flush at exit does not fail again."""
+    try:
+        try:
+            return _main(argv)
+        finally:
+            sys.stdout.flush()  # a closed pipe shows here, inside the try, not at exit
+    except BrokenPipeError:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return 1
+
+
+def _main(argv: Sequence[str] | None) -> int:
     words = list(sys.argv[1:] if argv is None else argv)
     if not words or (words[0].startswith("-") and words[0] not in ("-h", "--help")):
         words = ["chat", *words]  # chat is the default: `teachable --world tabletop`
