@@ -12,6 +12,7 @@ from functools import lru_cache
 from wordfreq import zipf_frequency
 
 from teachable.language.frames import NounPhrase
+from teachable.language.messages import english
 from teachable.world.entities import SELF, Entity
 
 DEFINITE = frozenset({"the", "this", "that", "my", "your", "these", "those"})
@@ -97,16 +98,13 @@ def ground_noun_phrase(
 
 
 def _plural_of_known(words: list[str], pool: Collection[Entity]) -> bool:
-    """Whether the words name known things in the plural: "blocks", "red blocks"."""
+    """Whether the words name known things in the plural: "blocks", "red blocks", "boxes",
+    "knives" (the singular of the head word from inflect)."""
     *rest, head = words
-    singulars = []
-    if head.endswith("ies"):
-        singulars.append(head[:-3] + "y")  # bodies
-    if head.endswith("es"):
-        singulars.append(head[:-2])  # boxes
-    if head.endswith("s"):
-        singulars.append(head[:-1])  # blocks
-    return any(_fits(e, [*rest, s]) for s in singulars if s for e in pool)
+    singular = english().singular_noun(head)
+    if not isinstance(singular, str) or not singular:
+        return False  # not a plural
+    return any(_fits(e, [*rest, singular]) for e in pool)
 
 
 def distinguishing(

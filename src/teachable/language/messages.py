@@ -1,8 +1,15 @@
-"""The agent's messages, made from templates; the questions use the paper's wording."""
+"""The agent's messages, made from templates; the questions use the paper's wording.
+
+Articles and plurals come from `inflect`, imported when first needed (see `english`)."""
 
 from __future__ import annotations
 
 from collections.abc import Sequence
+from functools import cache
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    import inflect
 
 TEMPLATES = {
     "ask_goal": "What is the goal or first subtask?",
@@ -44,14 +51,19 @@ def say(key: str, **values: object) -> str:
     return TEMPLATES[key].format(**values)
 
 
+@cache
+def english() -> inflect.engine:
+    """The one inflect engine (articles, plurals). It is imported here, on first use, so
+    that starting the agent does not pay for the import unless a message needs it."""
+    import inflect
+
+    return inflect.engine()
+
+
 def indefinite(words: Sequence[str]) -> str:
-    """ "a unicorn", "an apple"."""
-    phrase = " ".join(words)
-    vowel = phrase[:1] in "aeio" or (phrase[:1] == "u" and not phrase.startswith(_YOU_SOUND))
-    return ("an " if vowel else "a ") + phrase
-
-
-_YOU_SOUND = ("uni", "use", "usu", "ute", "ura", "uro")
+    """The words with their indefinite article, by how they sound: "a unicorn", "a user",
+    "an apple", "an hour"."""
+    return english().a(" ".join(words))
 
 
 def alternatives(options: Sequence[str]) -> str:
