@@ -1,17 +1,19 @@
 """Atoms (ground or with variables) and literals. A state is a frozenset of ground atoms.
 
-Variables are strings that start with "?"; the wildcard "_" matches any entity."""
+Variables are strings that start with "?"; the wildcard "_" matches any entity. The readable
+forms take an optional naming of the variables (`?arg1` -> `e1`), used term by term."""
 
 from __future__ import annotations
 
 import re
-from collections.abc import Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 
 WILDCARD = "_"
 _ATOM = re.compile(r"^\s*(not\s+)?([a-z][\w-]*)\s*\(\s*([^()]*?)\s*\)\s*$", re.IGNORECASE)
 
 State = frozenset["Atom"]
+Naming = Callable[[str], str]  # a variable -> how a text names it
 
 
 @dataclass(frozen=True, order=True, slots=True)
@@ -24,8 +26,10 @@ class Atom:
     def __str__(self) -> str:
         return f"{self.pred}({','.join(self.args)})"
 
-    def readable(self) -> str:
-        return f"{self.pred}({', '.join(self.args)})"
+    def readable(self, naming: Naming | None = None) -> str:
+        """`in(soda, garbage)`; with a naming, each variable as it names it."""
+        args = self.args if naming is None else (named(a, naming) for a in self.args)
+        return f"{self.pred}({', '.join(args)})"
 
     def substitute(self, binding: Mapping[str, str]) -> Atom:
         return Atom(self.pred, tuple(binding.get(a, a) for a in self.args))
@@ -53,8 +57,9 @@ class Literal:
     def __str__(self) -> str:
         return str(self.atom) if self.positive else f"not {self.atom}"
 
-    def readable(self) -> str:
-        return self.atom.readable() if self.positive else f"not {self.atom.readable()}"
+    def readable(self, naming: Naming | None = None) -> str:
+        text = self.atom.readable(naming)
+        return text if self.positive else f"not {text}"
 
     def substitute(self, binding: Mapping[str, str]) -> Literal:
         return Literal(self.atom.substitute(binding), self.positive)
@@ -66,6 +71,11 @@ class Literal:
 
 def is_variable(term: str) -> bool:
     return term.startswith("?")
+
+
+def named(term: str, naming: Naming | None) -> str:
+    """A term as a text shows it: a variable as the naming names it, anything else as is."""
+    return naming(term) if naming is not None and is_variable(term) else term
 
 
 def holds_pattern(pattern: Atom, state: State) -> bool:

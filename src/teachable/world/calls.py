@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
 VALUE_KINDS = ("entity", "concept", "text", "number")
@@ -18,9 +18,14 @@ class Arg:
     value: str
     kind: str = "entity"
 
-    def readable(self) -> str:
-        quoted = self.kind == "text" and not self.value.startswith("?")
-        shown = f"'{self.value}'" if quoted else self.value
+    def readable(self, naming: Callable[[str], str] | None = None) -> str:
+        """`soda`, `to: david`, `'Hello.'`; with a naming (atoms.Naming), a variable as it
+        names it."""
+        variable = self.value.startswith("?")
+        if variable and naming is not None:
+            shown = naming(self.value)
+        else:
+            shown = f"'{self.value}'" if self.kind == "text" and not variable else self.value
         return f"{self.role}: {shown}" if self.role else shown
 
 
@@ -32,7 +37,11 @@ class TaskCall:
     args: tuple[Arg, ...] = ()
 
     def __str__(self) -> str:
-        return f"{self.name}({', '.join(a.readable() for a in self.args)})"
+        return self.readable()
+
+    def readable(self, naming: Callable[[str], str] | None = None) -> str:
+        """`put-down(soda, in: garbage)`; with a naming, each variable as it names it."""
+        return f"{self.name}({', '.join(a.readable(naming) for a in self.args)})"
 
     @property
     def signature(self) -> tuple[str, tuple[tuple[str, str], ...]]:
