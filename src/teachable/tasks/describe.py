@@ -1,9 +1,8 @@
 """What was learned, as text: the TCN (slots, subgoals in order, subtasks) and every rule in
-the paper's readable form."""
+the paper's readable form. Variables are named from the data (`tcn_name`: ?arg1 -> arg1)."""
 
 from __future__ import annotations
 
-import re
 from collections.abc import Sequence
 
 from teachable.tasks.rules import (
@@ -13,19 +12,14 @@ from teachable.tasks.rules import (
     policy_text,
     precondition_text,
     proposal_text,
+    tcn_name,
 )
 from teachable.tasks.tcn import TCN, Slot, Subgoal
-
-_VARIABLE = re.compile(r"\?(arg\d+|x\d+)")
-
-
-def plain(text: str) -> str:
-    """Slots as the TCN names them: ?arg1 -> arg1 (a question mark in a text stays)."""
-    return _VARIABLE.sub(r"\1", text)
+from teachable.world.atoms import Literal, Naming
 
 
 def slot_line(slot: Slot) -> str:
-    name = plain(slot.var)
+    name = tcn_name(slot.var)
     if slot.explicit:
         role = f", after '{slot.role}'" if slot.role else ""
         return f"{name}: {slot.kind} (explicit{role})"
@@ -33,31 +27,46 @@ def slot_line(slot: Slot) -> str:
     return f"{name}: implicit, described by {desc}"
 
 
+def subgoal_text(sg: Subgoal, naming: Naming | None = None) -> str:
+    """`Subgoal.key()` with the variables named: `perform pick-up(arg1)`, `in(arg1, arg2)`.
+    The atoms are in the key's order (by their text before naming), so the two agree."""
+    if sg.perform is not None:
+        return f"perform {sg.perform.readable(naming)}"
+    return " and ".join(lit.readable(naming) for lit in sorted(sg.atoms, key=Literal.readable))
+
+
 def subgoal_line(sg: Subgoal) -> str:
+    text = subgoal_text(sg, tcn_name)
     if not sg.expect:
-        return plain(sg.key())
-    seen = " and ".join(lit.readable() for lit in sg.expect)
-    return plain(f"{sg.key()} (done once {seen})")
+        return text
+    seen = " and ".join(lit.readable(tcn_name) for lit in sg.expect)
+    return f"{text} (done once {seen})"
+
+
+def conjunction(literals: Sequence[Literal], sep: str = " and ") -> str:
+    """Literals as the TCN names their variables, joined: `in(arg1, arg2) and ...`."""
+    return sep.join(lit.readable(tcn_name) for lit in literals)
 
 
 def describe(
     tcn: TCN, policy: Sequence[PolicyRule], proposals: Sequence[ProposalRule], key: str
 ) -> str:
-    lines = [f"task {plain(str(tcn.head()))}", "  slots:"]
+    lines = [f"task {tcn.head().readable(tcn_name)}", "  slots:"]
     lines += [f"    {slot_line(s)}" for s in tcn.slots]
-    goal = plain(" and ".join(lit.readable() for lit in tcn.goal)) if tcn.goal else ""
+    goal = conjunction(tcn.goal) if tcn.goal else ""
     lines.append(f"  goal: {goal or 'none (a procedure)'}")
     lines.append("  subgoals:")
     lines += [f"    {i}. {subgoal_line(sg)}" for i, sg in enumerate(tcn.subgoals, start=1)] or [
         "    none"
     ]
-    lines.append("  subtasks: " + (", ".join(plain(str(c)) for c in tcn.subtasks) or "none"))
+    subtasks = ", ".join(c.readable(tcn_name) for c in tcn.subtasks)
+    lines.append("  subtasks: " + (subtasks or "none"))
     if tcn.preconditions is None and not tcn.goal:
         lines.append("  preconditions: none (a procedure without a goal)")
     elif tcn.preconditions is None:
         lines.append("  preconditions: not learned (its models cannot explain the whole task)")
     else:
-        pre = ", ".join(plain(lit.readable()) for lit in tcn.preconditions) or "none"
+        pre = conjunction(tcn.preconditions, ", ") or "none"
         lines.append(f"  preconditions: {pre}")
     lines.append(f"  postconditions: {goal or 'none'}")
     lines.append("  rules:")

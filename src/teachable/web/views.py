@@ -4,13 +4,19 @@ tasks/describe.py), so the page says exactly what `teachable show` says."""
 
 from __future__ import annotations
 
-import re
 from collections.abc import Iterable
 
 from teachable.agent import Agent
 from teachable.memory.codec import tcn_out
-from teachable.tasks.describe import describe, plain, subgoal_line
-from teachable.tasks.rules import goal_text, policy_text, precondition_text, proposal_text
+from teachable.tasks.describe import conjunction, describe, subgoal_line
+from teachable.tasks.rules import (
+    goal_text,
+    policy_text,
+    precondition_text,
+    proposal_text,
+    tcn_name,
+    variables_in,
+)
 from teachable.tasks.tcn import TCN, Slot, identity_of
 from teachable.web.schema import (
     EntityOut,
@@ -31,11 +37,9 @@ from teachable.web.schema import (
     TaskKind,
     TaskSummary,
 )
-from teachable.world.atoms import State, format_state
+from teachable.world.atoms import Literal, State, format_state
 from teachable.world.calls import TaskCall
 from teachable.world.entities import SELF, World
-
-_SLOT = re.compile(r"\barg\d+\b")
 
 # -- the world -------------------------------------------------------------------------------
 
@@ -191,7 +195,7 @@ def summary(tcn: TCN) -> TaskSummary:
         name=tcn.name,
         key=tcn.key,
         kind=task_kind(tcn),
-        head=plain(str(tcn.head())),
+        head=tcn.head().readable(tcn_name),
         subgoals=len(tcn.subgoals),
     )
 
@@ -202,9 +206,12 @@ def _slot_note(slot: Slot) -> str:
     return " and ".join(slot.description) or "implicit"
 
 
-def _mentions(label: str, tcn: TCN) -> list[str]:
-    names = {plain(s.var) for s in tcn.slots}
-    return sorted({m for m in _SLOT.findall(label) if m in names})
+def _mentions(
+    tcn: TCN, literals: Iterable[Literal] = (), calls: Iterable[TaskCall] = ()
+) -> list[str]:
+    """The slots (as the TCN names them) that the literals and calls speak of."""
+    mentioned = variables_in(literals, calls)
+    return sorted({tcn_name(s.var) for s in tcn.slots if s.var in mentioned})
 
 
 def graph(tcn: TCN, learned: Iterable[tuple[str, tuple[tuple[str, str], ...]]]) -> TaskGraph:
@@ -217,29 +224,35 @@ def graph(tcn: TCN, learned: Iterable[tuple[str, tuple[tuple[str, str], ...]]]) 
             calls.append(sg.perform)
     subgoals = []
     for i, sg in enumerate(tcn.subgoals, start=1):
-        label = plain(str(sg.perform)) if sg.perform is not None else subgoal_line(sg)
+        if sg.perform is not None:
+            label = sg.perform.readable(tcn_name)
+            mentions = _mentions(tcn, calls=[sg.perform])
+        else:
+            label = subgoal_line(sg)
+            mentions = _mentions(tcn, literals=(*sg.atoms, *sg.expect))
         subgoals.append(
             GraphSubgoal(
                 index=i,
                 label=label,
                 procedural=sg.procedural,
                 subtask=calls.index(sg.perform) if sg.perform is not None else None,
-                slots=_mentions(label, tcn),
+                slots=mentions,
             )
         )
-    goal = plain(" and ".join(lit.readable() for lit in tcn.goal)) if tcn.goal else None
+    goal = conjunction(tcn.goal) if tcn.goal else None
     return TaskGraph(
-        task=plain(str(tcn.head())),
+        task=tcn.head().readable(tcn_name),
         slots=[
-            GraphSlot(var=plain(s.var), explicit=s.explicit, note=_slot_note(s)) for s in tcn.slots
+            GraphSlot(var=tcn_name(s.var), explicit=s.explicit, note=_slot_note(s))
+            for s in tcn.slots
         ],
         goal=goal,
         subgoals=subgoals,
         subtasks=[
             GraphSubtask(
-                label=plain(str(c)),
+                label=c.readable(tcn_name),
                 learned=identity_of(c) in learned_signatures,
-                slots=_mentions(plain(str(c)), tcn),
+                slots=_mentions(tcn, calls=[c]),
             )
             for c in calls
         ],
