@@ -1,4 +1,5 @@
-"""The examples in docs/ and the README are executed: transcripts, Python and world files."""
+"""The examples in docs/ and the README are executed: transcripts, Python and world files
+(docs/domains.md is run by test_domains_contract.py, docs/benchmarks.md by test_benchmarks.py)."""
 
 from __future__ import annotations
 
@@ -70,3 +71,14 @@ def test_python_examples_in_api_doc_and_readme() -> None:
         namespace: dict[str, object] = {}
         for body in blocks(path, "python"):
             exec(compile(body, str(path), "exec"), namespace)
+
+
+def test_python_example_in_worlds_doc(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """It loads "my-lab.toml": the complete example further down the page."""
+    path = DOCS / "worlds.md"
+    (tmp_path / "my-lab.toml").write_text(blocks(path, "toml")[0], encoding="utf-8")
+    monkeypatch.chdir(tmp_path)
+    namespace: dict[str, object] = {}
+    for body in blocks(path, "python"):
+        exec(compile(body, str(path), "exec"), namespace)
+    assert getattr(namespace["world"], "name", None) == "lab"

@@ -787,3 +787,24 @@ def test_the_example_in_the_docs_is_a_valid_world() -> None:
     world = parse_world(blocks[0], str(docs))
     assert world.name == "lab"
     assert atom("holding", "alice", "notebook") in world.initial
+
+
+def test_a_world_larger_than_supported_is_refused_before_it_is_read(tmp_path: Path) -> None:
+    from teachable.world.worldfile.syntax import MAX_ENTITIES
+
+    extra = "".join(
+        f'\n[[object]]\nid = "thing-{i}"\nin = "kitchen"\n' for i in range(MAX_ENTITIES)
+    )
+    err = fault(tmp_path, TINY + extra)
+    assert err.entry == "top level"
+    assert f"holds {MAX_ENTITIES + 6:,} entities" in err.problem  # TINY holds six
+    assert f"at most {MAX_ENTITIES:,}" in err.problem and "docs/worlds.md" in err.problem
+
+
+@pytest.mark.parametrize("value", ["[nan, 1.0]", "[0.0, inf]", "[-inf, nan]"])
+def test_a_position_that_is_not_finite_says_so(tmp_path: Path, value: str) -> None:
+    text = TINY.replace('id = "hallway"\n', f'id = "hallway"\nposition = {value}\n').replace(
+        'connects = ["hallway"]\n', 'connects = ["hallway"]\nposition = [0.0, 0.0]\n'
+    )
+    err = fault(tmp_path, text)
+    assert "two finite numbers" in err.problem and "not a list" not in err.problem

@@ -11,7 +11,8 @@ make the dialogs' noun phrases ambiguous (no second soda, garbage or "copy room"
 The text follows docs/worlds.md (`domain = "office"`), so a generated world loads with
 `teachable.world.worldfile.load_world` and runs with `teachable --world FILE`::
 
-    from teachable.domains.office.worldgen import generate_world
+    from teachable.world.worldfile.syntax import MAX_ENTITIES
+from teachable.domains.office.worldgen import generate_world
     text = generate_world(rooms=50, objects=900, people=50, seed=1)
 
 The count of entities is rooms + objects + people; the robot (`self`) is not counted."""
@@ -34,12 +35,12 @@ from teachable.domains.office.worldwords import (
     ROOM_NOUNS,
     SURFACES,
 )
+from teachable.world.worldfile.syntax import MAX_ENTITIES
 
 MIN_ROOMS = 3  # kitchen, main office, copy room: the rooms the dialogs go to
 MIN_OBJECTS = 4  # soda, garbage, mug, package: the things the dialogs handle
 MIN_PEOPLE = 2  # David and Bethany: whom deliver gives things to
 MIN_ENTITIES = MIN_ROOMS + MIN_OBJECTS + MIN_PEOPLE + 1
-MAX_ENTITIES = 100_000
 
 
 @dataclass

@@ -81,4 +81,7 @@ class FieldReader:
             x, y = float(value[0]), float(value[1])
             if math.isfinite(x) and math.isfinite(y):
                 return (x, y)
+            raise self.fail(
+                label, f"'position' must be two finite numbers [x, y], not [{value[0]}, {value[1]}]"
+            )
         raise self.fail(label, f"'position' must be two numbers [x, y], not {a_value(value)}")

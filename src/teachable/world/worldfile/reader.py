@@ -12,7 +12,14 @@ from teachable.world.entities import SELF, Entity, World
 from teachable.world.worldfile.entries import Entry, EntryReader
 from teachable.world.worldfile.layout import default_layout
 from teachable.world.worldfile.references import References
-from teachable.world.worldfile.syntax import ENTRY_KINDS, ID, ID_RULE, ROBOT_NAMES, TOP_LEVEL_KEYS
+from teachable.world.worldfile.syntax import (
+    ENTRY_KINDS,
+    ID,
+    ID_RULE,
+    MAX_ENTITIES,
+    ROBOT_NAMES,
+    TOP_LEVEL_KEYS,
+)
 from teachable.world.worldfile.wording import a_value, an, suggest
 
 
@@ -41,8 +48,16 @@ class Reader(EntryReader):
             )
         if not ID.fullmatch(domain):
             raise self.fail("top level", f"the domain {domain!r} is not valid; {ID_RULE}")
+        tables = {kind: self.tables(doc, kind) for kind in ENTRY_KINDS}
+        count = sum(len(t) for t in tables.values())
+        if count > MAX_ENTITIES:
+            raise self.fail(
+                "top level",
+                f"holds {count:,} entities; teachable supports worlds of at most "
+                f"{MAX_ENTITIES:,} (larger ones load and answer too slowly: see docs/worlds.md)",
+            )
         for kind in ENTRY_KINDS:
-            for n, table in enumerate(self.tables(doc, kind), start=1):
+            for n, table in enumerate(tables[kind], start=1):
                 self.add(self.entry(kind, n, table))
         references = References(self.source, self.entries)
         robot, start = self.robot(doc, references)

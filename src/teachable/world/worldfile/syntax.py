@@ -38,3 +38,7 @@ RESERVED = frozenset(
         "connected",
     }
 )
+
+MAX_ENTITIES = 20_000
+"""Locations, objects and persons in one world: larger ones are refused (docs/worlds.md gives
+the load and response times that set this bound)."""
