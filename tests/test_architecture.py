@@ -24,6 +24,7 @@ LAYERS = [
     {"memory"},
     {"language"},
     {"executive"},
+    {"answers"},
     {"dialog"},
     {"domains"},
     {"agent", "pddl"},

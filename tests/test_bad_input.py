@@ -25,8 +25,7 @@ INTERNAL = "Something went wrong inside me"
         ("Pick up the blorp.", "I don't know the word 'blorp'."),
         ("Pick up the unicorn.", "I don't see a unicorn."),
         ("Pick up the table.", "I can't pick up the table: the table can't be picked up."),
-        ("Open the fridge.", "I can't open the fridge: I am not near the fridge."),
-        ("Put down the soda.", "I can't put down the soda: I am not holding the soda."),
+        ("Close the fridge.", "I can't close the fridge: I am not near the fridge."),
         ("Find.", "I know how to find, but you did not say what to find."),
         ("The goal is that the soda is in the garbage.", "There is no task to set a goal for."),
         ("the the the", "I don't understand 'the the the'"),
@@ -184,7 +183,7 @@ def test_random_input_never_raises_and_memory_changes_only_by_learning(
     ("line", "expected"),
     [
         ("Say hello.", "Put the words to say in quotes, as in: say 'hello'."),
-        ("Pick up it.", "I don't know what 'it' is; please name the thing."),
+        ("Pick up it.", "I don't know what 'it' is: nothing was named before it. Please name it."),
         ("Pick up the mug in the kitchen.", "I know how to pick up, but not like that."),
     ],
 )

@@ -43,12 +43,12 @@ def test_run_skips_blank_lines_and_comments(tmp_path: Path) -> None:
 def test_run_reports_refusals_and_exits_zero(tmp_path: Path) -> None:
     result = run_script(
         tmp_path,
-        ["Go to the copy room.", "Pick up the stapler.", "Pick up the papers."],
+        ["Go to the copy room.", "Pick up the stapler.", "Pick up the printer."],
         "--memory",
         ":memory:",
     )
     errors = [e["text"] for e in result["events"] if e["type"] == "error"]
-    assert errors == ["I can't pick up the papers: I am holding the stapler."]
+    assert errors == ["I can't pick up the printer: the printer can't be picked up."]
 
 
 def test_tour_taught_in_one_process_runs_in_another(tmp_path: Path) -> None:

@@ -24,7 +24,9 @@ from teachable.language.frames import (
     GoalFrame,
     NounPhrase,
     Number,
+    QuestionFrame,
     Quoted,
+    StepsFrame,
     StopFrame,
 )
 from teachable.language.parser import parse, parse_noun_phrase
@@ -396,7 +398,7 @@ def test_noun_phrase(text: str, expected: NounPhrase) -> None:
 
 
 @pytest.mark.parametrize(
-    "text", ["", "  ", "the", "one", "in the kitchen", "Pick up the soda.", "the 'mug'"]
+    "text", ["", "  ", "the", "in the kitchen", "Pick up the soda.", "the 'mug'"]
 )
 def test_noun_phrase_failure(text: str) -> None:
     with pytest.raises(ParseFailure):
@@ -408,19 +410,17 @@ def test_noun_phrase_failure(text: str) -> None:
     [
         ("", 1, None),
         ("   ", 1, None),
-        ("the the the", 5, "the"),
-        ("is is", 1, "is"),
+        ("the the the", 9, "the"),
         ("The goal is that", 17, None),
         ("The goal is that the soda", 26, None),
         ("'", 1, "'"),
         ('"', 1, '"'),
         ("Say 'hello", 5, "'hello"),
-        ("Pick up the soda and the mug.", 18, "and"),
         ("Go to the % room.", 11, "%"),
         ("Put the soda in.", 16, None),
-        ("The soda is in the garbage.", 5, "soda"),
+        ("The soda is in the garbage.", 10, "is"),  # a fact, not a goal: "should be"
         ("Pick up the soda. Put it down.", 19, "Put"),
-        ("Go to the kitchen, and then", 20, "and"),
+        ("Go to the kitchen, and then", 28, None),  # a second step is missing
     ],
 )
 def test_failure_names_the_word(text: str, column: int | None, word: str | None) -> None:
@@ -489,7 +489,7 @@ def test_parse_returns_a_frame_or_raises_parse_failure(text: str) -> None:
         assert failure.column is None or 1 <= failure.column <= len(text) + 1
         assert failure.word is None or failure.word in text
     else:
-        assert isinstance(frame, CommandFrame | GoalFrame | DoneFrame)
+        assert isinstance(frame, CommandFrame | StepsFrame | GoalFrame | DoneFrame | QuestionFrame)
         assert frame.text == text.strip()
     try:
         phrase = parse_noun_phrase(text)
@@ -502,16 +502,24 @@ def test_parse_returns_a_frame_or_raises_parse_failure(text: str) -> None:
 
 def test_the_grammar_has_only_the_intended_conflicts(caplog: pytest.LogCaptureFixture) -> None:
     """Shift/reduce conflicts only where a noun phrase or a number's unit may go on (WORD,
-    "one"); any other is a new ambiguity that lark would settle silently."""
+    "one"), where a comma may join another step or clause or end the sentence before
+    "please" (COMMA), and where "and that" joins clauses (THAT); any other is a new
+    ambiguity that lark would settle silently."""
     grammar = (Path(parser.__file__).parent / "grammar.lark").read_text(encoding="utf-8")
     with caplog.at_level(logging.DEBUG, logger="lark"):
-        Lark(grammar, parser="lalr", lexer="basic", start=["sentence", "noun_phrase"], debug=True)
+        Lark(
+            grammar,
+            parser="lalr",
+            lexer="contextual",
+            start=["sentence", "statement", "noun_phrase"],
+            debug=True,
+        )
     conflicts = {
         record.args[0]
         for record in caplog.records
         if record.msg.startswith("Shift/Reduce") and isinstance(record.args, tuple)
     }
-    assert conflicts == {"WORD", "ONE"}
+    assert conflicts == {"WORD", "ONE", "COMMA", "THAT"}
 
 
 def test_the_lark_parser_is_built_once() -> None:

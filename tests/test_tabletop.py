@@ -455,14 +455,14 @@ def test_json_output_is_one_object(tmp_path: Path, capsys: pytest.CaptureFixture
 
 
 def test_a_named_subtask_in_a_task_first_makes_its_preconditions_hold() -> None:
-    """Told to pick up the red block while teaching, the agent moves the yellow block off it
-    first; told so outside any task, it does just that, or says why it can't."""
+    """Told to pick up the red block, while teaching or outside any task, the agent moves the
+    yellow block off it first."""
     agent = Agent(world="tabletop")
     events = agent.tell("Pick up the red block.")
-    assert actions(events) == []
-    assert [e.text for e in events if e.type == "error"] == [
-        "I can't pick up the red block: the yellow block is on the red block."
-    ]
+    top = actions(events)
+    assert top[0] == "pick-up(yellow-block)" and top[1] in YELLOW_AWAY
+    assert top[2:] == ["pick-up(red-block)"]
+    agent = Agent(world="tabletop")
     tell_all(agent, ["Fetch the red block.", "Pick up the red block."])
     done = actions(agent.transcript)
     assert done[0] == "pick-up(yellow-block)" and done[1] in YELLOW_AWAY

@@ -8,9 +8,10 @@ from __future__ import annotations
 
 import logging
 import re
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
+from teachable.answers import Answerer
 from teachable.errors import ParseFailure
 from teachable.events import Event
 from teachable.executive import Executive, Question
@@ -21,6 +22,9 @@ from teachable.language.frames import (
     Frame,
     GoalFrame,
     NounPhrase,
+    QuestionFrame,
+    Quoted,
+    StepsFrame,
     StopFrame,
 )
 from teachable.language.grounding import Grounded, distinguishing, ground_noun_phrase
@@ -28,6 +32,7 @@ from teachable.language.interpret import Interpreter, Overrides, Problem, Which
 from teachable.language.lexicon import Lexicon
 from teachable.language.parser import MAX_LENGTH, parse, parse_noun_phrase
 from teachable.language.phrasing import Phrasing
+from teachable.language.requests import plain_request
 from teachable.memory.knowledge import Kept
 from teachable.world.calls import TaskCall
 
@@ -43,6 +48,7 @@ class Clarification:
     candidates: tuple[str, ...]
     question: str
     overrides: dict[NounPhrase, str]
+    rest: tuple[CommandFrame, ...] = ()  # the steps of the sentence after this one
 
 
 class Dialog:
@@ -59,6 +65,7 @@ class Dialog:
         self.interpreter = interpreter
         self.lexicon = lexicon
         self.phrasing = phrasing
+        self.answerer = Answerer(executive, interpreter, lexicon, phrasing)
         self.pending: Question | None = None  # the question waiting for its answer
         self.clarifying: Clarification | None = None
         self.transcript: list[Event] = []
@@ -123,10 +130,14 @@ class Dialog:
             return self._repeat_question()
         if self.clarifying is not None and not _is_stop(stripped) and self._clarify(stripped):
             return None
+        plain = plain_request(stripped)
         try:
-            frame = parse(stripped)
+            frame = parse(plain)
         except ParseFailure as e:
             shown = stripped if len(stripped) <= 80 else stripped[:77] + "..."
+            if _asks(plain):
+                self.emit("error", messages.say("cannot_answer"))
+                return self._repeat_question()
             if e.word:
                 text = messages.say(
                     "not_understood_at", text=shown, word=e.word, **self.lexicon.examples
@@ -134,6 +145,9 @@ class Dialog:
             else:
                 text = messages.say("not_understood", text=shown, **self.lexicon.examples)
             self.emit("error", text)
+            return self._repeat_question()
+        if isinstance(frame, CommandFrame | StepsFrame) and _asks_what(plain):
+            self.emit("error", messages.say("cannot_answer"))  # "What is the meaning of ...?"
             return self._repeat_question()
         self.clarifying = None
         self._dispatch(frame, {})
@@ -170,13 +184,23 @@ class Dialog:
             self.emit("question", messages.say("still_which", options=options))
             return True
         self.clarifying = None
-        self._dispatch(c.frame, {**c.overrides, c.phrase: g.entity})
+        overrides = {**c.overrides, c.phrase: g.entity}
+        if c.rest and isinstance(c.frame, CommandFrame):
+            self._hear_steps((c.frame, *c.rest), overrides)
+        else:
+            self._dispatch(c.frame, overrides)
         return True
 
-    def _problem(self, outcome: Problem | Which, frame: Frame, overrides: Overrides) -> None:
+    def _problem(
+        self,
+        outcome: Problem | Which,
+        frame: Frame,
+        overrides: Overrides,
+        rest: tuple[CommandFrame, ...] = (),
+    ) -> None:
         if isinstance(outcome, Which):
             self.clarifying = Clarification(
-                frame, outcome.phrase, outcome.candidates, outcome.question, dict(overrides)
+                frame, outcome.phrase, outcome.candidates, outcome.question, dict(overrides), rest
             )
             self.emit("question", outcome.question)
         else:
@@ -187,7 +211,12 @@ class Dialog:
 
     def _dispatch(self, frame: Frame, overrides: Overrides) -> None:
         executive = self.executive
-        if isinstance(frame, StopFrame):
+        if isinstance(frame, QuestionFrame):
+            self.emit("message", self.answerer.answer(frame, self.pending))
+            self._repeat_question()
+        elif isinstance(frame, StepsFrame):
+            self._hear_steps(frame.steps, overrides)
+        elif isinstance(frame, StopFrame):
             self._stop()
         elif isinstance(frame, DoneFrame):
             if not executive.stack:
@@ -214,19 +243,105 @@ class Dialog:
         goal = self.interpreter.goal(frame, self.executive.beliefs, overrides)
         if isinstance(goal, Problem | Which):
             return self._problem(goal, frame, overrides)
+        self.interpreter.note_entities(goal.phrases)
         self._ask(self.executive.set_goal(goal))
         return None
 
-    def _hear_command(self, frame: CommandFrame, overrides: Overrides) -> None:
+    def _hear_steps(self, steps: Sequence[CommandFrame], overrides: Overrides) -> None:
+        """Each command of the sentence in order, as if said alone; only the last one's
+        question is asked. A step that cannot be taken ends the sentence there."""
+        for i, step in enumerate(steps):
+            rest = tuple(steps[i + 1 :])
+            if not self._hear_command(step, overrides if i == 0 else {}, rest, quiet=bool(rest)):
+                if rest and self.clarifying is None:
+                    left = "; ".join(f"'{_said(r)}'" for r in rest)
+                    self.emit("message", messages.say("rest_not_done", steps=left))
+                return
+
+    def _hear_command(
+        self,
+        frame: CommandFrame,
+        overrides: Overrides,
+        rest: tuple[CommandFrame, ...] = (),
+        quiet: bool = False,
+    ) -> bool:
+        """Do one command; False if it could not be taken (the reason or a question said).
+        `quiet` leaves the question that follows unasked (a step follows in the sentence)."""
         self.executive.unsee()  # an instruction is new knowledge
         command = self.interpreter.command(frame, self.executive.beliefs, overrides)
         if isinstance(command, Problem | Which):
-            return self._problem(command, frame, overrides)
+            self._problem(command, frame, overrides, rest)
+            return False
+        self.interpreter.note(command.call)
         asked = self.executive.instruct(command)
         if asked == "refused":
-            return self._repeat_question()
-        self._ask(asked)
-        return None
+            self._repeat_question()
+            return False
+        if quiet:
+            self.pending = asked
+        else:
+            self._ask(asked)
+        return True
+
+
+def _said(frame: CommandFrame) -> str:
+    """A step of a sentence in words: its verb phrase and arguments."""
+    words = [frame.verb_phrase]
+    for a in frame.args:
+        value = a.value
+        shown = (
+            value.text
+            if isinstance(value, NounPhrase)
+            else (f"'{value.text}'" if isinstance(value, Quoted) else f"{value.value:g}")
+        )
+        words.append(f"{a.role} {shown}" if a.role else shown)
+    return " ".join(words)
+
+
+def _asks_what(text: str) -> bool:
+    """Whether the sentence opens with a question word ("what", "where", ...)."""
+    words = text.split(maxsplit=1)
+    return bool(words) and words[0].lower() in WH_WORDS
+
+
+WH_WORDS = frozenset(["what", "where", "who", "whom", "whose", "which", "why", "how", "when"])
+
+
+def _asks(text: str) -> bool:
+    """Whether a sentence that could not be read looks like a question to the robot."""
+    first = text.split(maxsplit=1)[0].lower() if text.split() else ""
+    return text.rstrip().endswith("?") or first in QUESTION_WORDS
+
+
+QUESTION_WORDS = frozenset(
+    [
+        "what",
+        "where",
+        "who",
+        "whom",
+        "whose",
+        "which",
+        "why",
+        "how",
+        "when",
+        "is",
+        "are",
+        "am",
+        "do",
+        "does",
+        "did",
+        "can",
+        "could",
+        "will",
+        "would",
+        "should",
+        "shall",
+        "may",
+        "might",
+        "have",
+        "has",
+    ]
+)
 
 
 def _valid_text(text: str) -> str:

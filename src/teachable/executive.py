@@ -339,6 +339,8 @@ class Executive:
         """Do an instructed primitive; first, if its preconditions do not hold yet, what
         makes them hold (approach the fridge before opening it), found by search."""
         primitives = ModelLibrary(self.primitive_models)
+        if primitives.achieved(call, self.beliefs):  # "Close the fridge." when it is closed
+            return self._do(run, call, key, False, instructed=True)
         for _ in range(self.search_depth + 1):
             beliefs = self.beliefs
             required = primitives.required(call)
@@ -352,11 +354,11 @@ class Executive:
         return self._do(run, call, key, False, instructed=True)
 
     def _top_level_primitive(self, call: TaskCall) -> None:
-        """A primitive commanded outside any task is done as it is, or refused with the
-        reason: with no task there is no goal to serve by doing other things first."""
+        """A primitive commanded outside any task is done, after what its preconditions
+        need (approach the pantry before opening it), or refused with the reason."""
         start = self.beliefs
         scratch = TaskRun(TCN(call.name, self.domain, ()), call, {}, start)
-        self._do(scratch, call, None, False, instructed=True)
+        self._with_prerequisites(scratch, call, None)
         episode = Episode(call.name, call, start, tuple(scratch.steps), self.beliefs)
         self.knowledge.record(episode)
 

@@ -78,10 +78,38 @@ class Clause:
 
 @dataclass(frozen=True, slots=True)
 class GoalFrame:
-    """ "The goal is that <clause> and <clause> ..." """
+    """ "The goal is that <clause> and <clause> ...", and the goal said as a wish ("The soda
+    should be in the garbage."). `only` is "The only goal is ...": the whole goal."""
 
     text: str
     clauses: tuple[Clause, ...]
+    only: bool = False
+
+
+@dataclass(frozen=True, slots=True)
+class StepsFrame:
+    """Several commands in one sentence, in order: "Pick up the papers and put them on the
+    table." Each is a step as if it had been said alone."""
+
+    text: str
+    steps: tuple[CommandFrame, ...]
+
+
+@dataclass(frozen=True, slots=True)
+class QuestionFrame:
+    """A question to the robot, answered from what it believes and knows; never a task.
+
+    `kind` is abilities, doing, where, contents, who, task or whether; `subject` the thing
+    asked about; `relation` the preposition ("in") or state, and `object` what follows it;
+    `task` the verb asked about."""
+
+    text: str
+    kind: str
+    subject: NounPhrase | None = None
+    relation: str | None = None
+    object: NounPhrase | None = None
+    task: str | None = None
+    negated: bool = False
 
 
 @dataclass(frozen=True, slots=True)
@@ -98,4 +126,4 @@ class StopFrame:
     text: str
 
 
-Frame = CommandFrame | GoalFrame | DoneFrame | StopFrame
+Frame = CommandFrame | StepsFrame | GoalFrame | DoneFrame | StopFrame | QuestionFrame

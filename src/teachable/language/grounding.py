@@ -47,7 +47,14 @@ class Ambiguous:
     candidates: tuple[str, ...]
 
 
-Grounding = Grounded | Concept | UnknownWord | Unseen | Ambiguous
+@dataclass(frozen=True, slots=True)
+class Unresolved:
+    """A pronoun ("it", "there") with nothing named before it to refer to."""
+
+    word: str
+
+
+Grounding = Grounded | Concept | UnknownWord | Unseen | Ambiguous | Unresolved
 
 
 @lru_cache(maxsize=4096)

@@ -24,12 +24,15 @@ from teachable.language.grounding import (
     Grounded,
     Grounding,
     UnknownWord,
+    Unresolved,
     Unseen,
     distinguishing,
     ground_noun_phrase,
     is_english,
 )
 from teachable.language.lexicon import Lexicon
+from teachable.language.referents import Referents
+from teachable.language.verbs import is_verb
 from teachable.reasoning.models import ActionModel
 from teachable.tasks.tcn import TCN, identity_of
 from teachable.world.atoms import Atom, Literal, State
@@ -100,16 +103,32 @@ class Interpreter:
         for e in world.entities.values():
             words |= e.words
         self.vocabulary = frozenset(words)
+        self.referents = Referents(world)
 
     # -- noun phrases ----------------------------------------------------------------------
 
     def ground(self, np: NounPhrase, beliefs: State, overrides: Overrides) -> Grounding:
         if np in overrides:
             return Grounded(overrides[np])
+        if self.referents.pronoun(np) is not None:
+            meant = self.referents.resolve(np)
+            return Grounded(meant) if meant is not None else Unresolved(np.text)
         visible = {a.args[0] for a in beliefs if a.pred == "visible"}
         return ground_noun_phrase(np, self.world.entities, visible, self.vocabulary)
 
+    def note(self, call: TaskCall) -> None:
+        """Remember what a command named, for the pronouns of what follows."""
+        for a in call.args:
+            if a.kind == "entity":
+                self.referents.note(a.value, a.role)
+
+    def note_entities(self, named: Mapping[str, object]) -> None:
+        for entity in named:
+            self.referents.note(entity)
+
     def problem_of(self, g: Grounding) -> Problem | Which | None:
+        if isinstance(g, Unresolved):
+            return Problem(messages.say("pronoun", word=g.word))
         if isinstance(g, UnknownWord):
             return Problem(messages.say("unknown_word", word=g.word))
         if isinstance(g, Unseen):
@@ -126,12 +145,18 @@ class Interpreter:
     def command(
         self, frame: CommandFrame, beliefs: State, overrides: Overrides
     ) -> Command | Problem | Which:
+        if not self._known_verb(frame):
+            if not is_english(frame.verb) and frame.verb not in self.vocabulary:
+                return Problem(messages.say("unknown_word", word=frame.verb))
+            if not is_verb(frame.verb):
+                return Problem(messages.say("not_a_verb", text=frame.text, verb=frame.verb))
         args: list[Arg] = []
         for fa in frame.args:
             arg = self._arg(fa, beliefs, overrides)
             if not isinstance(arg, Arg):
                 return arg
             args.append(arg)
+        args = self._placed(frame, args)
         phrase = frame.verb_phrase
         fitted, near_miss = self._primitive(phrase, args)
         if fitted is not None:
@@ -149,6 +174,33 @@ class Interpreter:
             return Problem(messages.say("unknown_word", word=frame.verb))
         return Command(call, "new")
 
+    def _known_verb(self, frame: CommandFrame) -> bool:
+        """Whether the verb names a primitive or a learned task (whatever English says)."""
+        if self.lexicon.senses(frame.verb_phrase):
+            return True
+        name = frame.verb_phrase.replace(" ", "-")
+        return any(sig[0] == name for sig in self.learned())
+
+    def _placed(self, frame: CommandFrame, args: list[Arg]) -> list[Arg]:
+        """ "Put the mug there": a place named by a pronoun after a direct object is where
+        the object goes, as it was named before ("in the fridge")."""
+        out = list(args)
+        for i, (fa, arg) in enumerate(zip(frame.args, args, strict=True)):
+            value = fa.value
+            if (
+                i > 0
+                and not arg.role
+                and isinstance(value, NounPhrase)
+                and self.referents.pronoun(value) == "place"
+                and not out[0].role
+            ):
+                kind = (
+                    self.world.entities[arg.value].kind if arg.value in self.world.entities else ""
+                )
+                role = "" if kind == "location" else self.referents.place_role
+                out[i] = Arg(role, arg.value, arg.kind)
+        return out
+
     def _arg(self, fa: FrameArg, beliefs: State, overrides: Overrides) -> Arg | Problem | Which:
         role = self.lexicon.role(fa.role)
         value = fa.value
@@ -156,8 +208,6 @@ class Interpreter:
             return Arg(role, value.text, "text")
         if isinstance(value, Number):
             return Arg(role, f"{value.value:g}", "number")
-        if value.words == ("it",):
-            return Problem(messages.say("pronoun"))  # no dialog history to resolve it from
         g = self.ground(value, beliefs, overrides)
         if isinstance(g, Grounded):
             return Arg(role, g.entity, "entity")
@@ -268,4 +318,7 @@ class Interpreter:
                 if obj is None
                 else f"'{clause.relation}' needs something after it."
             )
+        complement = self.lexicon.complements.get(pred)
+        if clause.negated and complement is not None and len(args) == 1:
+            return Literal(Atom(complement, args))  # "the fridge isn't open": it is closed
         return Literal(Atom(pred, args), positive=not clause.negated)

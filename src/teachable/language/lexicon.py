@@ -34,6 +34,7 @@ class VerbSense:
     roles: Mapping[str, str] = field(default_factory=lambda: _frozen({}))
     double_object: str | None = None
     phrases: Mapping[str, str] = field(default_factory=lambda: _frozen({}))
+    example: str = ""  # a sentence that commands it, for "What can you do?"
 
 
 @dataclass(frozen=True)
@@ -42,6 +43,7 @@ class Lexicon:
     prepositions: Mapping[str, str]
     relations: Mapping[str, str]
     robot_relations: Mapping[str, str]
+    complements: Mapping[str, str] = field(default_factory=lambda: _frozen({}))
     examples: Mapping[str, str] = field(default_factory=lambda: _frozen(EXAMPLES))
 
     def senses(self, verb_phrase: str) -> list[VerbSense]:
@@ -89,6 +91,7 @@ def load_lexicon(path: Path) -> Lexicon:
                 roles=_frozen(raw.get("roles", {})),
                 double_object=raw.get("double_object"),
                 phrases=_frozen(phrases),
+                example=raw.get("example", ""),
             )
         )
     return Lexicon(
@@ -96,5 +99,6 @@ def load_lexicon(path: Path) -> Lexicon:
         prepositions=_frozen(data.get("prepositions", {})),
         relations=_frozen(data.get("relations", {})),
         robot_relations=_frozen(data.get("robot_relations", {})),
+        complements=_frozen(data.get("complements", {})),
         examples=_frozen({**EXAMPLES, **data.get("examples", {})}),
     )

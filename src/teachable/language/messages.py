@@ -41,7 +41,7 @@ TEMPLATES = {
     "circles": "I have done {count} steps without reaching the goal.",
     "loop": "I am back where I was before, and the goal still does not hold.",
     "quote": "Put the words to {verb} in quotes, as in: {verb} '{words}'.",
-    "pronoun": "I don't know what 'it' is; please name the thing.",
+    "pronoun": "I don't know what '{word}' is: nothing was named before it. Please name it.",
     "not_like_that": "I know how to {verb}, but not like that.",
     "too_few": "I know how to {verb}, but you did not say what to {verb}.",
     "memory_busy": (
@@ -55,6 +55,34 @@ TEMPLATES = {
     "memory_failed": (
         "I know now how to {phrase} until I stop, but I could not write it to the memory "
         "file: {error}."
+    ),
+    "cannot_answer": (
+        "I can't answer that yet. I can answer questions such as 'What can you do?', "
+        "'What are you doing?', 'Where is ...?', 'What is in ...?' and 'How do you ...?'"
+    ),
+    "no_idea": "I don't know what {what} is.",
+    "can_do": "I can do these from the start: {examples}.",
+    "learned": "You have taught me these: {examples}.",
+    "teach_me": "To teach me a new task, tell me to do it, as in '{task}'",
+    "doing_nothing": "Nothing right now: I am ready for a new task.",
+    "doing": "I am trying to {task}.",
+    "doing_within": "To do that, I am trying to {tasks}.",
+    "waiting_goal": "I am waiting for you to tell me its goal or first subtask.",
+    "waiting_next": "I am waiting for you to tell me what to do next.",
+    "not_seen": "I don't know where {what} is: I have not seen it.",
+    "closed_inside": "I can't see inside {place}: it is closed.",
+    "cannot_see": "I don't know what is there: I can't see {place} from here.",
+    "nothing": "I see nothing {where}.",
+    "nobody": "I see nobody {where}.",
+    "primitive": "I know how to {verb} from the start: it is one of my own skills.",
+    "unknown_task": (
+        "I don't know how to {verb} yet. Teach me: tell me to {verb} something, and then "
+        "tell me its goal or its steps."
+    ),
+    "rest_not_done": "So I have not done the rest of what you said: {steps}.",
+    "not_a_verb": (
+        "I don't understand '{text}': '{verb}' is not a verb, so it cannot name a task to "
+        "learn. Tell me what to do, as in 'Pick up the soda.'"
     ),
     "bad_text": (
         "Your message holds a character that is not valid text (shown as \ufffd), so I "
@@ -82,7 +110,8 @@ def indefinite(words: Sequence[str]) -> str:
     return english().a(" ".join(words))
 
 
-def alternatives(options: Sequence[str]) -> str:
+def alternatives(options: Sequence[str], joiner: str = "or") -> str:
+    """ "a, b or c" (or with another joining word: "a, b and c")."""
     if len(options) <= 1:
         return "".join(options)
-    return ", ".join(options[:-1]) + " or " + options[-1]
+    return ", ".join(options[:-1]) + f" {joiner} " + options[-1]

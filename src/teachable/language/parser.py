@@ -12,6 +12,7 @@ from __future__ import annotations
 import functools
 import re
 from pathlib import Path
+from typing import Any
 
 from lark import Lark, Token, Transformer, v_args
 from lark.exceptions import LarkError, UnexpectedCharacters, UnexpectedToken
@@ -27,7 +28,9 @@ from teachable.language.frames import (
     GoalFrame,
     NounPhrase,
     Number,
+    QuestionFrame,
     Quoted,
+    StepsFrame,
     StopFrame,
 )
 
@@ -60,8 +63,8 @@ def _lark() -> Lark:
     return Lark(
         grammar,
         parser="lalr",
-        lexer="basic",
-        start=["sentence", "noun_phrase"],
+        lexer="contextual",
+        start=["sentence", "statement", "noun_phrase"],
         maybe_placeholders=True,
     )
 
@@ -114,9 +117,66 @@ class _ToFrames(Transformer[Token, object]):
         *modifiers, head = (word.lower() for word in words)
         return NounPhrase(self._span(words[0], words[-1]), head, tuple(modifiers))
 
+    def steps(self, *commands: CommandFrame) -> StepsFrame:
+        return StepsFrame(self.text.strip(), commands)
+
     # goals
-    def goal(self, *clauses: Clause) -> GoalFrame:
+    def goal(self, *items: Clause | bool) -> GoalFrame:
+        only = any(item is True for item in items)
+        clauses = tuple(c for c in items if isinstance(c, Clause))
+        return GoalFrame(self.text.strip(), clauses, only)
+
+    def only(self, *words: Token) -> bool:
+        return True
+
+    def small_clause(self, subject: NounPhrase, predicate: tuple[str, NounPhrase | None]) -> Clause:
+        relation, obj = predicate
+        return Clause(subject, relation, obj)
+
+    def wish(self, *clauses: Clause) -> GoalFrame:
         return GoalFrame(self.text.strip(), clauses)
+
+    def wish_is(self, subject: NounPhrase, predicate: tuple[str, NounPhrase | None]) -> Clause:
+        relation, obj = predicate
+        return Clause(subject, relation, obj)
+
+    def wish_is_not(self, subject: NounPhrase, predicate: tuple[str, NounPhrase | None]) -> Clause:
+        relation, obj = predicate
+        return Clause(subject, relation, obj, True)
+
+    def wish_clause(self, clause: Clause) -> Clause:
+        return clause  # "Make sure that <clause>"
+
+    # questions
+    def ask_abilities(self, *words: Token) -> QuestionFrame:
+        return QuestionFrame(self.text.strip(), "abilities")
+
+    def ask_doing(self, *words: Token) -> QuestionFrame:
+        return QuestionFrame(self.text.strip(), "doing")
+
+    def ask_where(self, subject: NounPhrase) -> QuestionFrame:
+        return QuestionFrame(self.text.strip(), "where", subject)
+
+    def ask_contents(self, relation: str, place: NounPhrase) -> QuestionFrame:
+        return QuestionFrame(self.text.strip(), "contents", place, relation)
+
+    def ask_who(self, relation: str, place: NounPhrase) -> QuestionFrame:
+        return QuestionFrame(self.text.strip(), "who", place, relation)
+
+    def ask_task(self, name: str, *rest: Any) -> QuestionFrame:
+        return QuestionFrame(self.text.strip(), "task", task=name)
+
+    def task_name(self, word: Token) -> str:
+        return word.lower()
+
+    def ask_whether(
+        self, subject: NounPhrase, negated: bool, predicate: tuple[str, NounPhrase | None]
+    ) -> QuestionFrame:
+        relation, obj = predicate
+        return QuestionFrame(self.text.strip(), "whether", subject, relation, obj, negated=negated)
+
+    def copula_tail(self, *words: Token) -> bool:
+        return bool(words)
 
     def clause(
         self, subject: NounPhrase, negated: bool, predicate: tuple[str, NounPhrase | None]
@@ -168,11 +228,27 @@ def _parse(text: str, start: str) -> object:
 
 
 def parse(text: str) -> Frame:
-    """One sentence to a frame: "Pick up the soda." -> CommandFrame(verb "pick", particle "up")."""
-    frame = _parse(text, "sentence")
-    if not isinstance(frame, CommandFrame | GoalFrame | DoneFrame | StopFrame):
+    """One sentence to a frame: "Pick up the soda." -> CommandFrame(verb "pick", particle "up").
+
+    Questions and goals said as wishes are read first (their first words say so: "Where
+    is ...", "The soda should be ..."), then commands, goals and the rest; when neither
+    reads, the failure is the one that read further."""
+    try:
+        frame = _parse(text, "statement")
+    except ParseFailure as first:
+        try:
+            frame = _parse(text, "sentence")
+        except ParseFailure as second:
+            raise _further(first, second) from None
+    if not isinstance(frame, Frame):
         raise ParseFailure(text)
     return frame
+
+
+def _further(first: ParseFailure, second: ParseFailure) -> ParseFailure:
+    """The failure that read more of the sentence (the command's, when they tie)."""
+    end = len(second.text) + 2
+    return first if (first.column or end) > (second.column or end) else second
 
 
 def parse_noun_phrase(text: str) -> NounPhrase:

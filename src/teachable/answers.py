@@ -1,0 +1,264 @@
+"""Answers to questions the instructor asks the robot: what it can do, what it is doing,
+where things are, what is in a place, whether something holds, and how it does a learned
+task. Every answer comes from what the agent believes and knows now; a question never
+changes the world, the beliefs or what was learned."""
+
+from __future__ import annotations
+
+from teachable.executive import Executive, Question
+from teachable.language import messages
+from teachable.language.frames import Clause, GoalFrame, QuestionFrame
+from teachable.language.grounding import Grounded
+from teachable.language.interpret import Interpreter, Problem, Which
+from teachable.language.lexicon import Lexicon
+from teachable.language.phrasing import Phrasing
+from teachable.tasks.tcn import TCN
+from teachable.world.atoms import Atom, Literal, State
+from teachable.world.calls import Arg, TaskCall
+from teachable.world.entities import SELF, World
+
+PLACING = ("in", "on")
+
+
+class Answerer:
+    def __init__(
+        self, executive: Executive, interpreter: Interpreter, lexicon: Lexicon, phrasing: Phrasing
+    ) -> None:
+        self.executive = executive
+        self.interpreter = interpreter
+        self.lexicon = lexicon
+        self.phrasing = phrasing
+
+    @property
+    def world(self) -> World:
+        return self.executive.world
+
+    def answer(self, q: QuestionFrame, pending: Question | None) -> str:
+        beliefs = self.executive.beliefs
+        if q.kind == "abilities":
+            return self.abilities()
+        if q.kind == "doing":
+            return self.doing(pending)
+        if q.kind == "task" and q.task is not None:
+            return self.task(q.task)
+        if q.subject is None:
+            return messages.say("cannot_answer")
+        grounded = self.interpreter.ground(q.subject, beliefs, {})
+        if not isinstance(grounded, Grounded):
+            problem = self.interpreter.problem_of(grounded)
+            if isinstance(problem, Which):
+                return problem.question
+            if problem is not None:
+                return problem.text
+            return messages.say("no_idea", what=q.subject.text)
+        entity = grounded.entity
+        if q.kind == "where":
+            return self.where(entity, beliefs)
+        if q.kind in ("contents", "who"):
+            return self.contents(entity, q.relation or "in", q.kind == "who", beliefs)
+        if q.kind == "whether" and q.relation is not None:
+            return self.whether(q, beliefs)
+        return messages.say("cannot_answer")
+
+    # -- what the robot can do and is doing ------------------------------------------------
+
+    def abilities(self) -> str:
+        examples = [f'"{v.example}"' for v in self.lexicon.verbs if v.example]
+        can = messages.say("can_do", examples=messages.alternatives(examples, "and"))
+        learned = [self._example(t) for t in self.executive.knowledge.learned_tasks()]
+        if learned:
+            can += " " + messages.say("learned", examples=messages.alternatives(learned, "and"))
+        return can + " " + messages.say("teach_me", task=self.lexicon.examples["task"])
+
+    def _example(self, tcn: TCN) -> str:
+        episodes = self.executive.memory.episodes(tcn.domain, tcn.key)
+        call = episodes[-1].call if episodes else _general_call(tcn)
+        return f'"{_sentence(self.phrasing.phrase(call))}"'
+
+    def doing(self, pending: Question | None) -> str:
+        stack = self.executive.stack
+        if not stack:
+            return messages.say("doing_nothing")
+        tasks = [self.phrasing.phrase(run.call) for run in stack]
+        text = messages.say("doing", task=tasks[0])
+        if len(tasks) > 1:
+            text += " " + messages.say("doing_within", tasks=", then ".join(tasks[1:]))
+        if pending is not None:
+            text += " " + messages.say("waiting_goal" if pending == "goal" else "waiting_next")
+        return text
+
+    # -- where things are -------------------------------------------------------------------
+
+    def where(self, entity: str, beliefs: State) -> str:
+        entities = self.world.entities
+        if entity == SELF:
+            room = _value(beliefs, "at", SELF)
+            near = _value(beliefs, "near", SELF)
+            held = [a.args[0] for a in beliefs if a.pred == "grabbed"]
+            text = f"I am in {self._name(room)}" if room else "I don't know where I am"
+            if near:
+                text += f", near {self._name(near)}"
+            if held:
+                text += f", holding {self._name(held[0])}"
+            return text + "."
+        name = _capital(self._name(entity))
+        if entities[entity].kind == "location":
+            nexts = sorted(
+                a.args[1] for a in beliefs if a.pred == "connected" and a.args[0] == entity
+            )
+            joined = messages.alternatives([self._name(n) for n in nexts], "and")
+            return (
+                f"{name} is a place; from there one can go to {joined}."
+                if nexts
+                else f"{name} is a place."
+            )
+        if Atom("grabbed", (entity,)) in beliefs:
+            return f"I am holding {self._name(entity)}."
+        holder = next(
+            (a.args[0] for a in beliefs if a.pred == "holding" and a.args[1] == entity), None
+        )
+        place = self._placement(entity, beliefs)
+        seen = Atom("visible", (entity,)) in beliefs
+        if holder is not None:
+            where = f"{self._name(holder)} is holding it"
+            return (
+                f"{name}: {where}." if seen else f"When I last saw {self._name(entity)}, {where}."
+            )
+        if place is None:
+            return messages.say("not_seen", what=self._name(entity))
+        if seen:
+            return f"{name} is {place}."
+        return f"I last saw {self._name(entity)} {place}."
+
+    def _placement(self, entity: str, beliefs: State, depth: int = 0) -> str | None:
+        """ "in the fridge, in the kitchen": where a thing is, and where that is, from the
+        beliefs."""
+        for a in beliefs:
+            if a.pred in PLACING and len(a.args) == 2 and a.args[0] == entity:
+                place = a.args[1]
+                text = f"{a.pred} {self._name(place)}"
+                if self.world.entities[place].kind != "location" and depth < 3:
+                    outer = self._placement(place, beliefs, depth + 1)
+                    if outer:
+                        text += f", {outer}"
+                return text
+        return None
+
+    def contents(self, place: str, relation: str, people: bool, beliefs: State) -> str:
+        entities = self.world.entities
+        rel = self.lexicon.relations.get(relation, relation)
+        inside = sorted(
+            a.args[0]
+            for a in beliefs
+            if a.pred == rel
+            and len(a.args) == 2
+            and a.args[1] == place
+            and (entities[a.args[0]].kind == "person") == people
+        )
+        where = f"{relation} {self._name(place)}"
+        if inside:
+            return _capital(f"{where} there {'is' if len(inside) == 1 else 'are'} ") + (
+                messages.alternatives([self._name(e) for e in inside], "and") + "."
+            )
+        if Atom("closed", (place,)) in beliefs:
+            return messages.say("closed_inside", place=self._name(place))
+        looked = Atom("visible", (place,)) in beliefs or Atom("at", (SELF, place)) in beliefs
+        if not looked:
+            return messages.say("cannot_see", place=self._name(place))
+        return messages.say("nobody" if people else "nothing", where=where)
+
+    def whether(self, q: QuestionFrame, beliefs: State) -> str:
+        assert q.subject is not None and q.relation is not None
+        frame = GoalFrame(q.text, (Clause(q.subject, q.relation, q.object, q.negated),))
+        goal = self.interpreter.goal(frame, beliefs, {})
+        if isinstance(goal, Problem):
+            return goal.text
+        if isinstance(goal, Which):
+            return goal.question
+        lit = goal.literals[0]
+        subject = lit.atom.args[0]
+        if lit.holds(beliefs):
+            return f"Yes: {self._clause(lit)}."
+        known = Atom("visible", (subject,)) in beliefs or self._placement(subject, beliefs)
+        if not known and subject != SELF:
+            return messages.say("not_seen", what=self._name(subject))
+        return f"No: as far as I can see, it is not so that {self._clause(lit)}."
+
+    # -- how it does a task ----------------------------------------------------------------
+
+    def task(self, verb: str) -> str:
+        learned = [t for t in self.executive.knowledge.learned_tasks() if t.name == verb]
+        if not learned:
+            if any(v.task == verb or verb in v.words for v in self.lexicon.verbs):
+                return messages.say("primitive", verb=verb)
+            return messages.say("unknown_task", verb=verb)
+        return " ".join(self._describe(t) for t in learned)
+
+    def _describe(self, tcn: TCN) -> str:
+        head = self.phrasing.phrase(_general_call(tcn))
+        names = _slot_names(tcn)
+        if tcn.goal:
+            goal = messages.alternatives([self._clause(lit, names) for lit in tcn.goal], "and")
+            steps = [sg.perform for sg in tcn.subgoals if sg.perform is not None]
+            text = f"To {head}, I make sure that {goal}"
+            if steps:
+                done = [self.phrasing.phrase(s.substitute(names)) for s in steps]
+                text += f"; first I {messages.alternatives(done, 'and')}"
+            return text + "."
+        done = [
+            self.phrasing.phrase(sg.perform.substitute(names)) for sg in tcn.subgoals if sg.perform
+        ]
+        if not done:
+            return f"I know of {head}, but I was not taught how to do it."
+        return f"To {head}, I {messages.alternatives(done, 'and then')}."
+
+    def _clause(self, lit: Literal, names: dict[str, str] | None = None) -> str:
+        a = lit.atom.substitute(names) if names else lit.atom
+        words = {v: k for k, v in reversed(list(self.lexicon.relations.items()))}
+        word = words.get(a.pred, a.pred)
+        subject = self._name(a.args[0])
+        neg = "" if lit.positive else " not"
+        verb = "am" if a.args[0] == SELF else "is"
+        if len(a.args) == 1:
+            return f"{subject} {verb}{neg} {word}"
+        return f"{subject} {verb}{neg} {word} {self._name(a.args[1])}"
+
+    def _name(self, entity: str) -> str:
+        if entity == SELF:
+            return "I"
+        known = self.world.entities.get(entity)
+        return known.describe() if known is not None else entity
+
+
+def _value(beliefs: State, pred: str, first: str) -> str | None:
+    return next((a.args[1] for a in beliefs if a.pred == pred and a.args[0] == first), None)
+
+
+def _general_call(tcn: TCN) -> TaskCall:
+    """The task's head with its slots said in words: "discard something", "lead a tour"."""
+    args = []
+    for s in tcn.explicit_slots:
+        value = s.concept if s.kind == "concept" else ("something" if s.kind == "entity" else "...")
+        kind = "concept" if s.kind == "concept" else "word"
+        args.append(Arg(s.role, value, kind))
+    return TaskCall(tcn.name, tuple(args))
+
+
+def _slot_names(tcn: TCN) -> dict[str, str]:
+    """How the slots are spoken of in a description: the thing commanded is "it", another
+    argument is named by its preposition, an implicit slot by its description."""
+    out = {}
+    for s in tcn.slots:
+        if not s.explicit and s.description:
+            out[s.var] = "the " + " ".join(s.description).replace("-", " ")
+        elif s.kind == "entity":
+            out[s.var] = "it" if s.role == "" else f"the one you name after '{s.role}'"
+    return out
+
+
+def _capital(text: str) -> str:
+    return text[:1].upper() + text[1:]
+
+
+def _sentence(phrase: str) -> str:
+    return _capital(phrase) + ("" if phrase.endswith((".", "!", "?", "'")) else ".")

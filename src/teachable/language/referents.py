@@ -1,0 +1,61 @@
+"""What "it", "them", "him", "her", "there" and "that one" refer to: the thing, person or
+place the dialog named last. The dialog notes what each command and goal named; grounding
+asks here first, so a pronoun is never guessed from the world, only from the talk."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from teachable.language.frames import NounPhrase
+from teachable.world.entities import SELF, World
+
+# The kind of referent each pronoun stands for.
+PRONOUNS = {
+    "it": "thing",
+    "them": "thing",
+    "this": "thing",
+    "that": "thing",
+    "him": "person",
+    "her": "person",
+    "there": "place",
+    "here": "place",
+}
+SAME = frozenset({"one", "same"})  # "that one", "the same one", "the same"
+PLACE_ROLES = frozenset({"in", "on", "to", "into", "onto", "inside"})
+
+
+@dataclass
+class Referents:
+    world: World
+    last: dict[str, str] = field(default_factory=dict)  # "thing" | "person" | "place" -> id
+    place_role: str = "in"  # how the last place was named as a destination ("in", "on")
+
+    def pronoun(self, np: NounPhrase) -> str | None:
+        """The kind of referent the phrase stands for, if it is a pronoun."""
+        if np.modifiers:
+            return None
+        if np.determiner is None and np.head in PRONOUNS:
+            return PRONOUNS[np.head]
+        if np.determiner in ("that", "this", "the") and np.head in SAME:
+            return "thing"
+        return None
+
+    def resolve(self, np: NounPhrase) -> str | None:
+        kind = self.pronoun(np)
+        return self.last.get(kind) if kind is not None else None
+
+    def note(self, entity: str, role: str = "") -> None:
+        """The dialog named `entity` (with the preposition `role`, if any)."""
+        known = self.world.entities.get(entity)
+        if known is None or entity == SELF:
+            return
+        if known.kind == "person":
+            self.last["person"] = entity
+        elif known.kind == "location":
+            self.last["place"] = entity
+            self.place_role = "in"
+        else:
+            self.last["thing"] = entity
+            if role in PLACE_ROLES:
+                self.last["place"] = entity
+                self.place_role = "on" if role in ("on", "onto") else "in"
