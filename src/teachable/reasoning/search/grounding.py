@@ -1,0 +1,244 @@
+"""Grounding: from lifted action models and a state to the ground steps a search can use.
+
+Beliefs hold the static facts of every entity in the world, so the search works on fluents
+only, the atoms some model changes: static atoms are checked once, here, when steps are
+grounded, and each step is compiled to sets, so that applying it and testing its
+preconditions are set operations. `Problem` is one search problem in that form.
+
+`replay` goes the other way: it grounds a plan (models and bindings) again over a whole
+state, step by step, and checks it reaches the goal; the focused search uses it for a plan
+found over a subset of the entities, and `teachable.pddl` for an external planner's plan."""
+
+from __future__ import annotations
+
+from collections import defaultdict
+from collections.abc import Iterable, Iterator, Mapping, Sequence
+from dataclasses import dataclass
+
+from teachable.reasoning.match import StateIndex
+from teachable.reasoning.models import ActionModel, Step, bindings, ground
+from teachable.world.atoms import WILDCARD, Atom, Literal, State
+
+Grounded = tuple[ActionModel, dict[str, str], Step]
+
+
+def goal_holds(goal: Sequence[Literal], state: State) -> bool:
+    return all(lit.holds(state) for lit in goal)
+
+
+def ground_all(models: Iterable[ActionModel], state: State) -> list[Grounded]:
+    """Every step reachable when deletes and negative preconditions are ignored, with the
+    model and binding it came from (a plan over a subset is grounded again from them)."""
+    usable = [m for m in models if m.has_effects]
+    reachable: set[Atom] = set(state)
+    steps: dict[object, Grounded] = {}
+    changed = True
+    while changed:
+        changed = False
+        index = StateIndex(frozenset(reachable))
+        for model in usable:
+            for binding in bindings(model, index, relaxed=True):
+                key = model.name, model.signature, tuple(sorted(binding.items()))
+                known = steps.get(key)
+                step = ground(model, binding, index)
+                if known is not None and len(known[2].conditional) == len(step.conditional):
+                    continue
+                steps[key] = (model, binding, step)
+                new = set(step.add).union(*(c_add for _, c_add, _ in step.conditional))
+                if not new <= reachable:
+                    reachable |= new
+                    changed = True
+    return list(steps.values())
+
+
+def ground_reachable(models: Iterable[ActionModel], state: State) -> list[Step]:
+    """Every step reachable when deletes and negative preconditions are ignored: the
+    ground actions a search from `state` can ever use."""
+    return [step for _, _, step in ground_all(models, state)]
+
+
+def fluent_predicates(models: Iterable[ActionModel]) -> frozenset[str]:
+    """Predicates some model adds or deletes; every other predicate never changes."""
+    out: set[str] = set()
+    for m in models:
+        for a in (*m.add, *m.delete):
+            out.add(a.pred)
+        for eff in m.conditional:
+            for a in (*eff.add, *eff.delete):
+                out.add(a.pred)
+    return frozenset(out)
+
+
+# -- steps compiled to sets over fluents ------------------------------------------------------
+
+
+@dataclass(frozen=True, slots=True)
+class Effect:
+    """A conditional effect over fluents: fires when `pos` hold and none of `neg` does."""
+
+    pos: frozenset[Atom]
+    neg: frozenset[Atom]
+    add: frozenset[Atom]
+    delete: frozenset[Atom]
+    patterns: tuple[Atom, ...]
+
+
+@dataclass(frozen=True, slots=True)
+class Compiled:
+    """A ground step over fluents only, as sets: its static conditions held when it was
+    grounded and cannot change."""
+
+    pre_pos: frozenset[Atom]
+    pre_neg: frozenset[Atom]
+    neg_patterns: tuple[Atom, ...]
+    add: frozenset[Atom]
+    delete: frozenset[Atom]
+    patterns: tuple[Atom, ...]  # deletes with wildcards: near(self, _)
+    effects: tuple[Effect, ...]
+    cost: int
+
+    def applicable(self, s: State) -> bool:
+        if not self.pre_pos <= s or not self.pre_neg.isdisjoint(s):
+            return False
+        return not any(p.matches(a) for p in self.neg_patterns for a in s)
+
+    def apply(self, s: State) -> State:
+        add, delete, patterns = self.add, self.delete, self.patterns
+        for eff in self.effects:
+            if eff.pos <= s and eff.neg.isdisjoint(s):
+                add = add | eff.add
+                delete = delete | eff.delete
+                patterns = patterns + eff.patterns
+        kept = s - delete
+        if patterns:
+            kept = frozenset(a for a in kept if not any(p.matches(a) for p in patterns))
+        return kept | add
+
+
+Split = tuple[frozenset[Atom], frozenset[Atom], tuple[Atom, ...]]
+
+
+def split(literals: Iterable[Literal], fluent: frozenset[str], static: State) -> Split | None:
+    """Fluent positive atoms, fluent negative atoms and negative wildcard patterns of some
+    literals; None if a static literal among them is false (it stays false)."""
+    pos: set[Atom] = set()
+    neg: set[Atom] = set()
+    patterns: list[Atom] = []
+    for lit in literals:
+        a = lit.atom
+        if a.pred not in fluent:
+            if not lit.holds(static):
+                return None
+        elif lit.positive:
+            pos.add(a)
+        elif WILDCARD in a.args:
+            patterns.append(a)
+        else:
+            neg.add(a)
+    return frozenset(pos), frozenset(neg), tuple(patterns)
+
+
+def compile_step(step: Step, fluent: frozenset[str], static: State) -> Compiled | None:
+    """The step over fluents, or None when a static precondition is false."""
+    pre = split(step.pre, fluent, static)
+    if pre is None:
+        return None
+    effects = []
+    for when, c_add, c_del in step.conditional:
+        cond = split(when, fluent, static)
+        if cond is None:
+            continue
+        effects.append(
+            Effect(
+                cond[0],
+                cond[1],
+                c_add,
+                frozenset(d for d in c_del if WILDCARD not in d.args),
+                tuple(d for d in c_del if WILDCARD in d.args),
+            )
+        )
+    return Compiled(
+        pre_pos=pre[0],
+        pre_neg=pre[1],
+        neg_patterns=pre[2],
+        add=step.add,
+        delete=frozenset(d for d in step.delete if WILDCARD not in d.args),
+        patterns=tuple(d for d in step.delete if WILDCARD in d.args),
+        effects=tuple(effects),
+        cost=step.cost,
+    )
+
+
+class Problem:
+    """A state, a goal and the ground steps over it, compiled to fluent sets. `possible` is
+    False when a static goal literal is false: no plan can change it."""
+
+    def __init__(
+        self, state: State, goal: Sequence[Literal], models: Sequence[ActionModel]
+    ) -> None:
+        fluent = fluent_predicates(models)
+        self.static = frozenset(a for a in state if a.pred not in fluent)
+        self.start: State = state - self.static
+        self.grounded: list[Grounded] = []
+        self.steps: list[Compiled] = []
+        for g in ground_all(models, state):
+            c = compile_step(g[2], fluent, self.static)
+            if c is not None:
+                self.grounded.append(g)
+                self.steps.append(c)
+        parts = split(goal, fluent, self.static)
+        self.possible = parts is not None
+        self.goal_pos, self.goal_neg, self.goal_patterns = parts or (frozenset(), frozenset(), ())
+        self.by_atom: dict[Atom, list[int]] = defaultdict(list)
+        self.unconditioned: list[int] = []
+        for i, st in enumerate(self.steps):
+            if st.pre_pos:
+                self.by_atom[min(st.pre_pos)].append(i)
+            else:
+                self.unconditioned.append(i)
+
+    def holds(self, s: State) -> bool:
+        return (
+            self.goal_pos <= s
+            and self.goal_neg.isdisjoint(s)
+            and not any(p.matches(a) for p in self.goal_patterns for a in s)
+        )
+
+    def negative_unmet(self, s: State) -> int:
+        """How many negative goal literals `s` violates (a relaxed plan cannot fix those)."""
+        return len(self.goal_neg & s) + sum(
+            1 for p in self.goal_patterns if any(p.matches(a) for a in s)
+        )
+
+    def applicable(self, s: State) -> Iterator[int]:
+        """Steps whose preconditions hold: only those indexed under an atom of `s` can."""
+        candidates = list(self.unconditioned)
+        for a in s:
+            candidates.extend(self.by_atom.get(a, ()))
+        for i in sorted(candidates):
+            if self.steps[i].applicable(s):
+                yield i
+
+    def plan(self, indices: Iterable[int]) -> tuple[Grounded, ...]:
+        return tuple(self.grounded[i] for i in indices)
+
+
+# -- a plan grounded again over a state -------------------------------------------------------
+
+
+def replay(
+    state: State,
+    goal: Sequence[Literal],
+    plan: Iterable[tuple[ActionModel, Mapping[str, str]]],
+) -> tuple[Step, ...] | None:
+    """The plan as steps grounded over `state`, each in the state the ones before it lead
+    to, when each is applicable in turn and the goal holds at the end; None otherwise."""
+    current = state
+    steps: list[Step] = []
+    for model, binding in plan:
+        step = ground(model, binding, current)
+        if not step.applicable(current):
+            return None
+        steps.append(step)
+        current = step.apply(current)
+    return tuple(steps) if goal_holds(goal, current) else None
