@@ -31,6 +31,11 @@ class ScriptFileError(TeachableError):
     """A script given to `teachable run` cannot be read."""
 
 
+class TooLarge(TeachableError):
+    """A PDDL export would exceed the size it was allowed (the strips profile grows with the
+    square of the entities when a wildcard delete must be expanded per value)."""
+
+
 class ParseFailure(Exception):
     """Raised inside the language layer when a sentence matches no sentence form.
 

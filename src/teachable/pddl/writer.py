@@ -1,42 +1,17 @@
-"""The agent's internal search problem as PDDL: its beliefs, its action models and a goal.
+"""Writing the PDDL texts: a domain and a problem from a state, a goal and action models.
 
-So that an external planner can solve exactly the problem teachable's search solves (and
-the two can be compared, or a plan checked), `to_pddl(state, goal, models)` writes a PDDL
-domain and problem. Two variants:
-
-- `"adl"` (the default, for Fast Downward): types as unary predicates in preconditions,
-  negative preconditions, conditional effects (`forall`/`when`), and wildcard deletes
-  expanded to universal effects: `near(self, _)` becomes
-  `(forall (?w1) (not (near self ?w1)))`; a parameter with several types gets `or`.
-- `"strips"` (for pyperplan, which has none of these): negative preconditions and goals
-  become complementary predicates (`not-visible`) kept true exactly when the atom is false;
-  wildcard deletes are expanded over the constants that can stand there; a parameter with
-  several types becomes one action per type; an action that adds the atom its wildcard
-  deletes (go-to adds `at(self, ?l)` and deletes `at(self, _)`) is grounded on that
-  parameter; models with conditional effects (open, close) cannot be expressed and are
-  left out, so a strips plan is still valid for teachable (it only uses fewer actions).
-
-Models whose parameters are not entities (say's text, drive's number) have no symbolic
-effects and are left out of both. Step costs are not exported: every action costs 1.
-
-`export` returns the texts with what is needed to read a planner's plan back
-(`read_plan`), as the calls and bindings of teachable's models, and `replay` checks such a
-plan with teachable's own models from the same state::
-
-    ex = export(state, goal, models, "strips")
-    steps = read_plan(ex, ["(pick-up soda)", "(approach-object garbage)", ...])
-    assert replay(state, goal, steps)
-"""
+`Writer` does the work of `teachable.pddl.export` (see there for the two profiles); the
+`Export` it returns holds the texts and what `read_plan` needs to read a plan back."""
 
 from __future__ import annotations
 
 import itertools
 from collections import defaultdict
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
-from teachable.reasoning.match import StateIndex
-from teachable.reasoning.models import ActionModel, Param, Step, ground
+from teachable.errors import TooLarge
+from teachable.reasoning.models import ActionModel, Param
 from teachable.world.atoms import WILDCARD, Atom, Literal, State, is_variable
 
 PROFILES = ("adl", "strips")
@@ -83,82 +58,14 @@ class Export:
     entities: Mapping[str, str]  # PDDL name -> entity id
 
 
-def to_pddl(
-    state: State,
-    goal: Sequence[Literal],
-    models: Iterable[ActionModel],
-    profile: str = "adl",
-) -> tuple[str, str]:
-    """The PDDL domain and problem texts of searching from `state` for `goal`."""
-    ex = export(state, goal, models, profile)
-    return ex.domain, ex.problem
-
-
-class TooLarge(ValueError):
-    """The export would exceed the size it was allowed (the strips profile grows with the
-    square of the entities when a wildcard delete must be expanded per value)."""
-
-
-def export(
-    state: State,
-    goal: Sequence[Literal],
-    models: Iterable[ActionModel],
-    profile: str = "adl",
-    name: str = "teachable",
-    limit: int | None = None,
-) -> Export:
-    """The PDDL texts and what reads a plan back. `limit` bounds the literals written in
-    actions: past it, TooLarge is raised instead of writing a huge domain."""
-    if profile not in PROFILES:
-        raise ValueError(f"unknown PDDL profile {profile!r}; use one of {', '.join(PROFILES)}")
-    return _Writer(state, tuple(goal), tuple(models), profile, name, limit).run()
-
-
-def read_plan(ex: Export, lines: Iterable[str]) -> list[tuple[ActionModel, dict[str, str]]]:
-    """A planner's plan ("(pick-up soda)" a line, ";" comments) as models and bindings."""
-    out: list[tuple[ActionModel, dict[str, str]]] = []
-    for line in lines:
-        text = line.split(";", 1)[0].strip().strip("()").strip()
-        if not text:
-            continue
-        head, *args = text.lower().split()
-        action = ex.actions.get(head)
-        if action is None:
-            raise ValueError(f"the plan uses '{head}', which the export has no action for")
-        if len(args) != len(action.params):
-            raise ValueError(f"'{text}' has {len(args)} arguments, not {len(action.params)}")
-        binding = dict(action.fixed)
-        for var, arg in zip(action.params, args, strict=True):
-            binding[var] = ex.entities.get(arg, arg)
-        out.append((action.model, binding))
-    return out
-
-
-def replay(
-    state: State, goal: Sequence[Literal], plan: Sequence[tuple[ActionModel, dict[str, str]]]
-) -> tuple[Step, ...] | None:
-    """The plan as teachable steps when each is applicable in turn (by teachable's models)
-    and the goal holds at the end; None otherwise."""
-    current = state
-    steps: list[Step] = []
-    for model, binding in plan:
-        step = ground(model, binding, StateIndex(current))
-        if not step.applicable(current):
-            return None
-        steps.append(step)
-        current = step.apply(current)
-    return tuple(steps) if all(lit.holds(current) for lit in goal) else None
-
-
-# -- writing ---------------------------------------------------------------------------------
-
-
 def _name(word: str) -> str:
     """A PDDL name for an id or predicate: PDDL's own words get a prefix."""
     return f"t-{word}" if word in _RESERVED or not word[:1].isalpha() else word
 
 
-class _Writer:
+class Writer:
+    """One export: `run()` writes the texts; `limit` bounds the literals in actions."""
+
     def __init__(
         self,
         state: State,
