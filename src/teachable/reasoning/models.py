@@ -189,13 +189,6 @@ def bindings(
                 yield b
 
 
-def applicable_steps(model: ActionModel, state: State | StateIndex) -> Iterator[Step]:
-    """Every ground step of the model whose types and preconditions hold in the state."""
-    index = state if isinstance(state, StateIndex) else StateIndex(state)
-    for binding in bindings(model, index):
-        yield ground(model, binding, index)
-
-
 # -- reading models from data (a domain's models.toml) ------------------------------------
 
 
