@@ -4,14 +4,14 @@ from pathlib import Path
 
 import pytest
 
-from teachable.domains import load_models
+from teachable.domains import load_models, office
 from teachable.reasoning.library import ModelLibrary
 from teachable.reasoning.match import match
 from teachable.reasoning.regression import explain, regress_step
 from teachable.reasoning.search import Status, search
 from teachable.world.atoms import Literal, atom, parse_literal
 
-MODELS = load_models(Path("src/teachable/domains/office/models.toml"))
+MODELS = load_models(Path(office.__file__).resolve().parent / "models.toml")
 LIB = ModelLibrary(MODELS)
 
 
