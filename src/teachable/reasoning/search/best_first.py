@@ -92,6 +92,11 @@ class Strategy(ABC):
         self.ff = ff
         self.counter = itertools.count()
 
+    @staticmethod
+    @abstractmethod
+    def priority(g: int, h: int) -> tuple[int, ...]:
+        """The order of the frontier for a node of cost `g` and estimate `h`: lowest first."""
+
     @abstractmethod
     def begin(self) -> Outcome | None:
         """Queue the start node; an outcome when the start alone gives the answer."""
