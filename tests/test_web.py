@@ -3,6 +3,7 @@ travels to every open page, and what happens to frames that are not utterances."
 
 from __future__ import annotations
 
+import asyncio
 import json
 import re
 from collections.abc import Iterator
@@ -19,6 +20,7 @@ from teachable.web import views
 from teachable.web.protocol import MAX_FRAME
 from teachable.web.schema import MAX_TEXT
 from teachable.web.server import LOOPBACK_NAMES, create_app, host_name
+from teachable.web.session import Page, Session
 from teachable.world.atoms import atom
 from teachable.world.entities import SELF
 
@@ -407,3 +409,57 @@ def test_each_action_is_followed_by_the_state_as_it_happens(client: TestClient) 
         "state",
         "message",
     ]
+
+
+# -- resource limits -----------------------------------------------------------------------------
+
+
+def test_a_page_that_does_not_read_is_dropped_and_its_queue_freed() -> None:
+    """At the session level, without timing: a page that never reads fills its bounded queue
+    and is dropped, its messages freed; a page that reads gets every message."""
+
+    async def talk() -> tuple[Session, Page, Page, list[dict[str, Any]]]:
+        session = Session(Agent(), queue_limit=10)
+        idle, reader = session.join(), session.join()
+        got: list[dict[str, Any]] = []
+        for _ in range(5):
+            await session.tell("Say 'hello'.")
+            while not reader.queue.empty():
+                got.append(reader.queue.get_nowait())
+        return session, idle, reader, got
+
+    session, idle, reader, got = asyncio.run(talk())
+    # each utterance is 4 messages (2 events, a state after the action, the final state), so
+    # the 2 hello messages and 2 utterances fill the idle page's queue, and the third drops it
+    assert idle.dropped.is_set() and idle.queue.empty()
+    assert session.pages == {reader} and not reader.dropped.is_set()
+    assert [m["type"] for m in got[:2]] == ["transcript", "state"]
+    said = [m["event"]["text"] for m in got if m["type"] == "event"]
+    assert said == ["Say 'hello'.", "I say 'hello'"] * 5
+    with pytest.raises(ValueError, match="at least"):
+        Session(Agent(), queue_limit=1)
+
+
+def test_a_page_that_falls_behind_is_closed_with_a_reason_and_others_go_on() -> None:
+    app = create_app(Agent(), queue_limit=5)
+    session: Session = app.state.session
+
+    def flood(page: Page) -> None:  # on the event loop, in one go: the page cannot read
+        for i in range(session.queue_limit + 1):
+            session.send(page, {"type": "event", "index": i, "event": {"type": "message"}})
+
+    with TestClient(app) as client:
+        with client.websocket_connect("/ws") as ws:
+            hello(ws)
+            (page,) = session.pages
+            assert client.portal is not None
+            client.portal.call(flood, page)
+            with pytest.raises(WebSocketDisconnect) as gone:  # not the flood: the close
+                for _ in range(session.queue_limit + 1):
+                    ws.receive_json()
+            assert gone.value.code == 1008 and "5 messages behind" in gone.value.reason
+            assert session.pages == frozenset() and page.queue.empty()
+        with client.websocket_connect("/ws") as again:
+            hello(again)
+            events, _ = say(again, "Pick up the soda.")
+            assert texts(events)[0] == ("instructor", "Pick up the soda.")

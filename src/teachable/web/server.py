@@ -40,13 +40,14 @@ from teachable.web.schema import (
     TellIn,
     TellOut,
 )
-from teachable.web.session import Session
+from teachable.web.session import QUEUE_LIMIT, Page, Session
 
 log = logging.getLogger(__name__)
 
 STATIC = Path(__file__).with_name("static")
 LOOPBACK_NAMES = frozenset({"localhost", "127.0.0.1", "::1"})
 WS_MAX_BYTES = 1 << 20  # bigger websocket frames close the connection (code 1009)
+CLOSE_WAIT = 5.0  # seconds a dropped page has to take its close frame
 PAGE_POLICY = (
     "default-src 'none'; script-src 'self'; style-src 'self'; img-src 'self' data:; "
     "connect-src 'self'; base-uri 'none'; form-action 'self'; frame-ancestors 'none'"
@@ -111,9 +112,13 @@ class Guard:
 # -- the app -----------------------------------------------------------------------------------
 
 
-def create_app(agent: Agent, allowed_hosts: Collection[str] | None = None) -> FastAPI:
-    """The app for one agent. `allowed_hosts`: the Host names served (None: any)."""
-    session = Session(agent)
+def create_app(
+    agent: Agent, allowed_hosts: Collection[str] | None = None, queue_limit: int = QUEUE_LIMIT
+) -> FastAPI:
+    """The app for one agent. `allowed_hosts`: the Host names served (None: any);
+    `queue_limit`: the messages a page may fall behind before it is dropped. The session is
+    `app.state.session`."""
+    session = Session(agent, queue_limit)
     app = FastAPI(
         title="teachable",
         summary="Teach a simulated office robot new tasks in plain English.",
@@ -173,38 +178,63 @@ def create_app(agent: Agent, allowed_hosts: Collection[str] | None = None) -> Fa
             await websocket.close(code=1008)
             return
         await websocket.accept()
-        queue = session.join()
-        sender = asyncio.create_task(_send_all(websocket, queue))
-        try:
-            await _hear_all(websocket, session, queue)
-        finally:
-            session.leave(queue)
-            sender.cancel()
-            with suppress(asyncio.CancelledError):
-                await sender
+        await _serve_page(websocket, session)
 
     app.mount("/static", StaticFiles(directory=STATIC), name="static")
     app.add_middleware(Guard, allowed_hosts=allowed_hosts)
+    app.state.session = session
     return app
 
 
-async def _hear_all(
-    websocket: WebSocket, session: Session, queue: asyncio.Queue[dict[str, Any]]
-) -> None:
-    """Read utterances until the page goes; a bad frame gets an error on this socket only."""
+async def _serve_page(websocket: WebSocket, session: Session) -> None:
+    """Hear one page and send it every message, until it goes or falls too far behind; then
+    forget it. A page that is dropped is closed with code 1008 and a reason."""
+    page = session.join()
+    sender = asyncio.create_task(_send_all(websocket, page.queue))
+    hearer = asyncio.create_task(_hear_all(websocket, session, page))
+    dropped = asyncio.create_task(page.dropped.wait())
+    try:
+        await asyncio.wait({hearer, dropped}, return_when=asyncio.FIRST_COMPLETED)
+        if page.dropped.is_set():
+            sender.cancel()
+            reason = f"This page fell {session.queue_limit:,} messages behind; reconnect."
+            with suppress(Exception):  # a page that never reads may never take the close
+                await asyncio.wait_for(websocket.close(code=1008, reason=reason), CLOSE_WAIT)
+    finally:
+        session.leave(page)
+        for task in (sender, hearer, dropped):
+            task.cancel()
+        for task in (sender, hearer, dropped):
+            with suppress(asyncio.CancelledError):
+                await task
+
+
+async def _hear_all(websocket: WebSocket, session: Session, page: Page) -> None:
+    """Read utterances until the page goes; a bad frame gets an error on this socket only.
+    An utterance being handled is finished even if this page is dropped meanwhile: the other
+    pages see all of it."""
     while True:
         message = await websocket.receive()
         if message["type"] == "websocket.disconnect":
             return
         utterance = read_frame(message.get("text"))
         if isinstance(utterance, BadFrame):
-            queue.put_nowait(utterance.message())
+            session.send(page, utterance.message())
             continue
+        telling = asyncio.ensure_future(session.tell(utterance))
         try:
-            await session.tell(utterance)
+            await asyncio.shield(telling)
+        except asyncio.CancelledError:
+            telling.add_done_callback(_log_failure)
+            raise
         except Exception:  # a fault of the web layer: tell this page, keep serving
             log.exception("could not handle %r", utterance[:200])
-            queue.put_nowait(error("The web server failed on that message; see its log."))
+            session.send(page, error("The web server failed on that message; see its log."))
+
+
+def _log_failure(task: asyncio.Future[Any]) -> None:
+    if not task.cancelled() and task.exception() is not None:
+        log.error("could not handle an utterance", exc_info=task.exception())
 
 
 async def _send_all(websocket: WebSocket, queue: asyncio.Queue[dict[str, Any]]) -> None:

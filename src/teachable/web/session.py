@@ -9,14 +9,19 @@ await between the transcript and the queues), so a page that connects gets a sna
 exactly the messages after it, never one twice.
 
 Readers (the JSON API) get the snapshot taken after the last utterance, never the agent while
-a worker thread changes it."""
+a worker thread changes it.
+
+Each page's queue is bounded: a page that falls `queue_limit` messages behind (it does not
+read, or reads too slowly) is dropped. Its queue is emptied and forgotten at once, and its
+`dropped` event tells the server to close its connection; the page can reconnect and get
+the transcript again."""
 
 from __future__ import annotations
 
 import asyncio
 import threading
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any, TypeVar
 
 from teachable.agent import Agent
@@ -27,6 +32,7 @@ from teachable.web.schema import StateView, TaskDetails, TaskSummary
 Message = dict[str, Any]
 A = TypeVar("A")
 R = TypeVar("R")
+QUEUE_LIMIT = 1_000  # messages a page may have waiting before it is dropped
 
 
 @dataclass(frozen=True)
@@ -53,33 +59,67 @@ class Snapshot:
         }
 
 
+@dataclass(eq=False)
+class Page:
+    """One connected page: the messages waiting for it (at most the session's queue limit),
+    and whether it was dropped for falling that far behind."""
+
+    queue: asyncio.Queue[Message]
+    dropped: asyncio.Event = field(default_factory=asyncio.Event)
+
+
 class Session:
     """The agent, its published transcript, and the queues of the connected pages."""
 
-    def __init__(self, agent: Agent) -> None:
+    def __init__(self, agent: Agent, queue_limit: int = QUEUE_LIMIT) -> None:
+        if queue_limit < 2:
+            raise ValueError("a page's queue must hold at least the transcript and the state")
         self.agent = agent
+        self.queue_limit = queue_limit
         self.transcript: list[dict[str, Any]] = [e.to_json() for e in agent.transcript]
         self.snapshot = Snapshot.of(agent)
         self._lock = asyncio.Lock()
         self._agent_lock = threading.Lock()
-        self._queues: set[asyncio.Queue[Message]] = set()
+        self._pages: set[Page] = set()
 
     # -- pages -------------------------------------------------------------------------------
 
-    def join(self) -> asyncio.Queue[Message]:
-        """A queue for a new page, holding first the transcript so far and the state."""
-        queue: asyncio.Queue[Message] = asyncio.Queue()
-        queue.put_nowait({"type": "transcript", "events": list(self.transcript)})
-        queue.put_nowait(self.snapshot.message())
-        self._queues.add(queue)
-        return queue
+    @property
+    def pages(self) -> frozenset[Page]:
+        """The connected pages, not counting those that left or were dropped."""
+        return frozenset(self._pages)
 
-    def leave(self, queue: asyncio.Queue[Message]) -> None:
-        self._queues.discard(queue)
+    def join(self) -> Page:
+        """A new page, whose queue holds first the transcript so far and the state."""
+        page = Page(asyncio.Queue(maxsize=self.queue_limit))
+        page.queue.put_nowait({"type": "transcript", "events": list(self.transcript)})
+        page.queue.put_nowait(self.snapshot.message())
+        self._pages.add(page)
+        return page
+
+    def leave(self, page: Page) -> None:
+        self._pages.discard(page)
+
+    def send(self, page: Page, message: Message) -> None:
+        """Give one page a message (such as an error about what it sent); a page whose queue
+        is full is dropped instead."""
+        if page.dropped.is_set():
+            return
+        try:
+            page.queue.put_nowait(message)
+        except asyncio.QueueFull:
+            self._drop(page)
+
+    def _drop(self, page: Page) -> None:
+        """Forget a page that fell behind, and the messages it did not read."""
+        self._pages.discard(page)
+        while not page.queue.empty():
+            page.queue.get_nowait()
+        page.dropped.set()
 
     def _publish(self, message: Message) -> None:
-        for queue in self._queues:
-            queue.put_nowait(message)
+        for page in list(self._pages):
+            self.send(page, message)
 
     # -- utterances --------------------------------------------------------------------------
 
