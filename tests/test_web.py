@@ -17,9 +17,10 @@ from starlette.websockets import WebSocketDisconnect
 
 from teachable import Agent
 from teachable.web import views
+from teachable.web.guard import BODY_LIMIT, host_name
 from teachable.web.protocol import MAX_FRAME
 from teachable.web.schema import MAX_TEXT
-from teachable.web.server import LOOPBACK_NAMES, create_app, host_name
+from teachable.web.server import LOOPBACK_NAMES, create_app
 from teachable.web.session import Page, Session
 from teachable.world.atoms import atom
 from teachable.world.entities import SELF
@@ -258,6 +259,9 @@ def test_texts_come_back_verbatim(client: TestClient) -> None:
         ('{"text": ["a"]}', "not an array"),
         (json.dumps({"text": "x" * (MAX_TEXT + 1)}), "too long"),
         ("x" * (MAX_FRAME + 1), "too long"),
+        ('{"text": "Say \'\\ud800\'."}', "U+D800"),  # a lone surrogate, as a JSON escape
+        ('{"text": "\\udfff"}', "cannot be encoded as UTF-8"),
+        ('{"text": NaN}', "not a number"),
     ],
 )
 def test_a_bad_frame_gets_an_error_on_that_socket_and_the_server_goes_on(
@@ -304,6 +308,34 @@ def test_a_page_of_another_site_may_not_connect(client: TestClient) -> None:
         hello(ws)
 
 
+def test_a_lone_surrogate_over_the_websocket_breaks_nothing(client: TestClient) -> None:
+    """The kill frame of issue 14: it is refused, and every page goes on working."""
+    with client.websocket_connect("/ws") as ws:
+        hello(ws)
+        ws.send_text('{"text": "\\ud800"}')
+        reply = ws.receive_json()
+        assert reply["type"] == "error" and "U+D800" in reply["error"]
+        say(ws, "Pick up the soda.")
+    assert client.get("/api/transcript").status_code == 200
+    with client.websocket_connect("/ws") as again:
+        transcript, _ = hello(again)
+    assert [e["text"] for e in transcript["events"]] == ["Pick up the soda.", "I pick up the soda."]
+
+
+def test_no_response_fails_on_a_character_utf8_cannot_carry(client: TestClient) -> None:
+    """Should one ever be in what is sent (here put into the transcript by hand), it goes out
+    as a JSON escape, over HTTP and the websocket alike."""
+    with client.websocket_connect("/ws") as ws:
+        hello(ws)
+        session: Session = client.app.state.session
+        assert client.portal is not None
+        client.portal.call(session._publish_event, {"type": "message", "text": "\ud800"}, None)
+        assert ws.receive_json()["event"]["text"] == "\ud800"
+    r = client.get("/api/transcript")
+    assert r.status_code == 200 and r.json()[0]["text"] == "\ud800"
+    assert b"\\ud800" in r.content
+
+
 # -- POST /api/tell ------------------------------------------------------------------------------
 
 
@@ -332,6 +364,48 @@ def test_post_tell_refuses_bad_bodies_and_other_sites(client: TestClient) -> Non
     )
     assert r.status_code == 403 and "other sites" in r.json()["error"]
     assert client.get("/api/transcript").json() == []
+
+
+@pytest.mark.parametrize(
+    ("body", "says"),
+    [
+        ('{"text": "Say \'\\ud800\'."}', "U+D800"),
+        ('{"text": "\\udc80"}', "cannot be encoded as UTF-8"),
+        ('{"text": NaN}', "valid string"),
+        ('{"text": Infinity}', "valid string"),
+        ('{"text": ["\\ud800"]}', "valid string"),
+        ('{"text": "' + "\\ud800" * (MAX_TEXT + 1) + '"}', "U+D800"),  # not echoed
+        ('{"text": ', "not valid JSON"),
+        (b'{"text": "Say \'\xff\'."}', "not UTF-8"),
+    ],
+)
+def test_post_tell_answers_bad_text_with_a_json_error(
+    client: TestClient, body: str | bytes, says: str
+) -> None:
+    """Lone surrogates, NaN and bytes that are not UTF-8 are refused at the boundary, with a
+    JSON error that never echoes them, and the server goes on."""
+    r = client.post("/api/tell", content=body, headers={"content-type": "application/json"})
+    assert 400 <= r.status_code < 500, (r.status_code, r.text[:300])
+    assert r.headers["content-type"] == "application/json"
+    assert says in r.json()["error"], r.json()
+    assert "input" not in r.text
+    assert client.get("/api/transcript").json() == []
+    assert client.post("/api/tell", json={"text": "Pick up the soda."}).status_code == 200
+    assert client.get("/api/transcript").status_code == 200
+
+
+def test_a_fault_of_the_server_is_a_json_500(monkeypatch: pytest.MonkeyPatch) -> None:
+    app = create_app(Agent())
+
+    async def broken(text: str) -> list[Any]:
+        raise RuntimeError("a bug")
+
+    monkeypatch.setattr(app.state.session, "tell", broken)
+    with TestClient(app, raise_server_exceptions=False) as c:
+        r = c.post("/api/tell", json={"text": "Pick up the soda."})
+    assert r.status_code == 500 and r.headers["content-type"] == "application/json"
+    assert r.json() == {"error": "The web server failed on that request; see its log."}
+    assert "frame-ancestors 'none'" in r.headers["content-security-policy"]
 
 
 def test_on_loopback_only_loopback_names_are_served() -> None:
@@ -412,6 +486,37 @@ def test_each_action_is_followed_by_the_state_as_it_happens(client: TestClient) 
 
 
 # -- resource limits -----------------------------------------------------------------------------
+
+
+def test_a_body_over_the_limit_is_refused_by_its_length_or_as_it_comes(client: TestClient) -> None:
+    big = json.dumps({"text": "x" * BODY_LIMIT})
+    r = client.post("/api/tell", content=big, headers={"content-type": "application/json"})
+    assert r.status_code == 413 and "too large" in r.json()["error"]
+    assert f"{BODY_LIMIT:,}" in r.json()["error"]
+
+    def chunks() -> Iterator[bytes]:  # no Content-Length: sent chunked, counted as it comes
+        yield b'{"text": "'
+        for _ in range(BODY_LIMIT // 1000 + 1):
+            yield b"x" * 1000
+        yield b'"}'
+
+    r = client.post("/api/tell", content=chunks(), headers={"content-type": "application/json"})
+    assert "content-length" not in r.request.headers
+    assert r.status_code == 413 and "more than" in r.json()["error"]
+    lying = client.post(
+        "/api/tell",
+        content=big,
+        headers={"content-type": "application/json", "content-length": "x"},
+    )
+    assert lying.status_code == 400 and "Content-Length" in lying.json()["error"]
+    assert client.get("/api/transcript").json() == []
+    # under the limit, a body in chunks is read as before
+    ok = client.post(
+        "/api/tell",
+        content=iter([b'{"text": "Pick up ', b'the soda."}']),
+        headers={"content-type": "application/json"},
+    )
+    assert ok.status_code == 200 and ok.json()["events"][0]["text"] == "Pick up the soda."
 
 
 def test_a_page_that_does_not_read_is_dropped_and_its_queue_freed() -> None:

@@ -1,16 +1,20 @@
 """The websocket protocol: what a page may send, and how a message goes out.
 
 A page sends `{"text": "..."}`, one utterance a frame. Anything else (not JSON, not an object,
-no "text", not a string, too long) is answered on that socket alone with
-`{"type": "error", "error": "..."}` and the connection stays open."""
+no "text", not a string, too long, not encodable as UTF-8) is answered on that socket alone
+with `{"type": "error", "error": "..."}` and the connection stays open.
+
+`encode` writes the JSON of every message the server sends, on the websocket and over HTTP:
+it never fails on a character that UTF-8 cannot carry, nor on NaN."""
 
 from __future__ import annotations
 
 import json
+import math
 from dataclasses import dataclass
 from typing import Any
 
-from teachable.web.schema import MAX_TEXT
+from teachable.web.schema import MAX_TEXT, unencodable
 
 MAX_FRAME = MAX_TEXT + 2_000  # room for the JSON around (and escapes in) the longest text
 EXAMPLE = '{"text": "Discard the soda."}'
@@ -63,9 +67,34 @@ def read_frame(frame: str | bytes | None) -> str | BadFrame:
         return BadFrame(
             f"That message is too long ({len(text):,} characters); the limit is {MAX_TEXT:,}."
         )
+    if (why := unencodable(text)) is not None:
+        return BadFrame(why)
     return text
 
 
-def encode(message: dict[str, Any]) -> str:
-    """A message as one websocket text frame (non-ASCII kept as is)."""
-    return json.dumps(message, ensure_ascii=False)
+def encode(message: Any) -> str:
+    """A message as JSON text that can always be sent as UTF-8: non-ASCII is kept as is, but
+    a lone surrogate is written as a JSON escape ("\\ud800"), and NaN or an infinity as null
+    (as pydantic writes them), so that no text can stop a page's messages or a response."""
+    try:
+        text = _dumps(message)
+    except ValueError:  # NaN or an infinity
+        message = _finite(message)
+        text = _dumps(message)
+    if unencodable(text) is None:
+        return text
+    return _dumps(message, ascii_only=True)
+
+
+def _dumps(data: Any, ascii_only: bool = False) -> str:
+    return json.dumps(data, ensure_ascii=ascii_only, allow_nan=False, separators=(",", ":"))
+
+
+def _finite(data: Any) -> Any:
+    if isinstance(data, float):
+        return data if math.isfinite(data) else None
+    if isinstance(data, dict):
+        return {k: _finite(v) for k, v in data.items()}
+    if isinstance(data, list | tuple):
+        return [_finite(v) for v in data]
+    return data

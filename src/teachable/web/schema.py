@@ -9,6 +9,22 @@ from pydantic import BaseModel, Field
 
 MAX_TEXT = 10_000  # characters of one utterance sent to the server (the agent allows 1,000)
 
+
+def unencodable(text: str) -> str | None:
+    """Why `text` cannot be sent on as UTF-8, or None. Only a lone surrogate (U+D800 to
+    U+DFFF, which JSON can write as an escape such as "\\ud800") cannot: it is half of a pair
+    that UTF-16 needs, not a character, and neither the memory nor a page could take it."""
+    try:
+        text.encode("utf-8")
+    except UnicodeEncodeError as e:
+        code = ord(text[e.start])
+        return (
+            f"That text cannot be encoded as UTF-8: character {e.start + 1} is U+{code:04X}, "
+            "a lone surrogate, not a character. Send Unicode text."
+        )
+    return None
+
+
 Relation = Literal["in", "on", "holding", "grabbed"]
 TaskKind = Literal["goal", "procedural", "blended"]
 
@@ -159,6 +175,8 @@ class ErrorOut(BaseModel):
 
 
 class TellIn(BaseModel):
+    """pydantic refuses a text that `unencodable` refuses (error type "string_unicode")."""
+
     text: str = Field(max_length=MAX_TEXT, description="one utterance of the instructor")
 
 

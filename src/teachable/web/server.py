@@ -13,23 +13,29 @@ import ipaddress
 import logging
 import socket
 import sys
-from collections.abc import Collection
+from collections.abc import Collection, Sequence
 from contextlib import suppress
 from pathlib import Path
 from typing import Any
-from urllib.parse import urlsplit
 
 import uvicorn
 from fastapi import FastAPI, HTTPException, Request, WebSocket
+from fastapi.exceptions import RequestValidationError
 from fastapi.responses import FileResponse, JSONResponse
 from fastapi.staticfiles import StaticFiles
-from starlette.datastructures import Headers
 from starlette.exceptions import HTTPException as StarletteHTTPException
-from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from teachable import __version__
 from teachable.agent import Agent
 from teachable.web import views
+from teachable.web.guard import (
+    BODY_LIMIT,
+    LOOPBACK_NAMES,
+    SECURITY_HEADERS,
+    Guard,
+    SafeJSONResponse,
+    same_origin,
+)
 from teachable.web.protocol import BadFrame, encode, error, read_frame
 from teachable.web.schema import (
     ErrorOut,
@@ -39,96 +45,52 @@ from teachable.web.schema import (
     TaskSummary,
     TellIn,
     TellOut,
+    unencodable,
 )
 from teachable.web.session import QUEUE_LIMIT, Page, Session
 
 log = logging.getLogger(__name__)
 
 STATIC = Path(__file__).with_name("static")
-LOOPBACK_NAMES = frozenset({"localhost", "127.0.0.1", "::1"})
 WS_MAX_BYTES = 1 << 20  # bigger websocket frames close the connection (code 1009)
 CLOSE_WAIT = 5.0  # seconds a dropped page has to take its close frame
-PAGE_POLICY = (
-    "default-src 'none'; script-src 'self'; style-src 'self'; img-src 'self' data:; "
-    "connect-src 'self'; base-uri 'none'; form-action 'self'; frame-ancestors 'none'"
-)
-
-# -- guards ------------------------------------------------------------------------------------
-
-
-def host_name(host_header: str) -> str:
-    """The name in a Host header, without the port: "[::1]:8000" -> "::1"."""
-    if host_header.startswith("["):
-        return host_header[1:].partition("]")[0]
-    return host_header.rpartition(":")[0] if host_header.count(":") == 1 else host_header
-
-
-def same_origin(headers: Headers) -> bool:
-    """Whether a browser request comes from this server's own page (non-browser clients
-    send no Origin and are let through: they could send any header anyway)."""
-    origin = headers.get("origin")
-    if origin is None:
-        return True
-    return urlsplit(origin).netloc.lower() == headers.get("host", "").lower()
-
-
-class Guard:
-    """ASGI middleware: refuse unknown Host names (when given a list), and give every page
-    response the headers that keep it from running anything but its own scripts."""
-
-    def __init__(self, app: ASGIApp, allowed_hosts: Collection[str] | None) -> None:
-        self.app = app
-        self.allowed = None if allowed_hosts is None else {h.lower() for h in allowed_hosts}
-
-    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
-        if scope["type"] not in ("http", "websocket"):
-            return await self.app(scope, receive, send)
-        host = host_name(Headers(scope=scope).get("host", "")).lower()
-        if self.allowed is not None and host not in self.allowed:
-            if scope["type"] == "websocket":
-                return await send({"type": "websocket.close", "code": 1008})
-            response = JSONResponse({"error": f"unknown host '{host}'"}, status_code=400)
-            return await response(scope, receive, send)
-        page = scope["type"] == "http" and not scope["path"].startswith(("/docs", "/redoc"))
-
-        async def send_with_headers(message: Message) -> None:
-            if message["type"] == "http.response.start":
-                headers = list(message.get("headers", []))
-                headers += [
-                    (b"x-content-type-options", b"nosniff"),
-                    (b"referrer-policy", b"no-referrer"),
-                ]
-                if page:
-                    headers += [
-                        (b"content-security-policy", PAGE_POLICY.encode()),
-                        (b"cache-control", b"no-cache"),
-                    ]
-                message = {**message, "headers": headers}
-            await send(message)
-
-        await self.app(scope, receive, send_with_headers)
-
 
 # -- the app -----------------------------------------------------------------------------------
 
 
 def create_app(
-    agent: Agent, allowed_hosts: Collection[str] | None = None, queue_limit: int = QUEUE_LIMIT
+    agent: Agent,
+    allowed_hosts: Collection[str] | None = None,
+    queue_limit: int = QUEUE_LIMIT,
+    body_limit: int = BODY_LIMIT,
 ) -> FastAPI:
     """The app for one agent. `allowed_hosts`: the Host names served (None: any);
-    `queue_limit`: the messages a page may fall behind before it is dropped. The session is
-    `app.state.session`."""
+    `queue_limit`: the messages a page may fall behind before it is dropped; `body_limit`: the
+    bytes a request body may have. The session is `app.state.session`."""
     session = Session(agent, queue_limit)
     app = FastAPI(
         title="teachable",
         summary="Teach a simulated office robot new tasks in plain English.",
         version=__version__,
         telemetry={"tracing": False, "metrics": False, "logs": False},
+        default_response_class=SafeJSONResponse,
     )
 
     @app.exception_handler(StarletteHTTPException)  # FastAPI's and the router's (404, 405)
     async def error_json(request: Request, exc: StarletteHTTPException) -> JSONResponse:
-        return JSONResponse({"error": str(exc.detail)}, status_code=exc.status_code)
+        return SafeJSONResponse({"error": str(exc.detail)}, status_code=exc.status_code)
+
+    @app.exception_handler(RequestValidationError)  # never echoes the input, unlike FastAPI's
+    async def invalid_json(request: Request, exc: RequestValidationError) -> JSONResponse:
+        return SafeJSONResponse(invalid(exc.errors()), status_code=422)
+
+    @app.exception_handler(Exception)  # a fault of the server: still JSON, still guarded
+    async def failed_json(request: Request, exc: Exception) -> JSONResponse:
+        return SafeJSONResponse(
+            {"error": "The web server failed on that request; see its log."},
+            status_code=500,
+            headers=dict(SECURITY_HEADERS),
+        )
 
     @app.get("/", include_in_schema=False)
     async def page() -> FileResponse:
@@ -181,7 +143,7 @@ def create_app(
         await _serve_page(websocket, session)
 
     app.mount("/static", StaticFiles(directory=STATIC), name="static")
-    app.add_middleware(Guard, allowed_hosts=allowed_hosts)
+    app.add_middleware(Guard, allowed_hosts=allowed_hosts, body_limit=body_limit)
     app.state.session = session
     return app
 
@@ -245,6 +207,24 @@ async def _send_all(websocket: WebSocket, queue: asyncio.Queue[dict[str, Any]]) 
         except Exception:  # the page has gone; its reader sees the disconnect
             log.debug("websocket send failed", exc_info=True)
             return
+
+
+def invalid(errors: Sequence[Any]) -> dict[str, Any]:
+    """A body that does not validate, as `{"error": ..., "detail": [...]}`: the first fault in
+    words, then each with its place, words and type. The input is not repeated: it may be
+    what cannot be sent (a lone surrogate, NaN, megabytes)."""
+    detail = [{"loc": list(e["loc"]), "msg": e["msg"], "type": e["type"]} for e in errors]
+    if not detail:
+        return {"error": "The request is not valid.", "detail": []}
+    first = errors[0]
+    if first["type"] == "json_invalid":
+        why = str(first.get("ctx", {}).get("error", "")) or first["msg"]
+        return {"error": f"The body is not valid JSON: {why}.", "detail": detail}
+    where = ".".join(str(part) for part in first["loc"][1:]) or "the body"
+    given = first.get("input")
+    if isinstance(given, str) and (why := unencodable(given)) is not None:
+        return {"error": f"{where}: {why}", "detail": detail}
+    return {"error": f"{where}: {first['msg'].rstrip('.')}.", "detail": detail}
 
 
 # -- serving -----------------------------------------------------------------------------------
