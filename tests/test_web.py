@@ -17,7 +17,7 @@ from starlette.websockets import WebSocketDisconnect
 
 from teachable import Agent
 from teachable.web import views
-from teachable.web.guard import BODY_LIMIT, host_name
+from teachable.web.guard import BODY_LIMIT, SECURITY_HEADERS, host_name
 from teachable.web.protocol import MAX_FRAME
 from teachable.web.schema import MAX_TEXT
 from teachable.web.server import LOOPBACK_NAMES, create_app
@@ -131,6 +131,27 @@ def test_the_page_is_served_with_a_strict_policy(client: TestClient) -> None:
         got = client.get(f"/static/{name}")
         assert got.status_code == 200, name
     assert not re.search(r"https?://(?!www\.w3\.org/2000/svg)", page), "nothing from the network"
+
+
+def test_no_docs_page_and_every_response_has_the_page_headers(client: TestClient) -> None:
+    """/docs and /redoc would load Swagger from a CDN: they are off; the schema stays."""
+    for path in ("/docs", "/redoc", "/docs/oauth2-redirect"):
+        r = client.get(path)
+        assert r.status_code == 404 and r.json() == {"error": "Not Found"}, path
+    assert client.get("/openapi.json").json()["info"]["title"] == "teachable"
+    answers = [
+        client.get(path) for path in ("/", "/openapi.json", "/api/state", "/nothing", "/docs")
+    ]
+    answers += [
+        client.get("/static/app.js"),
+        client.post("/api/tell", json={"say": "hello"}),  # 422
+        client.post("/api/tell", content=b"x" * (BODY_LIMIT + 1)),  # 413
+        client.put("/api/tell", json={"text": "hello"}),  # 405
+    ]
+    for r in answers:
+        for name, value in SECURITY_HEADERS:
+            assert r.headers.get_list(name) == [value], (r.request.url, name)
+    assert "frame-ancestors 'none'" in dict(SECURITY_HEADERS)["content-security-policy"]
 
 
 def test_the_scripts_never_write_markup() -> None:

@@ -71,8 +71,8 @@ class Refused(Exception):
 
 class Guard:
     """ASGI middleware: refuse unknown Host names (when given a list) and request bodies over
-    `body_limit` bytes or, for JSON, not in UTF-8; and give every page response the headers
-    that keep it from running anything but its own scripts."""
+    `body_limit` bytes or, for JSON, not in UTF-8; and give every response the headers that
+    keep a page from running anything but its own scripts, or being framed."""
 
     def __init__(
         self,
@@ -87,8 +87,7 @@ class Guard:
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] not in ("http", "websocket"):
             return await self.app(scope, receive, send)
-        page = scope["type"] == "http" and not scope["path"].startswith(("/docs", "/redoc"))
-        send = _with_headers(send, page)
+        send = _with_headers(send)
         try:
             self._check_host(Headers(scope=scope))
             if scope["type"] == "http":
@@ -160,20 +159,16 @@ async def _refuse(scope: Scope, receive: Receive, send: Send, refusal: Refused) 
     await response(scope, receive, send)
 
 
-def _with_headers(send: Send, page: bool) -> Send:
+def _with_headers(send: Send) -> Send:
+    """`send`, giving every response (and a refused websocket handshake) SECURITY_HEADERS,
+    in place of any the app set."""
+    ours = [(name.encode(), value.encode()) for name, value in SECURITY_HEADERS]
+    names = {name for name, _ in ours}
+
     async def send_with_headers(message: Message) -> None:
-        if message["type"] == "http.response.start":
-            headers = list(message.get("headers", []))
-            headers += [
-                (b"x-content-type-options", b"nosniff"),
-                (b"referrer-policy", b"no-referrer"),
-            ]
-            if page:
-                headers += [
-                    (b"content-security-policy", PAGE_POLICY.encode()),
-                    (b"cache-control", b"no-cache"),
-                ]
-            message = {**message, "headers": headers}
+        if message["type"] in ("http.response.start", "websocket.http.response.start"):
+            headers = [(k, v) for k, v in message.get("headers", []) if k.lower() not in names]
+            message = {**message, "headers": headers + ours}
         await send(message)
 
     return send_with_headers

@@ -74,6 +74,8 @@ def create_app(
         version=__version__,
         telemetry={"tracing": False, "metrics": False, "logs": False},
         default_response_class=SafeJSONResponse,
+        docs_url=None,  # Swagger and ReDoc would load their scripts from a CDN
+        redoc_url=None,
     )
 
     @app.exception_handler(StarletteHTTPException)  # FastAPI's and the router's (404, 405)
