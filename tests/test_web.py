@@ -6,21 +6,23 @@ from __future__ import annotations
 import asyncio
 import json
 import re
+import socket
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
 import pytest
 from fastapi.testclient import TestClient
-from starlette.testclient import WebSocketTestSession
+from starlette.testclient import WebSocketDenialResponse, WebSocketTestSession
 from starlette.websockets import WebSocketDisconnect
 
 from teachable import Agent
 from teachable.web import views
 from teachable.web.guard import BODY_LIMIT, SECURITY_HEADERS, host_name
+from teachable.web.hosts import LOOPBACK_NAMES, normal_host, protection
 from teachable.web.protocol import MAX_FRAME
 from teachable.web.schema import MAX_TEXT
-from teachable.web.server import LOOPBACK_NAMES, create_app
+from teachable.web.server import address, app_for, create_app, warning
 from teachable.web.session import Page, Session
 from teachable.world.atoms import atom
 from teachable.world.entities import SELF
@@ -438,6 +440,111 @@ def test_on_loopback_only_loopback_names_are_served() -> None:
         assert c.get("/api/state").status_code == 200
     assert host_name("[::1]:8000") == "::1" and host_name("localhost:80") == "localhost"
     assert host_name("localhost") == "localhost"
+
+
+# -- off loopback: --host 0.0.0.0 ------------------------------------------------------------------
+
+
+def test_off_loopback_a_foreign_host_and_origin_are_refused() -> None:
+    """DNS rebinding with `teachable web --host 0.0.0.0`: evil.example may not be answered,
+    even with the right token; this machine's own name is."""
+    app, guards = app_for(Agent(), "0.0.0.0")
+    assert guards.token is not None and not guards.loopback
+    assert LOOPBACK_NAMES | {socket.gethostname().lower()} <= guards.hosts
+    assert "evil.example" not in guards.hosts and "0.0.0.0" not in guards.hosts
+    token = f"?token={guards.token}"
+    tell = {"text": "Pick up the soda."}
+    with TestClient(app, base_url="http://evil.example:8000") as evil:
+        evil_page = {"origin": "http://evil.example:8000"}
+        for r in (
+            evil.get("/api/state" + token),
+            evil.post("/api/tell" + token, json=tell, headers=evil_page),
+        ):
+            assert r.status_code == 400 and r.json() == {"error": "unknown host 'evil.example'"}
+        with pytest.raises(WebSocketDenialResponse) as refused:
+            evil.websocket_connect(
+                "ws://evil.example:8000/ws" + token, headers=evil_page
+            ).__enter__()
+        assert refused.value.status_code == 400
+    own = f"{socket.gethostname()}:8000"
+    with TestClient(app, base_url=f"http://{own}") as c:
+        assert c.get("/api/state" + token).status_code == 200
+        r = c.post("/api/tell" + token, json=tell, headers={"origin": "http://evil.example"})
+        assert r.status_code == 403 and "other sites" in r.json()["error"]
+        with (
+            pytest.raises(WebSocketDisconnect),
+            c.websocket_connect(
+                f"ws://{own}/ws{token}", headers={"origin": "http://x.example"}
+            ) as ws,
+        ):
+            ws.receive_json()
+        with c.websocket_connect(
+            f"ws://{own}/ws{token}", headers={"origin": f"http://{own}"}
+        ) as ws:
+            hello(ws)
+        assert c.get("/api/transcript" + token).json() == []
+
+
+def test_off_loopback_every_request_needs_the_token() -> None:
+    app, guards = app_for(Agent(), "0.0.0.0", ["Robot.Lab."])
+    assert guards.hosts == LOOPBACK_NAMES | {"robot.lab"}  # given names replace the default
+    assert guards.token is not None
+    with TestClient(app, base_url="http://robot.lab:8000", follow_redirects=False) as c:
+        for path in ("/", "/api/state", "/api/transcript", "/static/app.js", "/openapi.json"):
+            for wrong in ("", "?token=guess", "?token="):
+                r = c.get(path + wrong)
+                assert r.status_code == 403, (path, wrong)
+                assert "needs its token" in r.json()["error"]
+                assert ("not this server's" in r.json()["error"]) == (wrong == "?token=guess")
+        r = c.post("/api/tell", json={"text": "Pick up the soda."})
+        assert r.status_code == 403
+        with pytest.raises(WebSocketDenialResponse) as refused:
+            c.websocket_connect("ws://robot.lab:8000/ws").__enter__()
+        assert refused.value.status_code == 403 and "token" in refused.value.json()["error"]
+        assert (
+            c.get("/api/transcript", headers={"authorization": "Bearer guess"}).status_code == 403
+        )
+
+        # the printed address keeps the token in a cookie and goes to the page without it
+        r = c.get(f"/?token={guards.token}")
+        assert r.status_code == 303 and r.headers["location"] == "/"
+        cookie = r.headers["set-cookie"]
+        assert cookie.startswith(f"teachable-token-8000={guards.token};")
+        assert "HttpOnly" in cookie and "SameSite=strict" in cookie and "Path=/" in cookie
+        assert c.get("/").status_code == 200  # the cookie is sent from now on
+        assert c.get("/static/app.js").status_code == 200
+        with c.websocket_connect("ws://robot.lab:8000/ws") as ws:
+            hello(ws)
+            say(ws, "Pick up the soda.")
+    with TestClient(app, base_url="http://robot.lab:8000") as script:  # no cookie: a header
+        bearer = {"authorization": f"Bearer {guards.token}"}
+        assert len(script.get("/api/transcript", headers=bearer).json()) == 2
+        assert script.get(f"/api/transcript?token={guards.token}").status_code == 200
+
+
+def test_off_loopback_the_address_has_the_token_and_the_warning_says_what_is_guarded() -> None:
+    guards = protection("0.0.0.0", ["robot.lab"])
+    url = address("0.0.0.0", 8000, ["robot.lab"], guards.token)
+    assert url == f"http://robot.lab:8000/?token={guards.token}"
+    assert address("::", 80, [], "t") == f"http://{socket.gethostname()}:80/?token=t"
+    assert address("fd00::2", 80, [], "t") == "http://[fd00::2]:80/?token=t"
+    assert address("127.0.0.1", 8000, [], None) == "http://127.0.0.1:8000/"
+    said = warning("0.0.0.0", 8000, guards)
+    for words in ("0.0.0.0:8000", "robot.lab", "--allow-host", "token", "other sites", "SSH"):
+        assert words in said, words
+
+
+def test_on_loopback_nothing_is_needed_and_names_can_be_added() -> None:
+    app, guards = app_for(Agent(), "127.0.0.1", ["robot.lab"])
+    assert guards.token is None and guards.loopback
+    assert guards.hosts == LOOPBACK_NAMES | {"robot.lab"}
+    for base in ("http://127.0.0.1:8000", "http://localhost", "http://robot.lab"):
+        with TestClient(app, base_url=base) as c:
+            assert c.get("/api/state").status_code == 200, base
+    assert protection("::1").token is None and protection("localhost").hosts == LOOPBACK_NAMES
+    assert protection("::").token is not None and protection("192.0.2.7").token is not None
+    assert "192.0.2.7" in protection("192.0.2.7", ["robot.lab"]).hosts
+    assert normal_host("[::0001]") == "::1" and normal_host("LocalHost.") == "localhost"
 
 
 # -- the views -----------------------------------------------------------------------------------

@@ -2,14 +2,14 @@
 
 It listens on 127.0.0.1 unless told otherwise, and it guards a local server the way a browser
 needs: a page on another site may not drive the robot (the Origin of a websocket or a POST must
-be this server), a DNS-rebound name is refused (on loopback, only loopback host names are
-served), and the page runs under a Content-Security-Policy that allows no inline script and
-nothing from the network."""
+be this server), a DNS-rebound name is refused (only this server's own Host names are served),
+and every response carries a Content-Security-Policy that allows no inline script and nothing
+from the network. Off loopback every request also needs the token printed at start
+(`hosts`, `guard`). Request bodies, websocket frames and each page's queue are bounded."""
 
 from __future__ import annotations
 
 import asyncio
-import ipaddress
 import logging
 import socket
 import sys
@@ -30,12 +30,12 @@ from teachable.agent import Agent
 from teachable.web import views
 from teachable.web.guard import (
     BODY_LIMIT,
-    LOOPBACK_NAMES,
     SECURITY_HEADERS,
     Guard,
     SafeJSONResponse,
     same_origin,
 )
+from teachable.web.hosts import Protection, is_wildcard, protection
 from teachable.web.protocol import BadFrame, encode, error, read_frame
 from teachable.web.schema import (
     ErrorOut,
@@ -61,12 +61,14 @@ CLOSE_WAIT = 5.0  # seconds a dropped page has to take its close frame
 def create_app(
     agent: Agent,
     allowed_hosts: Collection[str] | None = None,
+    token: str | None = None,
     queue_limit: int = QUEUE_LIMIT,
     body_limit: int = BODY_LIMIT,
 ) -> FastAPI:
-    """The app for one agent. `allowed_hosts`: the Host names served (None: any);
-    `queue_limit`: the messages a page may fall behind before it is dropped; `body_limit`: the
-    bytes a request body may have. The session is `app.state.session`."""
+    """The app for one agent. `allowed_hosts`: the Host names served (None: any); `token`:
+    what every request must carry (None: nothing; `guard.Guard` says how); `queue_limit`: the
+    messages a page may fall behind before it is dropped; `body_limit`: the bytes a request
+    body may have. The session is `app.state.session`."""
     session = Session(agent, queue_limit)
     app = FastAPI(
         title="teachable",
@@ -145,7 +147,7 @@ def create_app(
         await _serve_page(websocket, session)
 
     app.mount("/static", StaticFiles(directory=STATIC), name="static")
-    app.add_middleware(Guard, allowed_hosts=allowed_hosts, body_limit=body_limit)
+    app.add_middleware(Guard, allowed_hosts=allowed_hosts, token=token, body_limit=body_limit)
     app.state.session = session
     return app
 
@@ -232,13 +234,11 @@ def invalid(errors: Sequence[Any]) -> dict[str, Any]:
 # -- serving -----------------------------------------------------------------------------------
 
 
-def _is_loopback(host: str) -> bool:
-    if host.lower() == "localhost":
-        return True
-    try:
-        return ipaddress.ip_address(host).is_loopback
-    except ValueError:
-        return False
+def app_for(agent: Agent, host: str, allow_hosts: Sequence[str] = ()) -> tuple[FastAPI, Protection]:
+    """The app as `teachable web --host HOST [--allow-host NAME]...` serves it, and its
+    guards (the Host names answered; off loopback, the token)."""
+    guards = protection(host, allow_hosts)
+    return create_app(agent, guards.hosts, token=guards.token), guards
 
 
 def _listen(host: str, port: int) -> socket.socket:
@@ -256,22 +256,42 @@ def _listen(host: str, port: int) -> socket.socket:
     return sock
 
 
-def _url(sock: socket.socket) -> str:
-    host, port = sock.getsockname()[:2]
+def address(host: str, port: int, allow_hosts: Sequence[str], token: str | None) -> str:
+    """The address to open, listening on `host`: on a wildcard (0.0.0.0), by the first name
+    allowed, or this machine's name; with the token, if there is one."""
+    if is_wildcard(host):
+        host = allow_hosts[0] if allow_hosts else socket.gethostname()
     shown = f"[{host}]" if ":" in host else host
-    return f"http://{shown}:{port}/"
+    return f"http://{shown}:{port}/" + (f"?token={token}" if token else "")
 
 
-def serve(agent: Agent, host: str = "127.0.0.1", port: int = 8000) -> int:
+def warning(host: str, port: int, guards: Protection) -> str:
+    """What serving off loopback protects and what not, for stderr."""
+    names = ", ".join(sorted(guards.hosts))
+    return (
+        f"teachable: warning: serving beyond this machine, on {host}:{port}, over plain HTTP.\n"
+        f"  Protected: only the Host names {names} are answered (--allow-host sets them); "
+        "every request needs the token in the address above (the page keeps it in a cookie); "
+        "pages of other sites are refused.\n"
+        "  Not protected: whoever has the address can teach and move the robot, and anyone "
+        "on the network path can read it, as HTTP is not encrypted. Share it only with "
+        "people you trust, or use an SSH tunnel instead (see docs/web.md)."
+    )
+
+
+def serve(
+    agent: Agent, host: str = "127.0.0.1", port: int = 8000, allow_hosts: Sequence[str] = ()
+) -> int:
     """Serve the page for this agent until Ctrl-C; print the address first. Port 0 picks a
-    free port. Returns the exit status."""
+    free port. `allow_hosts`: the Host names answered besides loopback names (off loopback,
+    by default this machine's names and addresses). Returns the exit status."""
     try:
         sock = _listen(host, port)
     except OSError as e:
         print(f"teachable: cannot listen on {host}:{port}: {e.strerror or e}", file=sys.stderr)
         return 2
-    loopback = _is_loopback(host)
-    app = create_app(agent, allowed_hosts=LOOPBACK_NAMES | {host} if loopback else None)
+    app, guards = app_for(agent, host, allow_hosts)
+    bound, port = sock.getsockname()[:2]
     config = uvicorn.Config(
         app,
         log_level="warning",
@@ -280,16 +300,13 @@ def serve(agent: Agent, host: str = "127.0.0.1", port: int = 8000) -> int:
         timeout_graceful_shutdown=5,  # an open page must not hold Ctrl-C up
     )
     print(
-        f"teachable: the {agent.world.name} world at {_url(sock)}  "
+        f"teachable: the {agent.world.name} world at "
+        f"{address(bound, port, allow_hosts, guards.token)}  "
         f"(memory {agent.memory.path}; Ctrl-C stops)",
         flush=True,
     )
-    if not loopback:
-        print(
-            "teachable: warning: this page has no password; anyone who can reach "
-            f"{_url(sock)} can teach and move the robot.",
-            file=sys.stderr,
-        )
+    if not guards.loopback:
+        print(warning(bound, port, guards), file=sys.stderr, flush=True)
     with suppress(KeyboardInterrupt):  # uvicorn shuts down on Ctrl-C, then raises it again
         uvicorn.Server(config).run(sockets=[sock])
     return 0
