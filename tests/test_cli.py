@@ -3,8 +3,11 @@ exit status and one-line messages for bad files."""
 
 from __future__ import annotations
 
+import subprocess
+import sys
 from pathlib import Path
 
+import pytest
 from conftest import DELIVER, DISCARD, TOUR, json_actions, json_questions, run_cli, run_script
 
 GOAL_Q = "What is the goal or first subtask?"
@@ -171,3 +174,34 @@ def test_tasks_and_show_do_not_create_a_memory_file(tmp_path: Path) -> None:
     assert run_cli("tasks", "--memory", str(missing)).stdout == "No tasks learned yet.\n"
     assert run_cli("show", "discard", "--memory", str(missing), check=False).returncode == 1
     assert not missing.exists()
+
+
+def test_web_refuses_a_port_out_of_range_in_one_line() -> None:
+    """`teachable web --port 99999` served on 34463 (99999 mod 65536) instead."""
+    for port, says in [
+        ("99999", "--port 99999 is not a port: give 1 to 65535, or 0 for a free port"),
+        ("65536", "--port 65536 is not a port"),
+        ("-1", "--port -1 is not a port"),
+        ("eighty", "--port 'eighty' is not a number"),
+    ]:
+        try:  # before the fix it served (on loopback) instead: stop it soon
+            done = subprocess.run(
+                [sys.executable, "-m", "teachable", "web", "--port", port, "--memory", ":memory:"],
+                capture_output=True,
+                text=True,
+                timeout=60,
+            )
+        except subprocess.TimeoutExpired:
+            pytest.fail(f"teachable web --port {port} served instead of refusing the port")
+        assert done.returncode == 2, (port, done.stderr)
+        lines = done.stderr.splitlines()
+        assert len(lines) == 1 and lines[0].startswith(f"teachable: {says}"), done.stderr
+        assert done.stdout == ""
+
+
+def test_web_takes_allow_host_more_than_once_and_port_zero() -> None:
+    from teachable.cli import parser
+
+    args = parser().parse_args(["web", "--allow-host", "robot.lab", "--allow-host", "10.0.0.5"])
+    assert args.allow_host == ["robot.lab", "10.0.0.5"] and args.port == 8000
+    assert parser().parse_args(["web", "--port", "0"]).port == 0

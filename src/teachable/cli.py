@@ -9,6 +9,7 @@ import re
 import sys
 from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
 from teachable.agent import Agent
 from teachable.errors import ScriptFileError, TeachableError
@@ -77,8 +78,20 @@ def parser() -> argparse.ArgumentParser:
     _memory_option(show)
     web = sub.add_parser("web", help="serve the web page: chat, map and learned tasks")
     _agent_options(web)
-    web.add_argument("--host", default="127.0.0.1")
-    web.add_argument("--port", type=int, default=8000)
+    web.add_argument(
+        "--host",
+        default="127.0.0.1",
+        help="the address to listen on (default 127.0.0.1: only this machine; 0.0.0.0: all)",
+    )
+    web.add_argument("--port", action=_Port, default=8000, help="0 to 65535; 0 picks a free port")
+    web.add_argument(
+        "--allow-host",
+        action="append",
+        default=[],
+        metavar="NAME",
+        help="a Host name the page may be opened by, besides loopback names (repeatable; off "
+        "loopback the default is this machine's own names and addresses)",
+    )
     pddl = sub.add_parser(
         "export-pddl", help="write the agent's search problem as PDDL domain and problem files"
     )
@@ -101,6 +114,34 @@ def parser() -> argparse.ArgumentParser:
     gen.add_argument("--seed", type=int, default=0)
     gen.add_argument("out", help="the world file to write, e.g. big.toml")
     return top
+
+
+def port_number(text: str) -> int:
+    """A TCP port for `--port`: 0 (a free one) to 65535; else ValueError, in words."""
+    try:
+        port = int(text)
+    except ValueError:
+        raise ValueError(f"--port {text!r} is not a number") from None
+    if not 0 <= port <= 65535:
+        raise ValueError(f"--port {port} is not a port: give 1 to 65535, or 0 for a free port")
+    return port
+
+
+class _Port(argparse.Action):
+    """`--port`, checked as it is parsed: a bad one is one line on stderr and exit status 2
+    (argparse's own errors would print the usage first)."""
+
+    def __call__(
+        self,
+        parser: argparse.ArgumentParser,
+        namespace: argparse.Namespace,
+        values: str | Sequence[Any] | None,
+        option_string: str | None = None,
+    ) -> None:
+        try:
+            setattr(namespace, self.dest, port_number(str(values)))
+        except ValueError as e:
+            parser.exit(2, f"teachable: {e}\n")
 
 
 def _memory_path(args: argparse.Namespace) -> str:
@@ -219,7 +260,7 @@ def cmd_show(args: argparse.Namespace) -> int:
 def cmd_web(args: argparse.Namespace) -> int:
     from teachable.web.server import serve
 
-    return serve(_make_agent(args), args.host, args.port)
+    return serve(_make_agent(args), args.host, args.port, args.allow_host)
 
 
 _LITERAL = re.compile(r"(?:not\s+)?[A-Za-z][\w-]*\s*\([^()]*\)")
