@@ -10,14 +10,20 @@ import signal
 import socket
 import subprocess
 import sys
+import threading
 from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 
 import httpx
 import pytest
+import uvicorn
 from conftest import DISCARD, run_cli
 from playwright.sync_api import BrowserContext, Page, expect, sync_playwright
 from websockets.sync.client import connect
+
+from teachable import Agent
+from teachable.web.server import WS_MAX_BYTES, create_app
 
 CHROMIUM = Path("/usr/bin/chromium")
 FLAGS = [
@@ -215,3 +221,65 @@ def test_teaching_discard_through_the_page(server: str, browser: BrowserContext)
 
     ARTIFACTS.mkdir(exist_ok=True)
     page.screenshot(path=str(ARTIFACTS / "web.png"))
+
+
+def test_a_malformed_task_in_the_address_is_ignored(server: str, browser: BrowserContext) -> None:
+    """`#task=%E0%A4%A` made decodeURIComponent throw: the page died at "connecting…"."""
+    expect.set_options(timeout=WAIT)
+    problems: list[str] = []
+    page = browser.new_page()
+    page.on("pageerror", lambda e: problems.append(str(e)))
+    page.goto(server + "#task=%E0%A4%A")
+    expect(page.locator("#connection")).to_have_attribute("data-state", "open")
+    page.get_by_label("Instruction").fill("Pick up the soda.")
+    page.get_by_role("button", name="Send").click()
+    expect(page.get_by_role("log")).to_contain_text("I pick up the soda.")
+    assert problems == [], problems
+
+
+@contextmanager
+def serving_with_a_token(tmp_path: Path) -> Iterator[tuple[str, str]]:
+    """The app as it is served off loopback (Host names and a token), but listening on
+    127.0.0.1 only, in this process; its address and token."""
+    token = "a-test-token"
+    agent = Agent(memory=str(tmp_path / "memory.sqlite"))
+    app = create_app(agent, allowed_hosts={"127.0.0.1"}, token=token)
+    sock = socket.socket()
+    sock.bind(("127.0.0.1", 0))
+    sock.listen()
+    config = uvicorn.Config(app, log_level="warning", lifespan="off", ws_max_size=WS_MAX_BYTES)
+    server = uvicorn.Server(config)
+    thread = threading.Thread(target=server.run, kwargs={"sockets": [sock]}, daemon=True)
+    thread.start()
+    try:
+        yield f"http://127.0.0.1:{sock.getsockname()[1]}/", token
+    finally:
+        server.should_exit = True
+        thread.join(timeout=15)
+        sock.close()
+
+
+def test_the_page_keeps_the_token_of_the_printed_address(
+    tmp_path: Path, browser: BrowserContext
+) -> None:
+    """Off loopback the printed address holds the token: the page is opened by it, keeps it
+    in a cookie, and its API calls and websocket carry it; without it the server says 403."""
+    expect.set_options(timeout=WAIT)
+    problems: list[str] = []
+    with serving_with_a_token(tmp_path) as (url, token):
+        page = browser.new_page()
+        page.on("pageerror", lambda e: problems.append(str(e)))
+        page.goto(f"{url}?token={token}")
+        assert page.url == url, "the token is not left in the address bar"
+        expect(page.locator("#connection")).to_have_attribute("data-state", "open")
+        for line in DISCARD:
+            page.get_by_label("Instruction").fill(line)
+            page.get_by_role("button", name="Send").click()
+        expect(page.get_by_role("log")).to_contain_text("I put the soda in the garbage.")
+        expect(page.locator('#tcn [data-node="subtask"]')).to_have_count(3)  # fetch /api/tasks
+        assert problems == [], problems
+        browser.clear_cookies()
+        refused = browser.new_page().goto(url)
+        assert refused is not None and refused.status == 403
+        assert "token" in refused.json()["error"]
+        assert httpx.get(url + "api/state", timeout=10).status_code == 403

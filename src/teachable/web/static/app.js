@@ -7,12 +7,24 @@ import { drawMap } from "./map.js";
 import { drawTCN } from "./tcn.js";
 
 const $ = (id) => document.getElementById(id);
+
+/** The task named in the address (`#task=NAME`), or null; a malformed one is ignored. */
+function taskInAddress() {
+  const found = location.hash.match(/^#task=(.+)$/);
+  if (!found) return null;
+  try {
+    return decodeURIComponent(found[1]) || null;
+  } catch {
+    return null; // e.g. #task=%E0%A4%A: "URI malformed"
+  }
+}
+
 const page = {
   socket: null,
   state: null,
   tasks: [],
   view: "truth",
-  selected: decodeURIComponent((location.hash.match(/^#task=(.+)$/) || [])[1] || "") || null,
+  selected: taskInAddress(),
   busy: false, // sent an utterance, and no state has come since
   retry: 500,
 };
