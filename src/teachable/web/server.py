@@ -291,7 +291,8 @@ def serve(
         print(f"teachable: cannot listen on {host}:{port}: {e.strerror or e}", file=sys.stderr)
         return 2
     app, guards = app_for(agent, host, allow_hosts)
-    bound, port = sock.getsockname()[:2]
+    port = sock.getsockname()[1]
+    shown = sock.getsockname()[0] if is_wildcard(host) else host  # a name allowed
     config = uvicorn.Config(
         app,
         log_level="warning",
@@ -301,12 +302,12 @@ def serve(
     )
     print(
         f"teachable: the {agent.world.name} world at "
-        f"{address(bound, port, allow_hosts, guards.token)}  "
+        f"{address(shown, port, allow_hosts, guards.token)}  "
         f"(memory {agent.memory.path}; Ctrl-C stops)",
         flush=True,
     )
     if not guards.loopback:
-        print(warning(bound, port, guards), file=sys.stderr, flush=True)
+        print(warning(shown, port, guards), file=sys.stderr, flush=True)
     with suppress(KeyboardInterrupt):  # uvicorn shuts down on Ctrl-C, then raises it again
         uvicorn.Server(config).run(sockets=[sock])
     return 0
