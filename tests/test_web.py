@@ -3,22 +3,27 @@ travels to every open page, and what happens to frames that are not utterances."
 
 from __future__ import annotations
 
+import asyncio
 import json
 import re
+import socket
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
 import pytest
 from fastapi.testclient import TestClient
-from starlette.testclient import WebSocketTestSession
+from starlette.testclient import WebSocketDenialResponse, WebSocketTestSession
 from starlette.websockets import WebSocketDisconnect
 
 from teachable import Agent
 from teachable.web import views
+from teachable.web.guard import BODY_LIMIT, SECURITY_HEADERS, host_name
+from teachable.web.hosts import LOOPBACK_NAMES, normal_host, protection
 from teachable.web.protocol import MAX_FRAME
 from teachable.web.schema import MAX_TEXT
-from teachable.web.server import LOOPBACK_NAMES, create_app, host_name
+from teachable.web.server import address, app_for, create_app, warning
+from teachable.web.session import Page, Session
 from teachable.world.atoms import atom
 from teachable.world.entities import SELF
 
@@ -128,6 +133,27 @@ def test_the_page_is_served_with_a_strict_policy(client: TestClient) -> None:
         got = client.get(f"/static/{name}")
         assert got.status_code == 200, name
     assert not re.search(r"https?://(?!www\.w3\.org/2000/svg)", page), "nothing from the network"
+
+
+def test_no_docs_page_and_every_response_has_the_page_headers(client: TestClient) -> None:
+    """/docs and /redoc would load Swagger from a CDN: they are off; the schema stays."""
+    for path in ("/docs", "/redoc", "/docs/oauth2-redirect"):
+        r = client.get(path)
+        assert r.status_code == 404 and r.json() == {"error": "Not Found"}, path
+    assert client.get("/openapi.json").json()["info"]["title"] == "teachable"
+    answers = [
+        client.get(path) for path in ("/", "/openapi.json", "/api/state", "/nothing", "/docs")
+    ]
+    answers += [
+        client.get("/static/app.js"),
+        client.post("/api/tell", json={"say": "hello"}),  # 422
+        client.post("/api/tell", content=b"x" * (BODY_LIMIT + 1)),  # 413
+        client.put("/api/tell", json={"text": "hello"}),  # 405
+    ]
+    for r in answers:
+        for name, value in SECURITY_HEADERS:
+            assert r.headers.get_list(name) == [value], (r.request.url, name)
+    assert "frame-ancestors 'none'" in dict(SECURITY_HEADERS)["content-security-policy"]
 
 
 def test_the_scripts_never_write_markup() -> None:
@@ -256,6 +282,9 @@ def test_texts_come_back_verbatim(client: TestClient) -> None:
         ('{"text": ["a"]}', "not an array"),
         (json.dumps({"text": "x" * (MAX_TEXT + 1)}), "too long"),
         ("x" * (MAX_FRAME + 1), "too long"),
+        ('{"text": "Say \'\\ud800\'."}', "U+D800"),  # a lone surrogate, as a JSON escape
+        ('{"text": "\\udfff"}', "cannot be encoded as UTF-8"),
+        ('{"text": NaN}', "not a number"),
     ],
 )
 def test_a_bad_frame_gets_an_error_on_that_socket_and_the_server_goes_on(
@@ -302,6 +331,34 @@ def test_a_page_of_another_site_may_not_connect(client: TestClient) -> None:
         hello(ws)
 
 
+def test_a_lone_surrogate_over_the_websocket_breaks_nothing(client: TestClient) -> None:
+    """The kill frame of issue 14: it is refused, and every page goes on working."""
+    with client.websocket_connect("/ws") as ws:
+        hello(ws)
+        ws.send_text('{"text": "\\ud800"}')
+        reply = ws.receive_json()
+        assert reply["type"] == "error" and "U+D800" in reply["error"]
+        say(ws, "Pick up the soda.")
+    assert client.get("/api/transcript").status_code == 200
+    with client.websocket_connect("/ws") as again:
+        transcript, _ = hello(again)
+    assert [e["text"] for e in transcript["events"]] == ["Pick up the soda.", "I pick up the soda."]
+
+
+def test_no_response_fails_on_a_character_utf8_cannot_carry(client: TestClient) -> None:
+    """Should one ever be in what is sent (here put into the transcript by hand), it goes out
+    as a JSON escape, over HTTP and the websocket alike."""
+    with client.websocket_connect("/ws") as ws:
+        hello(ws)
+        session: Session = client.app.state.session
+        assert client.portal is not None
+        client.portal.call(session._publish_event, {"type": "message", "text": "\ud800"}, None)
+        assert ws.receive_json()["event"]["text"] == "\ud800"
+    r = client.get("/api/transcript")
+    assert r.status_code == 200 and r.json()[0]["text"] == "\ud800"
+    assert b"\\ud800" in r.content
+
+
 # -- POST /api/tell ------------------------------------------------------------------------------
 
 
@@ -332,6 +389,48 @@ def test_post_tell_refuses_bad_bodies_and_other_sites(client: TestClient) -> Non
     assert client.get("/api/transcript").json() == []
 
 
+@pytest.mark.parametrize(
+    ("body", "says"),
+    [
+        ('{"text": "Say \'\\ud800\'."}', "U+D800"),
+        ('{"text": "\\udc80"}', "cannot be encoded as UTF-8"),
+        ('{"text": NaN}', "valid string"),
+        ('{"text": Infinity}', "valid string"),
+        ('{"text": ["\\ud800"]}', "valid string"),
+        ('{"text": "' + "\\ud800" * (MAX_TEXT + 1) + '"}', "U+D800"),  # not echoed
+        ('{"text": ', "not valid JSON"),
+        (b'{"text": "Say \'\xff\'."}', "not UTF-8"),
+    ],
+)
+def test_post_tell_answers_bad_text_with_a_json_error(
+    client: TestClient, body: str | bytes, says: str
+) -> None:
+    """Lone surrogates, NaN and bytes that are not UTF-8 are refused at the boundary, with a
+    JSON error that never echoes them, and the server goes on."""
+    r = client.post("/api/tell", content=body, headers={"content-type": "application/json"})
+    assert 400 <= r.status_code < 500, (r.status_code, r.text[:300])
+    assert r.headers["content-type"] == "application/json"
+    assert says in r.json()["error"], r.json()
+    assert "input" not in r.text
+    assert client.get("/api/transcript").json() == []
+    assert client.post("/api/tell", json={"text": "Pick up the soda."}).status_code == 200
+    assert client.get("/api/transcript").status_code == 200
+
+
+def test_a_fault_of_the_server_is_a_json_500(monkeypatch: pytest.MonkeyPatch) -> None:
+    app = create_app(Agent())
+
+    async def broken(text: str) -> list[Any]:
+        raise RuntimeError("a bug")
+
+    monkeypatch.setattr(app.state.session, "tell", broken)
+    with TestClient(app, raise_server_exceptions=False) as c:
+        r = c.post("/api/tell", json={"text": "Pick up the soda."})
+    assert r.status_code == 500 and r.headers["content-type"] == "application/json"
+    assert r.json() == {"error": "The web server failed on that request; see its log."}
+    assert "frame-ancestors 'none'" in r.headers["content-security-policy"]
+
+
 def test_on_loopback_only_loopback_names_are_served() -> None:
     app = create_app(Agent(), allowed_hosts=LOOPBACK_NAMES)
     with TestClient(app, base_url="http://rebound.example") as c:
@@ -341,6 +440,111 @@ def test_on_loopback_only_loopback_names_are_served() -> None:
         assert c.get("/api/state").status_code == 200
     assert host_name("[::1]:8000") == "::1" and host_name("localhost:80") == "localhost"
     assert host_name("localhost") == "localhost"
+
+
+# -- off loopback: --host 0.0.0.0 ------------------------------------------------------------------
+
+
+def test_off_loopback_a_foreign_host_and_origin_are_refused() -> None:
+    """DNS rebinding with `teachable web --host 0.0.0.0`: evil.example may not be answered,
+    even with the right token; this machine's own name is."""
+    app, guards = app_for(Agent(), "0.0.0.0")
+    assert guards.token is not None and not guards.loopback
+    assert LOOPBACK_NAMES | {socket.gethostname().lower()} <= guards.hosts
+    assert "evil.example" not in guards.hosts and "0.0.0.0" not in guards.hosts
+    token = f"?token={guards.token}"
+    tell = {"text": "Pick up the soda."}
+    with TestClient(app, base_url="http://evil.example:8000") as evil:
+        evil_page = {"origin": "http://evil.example:8000"}
+        for r in (
+            evil.get("/api/state" + token),
+            evil.post("/api/tell" + token, json=tell, headers=evil_page),
+        ):
+            assert r.status_code == 400 and r.json() == {"error": "unknown host 'evil.example'"}
+        with pytest.raises(WebSocketDenialResponse) as refused:
+            evil.websocket_connect(
+                "ws://evil.example:8000/ws" + token, headers=evil_page
+            ).__enter__()
+        assert refused.value.status_code == 400
+    own = f"{socket.gethostname()}:8000"
+    with TestClient(app, base_url=f"http://{own}") as c:
+        assert c.get("/api/state" + token).status_code == 200
+        r = c.post("/api/tell" + token, json=tell, headers={"origin": "http://evil.example"})
+        assert r.status_code == 403 and "other sites" in r.json()["error"]
+        with (
+            pytest.raises(WebSocketDisconnect),
+            c.websocket_connect(
+                f"ws://{own}/ws{token}", headers={"origin": "http://x.example"}
+            ) as ws,
+        ):
+            ws.receive_json()
+        with c.websocket_connect(
+            f"ws://{own}/ws{token}", headers={"origin": f"http://{own}"}
+        ) as ws:
+            hello(ws)
+        assert c.get("/api/transcript" + token).json() == []
+
+
+def test_off_loopback_every_request_needs_the_token() -> None:
+    app, guards = app_for(Agent(), "0.0.0.0", ["Robot.Lab."])
+    assert guards.hosts == LOOPBACK_NAMES | {"robot.lab"}  # given names replace the default
+    assert guards.token is not None
+    with TestClient(app, base_url="http://robot.lab:8000", follow_redirects=False) as c:
+        for path in ("/", "/api/state", "/api/transcript", "/static/app.js", "/openapi.json"):
+            for wrong in ("", "?token=guess", "?token="):
+                r = c.get(path + wrong)
+                assert r.status_code == 403, (path, wrong)
+                assert "needs its token" in r.json()["error"]
+                assert ("not this server's" in r.json()["error"]) == (wrong == "?token=guess")
+        r = c.post("/api/tell", json={"text": "Pick up the soda."})
+        assert r.status_code == 403
+        with pytest.raises(WebSocketDenialResponse) as refused:
+            c.websocket_connect("ws://robot.lab:8000/ws").__enter__()
+        assert refused.value.status_code == 403 and "token" in refused.value.json()["error"]
+        assert (
+            c.get("/api/transcript", headers={"authorization": "Bearer guess"}).status_code == 403
+        )
+
+        # the printed address keeps the token in a cookie and goes to the page without it
+        r = c.get(f"/?token={guards.token}")
+        assert r.status_code == 303 and r.headers["location"] == "/"
+        cookie = r.headers["set-cookie"]
+        assert cookie.startswith(f"teachable-token-8000={guards.token};")
+        assert "HttpOnly" in cookie and "SameSite=strict" in cookie and "Path=/" in cookie
+        assert c.get("/").status_code == 200  # the cookie is sent from now on
+        assert c.get("/static/app.js").status_code == 200
+        with c.websocket_connect("ws://robot.lab:8000/ws") as ws:
+            hello(ws)
+            say(ws, "Pick up the soda.")
+    with TestClient(app, base_url="http://robot.lab:8000") as script:  # no cookie: a header
+        bearer = {"authorization": f"Bearer {guards.token}"}
+        assert len(script.get("/api/transcript", headers=bearer).json()) == 2
+        assert script.get(f"/api/transcript?token={guards.token}").status_code == 200
+
+
+def test_off_loopback_the_address_has_the_token_and_the_warning_says_what_is_guarded() -> None:
+    guards = protection("0.0.0.0", ["robot.lab"])
+    url = address("0.0.0.0", 8000, ["robot.lab"], guards.token)
+    assert url == f"http://robot.lab:8000/?token={guards.token}"
+    assert address("::", 80, [], "t") == f"http://{socket.gethostname()}:80/?token=t"
+    assert address("fd00::2", 80, [], "t") == "http://[fd00::2]:80/?token=t"
+    assert address("127.0.0.1", 8000, [], None) == "http://127.0.0.1:8000/"
+    said = warning("0.0.0.0", 8000, guards)
+    for words in ("0.0.0.0:8000", "robot.lab", "--allow-host", "token", "other sites", "SSH"):
+        assert words in said, words
+
+
+def test_on_loopback_nothing_is_needed_and_names_can_be_added() -> None:
+    app, guards = app_for(Agent(), "127.0.0.1", ["robot.lab"])
+    assert guards.token is None and guards.loopback
+    assert guards.hosts == LOOPBACK_NAMES | {"robot.lab"}
+    for base in ("http://127.0.0.1:8000", "http://localhost", "http://robot.lab"):
+        with TestClient(app, base_url=base) as c:
+            assert c.get("/api/state").status_code == 200, base
+    assert protection("::1").token is None and protection("localhost").hosts == LOOPBACK_NAMES
+    assert protection("::").token is not None and protection("192.0.2.7").token is not None
+    assert "192.0.2.7" in protection("192.0.2.7", ["robot.lab"]).hosts
+    assert normal_host("[::0001]") == "::1" and normal_host("LocalHost.") == "localhost"
 
 
 # -- the views -----------------------------------------------------------------------------------
@@ -407,3 +611,88 @@ def test_each_action_is_followed_by_the_state_as_it_happens(client: TestClient) 
         "state",
         "message",
     ]
+
+
+# -- resource limits -----------------------------------------------------------------------------
+
+
+def test_a_body_over_the_limit_is_refused_by_its_length_or_as_it_comes(client: TestClient) -> None:
+    big = json.dumps({"text": "x" * BODY_LIMIT})
+    r = client.post("/api/tell", content=big, headers={"content-type": "application/json"})
+    assert r.status_code == 413 and "too large" in r.json()["error"]
+    assert f"{BODY_LIMIT:,}" in r.json()["error"]
+
+    def chunks() -> Iterator[bytes]:  # no Content-Length: sent chunked, counted as it comes
+        yield b'{"text": "'
+        for _ in range(BODY_LIMIT // 1000 + 1):
+            yield b"x" * 1000
+        yield b'"}'
+
+    r = client.post("/api/tell", content=chunks(), headers={"content-type": "application/json"})
+    assert "content-length" not in r.request.headers
+    assert r.status_code == 413 and "more than" in r.json()["error"]
+    lying = client.post(
+        "/api/tell",
+        content=big,
+        headers={"content-type": "application/json", "content-length": "x"},
+    )
+    assert lying.status_code == 400 and "Content-Length" in lying.json()["error"]
+    assert client.get("/api/transcript").json() == []
+    # under the limit, a body in chunks is read as before
+    ok = client.post(
+        "/api/tell",
+        content=iter([b'{"text": "Pick up ', b'the soda."}']),
+        headers={"content-type": "application/json"},
+    )
+    assert ok.status_code == 200 and ok.json()["events"][0]["text"] == "Pick up the soda."
+
+
+def test_a_page_that_does_not_read_is_dropped_and_its_queue_freed() -> None:
+    """At the session level, without timing: a page that never reads fills its bounded queue
+    and is dropped, its messages freed; a page that reads gets every message."""
+
+    async def talk() -> tuple[Session, Page, Page, list[dict[str, Any]]]:
+        session = Session(Agent(), queue_limit=10)
+        idle, reader = session.join(), session.join()
+        got: list[dict[str, Any]] = []
+        for _ in range(5):
+            await session.tell("Say 'hello'.")
+            while not reader.queue.empty():
+                got.append(reader.queue.get_nowait())
+        return session, idle, reader, got
+
+    session, idle, reader, got = asyncio.run(talk())
+    # each utterance is 4 messages (2 events, a state after the action, the final state), so
+    # the 2 hello messages and 2 utterances fill the idle page's queue, and the third drops it
+    assert idle.dropped.is_set() and idle.queue.empty()
+    assert session.pages == {reader} and not reader.dropped.is_set()
+    assert [m["type"] for m in got[:2]] == ["transcript", "state"]
+    said = [m["event"]["text"] for m in got if m["type"] == "event"]
+    assert said == ["Say 'hello'.", "I say 'hello'"] * 5
+    with pytest.raises(ValueError, match="at least"):
+        Session(Agent(), queue_limit=1)
+
+
+def test_a_page_that_falls_behind_is_closed_with_a_reason_and_others_go_on() -> None:
+    app = create_app(Agent(), queue_limit=5)
+    session: Session = app.state.session
+
+    def flood(page: Page) -> None:  # on the event loop, in one go: the page cannot read
+        for i in range(session.queue_limit + 1):
+            session.send(page, {"type": "event", "index": i, "event": {"type": "message"}})
+
+    with TestClient(app) as client:
+        with client.websocket_connect("/ws") as ws:
+            hello(ws)
+            (page,) = session.pages
+            assert client.portal is not None
+            client.portal.call(flood, page)
+            with pytest.raises(WebSocketDisconnect) as gone:  # not the flood: the close
+                for _ in range(session.queue_limit + 1):
+                    ws.receive_json()
+            assert gone.value.code == 1008 and "5 messages behind" in gone.value.reason
+            assert session.pages == frozenset() and page.queue.empty()
+        with client.websocket_connect("/ws") as again:
+            hello(again)
+            events, _ = say(again, "Pick up the soda.")
+            assert texts(events)[0] == ("instructor", "Pick up the soda.")

@@ -2,34 +2,40 @@
 
 It listens on 127.0.0.1 unless told otherwise, and it guards a local server the way a browser
 needs: a page on another site may not drive the robot (the Origin of a websocket or a POST must
-be this server), a DNS-rebound name is refused (on loopback, only loopback host names are
-served), and the page runs under a Content-Security-Policy that allows no inline script and
-nothing from the network."""
+be this server), a DNS-rebound name is refused (only this server's own Host names are served),
+and every response carries a Content-Security-Policy that allows no inline script and nothing
+from the network. Off loopback every request also needs the token printed at start
+(`hosts`, `guard`). Request bodies, websocket frames and each page's queue are bounded."""
 
 from __future__ import annotations
 
 import asyncio
-import ipaddress
 import logging
 import socket
 import sys
-from collections.abc import Collection
+from collections.abc import Collection, Sequence
 from contextlib import suppress
 from pathlib import Path
 from typing import Any
-from urllib.parse import urlsplit
 
 import uvicorn
 from fastapi import FastAPI, HTTPException, Request, WebSocket
+from fastapi.exceptions import RequestValidationError
 from fastapi.responses import FileResponse, JSONResponse
 from fastapi.staticfiles import StaticFiles
-from starlette.datastructures import Headers
 from starlette.exceptions import HTTPException as StarletteHTTPException
-from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from teachable import __version__
 from teachable.agent import Agent
 from teachable.web import views
+from teachable.web.guard import (
+    BODY_LIMIT,
+    SECURITY_HEADERS,
+    Guard,
+    SafeJSONResponse,
+    same_origin,
+)
+from teachable.web.hosts import Protection, is_wildcard, protection
 from teachable.web.protocol import BadFrame, encode, error, read_frame
 from teachable.web.schema import (
     ErrorOut,
@@ -39,91 +45,56 @@ from teachable.web.schema import (
     TaskSummary,
     TellIn,
     TellOut,
+    unencodable,
 )
-from teachable.web.session import Session
+from teachable.web.session import QUEUE_LIMIT, Page, Session
 
 log = logging.getLogger(__name__)
 
 STATIC = Path(__file__).with_name("static")
-LOOPBACK_NAMES = frozenset({"localhost", "127.0.0.1", "::1"})
 WS_MAX_BYTES = 1 << 20  # bigger websocket frames close the connection (code 1009)
-PAGE_POLICY = (
-    "default-src 'none'; script-src 'self'; style-src 'self'; img-src 'self' data:; "
-    "connect-src 'self'; base-uri 'none'; form-action 'self'; frame-ancestors 'none'"
-)
-
-# -- guards ------------------------------------------------------------------------------------
-
-
-def host_name(host_header: str) -> str:
-    """The name in a Host header, without the port: "[::1]:8000" -> "::1"."""
-    if host_header.startswith("["):
-        return host_header[1:].partition("]")[0]
-    return host_header.rpartition(":")[0] if host_header.count(":") == 1 else host_header
-
-
-def same_origin(headers: Headers) -> bool:
-    """Whether a browser request comes from this server's own page (non-browser clients
-    send no Origin and are let through: they could send any header anyway)."""
-    origin = headers.get("origin")
-    if origin is None:
-        return True
-    return urlsplit(origin).netloc.lower() == headers.get("host", "").lower()
-
-
-class Guard:
-    """ASGI middleware: refuse unknown Host names (when given a list), and give every page
-    response the headers that keep it from running anything but its own scripts."""
-
-    def __init__(self, app: ASGIApp, allowed_hosts: Collection[str] | None) -> None:
-        self.app = app
-        self.allowed = None if allowed_hosts is None else {h.lower() for h in allowed_hosts}
-
-    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
-        if scope["type"] not in ("http", "websocket"):
-            return await self.app(scope, receive, send)
-        host = host_name(Headers(scope=scope).get("host", "")).lower()
-        if self.allowed is not None and host not in self.allowed:
-            if scope["type"] == "websocket":
-                return await send({"type": "websocket.close", "code": 1008})
-            response = JSONResponse({"error": f"unknown host '{host}'"}, status_code=400)
-            return await response(scope, receive, send)
-        page = scope["type"] == "http" and not scope["path"].startswith(("/docs", "/redoc"))
-
-        async def send_with_headers(message: Message) -> None:
-            if message["type"] == "http.response.start":
-                headers = list(message.get("headers", []))
-                headers += [
-                    (b"x-content-type-options", b"nosniff"),
-                    (b"referrer-policy", b"no-referrer"),
-                ]
-                if page:
-                    headers += [
-                        (b"content-security-policy", PAGE_POLICY.encode()),
-                        (b"cache-control", b"no-cache"),
-                    ]
-                message = {**message, "headers": headers}
-            await send(message)
-
-        await self.app(scope, receive, send_with_headers)
-
+CLOSE_WAIT = 5.0  # seconds a dropped page has to take its close frame
 
 # -- the app -----------------------------------------------------------------------------------
 
 
-def create_app(agent: Agent, allowed_hosts: Collection[str] | None = None) -> FastAPI:
-    """The app for one agent. `allowed_hosts`: the Host names served (None: any)."""
-    session = Session(agent)
+def create_app(
+    agent: Agent,
+    allowed_hosts: Collection[str] | None = None,
+    token: str | None = None,
+    queue_limit: int = QUEUE_LIMIT,
+    body_limit: int = BODY_LIMIT,
+) -> FastAPI:
+    """The app for one agent. `allowed_hosts`: the Host names served (None: any); `token`:
+    what every request must carry (None: nothing; `guard.Guard` says how); `queue_limit`: the
+    messages a page may fall behind before it is dropped; `body_limit`: the bytes a request
+    body may have. The session is `app.state.session`."""
+    session = Session(agent, queue_limit)
     app = FastAPI(
         title="teachable",
         summary="Teach a simulated office robot new tasks in plain English.",
         version=__version__,
         telemetry={"tracing": False, "metrics": False, "logs": False},
+        default_response_class=SafeJSONResponse,
+        docs_url=None,  # Swagger and ReDoc would load their scripts from a CDN
+        redoc_url=None,
     )
 
     @app.exception_handler(StarletteHTTPException)  # FastAPI's and the router's (404, 405)
     async def error_json(request: Request, exc: StarletteHTTPException) -> JSONResponse:
-        return JSONResponse({"error": str(exc.detail)}, status_code=exc.status_code)
+        return SafeJSONResponse({"error": str(exc.detail)}, status_code=exc.status_code)
+
+    @app.exception_handler(RequestValidationError)  # never echoes the input, unlike FastAPI's
+    async def invalid_json(request: Request, exc: RequestValidationError) -> JSONResponse:
+        return SafeJSONResponse(invalid(exc.errors()), status_code=422)
+
+    @app.exception_handler(Exception)  # a fault of the server: still JSON, still guarded
+    async def failed_json(request: Request, exc: Exception) -> JSONResponse:
+        return SafeJSONResponse(
+            {"error": "The web server failed on that request; see its log."},
+            status_code=500,
+            headers=dict(SECURITY_HEADERS),
+        )
 
     @app.get("/", include_in_schema=False)
     async def page() -> FileResponse:
@@ -173,38 +144,63 @@ def create_app(agent: Agent, allowed_hosts: Collection[str] | None = None) -> Fa
             await websocket.close(code=1008)
             return
         await websocket.accept()
-        queue = session.join()
-        sender = asyncio.create_task(_send_all(websocket, queue))
-        try:
-            await _hear_all(websocket, session, queue)
-        finally:
-            session.leave(queue)
-            sender.cancel()
-            with suppress(asyncio.CancelledError):
-                await sender
+        await _serve_page(websocket, session)
 
     app.mount("/static", StaticFiles(directory=STATIC), name="static")
-    app.add_middleware(Guard, allowed_hosts=allowed_hosts)
+    app.add_middleware(Guard, allowed_hosts=allowed_hosts, token=token, body_limit=body_limit)
+    app.state.session = session
     return app
 
 
-async def _hear_all(
-    websocket: WebSocket, session: Session, queue: asyncio.Queue[dict[str, Any]]
-) -> None:
-    """Read utterances until the page goes; a bad frame gets an error on this socket only."""
+async def _serve_page(websocket: WebSocket, session: Session) -> None:
+    """Hear one page and send it every message, until it goes or falls too far behind; then
+    forget it. A page that is dropped is closed with code 1008 and a reason."""
+    page = session.join()
+    sender = asyncio.create_task(_send_all(websocket, page.queue))
+    hearer = asyncio.create_task(_hear_all(websocket, session, page))
+    dropped = asyncio.create_task(page.dropped.wait())
+    try:
+        await asyncio.wait({hearer, dropped}, return_when=asyncio.FIRST_COMPLETED)
+        if page.dropped.is_set():
+            sender.cancel()
+            reason = f"This page fell {session.queue_limit:,} messages behind; reconnect."
+            with suppress(Exception):  # a page that never reads may never take the close
+                await asyncio.wait_for(websocket.close(code=1008, reason=reason), CLOSE_WAIT)
+    finally:
+        session.leave(page)
+        for task in (sender, hearer, dropped):
+            task.cancel()
+        for task in (sender, hearer, dropped):
+            with suppress(asyncio.CancelledError):
+                await task
+
+
+async def _hear_all(websocket: WebSocket, session: Session, page: Page) -> None:
+    """Read utterances until the page goes; a bad frame gets an error on this socket only.
+    An utterance being handled is finished even if this page is dropped meanwhile: the other
+    pages see all of it."""
     while True:
         message = await websocket.receive()
         if message["type"] == "websocket.disconnect":
             return
         utterance = read_frame(message.get("text"))
         if isinstance(utterance, BadFrame):
-            queue.put_nowait(utterance.message())
+            session.send(page, utterance.message())
             continue
+        telling = asyncio.ensure_future(session.tell(utterance))
         try:
-            await session.tell(utterance)
+            await asyncio.shield(telling)
+        except asyncio.CancelledError:
+            telling.add_done_callback(_log_failure)
+            raise
         except Exception:  # a fault of the web layer: tell this page, keep serving
             log.exception("could not handle %r", utterance[:200])
-            queue.put_nowait(error("The web server failed on that message; see its log."))
+            session.send(page, error("The web server failed on that message; see its log."))
+
+
+def _log_failure(task: asyncio.Future[Any]) -> None:
+    if not task.cancelled() and task.exception() is not None:
+        log.error("could not handle an utterance", exc_info=task.exception())
 
 
 async def _send_all(websocket: WebSocket, queue: asyncio.Queue[dict[str, Any]]) -> None:
@@ -217,16 +213,32 @@ async def _send_all(websocket: WebSocket, queue: asyncio.Queue[dict[str, Any]]) 
             return
 
 
+def invalid(errors: Sequence[Any]) -> dict[str, Any]:
+    """A body that does not validate, as `{"error": ..., "detail": [...]}`: the first fault in
+    words, then each with its place, words and type. The input is not repeated: it may be
+    what cannot be sent (a lone surrogate, NaN, megabytes)."""
+    detail = [{"loc": list(e["loc"]), "msg": e["msg"], "type": e["type"]} for e in errors]
+    if not detail:
+        return {"error": "The request is not valid.", "detail": []}
+    first = errors[0]
+    if first["type"] == "json_invalid":
+        why = str(first.get("ctx", {}).get("error", "")) or first["msg"]
+        return {"error": f"The body is not valid JSON: {why}.", "detail": detail}
+    where = ".".join(str(part) for part in first["loc"][1:]) or "the body"
+    given = first.get("input")
+    if isinstance(given, str) and (why := unencodable(given)) is not None:
+        return {"error": f"{where}: {why}", "detail": detail}
+    return {"error": f"{where}: {first['msg'].rstrip('.')}.", "detail": detail}
+
+
 # -- serving -----------------------------------------------------------------------------------
 
 
-def _is_loopback(host: str) -> bool:
-    if host.lower() == "localhost":
-        return True
-    try:
-        return ipaddress.ip_address(host).is_loopback
-    except ValueError:
-        return False
+def app_for(agent: Agent, host: str, allow_hosts: Sequence[str] = ()) -> tuple[FastAPI, Protection]:
+    """The app as `teachable web --host HOST [--allow-host NAME]...` serves it, and its
+    guards (the Host names answered; off loopback, the token)."""
+    guards = protection(host, allow_hosts)
+    return create_app(agent, guards.hosts, token=guards.token), guards
 
 
 def _listen(host: str, port: int) -> socket.socket:
@@ -244,22 +256,43 @@ def _listen(host: str, port: int) -> socket.socket:
     return sock
 
 
-def _url(sock: socket.socket) -> str:
-    host, port = sock.getsockname()[:2]
+def address(host: str, port: int, allow_hosts: Sequence[str], token: str | None) -> str:
+    """The address to open, listening on `host`: on a wildcard (0.0.0.0), by the first name
+    allowed, or this machine's name; with the token, if there is one."""
+    if is_wildcard(host):
+        host = allow_hosts[0] if allow_hosts else socket.gethostname()
     shown = f"[{host}]" if ":" in host else host
-    return f"http://{shown}:{port}/"
+    return f"http://{shown}:{port}/" + (f"?token={token}" if token else "")
 
 
-def serve(agent: Agent, host: str = "127.0.0.1", port: int = 8000) -> int:
+def warning(host: str, port: int, guards: Protection) -> str:
+    """What serving off loopback protects and what not, for stderr."""
+    names = ", ".join(sorted(guards.hosts))
+    return (
+        f"teachable: warning: serving beyond this machine, on {host}:{port}, over plain HTTP.\n"
+        f"  Protected: only the Host names {names} are answered (--allow-host sets them); "
+        "every request needs the token in the address above (the page keeps it in a cookie); "
+        "pages of other sites are refused.\n"
+        "  Not protected: whoever has the address can teach and move the robot, and anyone "
+        "on the network path can read it, as HTTP is not encrypted. Share it only with "
+        "people you trust, or use an SSH tunnel instead (see docs/web.md)."
+    )
+
+
+def serve(
+    agent: Agent, host: str = "127.0.0.1", port: int = 8000, allow_hosts: Sequence[str] = ()
+) -> int:
     """Serve the page for this agent until Ctrl-C; print the address first. Port 0 picks a
-    free port. Returns the exit status."""
+    free port. `allow_hosts`: the Host names answered besides loopback names (off loopback,
+    by default this machine's names and addresses). Returns the exit status."""
     try:
         sock = _listen(host, port)
     except OSError as e:
         print(f"teachable: cannot listen on {host}:{port}: {e.strerror or e}", file=sys.stderr)
         return 2
-    loopback = _is_loopback(host)
-    app = create_app(agent, allowed_hosts=LOOPBACK_NAMES | {host} if loopback else None)
+    app, guards = app_for(agent, host, allow_hosts)
+    port = sock.getsockname()[1]
+    shown = sock.getsockname()[0] if is_wildcard(host) else host  # a name allowed
     config = uvicorn.Config(
         app,
         log_level="warning",
@@ -268,16 +301,13 @@ def serve(agent: Agent, host: str = "127.0.0.1", port: int = 8000) -> int:
         timeout_graceful_shutdown=5,  # an open page must not hold Ctrl-C up
     )
     print(
-        f"teachable: the {agent.world.name} world at {_url(sock)}  "
+        f"teachable: the {agent.world.name} world at "
+        f"{address(shown, port, allow_hosts, guards.token)}  "
         f"(memory {agent.memory.path}; Ctrl-C stops)",
         flush=True,
     )
-    if not loopback:
-        print(
-            "teachable: warning: this page has no password; anyone who can reach "
-            f"{_url(sock)} can teach and move the robot.",
-            file=sys.stderr,
-        )
+    if not guards.loopback:
+        print(warning(shown, port, guards), file=sys.stderr, flush=True)
     with suppress(KeyboardInterrupt):  # uvicorn shuts down on Ctrl-C, then raises it again
         uvicorn.Server(config).run(sockets=[sock])
     return 0
