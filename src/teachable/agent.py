@@ -13,7 +13,7 @@ from teachable.domains import load_domain
 from teachable.domains.worlds import DEFAULT_WORLD, find_world
 from teachable.errors import DomainError, WorldFileError
 from teachable.events import Event
-from teachable.executive import Executive, Question, TaskRun
+from teachable.executive import Executive, Question
 from teachable.language.interpret import Interpreter
 from teachable.language.phrasing import Phrasing
 from teachable.learning.variables import rule_kinds
@@ -23,6 +23,7 @@ from teachable.memory.working import WorkingMemory
 from teachable.reasoning.library import ModelLibrary
 from teachable.reasoning.search import DEFAULT_DEPTH
 from teachable.tasks.rules import PolicyRule, ProposalRule
+from teachable.tasks.run import TaskRun
 from teachable.tasks.tcn import TCN, Signature
 from teachable.world.atoms import State
 from teachable.world.entities import World

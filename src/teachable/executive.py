@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import typing
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass, field, replace
+from dataclasses import replace
 
 from teachable.language import messages
 from teachable.language.interpret import Command, Goal
@@ -28,6 +28,7 @@ from teachable.reasoning.models import ActionModel
 from teachable.reasoning.search import search
 from teachable.tasks.episode import Episode, EpisodeStep
 from teachable.tasks.rules import ProposalRule
+from teachable.tasks.run import Act, Decision, Impasse, Satisfied, TaskRun
 from teachable.tasks.tcn import TCN, Signature, Subgoal, identity_of
 from teachable.tasks.teaching import Unbound, add_goal, elaborate, new_tcn
 from teachable.world.atoms import Literal, State
@@ -39,55 +40,6 @@ MAX_STEPS = 60  # steps the agent takes on its own before it stops to ask
 Result = typing.Literal["done", "refused", "pushed"]  # what became of a subtask it did
 Question = typing.Literal["goal", "next"]  # "What is the goal...?", "What do I do next?"
 Emit = Callable[[str, str, TaskCall | None], None]  # kind, text, the primitive of an action
-
-
-@dataclass(frozen=True, slots=True)
-class Satisfied:
-    """The subgoal holds: nothing to do for it."""
-
-
-@dataclass(frozen=True, slots=True)
-class Act:
-    """Do this subtask next; `completes` says whether doing it completes the subgoal (a
-    procedural subgoal's own subtask) or only brings the goal nearer."""
-
-    call: TaskCall
-    completes: bool
-
-
-@dataclass(frozen=True, slots=True)
-class Impasse:
-    """Neither the policy nor search knows what to do: the instructor must say."""
-
-
-Decision = Satisfied | Act | Impasse
-
-
-@dataclass
-class TaskRun:
-    """One execution of a learned (or being-learned) task: the frame of the task stack."""
-
-    tcn: TCN
-    call: TaskCall
-    binding: dict[str, str]
-    start_state: State
-    steps: list[EpisodeStep] = field(default_factory=list)
-    index: int = 0  # the current subgoal
-    proposals: list[ProposalRule] = field(default_factory=list)
-    parent_subgoal: str | None = None
-    advances_parent: bool = False  # finishing it satisfies the parent's procedural subgoal
-    instructed: bool = False  # the instructor named it (else the agent chose it)
-    seen: set[tuple[int, State]] = field(default_factory=set)  # to notice going in circles
-
-    def subgoals(self) -> tuple[Subgoal, ...]:
-        return self.tcn.current_subgoals()
-
-    def current_key(self) -> str | None:
-        subgoals = self.subgoals()
-        return subgoals[self.index].key() if self.index < len(subgoals) else None
-
-    def holds(self, subgoal: Subgoal, beliefs: State) -> bool:
-        return all(lit.substitute(self.binding).holds(beliefs) for lit in subgoal.atoms)
 
 
 class Executive:
