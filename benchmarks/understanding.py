@@ -72,6 +72,7 @@ class Played:
     actions: tuple[Action, ...]
     replies: tuple[tuple[str, str], ...]  # (type, text) of every event not the instructor's
     crashed: str = ""
+    untold: int = 0  # lines not told after a refusal
 
     @property
     def question(self) -> str | None:
@@ -83,12 +84,7 @@ class Played:
 
     @property
     def changed(self) -> bool:
-        b, a = self.before, self.after
-        return bool(self.actions) or (b.stack, b.learned, b.state) != (
-            a.stack,
-            a.learned,
-            a.state,
-        )
+        return bool(self.actions) or not _same(self.before, self.after)
 
     @property
     def refused(self) -> bool:
@@ -126,34 +122,92 @@ def _snapshot(agent: Agent) -> Snapshot:
     )
 
 
-def play(world: str, context: Sequence[str], lines: Sequence[str]) -> Played:
-    """Tell `context`, then `lines`, to a fresh agent with an in-memory memory."""
+# A yes/no question: its last sentence opens with an auxiliary ("Do you mean discard?").
+YES_NO = re.compile(
+    r"(?i)(?:^|[.!?:]\s+)(do|does|did|is|are|was|were|should|shall|can|could|would|will|may"
+    r"|have|has|shall)\b[^.!?]*\?\s*$"
+)
+
+
+def _yes_no(reply: tuple[str, str]) -> bool:
+    kind, text = reply
+    return kind == "question" and YES_NO.search(text) is not None
+
+
+def _refusal(events: Sequence[tuple[str, str]], pending: str | None) -> bool:
+    """Whether one line's replies are a refusal that a person would not follow up: an error
+    or words of not understanding, with no new question (a question of its own, such as "Do
+    you mean discard?", is answered by the next line)."""
+    said_no = any(kind == "error" or REFUSAL.search(text) for kind, text in events)
+    asked = [text for kind, text in events if kind == "question"]
+    return said_no and (not asked or asked[-1] == pending)
+
+
+def play(
+    world: str, context: Sequence[str], lines: Sequence[str], confirm: str | None = None
+) -> Played:
+    """Tell `context`, then `lines`, to a fresh agent with an in-memory memory, then
+    `confirm` if the agent ends asking a yes/no question. After a line that changed nothing
+    and was refused, the rest is not told: a person would reword it rather than go on as if
+    it had been understood."""
     agent = Agent(world=world, memory=":memory:")
     problems: list[str] = []
+    pending: str | None = None
     try:
         for line in context:
-            problems += [f"{line!r}: {e.text}" for e in agent.tell(line) if e.type == "error"]
+            for e in agent.tell(line):
+                if e.type == "error":
+                    problems.append(f"{line!r}: {e.text}")
+                elif e.type == "question":
+                    pending = e.text
     except Exception as exc:  # a crash in the context makes the case invalid
         problems.append(f"{type(exc).__name__}: {exc}")
+    pending = pending if agent.waiting else None
     before = _snapshot(agent)
     actions: list[Action] = []
     replies: list[tuple[str, str]] = []
     crashed = ""
+    untold = 0
+    todo = list(lines)
     try:
-        for line in lines:
+        while todo:
+            line = todo.pop(0)
+            snap = _snapshot(agent)
+            heard: list[tuple[str, str]] = []
             for e in agent.tell(line):
                 if e.type == "instructor":
                     continue
-                replies.append((e.type, e.text))
+                heard.append((e.type, e.text))
                 if e.type == "action":
                     actions.append((str(e.name), tuple(str(a) for a in e.args)))
+            replies += heard
+            unchanged = not any(k == "action" for k, _ in heard) and _same(snap, _snapshot(agent))
+            if unchanged and _refusal(heard, pending):
+                untold = len(todo)
+                break
+            asked = [text for kind, text in heard if kind == "question"]
+            pending = (asked[-1] if asked else pending) if agent.waiting else None
+            if not todo and confirm is not None and replies and _yes_no(replies[-1]):
+                todo, confirm = [confirm], None
     except Exception as exc:  # a crash is never an understanding
         crashed = f"{type(exc).__name__}: {exc}"
     after = _snapshot(agent)
     close = getattr(getattr(agent, "memory", None), "close", None)
     if callable(close):
         close()
-    return Played(tuple(problems), before, after, tuple(actions), tuple(replies), crashed)
+    return Played(
+        tuple(problems),
+        before,
+        after,
+        tuple(actions),
+        tuple(replies),
+        crashed,
+        untold,
+    )
+
+
+def _same(a: Snapshot, b: Snapshot) -> bool:
+    return (a.stack, a.learned, a.state) == (b.stack, b.learned, b.state)
 
 
 # -- describing what happened, compactly ----------------------------------------------------
@@ -189,6 +243,8 @@ def describe(p: Played) -> str:
         parts.append("said " + " / ".join(said))
     if p.question:
         parts.append("waits")
+    if p.untold:
+        parts.append(f"({p.untold} line(s) after the refusal not told)")
     return "; ".join(parts) or "nothing"
 
 
@@ -280,6 +336,7 @@ class Row:
     understood: int
     not_understood: int
     wrong: int
+    cls: int | None = None  # the class of a class's row
 
     @property
     def score(self) -> float:
@@ -287,6 +344,7 @@ class Row:
 
     def to_json(self) -> dict[str, Any]:
         return {
+            **({"class": self.cls} if self.cls is not None else {}),
             "label": self.label,
             "cases": self.cases,
             "understood": self.understood,
@@ -296,9 +354,9 @@ class Row:
         }
 
 
-def _row(label: str, judged: Sequence[Judged]) -> Row:
+def _row(label: str, judged: Sequence[Judged], cls: int | None = None) -> Row:
     n = Counter(j.verdict for j in judged)
-    return Row(label, len(judged), n[UNDERSTOOD], n[NOT_UNDERSTOOD], n[WRONG])
+    return Row(label, len(judged), n[UNDERSTOOD], n[NOT_UNDERSTOOD], n[WRONG], cls)
 
 
 @dataclass(frozen=True)
@@ -316,12 +374,7 @@ class Report:
 
     def to_json(self) -> dict[str, Any]:
         return {
-            "classes": [
-                {"class": c, **row.to_json()}
-                for c, row in zip(
-                    sorted({j.case.cls for j in self.judged}), self.classes, strict=True
-                )
-            ],
+            "classes": [row.to_json() for row in self.classes],
             "worlds": [row.to_json() for row in self.worlds],
             "overall": self.overall.to_json(),
             "invalid": len(self.invalid),
@@ -356,10 +409,10 @@ def run_suite(cases: Sequence[Case] | None = None) -> Report:
             if key not in canon:
                 canon[key] = play(case.world, case.context, case.canonical)
             reference = canon[key]
-        j = judge(case, play(case.world, case.context, case.said), reference)
+        j = judge(case, play(case.world, case.context, case.said, case.confirm), reference)
         (invalid if j.verdict == INVALID else judged).append(j)
     classes = tuple(
-        _row(f"{c} {CLASSES[c]}", [j for j in judged if j.case.cls == c])
+        _row(f"{c} {CLASSES[c]}", [j for j in judged if j.case.cls == c], c)
         for c in sorted({j.case.cls for j in judged})
     )
     worlds = tuple(
