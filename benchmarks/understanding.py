@@ -278,6 +278,17 @@ def _started(case: Case, p: Played) -> bool:
     )
 
 
+def works(canonical: Played) -> bool:
+    """Whether a canonical wording does something, without an error: else the case cannot
+    be judged by it."""
+    return (
+        not canonical.context_problems
+        and not canonical.crashed
+        and canonical.changed
+        and not any(kind == "error" for kind, _ in canonical.replies)
+    )
+
+
 def judge(case: Case, p: Played, canonical: Played | None = None) -> Judged:
     """The verdict on one case, given its run and (for `canonical`) the canonical run."""
     happened = describe(p)
@@ -285,12 +296,7 @@ def judge(case: Case, p: Played, canonical: Played | None = None) -> Judged:
         return Judged(case, INVALID, "context: " + "; ".join(p.context_problems), "")
     if case.kind == "canonical":
         assert canonical is not None
-        if (
-            canonical.context_problems
-            or canonical.crashed
-            or not canonical.changed
-            or any(kind == "error" for kind, _ in canonical.replies)
-        ):
+        if not works(canonical):
             return Judged(case, INVALID, happened, "canonical fails: " + describe(canonical))
         expected = f"as {' / '.join(case.canonical or ())!r}: {describe(canonical)}"
         if not p.crashed and p.outcome(case.any_order) == canonical.outcome(case.any_order):
@@ -428,6 +434,26 @@ def run_suite(cases: Sequence[Case] | None = None) -> Report:
         tuple(invalid),
         time.perf_counter() - start,
     )
+
+
+def check_cases(cases: Sequence[Case] | None = None) -> list[str]:
+    """What is broken in the cases themselves (not in the agent's understanding): a context
+    that gives an error, a canonical wording that fails or does nothing. Only contexts and
+    canonical wordings are told, never the paraphrases."""
+    cases = paraphrases.CASES if cases is None else cases
+    problems: list[str] = []
+    seen: dict[tuple[str, tuple[str, ...], tuple[str, ...]], Played] = {}
+    for case in cases:
+        lines = case.canonical or ()
+        key = (case.world, case.context, lines)
+        if key not in seen:
+            seen[key] = play(case.world, case.context, lines)
+        p = seen[key]
+        if p.context_problems:
+            problems.append(f"{case.said!r}: the context fails: {'; '.join(p.context_problems)}")
+        elif case.canonical is not None and not works(p):
+            problems.append(f"{case.said!r}: the canonical wording fails: {describe(p)}")
+    return problems
 
 
 # -- output ---------------------------------------------------------------------------------
