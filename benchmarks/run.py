@@ -1,11 +1,12 @@
 """teachable's benchmarks: instructions needed, response time as the world grows, search
-against pyperplan and Fast Downward, and a memory of 1,000 learned tasks.
+against pyperplan and Fast Downward, a memory of 1,000 learned tasks, and how much of the
+English a person types is understood.
 
     python benchmarks/run.py [--quick] [--out results.json] [--only search,...]
 
 prints Markdown tables and writes the figures as JSON (docs/benchmarks.md explains each
 part and holds the latest table). `--quick` uses small sizes and fewer runs, to finish in
-under a minute; it is what CI runs."""
+under a minute; it is what CI runs (the understanding part runs whole in both)."""
 
 from __future__ import annotations
 
@@ -29,6 +30,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 import dialogs
 import gripper
 import planners
+import understanding
 
 from teachable.agent import Agent
 from teachable.domains.office.worldgen import generate_world, split_entities
@@ -461,6 +463,28 @@ def bench_memory(settings: Settings) -> list[JSON]:
     return rows
 
 
+# -- 5. understanding ------------------------------------------------------------------------
+
+
+def bench_understanding(cases: Sequence[understanding.Case] | None = None) -> list[JSON]:
+    """The paraphrase suite (benchmarks/paraphrases.py, issue 10): per class, per world and
+    overall, the cases understood, not understood and understood wrongly, and the score
+    (understood - wrong) / cases. The overall row also has the suite's time and the number
+    of cases that could not be judged (a context or canonical wording that fails)."""
+    report = understanding.run_suite(cases)
+    rows: list[JSON] = [{"part": "class", **r.to_json()} for r in report.classes]
+    rows += [{"part": "world", **r.to_json()} for r in report.worlds]
+    rows.append(
+        {
+            "part": "overall",
+            **report.overall.to_json(),
+            "invalid": len(report.invalid),
+            "seconds": round(report.seconds, 2),
+        }
+    )
+    return rows
+
+
 # -- output ---------------------------------------------------------------------------------
 
 
@@ -561,10 +585,30 @@ def markdown(results: JSON) -> str:
                 f"| {_s(r.get('baseline_seconds'))} | {_n(r.get('ratio'))} |"
             )
         out.append("")
+    if results.get("understanding"):
+        out += [
+            "### Understanding of the paraphrase suite",
+            "",
+            "| class | cases | understood | not understood | wrong | score |",
+            "|---|---|---|---|---|---|",
+        ]
+        for r in results["understanding"]:
+            label = f"**{r['label']}**" if r["part"] == "overall" else r["label"]
+            out.append(
+                f"| {label} | {r['cases']} | {r['understood']} | {r['not_understood']} "
+                f"| {r['wrong']} | {r['score']:.0%} |"
+            )
+        overall = results["understanding"][-1]
+        out += [
+            "",
+            f"score = (understood - wrong) / cases; {overall['seconds']} s"
+            + (f"; {overall['invalid']} cases could not be judged" if overall["invalid"] else ""),
+            "",
+        ]
     return "\n".join(out)
 
 
-PARTS = ("dialogs", "response", "search", "memory_scale")
+PARTS = ("dialogs", "response", "search", "memory_scale", "understanding")
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -591,8 +635,10 @@ def main(argv: Sequence[str] | None = None) -> int:
             results[part] = bench_response(settings)
         elif part == "search":
             results[part] = bench_search(settings)
-        else:
+        elif part == "memory_scale":
             results[part] = bench_memory(settings)
+        else:
+            results[part] = bench_understanding()
     results["seconds"] = round(time.perf_counter() - started, 1)
     print(markdown(results))
     if args.out:

@@ -72,13 +72,13 @@ def test_memory_rows_compare_with_an_empty_memory() -> None:
     assert measures["decision"]["seconds"] > 0
 
 
-def test_the_json_has_the_four_lists(tmp_path: Path) -> None:
+def test_the_json_has_the_five_lists(tmp_path: Path) -> None:
     out = tmp_path / "bench.json"
     assert run.main(["--quick", "--only", "memory_scale", "--out", str(out)]) == 0
     data = json.loads(out.read_text())
-    assert {"dialogs", "response", "search", "memory_scale", "machine"} <= set(data)
+    assert {"dialogs", "response", "search", "memory_scale", "understanding"} <= set(data)
     assert data["machine"]["nproc"] >= 1
-    assert data["memory_scale"] and data["search"] == []
+    assert data["memory_scale"] and data["search"] == [] and data["understanding"] == []
 
 
 def test_gripper_models_solve_what_the_pddl_describes() -> None:
@@ -132,3 +132,24 @@ def test_focused_search_agrees_with_the_whole_search(
             current = step.apply(current)
         assert goal_holds(goal, current)
         assert len(result.plan) <= depth
+
+
+def test_understanding_rows_per_class_world_and_overall() -> None:
+    from paraphrases import refuse, same
+
+    cases = [
+        same(1, "Pick up the soda.", "Pick up the soda."),
+        refuse(9, "The the the.", world="tabletop"),
+    ]
+    rows = run.bench_understanding(cases)
+    assert [(r["part"], r["label"]) for r in rows] == [
+        ("class", "1 requests and politeness"),
+        ("class", "9 never learn from a misparse"),
+        ("world", "office"),
+        ("world", "tabletop"),
+        ("overall", "overall"),
+    ]
+    assert rows[-1]["cases"] == 2 and rows[-1]["score"] == 1.0 and rows[-1]["invalid"] == 0
+    assert "### Understanding of the paraphrase suite" in run.markdown(
+        {"machine": run.machine(), "quick": True, "understanding": rows}
+    )
