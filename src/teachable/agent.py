@@ -21,7 +21,7 @@ from teachable.memory.knowledge import Knowledge
 from teachable.memory.store import IN_MEMORY, Memory
 from teachable.memory.working import WorkingMemory
 from teachable.reasoning.library import ModelLibrary
-from teachable.reasoning.search import DEFAULT_DEPTH
+from teachable.reasoning.search import AGENT_BUDGET, DEFAULT_DEPTH
 from teachable.tasks.rules import PolicyRule, ProposalRule
 from teachable.tasks.run import TaskRun
 from teachable.tasks.tcn import TCN, Signature
@@ -44,6 +44,7 @@ class Agent:
         memory: str | Path | Memory = IN_MEMORY,
         without_models: Iterable[str] = (),
         search_depth: int = DEFAULT_DEPTH,
+        search_budget: int = AGENT_BUDGET,
     ) -> None:
         self.world = world if isinstance(world, World) else load_world(find_world(str(world)))
         try:
@@ -82,6 +83,7 @@ class Agent:
                 self.kinds,
                 self.search_depth,
                 lambda kind, text, call: self.dialog.emit(kind, text, call),
+                max(1, search_budget),
             ),
             self.interpreter,
             self.domain.lexicon,

@@ -25,7 +25,7 @@ from teachable.memory.working import WorkingMemory
 from teachable.reasoning.library import ModelLibrary
 from teachable.reasoning.match import match
 from teachable.reasoning.models import ActionModel
-from teachable.reasoning.search import search
+from teachable.reasoning.search import AGENT_BUDGET, search
 from teachable.tasks.episode import Episode, EpisodeStep
 from teachable.tasks.rules import ProposalRule
 from teachable.tasks.run import Act, Decision, Impasse, Satisfied, TaskRun
@@ -57,6 +57,7 @@ class Executive:
         kinds: Mapping[str, tuple[str, ...]],
         search_depth: int,
         emit: Emit,
+        search_budget: int = AGENT_BUDGET,
     ) -> None:
         self.world = world
         self.domain = domain
@@ -68,6 +69,7 @@ class Executive:
         self.phrasing = phrasing
         self.kinds = kinds
         self.search_depth = search_depth
+        self.search_budget = search_budget  # states one search may expand
         self.emit = emit
         self.working_memory = WorkingMemory(world.static_state())
         self.stack: list[TaskRun] = []
@@ -253,7 +255,7 @@ class Executive:
 
     def _by_search(self, target: Sequence[Literal], beliefs: State) -> TaskCall | None:
         library = self.library(self._stack_signatures())
-        found = search(beliefs, target, library.models, self.search_depth)
+        found = search(beliefs, target, library.models, self.search_depth, self.search_budget)
         return found.plan[0].call if found.found and found.plan else None
 
     def _do(
@@ -298,7 +300,9 @@ class Executive:
             required = primitives.required(call)
             if required is None or all(lit.holds(beliefs) for lit in required):
                 break
-            found = search(beliefs, required, primitives.models, self.search_depth)
+            found = search(
+                beliefs, required, primitives.models, self.search_depth, self.search_budget
+            )
             if not found.found or not found.plan:
                 break
             if self._do(run, found.plan[0].call, key, False) != "done":
@@ -357,6 +361,7 @@ class Executive:
             self.knowledge.policy,
             self.knowledge.proposals,
             run.proposals,
+            self.search_budget,
         )
         self._say_kept(self.knowledge.keep(lesson), run.call)
         return True

@@ -47,6 +47,7 @@ def _make_agent(args: argparse.Namespace) -> Agent:
         memory=memory,
         without_models=args.without_model,
         search_depth=args.search_depth,
+        search_budget=args.search_budget,
     )
 
 

@@ -9,7 +9,7 @@ from typing import Any
 
 from teachable.domains.worlds import DEFAULT_WORLD
 from teachable.memory.store import default_memory_path
-from teachable.reasoning.search import DEFAULT_DEPTH
+from teachable.reasoning.search import AGENT_BUDGET, DEFAULT_DEPTH
 
 
 def agent_options(p: argparse.ArgumentParser) -> None:
@@ -28,6 +28,14 @@ def agent_options(p: argparse.ArgumentParser) -> None:
         default=DEFAULT_DEPTH,
         metavar="N",
         help=f"the longest plan the internal search looks for (default {DEFAULT_DEPTH})",
+    )
+    p.add_argument(
+        "--search-budget",
+        type=int,
+        default=AGENT_BUDGET,
+        metavar="N",
+        help=f"the states one search may expand before the agent asks instead "
+        f"(default {AGENT_BUDGET:,})",
     )
 
 

@@ -9,6 +9,7 @@ from dataclasses import replace
 
 from teachable.learning.retrospective import learn_policy, learn_preconditions, merge_rules
 from teachable.reasoning.library import ModelLibrary
+from teachable.reasoning.search import NODE_LIMIT
 from teachable.tasks.episode import Episode, Lesson
 from teachable.tasks.rules import PolicyRule, ProposalRule
 from teachable.tasks.tcn import TCN
@@ -24,12 +25,13 @@ def learn(
     known_policy: Sequence[PolicyRule] = (),
     known_proposals: Sequence[ProposalRule] = (),
     proposals: Sequence[ProposalRule] = (),
+    budget: int = NODE_LIMIT,
 ) -> Lesson:
     """The lesson of a run of `tcn` (Algorithm 1, then the task's preconditions).
 
     `known_policy` and `known_proposals` are what memory holds already: the lesson carries
     only rules that are new. `proposals` are the subtasks the instructor named in the run."""
-    learned = learn_policy(tcn, episode, binding, library, depth, kinds)
+    learned = learn_policy(tcn, episode, binding, library, depth, kinds, budget)
     taught = learned.tcn
     pre = learn_preconditions(taught, episode, binding, library)
     if pre is not None and taught.preconditions is not None:

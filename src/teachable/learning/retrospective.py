@@ -16,7 +16,7 @@ from teachable.learning.variables import general_call, general_literals, general
 from teachable.reasoning.library import ModelLibrary
 from teachable.reasoning.models import Step
 from teachable.reasoning.regression import explain
-from teachable.reasoning.search import search
+from teachable.reasoning.search import NODE_LIMIT, search
 from teachable.tasks.episode import Episode, EpisodeStep
 from teachable.tasks.rules import PolicyRule
 from teachable.tasks.tcn import TCN, Subgoal
@@ -46,6 +46,7 @@ def explain_subtask(
     target: tuple[Literal, ...],
     models: ModelLibrary,
     depth: int,
+    budget: int = NODE_LIMIT,
 ) -> tuple[tuple[Literal, ...], int] | None:
     """The conditions under which doing `step` and then searching reaches the target, and
     the length of that plan; None when the subtask cannot be explained."""
@@ -53,7 +54,7 @@ def explain_subtask(
     if first is None or not target:
         return None
     after = first.apply(step.start_state)
-    found = search(after, target, models.models, depth)
+    found = search(after, target, models.models, depth, budget)
     if not found.found:
         return None
     trajectory: list[tuple[Step, State]] = [(first, step.start_state)]
@@ -74,8 +75,10 @@ def learn_policy(
     models: ModelLibrary,
     depth: int,
     kinds: Mapping[str, tuple[str, ...]],
+    budget: int = NODE_LIMIT,
 ) -> Learned:
-    """`kinds` says what kind of thing each entity is, for the variables of the rules."""
+    """`kinds` says what kind of thing each entity is, for the variables of the rules;
+    `budget` bounds each search that explains a step."""
     subgoals: list[Subgoal] = list(tcn.current_subgoals())
     by_key = {sg.key(): sg for sg in subgoals}
     slot_kinds = {s.var: s.kind for s in tcn.slots}
@@ -91,7 +94,7 @@ def learn_policy(
         # the agent chose to make a procedural step possible is explained by that step.
         explicable = target is not None and not (target.procedural and step.instructed)
         wanted = subgoal_target(target, binding, models) if target else ()
-        explained = explain_subtask(step, wanted, models, depth) if explicable else None
+        explained = explain_subtask(step, wanted, models, depth, budget) if explicable else None
         if explained is not None and target is not None:
             conditions, distance = explained
             general, action = general_rule(conditions, step.subtask, binding, kinds, slot_kinds)

@@ -28,6 +28,7 @@ from teachable.reasoning.search.relevance import entities, focused
 from teachable.world.atoms import Literal, State
 
 __all__ = [
+    "AGENT_BUDGET",
     "DEFAULT_DEPTH",
     "NODE_LIMIT",
     "SMALL_PROBLEM",
@@ -41,6 +42,11 @@ __all__ = [
 
 DEFAULT_DEPTH = 8
 NODE_LIMIT = 200_000
+AGENT_BUDGET = 1_000
+"""States one search of the agent may expand: the longest search then takes 0.5 to 0.8 s on
+a 2-core machine (a four-part goal in the office), so that an utterance is answered within a
+second; a search that runs out of budget is a search that failed, and the agent asks. The
+tasks of the test suite need at most 90 (a search that fails, 440)."""
 SMALL_PROBLEM = 48  # entities: a problem this small is searched whole, as it always was
 
 _solve = solve  # the whole problem, never focused (tests compare the two)
