@@ -326,3 +326,28 @@ def test_chat_refuses_bytes_that_are_not_utf8_without_a_traceback(tmp_path: Path
     assert done.returncode == 0, err
     assert "Traceback" not in out + err
     assert "not valid text" in out and "(I say 'fine')" in out
+
+
+def test_a_memory_in_a_missing_folder_says_it_made_the_folder(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    path = tmp_path / "new" / "deeper" / "memory.sqlite"
+    script = tmp_path / "script.txt"
+    script.write_text("Go to the kitchen.\n")
+    assert main(["run", str(script), "--memory", str(path)]) == 0
+    err = capsys.readouterr().err
+    assert f"I created the folder {path.parent} for the memory file." in err
+    assert path.exists()
+
+
+def test_a_world_of_an_unknown_domain_names_its_file(tmp_path: Path) -> None:
+    from teachable.errors import WorldFileError
+
+    world = tmp_path / "lab.toml"
+    world.write_text(
+        'domain = "spaceship"\n[robot]\nstart = "deck"\n[[location]]\nid = "deck"\n',
+        encoding="utf-8",
+    )
+    with pytest.raises(WorldFileError) as caught:
+        Agent(world=world)
+    assert str(world) in str(caught.value) and "no domain 'spaceship'" in str(caught.value)
