@@ -184,7 +184,6 @@ def test_random_input_never_raises_and_memory_changes_only_by_learning(
     [
         ("Say hello.", "Put the words to say in quotes, as in: say 'hello'."),
         ("Pick up it.", "I don't know what 'it' is: nothing was named before it. Please name it."),
-        ("Pick up the mug in the kitchen.", "I know how to pick up, but not like that."),
     ],
 )
 def test_near_misses_of_a_primitive_say_what_to_change(line: str, expected: str) -> None:

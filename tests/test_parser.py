@@ -502,9 +502,10 @@ def test_parse_returns_a_frame_or_raises_parse_failure(text: str) -> None:
 
 def test_the_grammar_has_only_the_intended_conflicts(caplog: pytest.LogCaptureFixture) -> None:
     """Shift/reduce conflicts only where a noun phrase or a number's unit may go on (WORD,
-    "one"), where a comma may join another step or clause or end the sentence before
-    "please" (COMMA), and where "and that" joins clauses (THAT); any other is a new
-    ambiguity that lark would settle silently."""
+    "one", "of": "the can of soda"), where a comma may join another step or clause or end the
+    sentence before "please" (COMMA), where "and" joins subjects before it joins clauses
+    (AND: "the soda and the mug are ..."), and where "and that" joins clauses (THAT); any
+    other is a new ambiguity that lark would settle silently."""
     grammar = (Path(parser.__file__).parent / "grammar.lark").read_text(encoding="utf-8")
     with caplog.at_level(logging.DEBUG, logger="lark"):
         Lark(
@@ -519,7 +520,7 @@ def test_the_grammar_has_only_the_intended_conflicts(caplog: pytest.LogCaptureFi
         for record in caplog.records
         if record.msg.startswith("Shift/Reduce") and isinstance(record.args, tuple)
     }
-    assert conflicts == {"WORD", "ONE", "COMMA", "THAT"}
+    assert conflicts == {"WORD", "ONE", "OF", "COMMA", "AND", "THAT"}
 
 
 def test_the_lark_parser_is_built_once() -> None:

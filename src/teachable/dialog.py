@@ -32,7 +32,7 @@ from teachable.language.interpret import Interpreter, Overrides, Problem, Which
 from teachable.language.lexicon import Lexicon
 from teachable.language.parser import MAX_LENGTH, parse, parse_noun_phrase
 from teachable.language.phrasing import Phrasing
-from teachable.language.requests import plain_request
+from teachable.language.requests import plain_request, sentences
 from teachable.memory.knowledge import Kept
 from teachable.world.calls import TaskCall
 
@@ -89,7 +89,8 @@ class Dialog:
                 self._repeat_question()
             else:
                 self.executive.perceive()  # the world may have changed since the last utterance
-                self._hear(text)
+                for sentence in sentences(text) or [text]:
+                    self._hear(sentence)  # each as if said alone
         except Exception:  # the last guard: a bug must not end the session
             log.exception("internal error on %r", text)
             self.executive.stack.clear()

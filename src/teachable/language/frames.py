@@ -6,6 +6,14 @@ from dataclasses import dataclass
 
 
 @dataclass(frozen=True, slots=True)
+class Restriction:
+    """ "that is on the table": what a noun phrase's thing must be in or on."""
+
+    relation: str
+    place: NounPhrase
+
+
+@dataclass(frozen=True, slots=True)
 class NounPhrase:
     """ "the green mug": determiner "the", modifiers ("green",), head "mug".
 
@@ -17,6 +25,7 @@ class NounPhrase:
     head: str
     modifiers: tuple[str, ...] = ()
     determiner: str | None = None
+    where: tuple[Restriction, ...] = ()  # "the mug that is on the table", "the book on the desk"
 
     @property
     def words(self) -> tuple[str, ...]:

@@ -6,7 +6,7 @@ Outcomes are values: the meaning, a problem to tell the instructor about, or a q
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from teachable.language import messages
 from teachable.language.frames import (
@@ -17,6 +17,7 @@ from teachable.language.frames import (
     NounPhrase,
     Number,
     Quoted,
+    Restriction,
 )
 from teachable.language.grounding import (
     Ambiguous,
@@ -32,6 +33,7 @@ from teachable.language.grounding import (
 )
 from teachable.language.lexicon import Lexicon
 from teachable.language.referents import Referents
+from teachable.language.restrictions import is_locative, narrow, placing
 from teachable.language.verbs import is_verb
 from teachable.reasoning.models import ActionModel
 from teachable.tasks.tcn import TCN, identity_of
@@ -104,6 +106,7 @@ class Interpreter:
             words |= e.words
         self.vocabulary = frozenset(words)
         self.referents = Referents(world)
+        self.named: set[str] = set()  # what the command being read names, for its pronouns
 
     # -- noun phrases ----------------------------------------------------------------------
 
@@ -111,10 +114,33 @@ class Interpreter:
         if np in overrides:
             return Grounded(overrides[np])
         if self.referents.pronoun(np) is not None:
-            meant = self.referents.resolve(np)
+            meant = self.referents.resolve(np, exclude=self.named)
             return Grounded(meant) if meant is not None else Unresolved(np.text)
+        if np.where:
+            return self._restricted(np, beliefs, overrides)
         visible = {a.args[0] for a in beliefs if a.pred == "visible"}
         return ground_noun_phrase(np, self.world.entities, visible, self.vocabulary)
+
+    def _restricted(self, np: NounPhrase, beliefs: State, overrides: Overrides) -> Grounding:
+        """ "the block on the red block": the things the words fit, narrowed to those where
+        the phrase says."""
+        base = replace(np, where=())
+        g = ground_noun_phrase(base, self.world.entities, set(), self.vocabulary)
+        if isinstance(g, Grounded):
+            candidates: list[str] = [g.entity]
+        elif isinstance(g, Ambiguous):
+            candidates = list(g.candidates)
+        else:
+            return g
+        for r in np.where:
+            place = self.ground(r.place, beliefs, overrides)
+            if not isinstance(place, Grounded):
+                return place
+            relation = placing(r.relation, self.lexicon.relations)
+            candidates = narrow(candidates, place.entity, relation, beliefs)
+        if len(candidates) == 1:
+            return Grounded(candidates[0])
+        return Ambiguous(np, tuple(candidates)) if candidates else Unseen(np)
 
     def note(self, call: TaskCall) -> None:
         """Remember what a command named, for the pronouns of what follows."""
@@ -150,13 +176,9 @@ class Interpreter:
                 return Problem(messages.say("unknown_word", word=frame.verb))
             if not is_verb(frame.verb):
                 return Problem(messages.say("not_a_verb", text=frame.text, verb=frame.verb))
-        args: list[Arg] = []
-        for fa in frame.args:
-            arg = self._arg(fa, beliefs, overrides)
-            if not isinstance(arg, Arg):
-                return arg
-            args.append(arg)
-        args = self._placed(frame, args)
+        args = self._args(frame, beliefs, overrides)
+        if not isinstance(args, list):
+            return args
         phrase = frame.verb_phrase
         fitted, near_miss = self._primitive(phrase, args)
         if fitted is not None:
@@ -167,9 +189,9 @@ class Interpreter:
             return Command(call, "learned")
         if near_miss is not None:
             return near_miss
-        if name in self.primitive_names:
-            # "Pick up the mug in the kitchen": not a new task named like a primitive.
-            return Problem(messages.say("not_like_that", verb=phrase))
+        narrowed = self._as_restriction(frame) if name in self.primitive_names else None
+        if narrowed is not None:  # "Pick up the mug in the kitchen": which mug
+            return self.command(narrowed, beliefs, overrides)
         if not is_english(frame.verb) and frame.verb not in self.vocabulary:
             return Problem(messages.say("unknown_word", word=frame.verb))
         return Command(call, "new")
@@ -180,6 +202,53 @@ class Interpreter:
             return True
         name = frame.verb_phrase.replace(" ", "-")
         return any(sig[0] == name for sig in self.learned())
+
+    def _args(
+        self, frame: CommandFrame, beliefs: State, overrides: Overrides
+    ) -> list[Arg] | Problem | Which:
+        """The arguments grounded: names first, then pronouns, which refer to none of the
+        things the same command names ("Put it in the garbage": it is not the garbage)."""
+        order = sorted(
+            range(len(frame.args)),
+            key=lambda i: (self._pronoun_rank(frame.args[i].value), i),
+        )
+        grounded: dict[int, Arg] = {}
+        self.named = set()
+        for i in order:
+            arg = self._arg(frame.args[i], beliefs, overrides)
+            if not isinstance(arg, Arg):
+                return arg
+            grounded[i] = arg
+            if arg.kind == "entity":
+                self.named.add(arg.value)
+        self.named = set()
+        return self._placed(frame, [grounded[i] for i in range(len(frame.args))])
+
+    def _pronoun_rank(self, value: object) -> int:
+        """Names first (0), then "there" (1), then "it" and the others (2)."""
+        if not isinstance(value, NounPhrase):
+            return 0
+        kind = self.referents.pronoun(value)
+        return 0 if kind is None else (1 if kind == "place" else 2)
+
+    def _as_restriction(self, frame: CommandFrame) -> CommandFrame | None:
+        """The command with a locative phrase after a thing read as where that thing is
+        ("Pick up the book on the desk", "... from the copy room"), when there is one."""
+        args = list(frame.args)
+        for i in range(1, len(args)):
+            before, pp = args[i - 1], args[i]
+            if (
+                isinstance(before.value, NounPhrase)
+                and isinstance(pp.value, NounPhrase)
+                and pp.role
+                and is_locative(pp.role, self.lexicon.relations)
+            ):
+                np = replace(
+                    before.value, where=(*before.value.where, Restriction(pp.role, pp.value))
+                )
+                args[i - 1 : i + 1] = [FrameArg(before.role, np)]
+                return replace(frame, args=tuple(args))
+        return None
 
     def _placed(self, frame: CommandFrame, args: list[Arg]) -> list[Arg]:
         """ "Put the mug there": a place named by a pronoun after a direct object is where
@@ -234,9 +303,11 @@ class Interpreter:
             if call.signature in self.signatures:
                 return call, None
             roles = tuple(a.role for a in shaped)
+            renamed = any(a.role != b.role for a, b in zip(args, shaped, strict=True))
             for name, sig in self.signatures:
                 if name == sense.task and tuple(r for r, _ in sig) == roles and near_miss is None:
-                    near_miss = self._kind_miss(phrase, shaped, sig)
+                    # "Drive in a square" reads as go-to only by renaming "in": no near miss
+                    near_miss = None if renamed else self._kind_miss(phrase, shaped, sig)
         return None, near_miss
 
     def _kind_miss(

@@ -42,7 +42,6 @@ TEMPLATES = {
     "loop": "I am back where I was before, and the goal still does not hold.",
     "quote": "Put the words to {verb} in quotes, as in: {verb} '{words}'.",
     "pronoun": "I don't know what '{word}' is: nothing was named before it. Please name it.",
-    "not_like_that": "I know how to {verb}, but not like that.",
     "too_few": "I know how to {verb}, but you did not say what to {verb}.",
     "memory_busy": (
         "I know now how to {phrase}, but another process holds the memory file locked, so I "

@@ -15,7 +15,7 @@ from pathlib import Path
 from typing import Any
 
 from lark import Lark, Token, Transformer, v_args
-from lark.exceptions import LarkError, UnexpectedCharacters, UnexpectedToken
+from lark.exceptions import LarkError, UnexpectedCharacters, UnexpectedToken, VisitError
 
 from teachable.errors import ParseFailure
 from teachable.language.frames import (
@@ -30,6 +30,7 @@ from teachable.language.frames import (
     Number,
     QuestionFrame,
     Quoted,
+    Restriction,
     StepsFrame,
     StopFrame,
 )
@@ -109,9 +110,20 @@ class _ToFrames(Transformer[Token, object]):
         return Number(number, unit.lower() if unit is not None else None)
 
     # noun phrases
-    def det_np(self, det: Token, *words: Token) -> NounPhrase:
-        *modifiers, head = (word.lower() for word in words)
-        return NounPhrase(self._span(det, words[-1]), head, tuple(modifiers), det.lower())
+    def det_np(self, det: Token, *words: Token | Restriction) -> NounPhrase:
+        where = tuple(w for w in words if isinstance(w, Restriction))
+        tokens = [w for w in words if isinstance(w, Token)]
+        *modifiers, head = (word.lower() for word in tokens)
+        text = self._span(det, tokens[-1])
+        return NounPhrase(text, head, tuple(modifiers), det.lower(), where)
+
+    def relative(self, *items: Token | str | NounPhrase) -> Restriction:
+        relation = next(i for i in items if isinstance(i, str) and not isinstance(i, Token))
+        place = next(i for i in items if isinstance(i, NounPhrase))
+        return Restriction(relation, place)
+
+    def of_np(self, container: NounPhrase, contents: NounPhrase) -> NounPhrase:
+        return contents  # "the can of soda" names the soda
 
     def bare_np(self, *words: Token) -> NounPhrase:
         *modifiers, head = (word.lower() for word in words)
@@ -120,32 +132,44 @@ class _ToFrames(Transformer[Token, object]):
     def steps(self, *commands: CommandFrame) -> StepsFrame:
         return StepsFrame(self.text.strip(), commands)
 
-    # goals
-    def goal(self, *items: Clause | bool) -> GoalFrame:
-        only = any(item is True for item in items)
-        clauses = tuple(c for c in items if isinstance(c, Clause))
-        return GoalFrame(self.text.strip(), clauses, only)
+    # goals: every clause rule gives one Clause per subject ("the soda and the mug are ...")
+    def goal(self, *items: Clauses | bool | NounPhrase) -> GoalFrame:
+        return GoalFrame(self.text.strip(), _flat(items), any(i is True for i in items))
+
+    def wish(self, *items: Clauses | NounPhrase) -> GoalFrame:
+        return GoalFrame(self.text.strip(), _flat(items))
 
     def only(self, *words: Token) -> bool:
         return True
 
-    def small_clause(self, subject: NounPhrase, predicate: tuple[str, NounPhrase | None]) -> Clause:
-        relation, obj = predicate
-        return Clause(subject, relation, obj)
+    def also_np(self, np: NounPhrase) -> NounPhrase:
+        return np  # "... as well as the mug": the clause before, said of it
 
-    def wish(self, *clauses: Clause) -> GoalFrame:
-        return GoalFrame(self.text.strip(), clauses)
+    def subjects(self, *items: Token | NounPhrase) -> tuple[NounPhrase, ...]:
+        return tuple(i for i in items if isinstance(i, NounPhrase))
 
-    def wish_is(self, subject: NounPhrase, predicate: tuple[str, NounPhrase | None]) -> Clause:
-        relation, obj = predicate
-        return Clause(subject, relation, obj)
+    def small_clause(self, subjects: tuple[NounPhrase, ...], predicate: Predicate) -> Clauses:
+        return _clauses(subjects, predicate)
 
-    def wish_is_not(self, subject: NounPhrase, predicate: tuple[str, NounPhrase | None]) -> Clause:
-        relation, obj = predicate
-        return Clause(subject, relation, obj, True)
+    def wish_is(self, subjects: tuple[NounPhrase, ...], predicate: Predicate) -> Clauses:
+        return _clauses(subjects, predicate)
 
-    def wish_clause(self, clause: Clause) -> Clause:
-        return clause  # "Make sure that <clause>"
+    def wish_is_not(self, subjects: tuple[NounPhrase, ...], predicate: Predicate) -> Clauses:
+        return _clauses(subjects, predicate, negated=True)
+
+    def wish_np(self, np: NounPhrase) -> Clauses:
+        """ "I want the fridge closed": the noun phrase took the state word along."""
+        if not np.modifiers:
+            raise _NoParse(np.text)
+        *modifiers, head = np.modifiers
+        subject = NounPhrase(np.text.rsplit(" ", 1)[0], head, tuple(modifiers), np.determiner)
+        return (Clause(subject, np.head),)
+
+    def wish_clause(self, clauses: Clauses) -> Clauses:
+        return clauses  # "Make sure that <clause>"
+
+    def clause_become(self, subjects: tuple[NounPhrase, ...], predicate: Predicate) -> Clauses:
+        return _clauses(subjects, predicate)
 
     # questions
     def ask_abilities(self, *words: Token) -> QuestionFrame:
@@ -179,13 +203,12 @@ class _ToFrames(Transformer[Token, object]):
         return bool(words)
 
     def clause(
-        self, subject: NounPhrase, negated: bool, predicate: tuple[str, NounPhrase | None]
-    ) -> Clause:
-        relation, obj = predicate
-        return Clause(subject, relation, obj, negated)
+        self, subjects: tuple[NounPhrase, ...], negated: bool, predicate: Predicate
+    ) -> Clauses:
+        return _clauses(subjects, predicate, negated)
 
-    def possession(self, subject: NounPhrase, obj: NounPhrase) -> Clause:
-        return Clause(subject, "has", obj)
+    def possession(self, subjects: tuple[NounPhrase, ...], obj: NounPhrase) -> Clauses:
+        return _clauses(subjects, ("has", obj))
 
     def copula(self, *words: Token) -> bool:
         return any(word.lower() in ("not", "isn't", "aren't") for word in words)
@@ -202,6 +225,34 @@ class _ToFrames(Transformer[Token, object]):
 
     def stop(self, *words: Token) -> StopFrame:
         return StopFrame(self.text.strip())
+
+
+Predicate = tuple[str, NounPhrase | None]
+Clauses = tuple[Clause, ...]
+
+
+class _NoParse(Exception):
+    """A tree that reads but means no frame (raised inside the transformer)."""
+
+
+def _clauses(
+    subjects: tuple[NounPhrase, ...], predicate: Predicate, negated: bool = False
+) -> Clauses:
+    relation, obj = predicate
+    return tuple(Clause(subject, relation, obj, negated) for subject in subjects)
+
+
+def _flat(items: tuple[object, ...]) -> Clauses:
+    """The clauses in order; a bare noun phrase ("as well as the mug") takes the predicate of
+    the clause before it."""
+    out: list[Clause] = []
+    for item in items:
+        if isinstance(item, tuple):
+            out.extend(c for c in item if isinstance(c, Clause))
+        elif isinstance(item, NounPhrase) and out:
+            last = out[-1]
+            out.append(Clause(item, last.relation, last.object, last.negated))
+    return tuple(out)
 
 
 def _failure(text: str, error: LarkError) -> ParseFailure:
@@ -223,6 +274,10 @@ def _parse(text: str, start: str) -> object:
     try:
         tree = _lark().parse(_CURLY_APOSTROPHE.sub("'", text), start=start)
         return _ToFrames(text).transform(tree)
+    except VisitError as error:
+        if isinstance(error.orig_exc, _NoParse):
+            raise ParseFailure(text) from None
+        raise
     except LarkError as error:
         raise _failure(text, error) from None
 

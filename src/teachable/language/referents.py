@@ -4,6 +4,7 @@ asks here first, so a pronoun is never guessed from the world, only from the tal
 
 from __future__ import annotations
 
+from collections.abc import Collection
 from dataclasses import dataclass, field
 
 from teachable.language.frames import NounPhrase
@@ -17,6 +18,9 @@ PRONOUNS = {
     "that": "thing",
     "him": "person",
     "her": "person",
+    "he": "person",
+    "she": "person",
+    "they": "thing",
     "there": "place",
     "here": "place",
 }
@@ -27,7 +31,7 @@ PLACE_ROLES = frozenset({"in", "on", "to", "into", "onto", "inside"})
 @dataclass
 class Referents:
     world: World
-    last: dict[str, str] = field(default_factory=dict)  # "thing" | "person" | "place" -> id
+    last: dict[str, list[str]] = field(default_factory=dict)  # kind -> ids, the latest first
     place_role: str = "in"  # how the last place was named as a destination ("in", "on")
 
     def pronoun(self, np: NounPhrase) -> str | None:
@@ -40,9 +44,16 @@ class Referents:
             return "thing"
         return None
 
-    def resolve(self, np: NounPhrase) -> str | None:
+    def resolve(self, np: NounPhrase, exclude: Collection[str] = ()) -> str | None:
+        """What the pronoun refers to: the latest named of its kind that is not among
+        `exclude` (what the same sentence names otherwise)."""
         kind = self.pronoun(np)
-        return self.last.get(kind) if kind is not None else None
+        if kind is None:
+            return None
+        pool = self.last.get(kind, [])
+        if kind == "place":  # "there" is a place, or else a thing one puts things in
+            pool = pool + self.last.get("thing", [])
+        return next((e for e in pool if e not in exclude), None)
 
     def note(self, entity: str, role: str = "") -> None:
         """The dialog named `entity` (with the preposition `role`, if any)."""
@@ -50,12 +61,16 @@ class Referents:
         if known is None or entity == SELF:
             return
         if known.kind == "person":
-            self.last["person"] = entity
+            self._push("person", entity)
         elif known.kind == "location":
-            self.last["place"] = entity
+            self._push("place", entity)
             self.place_role = "in"
         else:
-            self.last["thing"] = entity
+            self._push("thing", entity)
             if role in PLACE_ROLES:
-                self.last["place"] = entity
+                self._push("place", entity)
                 self.place_role = "on" if role in ("on", "onto") else "in"
+
+    def _push(self, kind: str, entity: str) -> None:
+        seen = [e for e in self.last.get(kind, []) if e != entity]
+        self.last[kind] = [entity, *seen][:8]

@@ -7,11 +7,10 @@ The phrases are English, kept as data in english.toml beside this file."""
 
 from __future__ import annotations
 
-import functools
 import re
-import tomllib
-from dataclasses import dataclass
-from pathlib import Path
+
+from teachable.language.english import english
+from teachable.language.verbs import base_form
 
 _TOKEN = re.compile(
     r"""["“”][^"“”]*["“”]|['‘’](?:[^'‘’]|['‘’](?=\w))*['‘’](?!\w)|\d+(?:\.\d+)?|[\w'’-]+|[^\w\s]"""
@@ -19,28 +18,21 @@ _TOKEN = re.compile(
 _QUOTE = tuple("\"“”'‘’")
 
 
-@dataclass(frozen=True)
-class English:
-    openers: tuple[tuple[str, ...], ...]  # longest first
-    closers: tuple[tuple[str, ...], ...]
-    contractions: dict[str, str]
-    copula_s: frozenset[str]
-
-
-@functools.cache
-def english() -> English:
-    data = tomllib.loads(Path(__file__).with_name("english.toml").read_text(encoding="utf-8"))
-
-    def phrases(key: str) -> tuple[tuple[str, ...], ...]:
-        split = {tuple(p.lower().split()) for p in data[key]}
-        return tuple(sorted(split, key=lambda p: (-len(p), p)))
-
-    return English(
-        openers=phrases("openers"),
-        closers=phrases("closers"),
-        contractions={k.lower(): v for k, v in data["contractions"].items()},
-        copula_s=frozenset(data["copula_s"]["followed_by"]),
-    )
+def sentences(text: str) -> list[str]:
+    """The sentences of an utterance, split after ".", "!" or "?" outside quotes when
+    another word follows: "Go to the copy room. Pick up the stapler." is two."""
+    out: list[str] = []
+    start = 0
+    for m in _TOKEN.finditer(text):
+        token, rest = m.group(0), text[m.end() :].lstrip()
+        ends = token in (".", "!", "?") or (
+            token.startswith(_QUOTE) and token[-2:-1] in (".", "!", "?") and rest[:1].isupper()
+        )
+        if ends and rest and (rest[:1].isalpha() or rest[:1] in _QUOTE):
+            out.append(text[start : m.end()].strip())
+            start = m.end()
+    out.append(text[start:].strip())
+    return [s for s in out if s]
 
 
 def plain_request(text: str) -> str:
@@ -54,8 +46,13 @@ def plain_request(text: str) -> str:
         end = end or tokens[last - 1].group(0)
         last -= 1
     changed = True
+    gerund = False
     while changed:
         changed = False
+        for phrase in words.gerund_openers:
+            if last - first > len(phrase) and _matches(tokens[first : first + len(phrase)], phrase):
+                first += len(phrase)
+                gerund = True
         for phrase in words.openers:
             if last - first > len(phrase) and _matches(tokens[first : first + len(phrase)], phrase):
                 first += len(phrase)
@@ -77,7 +74,10 @@ def plain_request(text: str) -> str:
     for i, m in enumerate(kept):
         if i:
             out.append(text[kept[i - 1].end() : m.start()])
-        out.append(_written_out(m.group(0), kept[i + 1].group(0) if i + 1 < len(kept) else ""))
+        word = _written_out(m.group(0), kept[i + 1].group(0) if i + 1 < len(kept) else "")
+        if i == 0 and gerund:
+            word = base_form(word) or word  # "picking up the mug" -> "pick up the mug"
+        out.append(word)
     return "".join(out) + end
 
 

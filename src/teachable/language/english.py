@@ -1,0 +1,37 @@
+"""English around the sentence forms, as data (english.toml beside this file): requests and
+thanks, short forms, modal verbs. Read once, on first use."""
+
+from __future__ import annotations
+
+import functools
+import tomllib
+from dataclasses import dataclass
+from pathlib import Path
+
+
+@dataclass(frozen=True)
+class English:
+    openers: tuple[tuple[str, ...], ...]  # longest first
+    closers: tuple[tuple[str, ...], ...]
+    contractions: dict[str, str]
+    copula_s: frozenset[str]
+    gerund_openers: tuple[tuple[str, ...], ...]
+    modals: frozenset[str]
+
+
+@functools.cache
+def english() -> English:
+    data = tomllib.loads(Path(__file__).with_name("english.toml").read_text(encoding="utf-8"))
+
+    def phrases(key: str) -> tuple[tuple[str, ...], ...]:
+        split = {tuple(p.lower().split()) for p in data[key]}
+        return tuple(sorted(split, key=lambda p: (-len(p), p)))
+
+    return English(
+        openers=phrases("openers"),
+        closers=phrases("closers"),
+        contractions={k.lower(): v for k, v in data["contractions"].items()},
+        copula_s=frozenset(data["copula_s"]["followed_by"]),
+        gerund_openers=phrases("gerund_openers"),
+        modals=frozenset(data["modals"]),
+    )

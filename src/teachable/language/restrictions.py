@@ -1,0 +1,55 @@
+"""Noun phrases narrowed by where their thing is: "the mug that is on the table", "the book
+on the desk", "the stapler from the copy room". A thing is where another is when the beliefs
+place it there, directly or through what it is in or on (the mug on the table in the
+kitchen is in the kitchen)."""
+
+from __future__ import annotations
+
+from collections.abc import Collection, Mapping
+
+from teachable.world.atoms import State
+
+PLACING = ("in", "on")
+ANYWHERE = frozenset({"from", "off", "at", "inside", "within"})  # in or on, whichever holds
+DEPTH = 4  # how many containers up a thing is followed
+
+
+def located(thing: str, place: str, relation: str | None, beliefs: State) -> bool:
+    """Whether the beliefs put `thing` `relation` `place` ("in", "on"; None for either),
+    directly or through what it is in or on."""
+    here = thing
+    for depth in range(DEPTH):
+        parent = _parent(here, beliefs)
+        if parent is None:
+            return False
+        pred, holder = parent
+        if holder == place and (relation is None or relation == pred or depth > 0):
+            return True
+        here = holder
+    return False
+
+
+def _parent(thing: str, beliefs: State) -> tuple[str, str] | None:
+    for pred in PLACING:
+        for a in beliefs:
+            if a.pred == pred and len(a.args) == 2 and a.args[0] == thing:
+                return pred, a.args[1]
+    return None
+
+
+def is_locative(word: str, relations: Mapping[str, str]) -> bool:
+    """Whether a preposition says where a thing is ("on", "from"), not where it goes."""
+    return word in ANYWHERE or relations.get(word) in PLACING
+
+
+def placing(word: str, relations: Mapping[str, str]) -> str | None:
+    """The placing predicate a locative preposition asks for; None when either will do."""
+    pred = relations.get(word)
+    return pred if word not in ANYWHERE and pred in PLACING else None
+
+
+def narrow(
+    candidates: Collection[str], place: str, relation: str | None, beliefs: State
+) -> list[str]:
+    """The candidates that are where the phrase says."""
+    return sorted(c for c in candidates if located(c, place, relation, beliefs))
