@@ -69,7 +69,11 @@ class Agent:
         self.knowledge = Knowledge(self.memory, self.domain.name, self.primitive_models)
         self.phrasing = Phrasing(self.world, self.domain.lexicon, self.primitive_signatures)
         self.interpreter = Interpreter(
-            self.world, self.domain.lexicon, self.domain.models, lambda: self.tcns
+            self.world,
+            self.domain.lexicon,
+            self.domain.models,
+            lambda: self.tcns,
+            lambda: self.knowledge.synonyms,
         )
         self.dialog = Dialog(
             Executive(

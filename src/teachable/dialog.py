@@ -7,7 +7,6 @@ executive; the executive says what it needs to know next, and the dialog asks it
 from __future__ import annotations
 
 import logging
-import re
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
@@ -23,16 +22,25 @@ from teachable.language.frames import (
     GoalFrame,
     NounPhrase,
     QuestionFrame,
-    Quoted,
     StepsFrame,
     StopFrame,
+    SynonymFrame,
 )
 from teachable.language.grounding import Grounded, distinguishing, ground_noun_phrase
-from teachable.language.interpret import Interpreter, Overrides, Problem, Which
+from teachable.language.interpret import Command, Interpreter, Offer, Overrides, Problem, Which
 from teachable.language.lexicon import Lexicon
 from teachable.language.parser import MAX_LENGTH, parse, parse_noun_phrase
 from teachable.language.phrasing import Phrasing
 from teachable.language.requests import plain_request, sentences
+from teachable.language.utterance import (
+    asks,
+    asks_what,
+    is_stop,
+    offer_words,
+    said,
+    valid_text,
+    yes_or_no,
+)
 from teachable.memory.knowledge import Kept
 from teachable.world.calls import TaskCall
 
@@ -49,6 +57,14 @@ class Clarification:
     question: str
     overrides: dict[NounPhrase, str]
     rest: tuple[CommandFrame, ...] = ()  # the steps of the sentence after this one
+
+
+@dataclass
+class Confirmation:
+    """An open "Do you mean discard?" question, and the steps of the sentence after it."""
+
+    offer: Offer
+    rest: tuple[CommandFrame, ...] = ()
 
 
 class Dialog:
@@ -68,6 +84,7 @@ class Dialog:
         self.answerer = Answerer(executive, interpreter, lexicon, phrasing)
         self.pending: Question | None = None  # the question waiting for its answer
         self.clarifying: Clarification | None = None
+        self.confirming: Confirmation | None = None
         self.transcript: list[Event] = []
         self.listeners: list[Callable[[Event], None]] = []  # told of each event as it happens
         self._events: list[Event] = []
@@ -75,12 +92,12 @@ class Dialog:
     @property
     def waiting(self) -> bool:
         """Whether the agent is in the middle of a task, waiting for an answer."""
-        return bool(self.executive.stack) or self.clarifying is not None
+        return bool(self.executive.stack) or self.clarifying is not None or bool(self.confirming)
 
     def tell(self, text: str) -> list[Event]:
         """Hear one utterance; act, learn and answer. Returns what happened, in order."""
         self._events = []
-        clean = _valid_text(text)
+        clean = valid_text(text)
         self.emit("instructor", clean)
         try:
             self._flush_memory()
@@ -129,14 +146,16 @@ class Dialog:
         if len(stripped) > MAX_LENGTH:
             self.emit("error", messages.say("too_long", length=len(stripped), limit=MAX_LENGTH))
             return self._repeat_question()
-        if self.clarifying is not None and not _is_stop(stripped) and self._clarify(stripped):
+        if self.clarifying is not None and not is_stop(stripped) and self._clarify(stripped):
+            return None
+        if self.confirming is not None and self._confirm(stripped):
             return None
         plain = plain_request(stripped)
         try:
             frame = parse(plain)
         except ParseFailure as e:
             shown = stripped if len(stripped) <= 80 else stripped[:77] + "..."
-            if _asks(plain):
+            if asks(plain):
                 self.emit("error", messages.say("cannot_answer"))
                 return self._repeat_question()
             if e.word:
@@ -147,12 +166,41 @@ class Dialog:
                 text = messages.say("not_understood", text=shown, **self.lexicon.examples)
             self.emit("error", text)
             return self._repeat_question()
-        if isinstance(frame, CommandFrame | StepsFrame) and _asks_what(plain):
+        if isinstance(frame, CommandFrame | StepsFrame) and asks_what(plain):
             self.emit("error", messages.say("cannot_answer"))  # "What is the meaning of ...?"
             return self._repeat_question()
         self.clarifying = None
         self._dispatch(frame, {})
         return None
+
+    def _confirm(self, text: str) -> bool:
+        """Take the answer to "Do you mean discard?"; False if it is not yes or no."""
+        c = self.confirming
+        assert c is not None
+        self.confirming = None
+        answer = yes_or_no(text)
+        if answer is None:
+            return False
+        if answer:
+            kept = self.executive.knowledge.add_synonym(c.offer.word, c.offer.task)
+            key = "synonym_kept" if kept is Kept.SAVED else "synonym_for_now"
+            self.emit("message", messages.say(key, **offer_words(c.offer)))
+        command = c.offer.meant if answer else c.offer.new
+        if self._run(command, quiet=bool(c.rest)) and c.rest:
+            self._hear_steps(c.rest, {})
+        return True
+
+    def _teach_synonym(self, frame: SynonymFrame) -> None:
+        word, task = frame.word, frame.task
+        if not self.interpreter.knows_task(task):
+            self.emit("error", messages.say("synonym_unknown", word=word, task=task))
+        elif self.interpreter.knows_task(word):
+            self.emit("error", messages.say("synonym_taken", word=word))
+        else:
+            kept = self.executive.knowledge.add_synonym(word, task)
+            key = "synonym_kept" if kept is Kept.SAVED else "synonym_for_now"
+            self.emit("message", messages.say(key, word=word, task=task))
+        self._repeat_question()
 
     def _repeat_question(self) -> None:
         if self.clarifying is not None:
@@ -212,7 +260,9 @@ class Dialog:
 
     def _dispatch(self, frame: Frame, overrides: Overrides) -> None:
         executive = self.executive
-        if isinstance(frame, QuestionFrame):
+        if isinstance(frame, SynonymFrame):
+            self._teach_synonym(frame)
+        elif isinstance(frame, QuestionFrame):
             self.emit("message", self.answerer.answer(frame, self.pending))
             self._repeat_question()
         elif isinstance(frame, StepsFrame):
@@ -254,8 +304,8 @@ class Dialog:
         for i, step in enumerate(steps):
             rest = tuple(steps[i + 1 :])
             if not self._hear_command(step, overrides if i == 0 else {}, rest, quiet=bool(rest)):
-                if rest and self.clarifying is None:
-                    left = "; ".join(f"'{_said(r)}'" for r in rest)
+                if rest and self.clarifying is None and self.confirming is None:
+                    left = "; ".join(f"'{said(r)}'" for r in rest)
                     self.emit("message", messages.say("rest_not_done", steps=left))
                 return
 
@@ -273,6 +323,14 @@ class Dialog:
         if isinstance(command, Problem | Which):
             self._problem(command, frame, overrides, rest)
             return False
+        if isinstance(command, Offer):
+            self.confirming = Confirmation(command, rest)
+            self.emit("question", messages.say("do_you_mean", **offer_words(command)))
+            return False
+        return self._run(command, quiet)
+
+    def _run(self, command: Command, quiet: bool) -> bool:
+        """Hand a command to the executive; False if it could not start."""
         self.interpreter.note(command.call)
         asked = self.executive.instruct(command)
         if asked == "refused":
@@ -283,79 +341,3 @@ class Dialog:
         else:
             self._ask(asked)
         return True
-
-
-def _said(frame: CommandFrame) -> str:
-    """A step of a sentence in words: its verb phrase and arguments."""
-    words = [frame.verb_phrase]
-    for a in frame.args:
-        value = a.value
-        shown = (
-            value.text
-            if isinstance(value, NounPhrase)
-            else (f"'{value.text}'" if isinstance(value, Quoted) else f"{value.value:g}")
-        )
-        words.append(f"{a.role} {shown}" if a.role else shown)
-    return " ".join(words)
-
-
-def _asks_what(text: str) -> bool:
-    """Whether the sentence opens with a question word ("what", "where", ...)."""
-    words = text.split(maxsplit=1)
-    return bool(words) and words[0].lower() in WH_WORDS
-
-
-WH_WORDS = frozenset(["what", "where", "who", "whom", "whose", "which", "why", "how", "when"])
-
-
-def _asks(text: str) -> bool:
-    """Whether a sentence that could not be read looks like a question to the robot."""
-    first = text.split(maxsplit=1)[0].lower() if text.split() else ""
-    return text.rstrip().endswith("?") or first in QUESTION_WORDS
-
-
-QUESTION_WORDS = frozenset(
-    [
-        "what",
-        "where",
-        "who",
-        "whom",
-        "whose",
-        "which",
-        "why",
-        "how",
-        "when",
-        "is",
-        "are",
-        "am",
-        "do",
-        "does",
-        "did",
-        "can",
-        "could",
-        "will",
-        "would",
-        "should",
-        "shall",
-        "may",
-        "might",
-        "have",
-        "has",
-    ]
-)
-
-
-def _valid_text(text: str) -> str:
-    """The text with every character that has no UTF-8 form (a lone surrogate, as a broken
-    emoji or an undecodable byte gives) replaced by U+FFFD."""
-    return _SURROGATE.sub("\ufffd", text)
-
-
-_SURROGATE = re.compile("[\ud800-\udfff]")
-
-
-def _is_stop(text: str) -> bool:
-    try:
-        return isinstance(parse(text), StopFrame)
-    except ParseFailure:
-        return False

@@ -17,6 +17,9 @@ class English:
     copula_s: frozenset[str]
     gerund_openers: tuple[tuple[str, ...], ...]
     modals: frozenset[str]
+    yes: frozenset[str]
+    no: frozenset[str]
+    phrasal_verbs: dict[str, str]
 
 
 @functools.cache
@@ -34,4 +37,7 @@ def english() -> English:
         copula_s=frozenset(data["copula_s"]["followed_by"]),
         gerund_openers=phrases("gerund_openers"),
         modals=frozenset(data["modals"]),
+        yes=frozenset(data["yes"]),
+        no=frozenset(data["no"]),
+        phrasal_verbs={k.lower(): v for k, v in data["phrasal_verbs"].items()},
     )

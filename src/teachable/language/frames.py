@@ -135,4 +135,13 @@ class StopFrame:
     text: str
 
 
-Frame = CommandFrame | StepsFrame | GoalFrame | DoneFrame | StopFrame | QuestionFrame
+@dataclass(frozen=True, slots=True)
+class SynonymFrame:
+    """ "Toss means discard.": `word` is another word for the task `task` (verb phrases)."""
+
+    text: str
+    word: str
+    task: str
+
+
+Frame = SynonymFrame | CommandFrame | StepsFrame | GoalFrame | DoneFrame | StopFrame | QuestionFrame

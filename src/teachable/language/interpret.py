@@ -1,16 +1,17 @@
-"""From frames to what they mean here: a task call, or a goal over entities.
+"""From frames to what they mean here: a task call, or a goal over entities (goals.py
+reads goal sentences; meanings.py holds the values both give).
 
 Outcomes are values: the meaning, a problem to tell the instructor about, or a question
 (which of several things is meant)."""
 
 from __future__ import annotations
 
+import difflib
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass, replace
+from dataclasses import replace
 
 from teachable.language import messages
 from teachable.language.frames import (
-    Clause,
     CommandFrame,
     FrameArg,
     GoalFrame,
@@ -19,6 +20,7 @@ from teachable.language.frames import (
     Quoted,
     Restriction,
 )
+from teachable.language.goals import read_goal
 from teachable.language.grounding import (
     Ambiguous,
     Concept,
@@ -32,48 +34,26 @@ from teachable.language.grounding import (
     is_english,
 )
 from teachable.language.lexicon import Lexicon
+from teachable.language.meanings import (
+    Command,
+    Goal,
+    Offer,
+    Overrides,
+    Phrases,
+    Problem,
+    Which,
+)
 from teachable.language.referents import Referents
 from teachable.language.restrictions import is_locative, narrow, placing
+from teachable.language.thesaurus import near
 from teachable.language.verbs import is_verb
 from teachable.reasoning.models import ActionModel
 from teachable.tasks.tcn import TCN, identity_of
-from teachable.world.atoms import Atom, Literal, State
+from teachable.world.atoms import Literal, State
 from teachable.world.calls import Arg, TaskCall
-from teachable.world.entities import SELF, World
+from teachable.world.entities import World
 
-
-@dataclass(frozen=True, slots=True)
-class Problem:
-    """Something the instructor said that the agent cannot take, with the reason."""
-
-    text: str
-
-
-@dataclass(frozen=True, slots=True)
-class Which:
-    """Several things fit a noun phrase: ask which one is meant."""
-
-    phrase: NounPhrase
-    candidates: tuple[str, ...]
-    question: str
-
-
-@dataclass(frozen=True, slots=True)
-class Command:
-    """A call, and whether it names a primitive, a learned task, or a task to learn."""
-
-    call: TaskCall
-    kind: str  # "primitive" | "learned" | "new"
-
-
-@dataclass(frozen=True, slots=True)
-class Goal:
-    literals: tuple[Literal, ...]
-    phrases: Mapping[str, tuple[str, ...]]  # entity -> the words that named it in the goal
-
-
-Overrides = Mapping[NounPhrase, str]
-Phrases = dict[str, tuple[str, ...]]  # entity -> the words that named it
+__all__ = ["Command", "Goal", "Interpreter", "Offer", "Overrides", "Phrases", "Problem", "Which"]
 
 
 class Interpreter:
@@ -83,11 +63,13 @@ class Interpreter:
         lexicon: Lexicon,
         models: Sequence[ActionModel],
         learned: Callable[[], Mapping[tuple[str, tuple[tuple[str, str], ...]], TCN]],
+        synonyms: Callable[[], Mapping[str, str]] = dict,
     ) -> None:
         self.world = world
         self.lexicon = lexicon
         self.models = models
         self.learned = learned
+        self.synonyms = synonyms  # verb phrases taught as other words for tasks
         self.signatures = {m.signature for m in models}
         self.primitive_names = {m.name for m in models}
         # Properties the models test: what things afford, not how they look.
@@ -170,7 +152,11 @@ class Interpreter:
 
     def command(
         self, frame: CommandFrame, beliefs: State, overrides: Overrides
-    ) -> Command | Problem | Which:
+    ) -> Command | Problem | Which | Offer:
+        meant = self.synonyms().get(frame.verb_phrase)
+        if meant is not None:  # "Toss the mug." after "Toss means discard."
+            verb, _, particle = meant.partition(" ")
+            frame = replace(frame, verb=verb, particle=particle or None)
         if not self._known_verb(frame):
             if not is_english(frame.verb) and frame.verb not in self.vocabulary:
                 return Problem(messages.say("unknown_word", word=frame.verb))
@@ -194,7 +180,21 @@ class Interpreter:
             return self.command(narrowed, beliefs, overrides)
         if not is_english(frame.verb) and frame.verb not in self.vocabulary:
             return Problem(messages.say("unknown_word", word=frame.verb))
-        return Command(call, "new")
+        return self._offer(frame, call) or Command(call, "new")
+
+    def _offer(self, frame: CommandFrame, call: TaskCall) -> Offer | None:
+        """A learned task the new verb may mean: near in meaning (WordNet) or in spelling,
+        with the same kinds of arguments in the same roles."""
+        word = frame.verb_phrase
+        for tcn in self.learned().values():
+            renamed = replace(call, name=tcn.name)
+            if identity_of(renamed) != tcn.identity or tcn.name == call.name:
+                continue
+            spelled = difflib.SequenceMatcher(None, call.name, tcn.name).ratio() >= 0.8
+            if spelled or near(call.name, tcn.name):
+                said = tcn.name.replace("-", " ")
+                return Offer(word, said, Command(renamed, "learned"), Command(call, "new"))
+        return None
 
     def _known_verb(self, frame: CommandFrame) -> bool:
         """Whether the verb names a primitive or a learned task (whatever English says)."""
@@ -202,6 +202,11 @@ class Interpreter:
             return True
         name = frame.verb_phrase.replace(" ", "-")
         return any(sig[0] == name for sig in self.learned())
+
+    def knows_task(self, words: str) -> bool:
+        """Whether a verb phrase names a primitive or a learned task ("pick up", "discard")."""
+        name = words.replace(" ", "-")
+        return bool(self.lexicon.senses(words)) or any(s[0] == name for s in self.learned())
 
     def _args(
         self, frame: CommandFrame, beliefs: State, overrides: Overrides
@@ -328,68 +333,5 @@ class Interpreter:
     def goal(
         self, frame: GoalFrame, beliefs: State, overrides: Overrides
     ) -> Goal | Problem | Which:
-        literals: list[Literal] = []
-        phrases: Phrases = {}
-        for clause in frame.clauses:
-            lit = self._clause(clause, beliefs, overrides, phrases)
-            if not isinstance(lit, Literal):
-                return lit
-            literals.append(lit)
-        return Goal(tuple(literals), phrases)
-
-    def _entity(
-        self,
-        np: NounPhrase,
-        beliefs: State,
-        overrides: Overrides,
-        phrases: dict[str, tuple[str, ...]],
-    ) -> str | Problem | Which:
-        g = self.ground(np, beliefs, overrides)
-        if isinstance(g, Grounded):
-            phrases.setdefault(g.entity, np.words)
-            return g.entity
-        if isinstance(g, Concept):
-            if not is_english(g.word) and g.word not in self.vocabulary:
-                return Problem(messages.say("unknown_word", word=g.word))
-            return Problem(messages.say("unseen", what=messages.indefinite(np.words)))
-        problem = self.problem_of(g)
-        assert problem is not None
-        return problem
-
-    def _clause(
-        self,
-        clause: Clause,
-        beliefs: State,
-        overrides: Overrides,
-        phrases: dict[str, tuple[str, ...]],
-    ) -> Literal | Problem | Which:
-        subject = self._entity(clause.subject, beliefs, overrides, phrases)
-        if not isinstance(subject, str):
-            return subject
-        obj: str | None = None
-        if clause.object is not None:
-            o = self._entity(clause.object, beliefs, overrides, phrases)
-            if not isinstance(o, str):
-                return o
-            obj = o
-        table = self.lexicon.robot_relations if subject == SELF else self.lexicon.relations
-        pred = table.get(clause.relation) or self.lexicon.relations.get(clause.relation)
-        if pred is None:
-            pred = clause.relation if clause.relation in self.arity else None
-        if pred is None:
-            return Problem(messages.say("unknown_word", word=clause.relation))
-        arity = self.arity.get(pred, 2 if obj else 1)
-        if arity == 2 and obj is not None:
-            args: tuple[str, ...] = (subject, obj)
-        elif arity == 1:
-            args = (obj,) if obj is not None and subject == SELF else (subject,)
-        else:
-            return Problem(
-                messages.say("unknown_word", word=clause.relation)
-                if obj is None
-                else f"'{clause.relation}' needs something after it."
-            )
-        complement = self.lexicon.complements.get(pred)
-        if clause.negated and complement is not None and len(args) == 1:
-            return Literal(Atom(complement, args))  # "the fridge isn't open": it is closed
-        return Literal(Atom(pred, args), positive=not clause.negated)
+        """The goal a goal sentence states, over the entities its phrases name."""
+        return read_goal(self, frame, beliefs, overrides)

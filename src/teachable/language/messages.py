@@ -83,6 +83,13 @@ TEMPLATES = {
         "I don't understand '{text}': '{verb}' is not a verb, so it cannot name a task to "
         "learn. Tell me what to do, as in 'Pick up the soda.'"
     ),
+    "do_you_mean": "I don't know how to {word}. Do you mean {task}?",
+    "synonym_kept": "Now '{word}' means {task} to me.",
+    "synonym_for_now": "Now '{word}' means {task} to me, until I stop: the memory is read-only.",
+    "synonym_unknown": (
+        "I don't know how to {task} yet, so '{word}' can't mean it. Teach me to {task} first."
+    ),
+    "synonym_taken": "'{word}' already names something I know how to do.",
     "bad_text": (
         "Your message holds a character that is not valid text (shown as \ufffd), so I "
         "ignored it. Please type it again."

@@ -33,6 +33,7 @@ from teachable.language.frames import (
     Restriction,
     StepsFrame,
     StopFrame,
+    SynonymFrame,
 )
 
 MAX_LENGTH = 1000
@@ -170,6 +171,12 @@ class _ToFrames(Transformer[Token, object]):
 
     def clause_become(self, subjects: tuple[NounPhrase, ...], predicate: Predicate) -> Clauses:
         return _clauses(subjects, predicate)
+
+    def synonym(self, word: str, task: str) -> SynonymFrame:
+        return SynonymFrame(self.text.strip(), word, task)
+
+    def syn_verb(self, *words: Token) -> str:
+        return " ".join(w.lower() for w in words)
 
     # questions
     def ask_abilities(self, *words: Token) -> QuestionFrame:

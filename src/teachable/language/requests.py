@@ -69,6 +69,12 @@ def plain_request(text: str) -> str:
                 break
     if first >= last:
         return text
+    for verb_words, verb in words.phrasal_verbs.items():  # "get rid of the mug": one verb
+        said = tuple(verb_words.split())
+        n = len(said)
+        if last - first >= n and _matches(tokens[first : first + n], said):
+            rest = text[tokens[first + n - 1].end() : tokens[last - 1].end()]
+            return verb + rest + end
     kept = tokens[first:last]
     out: list[str] = []
     for i, m in enumerate(kept):

@@ -49,6 +49,7 @@ class Knowledge:
         self.tcns = {t.identity: t for t in self.memory.tcns(self.domain)}
         self.policy = self.memory.policy(self.domain)
         self.proposals = self.memory.proposals(self.domain)
+        self.synonyms: dict[str, str] = self.memory.synonyms(self.domain)
         self._library = None
 
     def library(self, exclude: Iterable[Signature] = ()) -> ModelLibrary:
@@ -83,6 +84,17 @@ class Knowledge:
                 self.waiting.clear()
                 return Kept.UNSAVED
             self.waiting.pop(0)
+        return Kept.SAVED
+
+    def add_synonym(self, word: str, task: str) -> Kept:
+        """Know `word` as another word for `task` (verb phrases, "toss" -> "discard")."""
+        self.synonyms[word] = task
+        if self.memory.read_only:
+            return Kept.UNSAVED
+        try:
+            self.memory.add_synonym(self.domain, word, task)
+        except MemoryFileError:
+            return Kept.UNSAVED
         return Kept.SAVED
 
     def record(self, episode: Episode) -> None:

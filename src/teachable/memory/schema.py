@@ -18,7 +18,7 @@ from pathlib import Path
 from teachable.errors import MemoryBusy, MemoryFileError, MemoryReadOnly
 
 APPLICATION_ID = 0x54544348  # "TTCH": what marks a teachable memory
-SCHEMA_VERSION = 2
+SCHEMA_VERSION = 3
 BUSY_WAIT = 10.0  # seconds to wait for another process that holds the file locked
 
 TABLES = {
@@ -36,12 +36,16 @@ TABLES = {
         episode INTEGER NOT NULL REFERENCES episode(id), seq INTEGER NOT NULL,
         subtask TEXT NOT NULL, subgoal TEXT, start_state TEXT NOT NULL,
         instructed INTEGER NOT NULL, PRIMARY KEY (episode, seq))""",
+    "synonym": """CREATE TABLE synonym (
+        domain TEXT NOT NULL, word TEXT NOT NULL, task TEXT NOT NULL,
+        PRIMARY KEY (domain, word))""",
 }
 WHAT = {
     "tcn": "the learned tasks",
     "rule": "the learned rules",
     "episode": "the episodes",
     "episode_step": "the steps of the episodes",
+    "synonym": "the verbs taught as other words for tasks",
 }
 INDEXES = ("CREATE INDEX IF NOT EXISTS rule_by_domain ON rule (domain, kind)",)
 
@@ -52,7 +56,12 @@ def _v1_to_v2(db: sqlite3.Connection) -> None:
         db.execute(statement)
 
 
-MIGRATIONS: dict[int, Callable[[sqlite3.Connection], None]] = {1: _v1_to_v2}
+def _v2_to_v3(db: sqlite3.Connection) -> None:
+    """Version 3 keeps the verbs taught as other words for tasks ("Toss means discard.")."""
+    db.execute(TABLES["synonym"])
+
+
+MIGRATIONS: dict[int, Callable[[sqlite3.Connection], None]] = {1: _v1_to_v2, 2: _v2_to_v3}
 
 
 def connect(path: str, read_only: bool, busy_wait: float) -> sqlite3.Connection:

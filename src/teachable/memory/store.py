@@ -158,6 +158,15 @@ class Memory:
                 self._add_rule(tcn.domain, prop.task, "proposal", codec.proposal_out(prop))
             self._add_episode(tcn.domain, lesson.episode)
 
+    def synonyms(self, domain: str) -> dict[str, str]:
+        """The verbs taught as other words for tasks: word -> task name."""
+        rows = self._rows("SELECT word, task FROM synonym WHERE domain=? ORDER BY word", (domain,))
+        return {str(word): str(task) for word, task in rows}
+
+    def add_synonym(self, domain: str, word: str, task: str) -> None:
+        with self.transaction():
+            self.db.execute("INSERT OR REPLACE INTO synonym VALUES (?, ?, ?)", (domain, word, task))
+
     def record(self, domain: str, episode: Episode) -> None:
         """Keep the episode of a run that teaches nothing (a primitive command)."""
         with self.transaction():

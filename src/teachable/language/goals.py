@@ -1,0 +1,106 @@
+"""Goal sentences to goals: each clause's phrases grounded to entities, its words to a
+predicate of the domain ("is in" -> in, "isn't open" -> closed where the lexicon names the
+complement), as literals over what the beliefs know."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Protocol
+
+from teachable.language import messages
+from teachable.language.frames import Clause, GoalFrame, NounPhrase
+from teachable.language.grounding import Concept, Grounded, Grounding, is_english
+from teachable.language.lexicon import Lexicon
+from teachable.language.meanings import Goal, Overrides, Phrases, Problem, Which
+from teachable.world.atoms import Atom, Literal, State
+from teachable.world.entities import SELF
+
+
+class Reader(Protocol):
+    """What reading a goal needs of the interpreter."""
+
+    @property
+    def lexicon(self) -> Lexicon: ...
+
+    @property
+    def arity(self) -> Mapping[str, int]: ...
+
+    @property
+    def vocabulary(self) -> frozenset[str]: ...
+
+    def ground(self, np: NounPhrase, beliefs: State, overrides: Overrides) -> Grounding: ...
+
+    def problem_of(self, g: Grounding) -> Problem | Which | None: ...
+
+
+def read_goal(
+    reader: Reader, frame: GoalFrame, beliefs: State, overrides: Overrides
+) -> Goal | Problem | Which:
+    """The goal a goal sentence states, or why it cannot be taken."""
+    literals: list[Literal] = []
+    phrases: Phrases = {}
+    for clause in frame.clauses:
+        lit = _clause(reader, clause, beliefs, overrides, phrases)
+        if not isinstance(lit, Literal):
+            return lit
+        literals.append(lit)
+    return Goal(tuple(literals), phrases)
+
+
+def _entity(
+    reader: Reader,
+    np: NounPhrase,
+    beliefs: State,
+    overrides: Overrides,
+    phrases: dict[str, tuple[str, ...]],
+) -> str | Problem | Which:
+    g = reader.ground(np, beliefs, overrides)
+    if isinstance(g, Grounded):
+        phrases.setdefault(g.entity, np.words)
+        return g.entity
+    if isinstance(g, Concept):
+        if not is_english(g.word) and g.word not in reader.vocabulary:
+            return Problem(messages.say("unknown_word", word=g.word))
+        return Problem(messages.say("unseen", what=messages.indefinite(np.words)))
+    problem = reader.problem_of(g)
+    assert problem is not None
+    return problem
+
+
+def _clause(
+    reader: Reader,
+    clause: Clause,
+    beliefs: State,
+    overrides: Overrides,
+    phrases: dict[str, tuple[str, ...]],
+) -> Literal | Problem | Which:
+    subject = _entity(reader, clause.subject, beliefs, overrides, phrases)
+    if not isinstance(subject, str):
+        return subject
+    obj: str | None = None
+    if clause.object is not None:
+        o = _entity(reader, clause.object, beliefs, overrides, phrases)
+        if not isinstance(o, str):
+            return o
+        obj = o
+    table = reader.lexicon.robot_relations if subject == SELF else reader.lexicon.relations
+    pred = table.get(clause.relation) or reader.lexicon.relations.get(clause.relation)
+    if pred is None:
+        pred = clause.relation if clause.relation in reader.arity else None
+    if pred is None:
+        return Problem(messages.say("unknown_word", word=clause.relation))
+    arity = reader.arity.get(pred, 2 if obj else 1)
+    if arity == 2 and obj is not None:
+        args: tuple[str, ...] = (subject, obj)
+    elif arity == 1:
+        args = (obj,) if obj is not None and subject == SELF else (subject,)
+    else:
+        return Problem(
+            messages.say("unknown_word", word=clause.relation)
+            if obj is None
+            else f"'{clause.relation}' needs something after it."
+        )
+    complement = reader.lexicon.complements.get(pred)
+    if clause.negated and complement is not None and len(args) == 1:
+        return Literal(Atom(complement, args))  # "the fridge isn't open": it is closed
+    return Literal(Atom(pred, args), positive=not clause.negated)
