@@ -157,11 +157,9 @@ class Interpreter:
         if meant is not None:  # "Toss the mug." after "Toss means discard."
             verb, _, particle = meant.partition(" ")
             frame = replace(frame, verb=verb, particle=particle or None)
-        if not self._known_verb(frame):
-            if not is_english(frame.verb) and frame.verb not in self.vocabulary:
-                return Problem(messages.say("unknown_word", word=frame.verb))
-            if not is_verb(frame.verb):
-                return Problem(messages.say("not_a_verb", text=frame.text, verb=frame.verb))
+        unknown = not is_english(frame.verb) and frame.verb not in self.vocabulary
+        if not self._known_verb(frame) and not unknown and not is_verb(frame.verb):
+            return Problem(messages.say("not_a_verb", text=frame.text, verb=frame.verb))
         args = self._args(frame, beliefs, overrides)
         if not isinstance(args, list):
             return args
@@ -178,9 +176,10 @@ class Interpreter:
         narrowed = self._as_restriction(frame) if name in self.primitive_names else None
         if narrowed is not None:  # "Pick up the mug in the kitchen": which mug
             return self.command(narrowed, beliefs, overrides)
-        if not is_english(frame.verb) and frame.verb not in self.vocabulary:
+        offer = self._offer(frame, call)  # "Discrad the mug.": do you mean discard?
+        if offer is None and unknown:
             return Problem(messages.say("unknown_word", word=frame.verb))
-        return self._offer(frame, call) or Command(call, "new")
+        return offer or Command(call, "new")
 
     def _offer(self, frame: CommandFrame, call: TaskCall) -> Offer | None:
         """A learned task the new verb may mean: near in meaning (WordNet) or in spelling,
