@@ -182,7 +182,7 @@ class Answerer:
         known = Atom("visible", (subject,)) in beliefs or self._placement(subject, beliefs)
         if not known and subject != SELF:
             return messages.say("not_seen", what=self._name(subject))
-        return f"No: as far as I can see, it is not so that {self._clause(lit)}."
+        return "No, as far as I can see."
 
     # -- how it does a task ----------------------------------------------------------------
 

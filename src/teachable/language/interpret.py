@@ -99,6 +99,9 @@ class Interpreter:
             meant = self.referents.resolve(np, exclude=self.named)
             return Grounded(meant) if meant is not None else Unresolved(np.text)
         if np.where:
+            base = replace(np, where=())
+            if base in overrides:  # the answer to "Which one?" about the phrase before
+                return Grounded(overrides[base])
             return self._restricted(np, beliefs, overrides)
         visible = {a.args[0] for a in beliefs if a.pred == "visible"}
         return ground_noun_phrase(np, self.world.entities, visible, self.vocabulary)
@@ -119,7 +122,8 @@ class Interpreter:
             if not isinstance(place, Grounded):
                 return place
             relation = placing(r.relation, self.lexicon.relations)
-            candidates = narrow(candidates, place.entity, relation, beliefs)
+            room = self.world.entities[place.entity].kind == "location"
+            candidates = narrow(candidates, place.entity, relation, beliefs, through=room)
         if len(candidates) == 1:
             return Grounded(candidates[0])
         return Ambiguous(np, tuple(candidates)) if candidates else Unseen(np)
@@ -161,6 +165,10 @@ class Interpreter:
         if not self._known_verb(frame) and not unknown and not is_verb(frame.verb):
             return Problem(messages.say("not_a_verb", text=frame.text, verb=frame.verb))
         args = self._args(frame, beliefs, overrides)
+        if isinstance(args, Which) and self.lexicon.senses(frame.verb_phrase):
+            narrowed = self._as_restriction(frame)  # "the block on the table": not "which?"
+            if narrowed is not None:
+                return self.command(narrowed, beliefs, overrides)
         if not isinstance(args, list):
             return args
         phrase = frame.verb_phrase

@@ -206,6 +206,11 @@ class _ToFrames(Transformer[Token, object]):
         relation, obj = predicate
         return QuestionFrame(self.text.strip(), "whether", subject, relation, obj, negated=negated)
 
+    def ask_whether_np(self, np: NounPhrase) -> QuestionFrame:
+        """ "Is the fridge open?": the noun phrase took the state word along."""
+        (clause,) = self.wish_np(np)
+        return QuestionFrame(self.text.strip(), "whether", clause.subject, clause.relation)
+
     def copula_tail(self, *words: Token) -> bool:
         return bool(words)
 

@@ -14,9 +14,12 @@ ANYWHERE = frozenset({"from", "off", "at", "inside", "within"})  # in or on, whi
 DEPTH = 4  # how many containers up a thing is followed
 
 
-def located(thing: str, place: str, relation: str | None, beliefs: State) -> bool:
+def located(
+    thing: str, place: str, relation: str | None, beliefs: State, through: bool = True
+) -> bool:
     """Whether the beliefs put `thing` `relation` `place` ("in", "on"; None for either),
-    directly or through what it is in or on."""
+    directly or (when `through`) through what it is in or on: a thing on a table in the
+    kitchen is in the kitchen, but a block on a block on the table is not on the table."""
     here = thing
     for depth in range(DEPTH):
         parent = _parent(here, beliefs)
@@ -25,6 +28,8 @@ def located(thing: str, place: str, relation: str | None, beliefs: State) -> boo
         pred, holder = parent
         if holder == place and (relation is None or relation == pred or depth > 0):
             return True
+        if not through:
+            return False
         here = holder
     return False
 
@@ -49,7 +54,11 @@ def placing(word: str, relations: Mapping[str, str]) -> str | None:
 
 
 def narrow(
-    candidates: Collection[str], place: str, relation: str | None, beliefs: State
+    candidates: Collection[str],
+    place: str,
+    relation: str | None,
+    beliefs: State,
+    through: bool = True,
 ) -> list[str]:
     """The candidates that are where the phrase says."""
-    return sorted(c for c in candidates if located(c, place, relation, beliefs))
+    return sorted(c for c in candidates if located(c, place, relation, beliefs, through))
