@@ -11,6 +11,7 @@ under a minute; it is what CI runs (the understanding part runs whole in both)."
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import multiprocessing as mp
 import os
@@ -480,9 +481,38 @@ def bench_understanding(cases: Sequence[understanding.Case] | None = None) -> li
             **report.overall.to_json(),
             "invalid": len(report.invalid),
             "seconds": round(report.seconds, 2),
+            **parse_times(cases),
         }
     )
     return rows
+
+
+def parse_times(cases: Sequence[understanding.Case] | None = None) -> JSON:
+    """How long reading one sentence takes (politeness taken off, then the grammar), over
+    every sentence the suite says, the parser already built: the median and 95th percentile
+    in milliseconds (the goal of issue 10: a median under 2 ms)."""
+    from teachable.errors import ParseFailure
+    from teachable.language.parser import parse
+    from teachable.language.requests import plain_request, sentences
+
+    said = [
+        s
+        for case in (cases or understanding.paraphrases.CASES)
+        for line in case.said
+        for s in sentences(line)
+    ]
+    times = []
+    for text in said * 3:
+        start = time.perf_counter()
+        with contextlib.suppress(ParseFailure):
+            parse(plain_request(text))
+        times.append((time.perf_counter() - start) * 1000)
+    times.sort()
+    return {
+        "sentences": len(said),
+        "parse_median_ms": round(statistics.median(times), 3),
+        "parse_p95_ms": round(times[int(len(times) * 0.95)], 3),
+    }
 
 
 # -- output ---------------------------------------------------------------------------------
@@ -603,6 +633,9 @@ def markdown(results: JSON) -> str:
             "",
             f"score = (understood - wrong) / cases; {overall['seconds']} s"
             + (f"; {overall['invalid']} cases could not be judged" if overall["invalid"] else ""),
+            "",
+            f"Reading one sentence ({overall['sentences']} sentences of the suite): median "
+            f"{overall['parse_median_ms']} ms, 95th percentile {overall['parse_p95_ms']} ms.",
             "",
         ]
     return "\n".join(out)
