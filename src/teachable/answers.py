@@ -33,7 +33,19 @@ class Answerer:
     def world(self) -> World:
         return self.executive.world
 
-    def answer(self, q: QuestionFrame, pending: Question | None) -> str:
+    def answer(self, q: QuestionFrame, pending: Question | None) -> tuple[str, bool]:
+        """The answer, and whether it is one (False: why the question cannot be answered)."""
+        if q.subject is not None and q.kind not in ("abilities", "doing", "task"):
+            grounded = self.interpreter.ground(q.subject, self.executive.beliefs, {})
+            if not isinstance(grounded, Grounded):
+                problem = self.interpreter.problem_of(grounded)
+                if isinstance(problem, Which):
+                    return problem.question, False
+                text = problem.text if problem else messages.say("no_idea", what=q.subject.text)
+                return text, False
+        return self._answer(q, pending), True
+
+    def _answer(self, q: QuestionFrame, pending: Question | None) -> str:
         beliefs = self.executive.beliefs
         if q.kind == "abilities":
             return self.abilities()

@@ -263,7 +263,8 @@ class Dialog:
         if isinstance(frame, SynonymFrame):
             self._teach_synonym(frame)
         elif isinstance(frame, QuestionFrame):
-            self.emit("message", self.answerer.answer(frame, self.pending))
+            text, answered = self.answerer.answer(frame, self.pending)
+            self.emit("message" if answered else "error", text)
             self._repeat_question()
         elif isinstance(frame, StepsFrame):
             self._hear_steps(frame.steps, overrides)

@@ -98,6 +98,7 @@ class Executive:
             goal.literals,
             goal.phrases,
             self.world.static_state(),
+            {e.id: e.categories for e in self.world.entities.values()},
         )
         run.tcn, run.binding, run.index = tcn, binding, 0
         run.seen.clear()

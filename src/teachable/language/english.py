@@ -20,6 +20,7 @@ class English:
     yes: frozenset[str]
     no: frozenset[str]
     phrasal_verbs: dict[str, str]
+    light_verbs: frozenset[str]
 
 
 @functools.cache
@@ -40,4 +41,5 @@ def english() -> English:
         yes=frozenset(data["yes"]),
         no=frozenset(data["no"]),
         phrasal_verbs={k.lower(): v for k, v in data["phrasal_verbs"].items()},
+        light_verbs=frozenset(data["light_verbs"]),
     )

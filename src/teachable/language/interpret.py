@@ -249,6 +249,14 @@ class Interpreter:
         args = list(frame.args)
         for i in range(1, len(args)):
             before, pp = args[i - 1], args[i]
+            place = pp.value
+            there = isinstance(place, NounPhrase) and self.referents.pronoun(place) == "place"
+            if isinstance(before.value, NounPhrase) and isinstance(place, NounPhrase) and there:
+                if pp.role:
+                    continue  # "in there": where the thing goes, not where it is
+                where = (*before.value.where, Restriction("at", place))  # "the book there"
+                args[i - 1 : i + 1] = [FrameArg(before.role, replace(before.value, where=where))]
+                return replace(frame, args=tuple(args))
             if (
                 isinstance(before.value, NounPhrase)
                 and isinstance(pp.value, NounPhrase)

@@ -130,8 +130,18 @@ class _ToFrames(Transformer[Token, object]):
         *modifiers, head = (word.lower() for word in words)
         return NounPhrase(self._span(words[0], words[-1]), head, tuple(modifiers))
 
-    def steps(self, *commands: CommandFrame) -> StepsFrame:
-        return StepsFrame(self.text.strip(), commands)
+    def steps(self, *items: CommandFrame | tuple[FrameArg, ...]) -> StepsFrame:
+        """The commands in order; an elided one takes the verb of the one before it."""
+        out: list[CommandFrame] = []
+        for item in items:
+            if isinstance(item, CommandFrame):
+                out.append(item)
+            elif out:
+                out.append(CommandFrame(out[-1].text, out[-1].verb, out[-1].particle, item))
+        return StepsFrame(self.text.strip(), tuple(out))
+
+    def elided(self, *args: FrameArg) -> tuple[FrameArg, ...]:
+        return args
 
     # goals: every clause rule gives one Clause per subject ("the soda and the mug are ...")
     def goal(self, *items: Clauses | bool | NounPhrase) -> GoalFrame:

@@ -10,7 +10,7 @@ from __future__ import annotations
 import re
 
 from teachable.language.english import english
-from teachable.language.verbs import base_form
+from teachable.language.verbs import base_form, is_verb
 
 _TOKEN = re.compile(
     r"""["“”][^"“”]*["“”]|['‘’](?:[^'‘’]|['‘’](?=\w))*['‘’](?!\w)|\d+(?:\.\d+)?|[\w'’-]+|[^\w\s]"""
@@ -69,22 +69,66 @@ def plain_request(text: str) -> str:
                 break
     if first >= last:
         return text
-    for verb_words, verb in words.phrasal_verbs.items():  # "get rid of the mug": one verb
-        said = tuple(verb_words.split())
-        n = len(said)
-        if last - first >= n and _matches(tokens[first : first + n], said):
-            rest = text[tokens[first + n - 1].end() : tokens[last - 1].end()]
-            return verb + rest + end
+    if (
+        last - first > 2
+        and _low(tokens[first].group(0)) in words.light_verbs
+        and _low(tokens[first + 1].group(0)) not in _NOT_AFTER_LIGHT
+        and is_verb(tokens[first + 1].group(0))
+    ):
+        first += 1  # "Go find the stapler." -> "find the stapler."
     kept = tokens[first:last]
     out: list[str] = []
+    skip = 0
     for i, m in enumerate(kept):
         if i:
             out.append(text[kept[i - 1].end() : m.start()])
         word = _written_out(m.group(0), kept[i + 1].group(0) if i + 1 < len(kept) else "")
+        phrasal = _phrasal(kept, i)
+        if phrasal is not None:  # "get rid of" -> "get-rid-of", anywhere in the sentence
+            verb, n = phrasal
+            out.append(verb)
+            skip = n - 1
+            continue
+        if skip:
+            skip -= 1
+            out.pop()  # the space before a word taken into a verb of several words
+            continue
         if i == 0 and gerund:
             word = base_form(word) or word  # "picking up the mug" -> "pick up the mug"
         out.append(word)
     return "".join(out) + end
+
+
+_NOT_AFTER_LIGHT = frozenset(
+    [
+        "to",
+        "and",
+        "back",
+        "home",
+        "there",
+        "here",
+        "up",
+        "down",
+        "over",
+        "out",
+        "away",
+        "off",
+        "in",
+        "into",
+        "on",
+        "near",
+        "ahead",
+    ]
+)
+
+
+def _phrasal(tokens: list[re.Match[str]], i: int) -> tuple[str, int] | None:
+    """The verb of several words that starts at token i, as one word, and its length."""
+    for said, verb in english().phrasal_verbs.items():
+        words = tuple(said.split())
+        if len(tokens) - i >= len(words) and _matches(tokens[i : i + len(words)], words):
+            return verb, len(words)
+    return None
 
 
 def _matches(tokens: list[re.Match[str]], phrase: tuple[str, ...]) -> bool:

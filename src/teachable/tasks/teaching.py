@@ -32,12 +32,18 @@ def new_tcn(call: TaskCall, domain: str) -> tuple[TCN, dict[str, str]]:
     }
 
 
-def description(entity: str, words: Sequence[str], static: State) -> tuple[str, ...]:
+def description(
+    entity: str, words: Sequence[str], static: State, categories: Sequence[str] = ()
+) -> tuple[str, ...]:
     """The words that described an implicit parameter, as predicates true of it:
-    "the garbage" -> (garbage,); "the green mug" -> (green, mug)."""
+    "the garbage" -> (garbage,); "the green mug" -> (green, mug). A thing named by another
+    of its names ("the trash") is described by its categories (garbage)."""
     words = list(words)
     candidates = [*words, "-".join(words)]
-    return tuple(dict.fromkeys(w for w in candidates if Atom(w, (entity,)) in static))
+    found = tuple(dict.fromkeys(w for w in candidates if Atom(w, (entity,)) in static))
+    if found or not words:
+        return found
+    return tuple(c for c in categories if Atom(c, (entity,)) in static)
 
 
 def add_goal(
@@ -46,6 +52,7 @@ def add_goal(
     goal: tuple[Literal, ...],
     phrases: Mapping[str, Sequence[str]],
     static: State,
+    categories: Mapping[str, Sequence[str]] | None = None,
 ) -> tuple[TCN, dict[str, str]]:
     """The goal over slots. Parameters that are arguments of the command are explicit; the
     others become implicit slots described by the words that named them, or stay constants
@@ -59,7 +66,7 @@ def add_goal(
         for e in lit.atom.args:
             if e in back or e == SELF:
                 continue
-            desc = description(e, phrases.get(e, ()), static)
+            desc = description(e, phrases.get(e, ()), static, (categories or {}).get(e, ()))
             if desc:
                 n += 1
                 slot = Slot(var=f"?arg{n}", explicit=False, description=desc)

@@ -28,27 +28,36 @@ def goal_holds(goal: Sequence[Literal], state: State) -> bool:
 
 def ground_all(models: Iterable[ActionModel], state: State) -> list[Grounded]:
     """Every step reachable when deletes and negative preconditions are ignored, with the
-    model and binding it came from (a plan over a subset is grounded again from them)."""
+    model and binding it came from (a plan over a subset is grounded again from them).
+
+    The steps come in the order of the pass that first reached them, then of the models as
+    given, then of their bindings' values: never of the state's hashing, so that the same
+    problem gives the same plan in every process, whatever PYTHONHASHSEED is."""
     usable = [m for m in models if m.has_effects]
     reachable: set[Atom] = set(state)
     steps: dict[object, Grounded] = {}
+    order: dict[object, tuple[int, int, tuple[tuple[str, str], ...]]] = {}
     changed = True
+    passes = 0
     while changed:
         changed = False
         index = StateIndex(frozenset(reachable))
-        for model in usable:
+        for rank, model in enumerate(usable):
             for binding in bindings(model, index, relaxed=True):
-                key = model.name, model.signature, tuple(sorted(binding.items()))
+                values = tuple(sorted(binding.items()))
+                key = model.name, model.signature, values
                 known = steps.get(key)
                 step = ground(model, binding, index)
                 if known is not None and len(known[2].conditional) == len(step.conditional):
                     continue
                 steps[key] = (model, binding, step)
+                order.setdefault(key, (passes, rank, values))
                 new = set(step.add).union(*(c_add for _, c_add, _ in step.conditional))
                 if not new <= reachable:
                     reachable |= new
                     changed = True
-    return list(steps.values())
+        passes += 1
+    return [steps[key] for key in sorted(steps, key=order.__getitem__)]
 
 
 def ground_reachable(models: Iterable[ActionModel], state: State) -> list[Step]:
