@@ -9,8 +9,6 @@ from collections.abc import Collection, Mapping
 from dataclasses import dataclass
 from functools import lru_cache
 
-from wordfreq import zipf_frequency
-
 from teachable.language.frames import NounPhrase
 from teachable.language.messages import english
 from teachable.world.entities import SELF, Entity
@@ -59,6 +57,8 @@ Grounding = Grounded | Concept | UnknownWord | Unseen | Ambiguous | Unresolved
 
 @lru_cache(maxsize=4096)
 def is_english(word: str) -> bool:
+    from wordfreq import zipf_frequency  # imported on first use: about 90 ms
+
     return zipf_frequency(word, "en") >= ENGLISH_ZIPF
 
 

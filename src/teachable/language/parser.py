@@ -18,6 +18,7 @@ from lark import Lark, Token, Transformer, v_args
 from lark.exceptions import LarkError, UnexpectedCharacters, UnexpectedToken
 
 from teachable.errors import ParseFailure
+from teachable.language.compiled import lalr_parser
 from teachable.language.frames import (
     ArgValue,
     Clause,
@@ -60,9 +61,8 @@ _CURLY_APOSTROPHE = re.compile(r"(?<=\w)’(?=\w)")
 @functools.cache
 def _lark() -> Lark:
     grammar = Path(__file__).with_name("grammar.lark").read_text(encoding="utf-8")
-    return Lark(
+    return lalr_parser(  # built once per grammar text, then loaded from the user's cache
         grammar,
-        parser="lalr",
         lexer="contextual",
         start=["sentence", "statement", "noun_phrase"],
         maybe_placeholders=True,

@@ -1,0 +1,70 @@
+"""The LALR parser kept in the cache folder: loaded when it holds this grammar, built again
+when the grammar changed, the file is damaged, or the folder cannot be written."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from teachable.language import compiled, parser
+
+GRAMMAR = """
+start: WORD+
+%import common.WORD
+%import common.WS
+%ignore WS
+"""
+
+
+@pytest.fixture
+def folder(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
+    monkeypatch.setenv("TEACHABLE_CACHE", str(tmp_path / "cache"))
+    return tmp_path / "cache"
+
+
+def test_a_parser_is_kept_and_loaded_back(folder: Path) -> None:
+    first = compiled.lalr_parser(GRAMMAR)
+    kept = list(folder.glob("parser-*.pickle"))
+    assert len(kept) == 1
+    again = compiled.lalr_parser(GRAMMAR)
+    assert again is not first
+    assert again.parse("pick up") == first.parse("pick up")
+    assert list(folder.iterdir()) == kept  # no temporary file left
+
+
+def test_a_changed_grammar_gets_its_own_parser(folder: Path) -> None:
+    compiled.lalr_parser(GRAMMAR)
+    changed = GRAMMAR.replace("WORD+", "WORD+ NUMBER?") + "%import common.NUMBER\n"
+    parsed = compiled.lalr_parser(changed).parse("drive 3")
+    assert len(list(folder.glob("parser-*.pickle"))) == 2
+    assert [str(t) for t in parsed.children] == ["drive", "3"]
+
+
+def test_a_damaged_file_is_built_again_and_replaced(folder: Path) -> None:
+    compiled.lalr_parser(GRAMMAR)
+    [kept] = folder.glob("parser-*.pickle")
+    kept.write_bytes(b"not a parser")
+    assert compiled.lalr_parser(GRAMMAR).parse("a b").children
+    assert kept.read_bytes() != b"not a parser"
+
+
+def test_a_folder_that_cannot_be_written_only_costs_the_build(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    blocked = tmp_path / "file"
+    blocked.write_text("", encoding="utf-8")
+    monkeypatch.setenv("TEACHABLE_CACHE", str(blocked / "cache"))
+    assert compiled.lalr_parser(GRAMMAR).parse("a").children
+    monkeypatch.setenv("TEACHABLE_CACHE", "")
+    assert compiled.cache_folder() is None
+    assert compiled.lalr_parser(GRAMMAR).parse("a").children
+
+
+def test_the_sentence_parser_loaded_from_the_cache_reads_the_same(folder: Path) -> None:
+    grammar = (Path(parser.__file__).parent / "grammar.lark").read_text(encoding="utf-8")
+    options = {"lexer": "contextual", "start": ["sentence", "statement", "noun_phrase"]}
+    built = compiled.lalr_parser(grammar, maybe_placeholders=True, **options)
+    loaded = compiled.lalr_parser(grammar, maybe_placeholders=True, **options)
+    for text in ("Pick up the soda.", "The goal is that the soda is in the garbage."):
+        assert loaded.parse(text, start="sentence") == built.parse(text, start="sentence")
