@@ -11,7 +11,7 @@ found over a subset of the entities, and `teachable.pddl` for an external planne
 
 from __future__ import annotations
 
-from collections import defaultdict
+from collections import OrderedDict, defaultdict
 from collections.abc import Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
 
@@ -32,23 +32,37 @@ def ground_all(models: Iterable[ActionModel], state: State) -> list[Grounded]:
     usable = [m for m in models if m.has_effects]
     reachable: set[Atom] = set(state)
     steps: dict[object, Grounded] = {}
-    changed = True
-    while changed:
-        changed = False
+    grew: set[str] | None = None  # predicates that gained atoms in the last pass (None: all)
+    while grew is None or grew:
         index = StateIndex(frozenset(reachable))
+        added: set[Atom] = set()
         for model in usable:
+            if grew is not None and grew.isdisjoint(_read(model)):
+                continue  # nothing it matches changed: every binding and effect is known
             for binding in bindings(model, index, relaxed=True):
                 key = model.name, model.signature, tuple(sorted(binding.items()))
                 known = steps.get(key)
+                if known is not None and not model.conditional:
+                    continue  # grounded again it would be the same step
                 step = ground(model, binding, index)
                 if known is not None and len(known[2].conditional) == len(step.conditional):
                     continue
                 steps[key] = (model, binding, step)
                 new = set(step.add).union(*(c_add for _, c_add, _ in step.conditional))
                 if not new <= reachable:
+                    added |= new - reachable
                     reachable |= new
-                    changed = True
+        grew = {a.pred for a in added}
     return list(steps.values())
+
+
+def _read(model: ActionModel) -> set[str]:
+    """The predicates grounding the model matches against the state: its types, its
+    preconditions and the conditions of its conditional effects."""
+    preds = {t for p in (*model.params, *model.extra) for t in p.types}
+    preds |= {lit.atom.pred for lit in model.pre}
+    preds |= {lit.atom.pred for eff in model.conditional for lit in eff.when}
+    return preds
 
 
 def ground_reachable(models: Iterable[ActionModel], state: State) -> list[Step]:
@@ -169,26 +183,22 @@ def compile_step(step: Step, fluent: frozenset[str], static: State) -> Compiled 
     )
 
 
-class Problem:
-    """A state, a goal and the ground steps over it, compiled to fluent sets. `possible` is
-    False when a static goal literal is false: no plan can change it."""
+class Grounding:
+    """The ground steps of some models over a state, compiled to fluent sets and indexed by
+    a precondition atom: what every search from that state with those models shares,
+    whatever its goal."""
 
-    def __init__(
-        self, state: State, goal: Sequence[Literal], models: Sequence[ActionModel]
-    ) -> None:
-        fluent = fluent_predicates(models)
-        self.static = frozenset(a for a in state if a.pred not in fluent)
+    def __init__(self, state: State, models: Sequence[ActionModel]) -> None:
+        self.fluent = fluent_predicates(models)
+        self.static = frozenset(a for a in state if a.pred not in self.fluent)
         self.start: State = state - self.static
         self.grounded: list[Grounded] = []
         self.steps: list[Compiled] = []
         for g in ground_all(models, state):
-            c = compile_step(g[2], fluent, self.static)
+            c = compile_step(g[2], self.fluent, self.static)
             if c is not None:
                 self.grounded.append(g)
                 self.steps.append(c)
-        parts = split(goal, fluent, self.static)
-        self.possible = parts is not None
-        self.goal_pos, self.goal_neg, self.goal_patterns = parts or (frozenset(), frozenset(), ())
         self.by_atom: dict[Atom, list[int]] = defaultdict(list)
         self.unconditioned: list[int] = []
         for i, st in enumerate(self.steps):
@@ -196,6 +206,42 @@ class Problem:
                 self.by_atom[min(st.pre_pos)].append(i)
             else:
                 self.unconditioned.append(i)
+
+
+GROUNDINGS = 32  # the groundings kept, the most recently used
+_kept: OrderedDict[tuple[tuple[ActionModel, ...], State], Grounding] = OrderedDict()
+
+
+def grounding(state: State, models: Sequence[ActionModel]) -> Grounding:
+    """The grounding of the models over the state, made once and then reused: the executive
+    searches again from states it has searched from (each decision of a task run, then
+    retrospective learning over the same steps), and grounding costs more than the search.
+    A grounding is a function of the models and the state alone, and nothing changes it."""
+    key = (tuple(models), state)
+    found = _kept.get(key)
+    if found is not None:
+        _kept.move_to_end(key)
+        return found
+    made = _kept[key] = Grounding(state, key[0])
+    if len(_kept) > GROUNDINGS:
+        _kept.popitem(last=False)
+    return made
+
+
+class Problem:
+    """A state, a goal and the ground steps over it, compiled to fluent sets. `possible` is
+    False when a static goal literal is false: no plan can change it."""
+
+    def __init__(
+        self, state: State, goal: Sequence[Literal], models: Sequence[ActionModel]
+    ) -> None:
+        g = grounding(state, models)
+        self.static, self.start = g.static, g.start
+        self.grounded, self.steps = g.grounded, g.steps
+        self.by_atom, self.unconditioned = g.by_atom, g.unconditioned
+        parts = split(goal, g.fluent, self.static)
+        self.possible = parts is not None
+        self.goal_pos, self.goal_neg, self.goal_patterns = parts or (frozenset(), frozenset(), ())
 
     def holds(self, s: State) -> bool:
         return (
