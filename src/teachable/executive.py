@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import typing
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
 from teachable.language import messages
 from teachable.language.interpret import Command, Goal
@@ -24,7 +24,7 @@ from teachable.memory.store import Memory
 from teachable.memory.working import WorkingMemory
 from teachable.reasoning.library import ModelLibrary
 from teachable.reasoning.match import match
-from teachable.reasoning.models import ActionModel
+from teachable.reasoning.models import ActionModel, Step
 from teachable.reasoning.search import search
 from teachable.tasks.episode import Episode, EpisodeStep
 from teachable.tasks.rules import ProposalRule
@@ -40,6 +40,20 @@ MAX_STEPS = 60  # steps the agent takes on its own before it stops to ask
 Result = typing.Literal["done", "refused", "pushed"]  # what became of a subtask it did
 Question = typing.Literal["goal", "next"]  # "What is the goal...?", "What do I do next?"
 Emit = Callable[[str, str, TaskCall | None], None]  # kind, text, the primitive of an action
+
+
+@dataclass(frozen=True, slots=True)
+class Plan:
+    """The rest of a plan being followed: to this target with these models, from the state
+    its last step was to lead to (empty: nothing to follow)."""
+
+    target: tuple[Literal, ...]
+    models: tuple[ActionModel, ...]
+    expected: State
+    steps: tuple[Step, ...]
+
+    def __bool__(self) -> bool:
+        return bool(self.steps)
 
 
 class Executive:
@@ -72,6 +86,7 @@ class Executive:
         self.working_memory = WorkingMemory(world.static_state())
         self.stack: list[TaskRun] = []
         self.beliefs: State = frozenset()
+        self.plan: Plan | None = None
         self.perceive()
 
     def perceive(self) -> State:
@@ -252,9 +267,24 @@ class Executive:
         return not model.has_effects or step.apply(beliefs) != beliefs
 
     def _by_search(self, target: Sequence[Literal], beliefs: State) -> TaskCall | None:
-        library = self.library(self._stack_signatures())
-        found = search(beliefs, target, library.models, self.search_depth)
-        return found.plan[0].call if found.found and found.plan else None
+        return self._planned(target, self.library(self._stack_signatures()).models, beliefs)
+
+    def _planned(
+        self, target: Sequence[Literal], models: Sequence[ActionModel], beliefs: State
+    ) -> TaskCall | None:
+        """The first step of a plan to the target: the next one of the plan being followed
+        while the world does what the models predicted (same target and models, and the
+        beliefs are the state its last step was to lead to), else of a new search."""
+        goal, usable, plan = tuple(target), tuple(models), self.plan
+        if not plan or (plan.target, plan.models, plan.expected) != (goal, usable, beliefs):
+            found = search(beliefs, goal, usable, self.search_depth)
+            plan = Plan(goal, usable, beliefs, found.plan) if found.found else None
+        if not plan:
+            self.plan = None
+            return None
+        step = plan.steps[0]
+        self.plan = Plan(goal, usable, step.apply(beliefs), plan.steps[1:])
+        return step.call
 
     def _do(
         self,
@@ -298,10 +328,10 @@ class Executive:
             required = primitives.required(call)
             if required is None or all(lit.holds(beliefs) for lit in required):
                 break
-            found = search(beliefs, required, primitives.models, self.search_depth)
-            if not found.found or not found.plan:
+            helper = self._planned(required, primitives.models, beliefs)
+            if helper is None:
                 break
-            if self._do(run, found.plan[0].call, key, False) != "done":
+            if self._do(run, helper, key, False) != "done":
                 return "refused"
         return self._do(run, call, key, False, instructed=True)
 

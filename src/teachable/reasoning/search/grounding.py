@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from collections import OrderedDict, defaultdict
 from collections.abc import Iterable, Iterator, Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from teachable.reasoning.match import StateIndex
 from teachable.reasoning.models import ActionModel, Step, bindings, ground
@@ -188,17 +188,16 @@ class Grounding:
     a precondition atom: what every search from that state with those models shares,
     whatever its goal."""
 
-    def __init__(self, state: State, models: Sequence[ActionModel]) -> None:
-        self.fluent = fluent_predicates(models)
-        self.static = frozenset(a for a in state if a.pred not in self.fluent)
-        self.start: State = state - self.static
-        self.grounded: list[Grounded] = []
-        self.steps: list[Compiled] = []
-        for g in ground_all(models, state):
-            c = compile_step(g[2], self.fluent, self.static)
-            if c is not None:
-                self.grounded.append(g)
-                self.steps.append(c)
+    def __init__(
+        self,
+        fluent: frozenset[str],
+        static: State,
+        start: State,
+        grounded: list[Grounded],
+        steps: list[Compiled],
+    ) -> None:
+        self.fluent, self.static, self.start = fluent, static, start
+        self.grounded, self.steps = grounded, steps
         self.by_atom: dict[Atom, list[int]] = defaultdict(list)
         self.unconditioned: list[int] = []
         for i, st in enumerate(self.steps):
@@ -208,24 +207,120 @@ class Grounding:
                 self.unconditioned.append(i)
 
 
-GROUNDINGS = 32  # the groundings kept, the most recently used
-_kept: OrderedDict[tuple[tuple[ActionModel, ...], State], Grounding] = OrderedDict()
+def _compiled(
+    found: Iterable[Grounded], fluent: frozenset[str], static: State
+) -> tuple[list[Grounded], list[Compiled | None]]:
+    grounded = list(found)
+    return grounded, [compile_step(g[2], fluent, static) for g in grounded]
+
+
+_Relaxed = tuple[frozenset[Atom], frozenset[Atom]]  # a conditional effect: fluent conditions, adds
+
+
+class Universe:
+    """Every step the models can reach from any state with these static facts whose fluents
+    lie in `fluents`, a set closed under the relaxed steps: the grounding of one such state
+    is the part of it reachable from that state's fluents (deletes and negative
+    preconditions ignored, as `ground_all` grounds), so states that differ only in fluents
+    (each decision of a task run, each step retrospective learning explains) share one
+    grounding. Conditional effects are kept where their conditions are reachable."""
+
+    def __init__(self, models: Sequence[ActionModel], static: State, fluents: State) -> None:
+        self.fluent = fluent_predicates(models)
+        self.static = static
+        self.grounded, self.compiled = _compiled(
+            ground_all(models, static | fluents), self.fluent, static
+        )
+        reached = set(fluents)
+        self.relaxed: list[tuple[frozenset[Atom], frozenset[Atom], list[_Relaxed]]] = []
+        for _, _, step in self.grounded:
+            pre = frozenset(lit.atom for lit in step.pre if lit.positive)
+            effects = []
+            for when, c_add, _ in step.conditional:
+                effects.append((frozenset(lit.atom for lit in when) - static, c_add))
+                reached |= c_add
+            self.relaxed.append((pre - static, step.add, effects))
+            reached |= step.add
+        self.fluents = frozenset(a for a in reached if a.pred in self.fluent)
+
+    def ground(self, start: State) -> Grounding:
+        """The grounding of the state with these static facts whose fluents are `start`."""
+        reach = set(start)
+        fired = [False] * len(self.relaxed)
+        changed = True
+        while changed:
+            changed = False
+            for i, (pre, add, effects) in enumerate(self.relaxed):
+                if not fired[i]:
+                    if not pre <= reach:
+                        continue
+                    fired[i] = True
+                    if not add <= reach:
+                        reach |= add
+                        changed = True
+                for when, c_add in effects:
+                    if when <= reach and not c_add <= reach:
+                        reach |= c_add
+                        changed = True
+        grounded: list[Grounded] = []
+        steps: list[Compiled] = []
+        for i, g in enumerate(self.grounded):
+            if not fired[i]:
+                continue
+            c = self.compiled[i]
+            effects = self.relaxed[i][2]
+            if any(not when <= reach for when, _ in effects):
+                kept = tuple(
+                    e
+                    for e, (when, _) in zip(g[2].conditional, effects, strict=True)
+                    if when <= reach
+                )
+                g = (g[0], g[1], replace(g[2], conditional=kept))
+                c = compile_step(g[2], self.fluent, self.static)
+            if c is not None:
+                grounded.append(g)
+                steps.append(c)
+        return Grounding(self.fluent, self.static, frozenset(start), grounded, steps)
+
+
+GROUNDINGS = 16  # the universes kept, the most recently used
+_universes: OrderedDict[tuple[tuple[ActionModel, ...], State], Universe] = OrderedDict()
+
+
+def _shareable(models: Sequence[ActionModel]) -> bool:
+    """Whether the models' groundings can be shared: a negative condition of a conditional
+    effect would hold over a small reachable set and not over a larger one, and a wildcard
+    in a positive condition matches no one atom."""
+    conditions = [
+        lit for m in models for lit in (*m.pre, *(c for e in m.conditional for c in e.when))
+    ]
+    negative_when = any(not c.positive for m in models for e in m.conditional for c in e.when)
+    return not negative_when and not any(
+        lit.positive and WILDCARD in lit.atom.args for lit in conditions
+    )
 
 
 def grounding(state: State, models: Sequence[ActionModel]) -> Grounding:
-    """The grounding of the models over the state, made once and then reused: the executive
-    searches again from states it has searched from (each decision of a task run, then
-    retrospective learning over the same steps), and grounding costs more than the search.
-    A grounding is a function of the models and the state alone, and nothing changes it."""
-    key = (tuple(models), state)
-    found = _kept.get(key)
-    if found is not None:
-        _kept.move_to_end(key)
-        return found
-    made = _kept[key] = Grounding(state, key[0])
-    if len(_kept) > GROUNDINGS:
-        _kept.popitem(last=False)
-    return made
+    """The grounding of the models over the state, from the universe of its static facts
+    (made once, grown when a state has fluents it never reached)."""
+    usable = tuple(models)
+    fluent = fluent_predicates(usable)
+    static = frozenset(a for a in state if a.pred not in fluent)
+    start = state - static
+    if not _shareable(usable):
+        grounded, compiled = _compiled(ground_all(usable, state), fluent, static)
+        pairs = [(g, c) for g, c in zip(grounded, compiled, strict=True) if c is not None]
+        return Grounding(fluent, static, start, [g for g, _ in pairs], [c for _, c in pairs])
+    key = (usable, static)
+    universe = _universes.get(key)
+    if universe is None or not start <= universe.fluents:
+        fluents = start | universe.fluents if universe is not None else start
+        universe = Universe(usable, static, fluents)
+        _universes[key] = universe
+        if len(_universes) > GROUNDINGS:
+            _universes.popitem(last=False)
+    _universes.move_to_end(key)
+    return universe.ground(start)
 
 
 class Problem:
