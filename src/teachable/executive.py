@@ -243,9 +243,8 @@ class Executive:
     def _by_policy(self, run: TaskRun, key: str, beliefs: State) -> TaskCall | None:
         """The applicable policy rule nearest the subgoal."""
         best: tuple[int, str, TaskCall] | None = None
-        task = run.tcn.key
-        for rule in self.knowledge.policy:
-            if rule.task != task or rule.subgoal != key:
+        for rule in self.knowledge.policy_of(run.tcn.key):
+            if rule.subgoal != key:
                 continue
             for b in match(rule.conditions, beliefs, run.binding):
                 call = rule.action.substitute(b)
@@ -267,7 +266,7 @@ class Executive:
         return not model.has_effects or step.apply(beliefs) != beliefs
 
     def _by_search(self, target: Sequence[Literal], beliefs: State) -> TaskCall | None:
-        return self._planned(target, self.library(self._stack_signatures()).models, beliefs)
+        return self._planned(target, self.library(self._stack_signatures()).planning, beliefs)
 
     def _planned(
         self, target: Sequence[Literal], models: Sequence[ActionModel], beliefs: State
@@ -328,7 +327,7 @@ class Executive:
             required = primitives.required(call)
             if required is None or all(lit.holds(beliefs) for lit in required):
                 break
-            helper = self._planned(required, primitives.models, beliefs)
+            helper = self._planned(required, primitives.planning, beliefs)
             if helper is None:
                 break
             if self._do(run, helper, key, False) != "done":
@@ -384,8 +383,8 @@ class Executive:
             library,
             self.search_depth,
             self.kinds,
-            self.knowledge.policy,
-            self.knowledge.proposals,
+            self.knowledge.policy_of(run.tcn.key),  # the lesson's rules are all of its task
+            self.knowledge.proposals_of(run.tcn.key),
             run.proposals,
         )
         self._say_kept(self.knowledge.keep(lesson), run.call)

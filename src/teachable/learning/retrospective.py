@@ -53,7 +53,7 @@ def explain_subtask(
     if first is None or not target:
         return None
     after = first.apply(step.start_state)
-    found = search(after, target, models.models, depth)
+    found = search(after, target, models.planning, depth)
     if not found.found:
         return None
     trajectory: list[tuple[Step, State]] = [(first, step.start_state)]

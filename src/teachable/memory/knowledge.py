@@ -11,6 +11,7 @@ from __future__ import annotations
 import enum
 from collections.abc import Iterable
 from contextlib import suppress
+from typing import TypeVar
 
 from teachable.errors import MemoryBusy, MemoryFileError
 from teachable.learning.hierarchy import task_model
@@ -42,6 +43,7 @@ class Knowledge:
         self.waiting: list[Lesson] = []  # known, not yet written: the file was locked
         self.write_error: str | None = None  # why the last write failed for good
         self._library: ModelLibrary | None = None
+        self._excluding: dict[tuple[Signature, ...], ModelLibrary] = {}
         self.reload()
 
     def reload(self) -> None:
@@ -49,7 +51,12 @@ class Knowledge:
         self.tcns = {t.identity: t for t in self.memory.tcns(self.domain)}
         self.policy = self.memory.policy(self.domain)
         self.proposals = self.memory.proposals(self.domain)
+        self._forget_indexes()
+
+    def _forget_indexes(self) -> None:
         self._library = None
+        self._policy_by_task: dict[str, list[PolicyRule]] | None = None
+        self._proposals_by_task: dict[str, list[ProposalRule]] | None = None
 
     def library(self, exclude: Iterable[Signature] = ()) -> ModelLibrary:
         """The models to plan with: the primitives', and those of the learned tasks (but
@@ -57,15 +64,32 @@ class Knowledge:
         if self._library is None:
             learned = (task_model(t) for t in self.tcns.values())
             self._library = ModelLibrary((*self.primitives, *(m for m in learned if m)))
+            self._excluding.clear()
         exclude = tuple(exclude)
-        return self._library.excluding(exclude) if exclude else self._library
+        if not exclude:
+            return self._library
+        found = self._excluding.get(exclude)
+        if found is None:  # kept, so that what a library works out once is reused
+            found = self._excluding[exclude] = self._library.excluding(exclude)
+        return found
+
+    def policy_of(self, task: str) -> list[PolicyRule]:
+        """The policy rules of one task, in the order they were learned."""
+        if self._policy_by_task is None:
+            self._policy_by_task = _by_task(self.policy)
+        return self._policy_by_task.get(task, [])
+
+    def proposals_of(self, task: str) -> list[ProposalRule]:
+        if self._proposals_by_task is None:
+            self._proposals_by_task = _by_task(self.proposals)
+        return self._proposals_by_task.get(task, [])
 
     def keep(self, lesson: Lesson) -> Kept:
         """Know what a task taught, and write it to memory (one transaction) if it can."""
         self.tcns[lesson.tcn.identity] = lesson.tcn
         self.policy.extend(lesson.policy)
         self.proposals.extend(lesson.proposals)
-        self._library = None
+        self._forget_indexes()
         if self.memory.read_only:
             return Kept.UNSAVED
         self.waiting.append(lesson)
@@ -102,3 +126,13 @@ class Knowledge:
         if not found:
             return None
         return "\n\n".join(describe(t, self.policy, self.proposals, t.key) for t in found)
+
+
+Rule = TypeVar("Rule", PolicyRule, ProposalRule)
+
+
+def _by_task(rules: Iterable[Rule]) -> dict[str, list[Rule]]:
+    out: dict[str, list[Rule]] = {}
+    for r in rules:
+        out.setdefault(r.task, []).append(r)
+    return out

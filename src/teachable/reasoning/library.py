@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 from collections.abc import Iterable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
+from functools import cached_property
 
 from teachable.reasoning.match import StateIndex, match
 from teachable.reasoning.models import ActionModel, Step, ground, type_literals
@@ -15,8 +16,29 @@ from teachable.world.calls import TaskCall
 class ModelLibrary:
     models: tuple[ActionModel, ...]
 
+    @cached_property
+    def _by_signature(self) -> dict[object, ActionModel]:
+        out: dict[object, ActionModel] = {}
+        for m in self.models:
+            out.setdefault(m.signature, m)
+        return out
+
+    @cached_property
+    def planning(self) -> tuple[ActionModel, ...]:
+        """The models to search with: those that change something, and of models that differ
+        only in their names (learned tasks that do the same thing, from the same
+        preconditions) only the first, since a plan with one of them is a plan with any."""
+        seen: set[ActionModel] = set()
+        out = []
+        for m in self.models:
+            nameless = replace(m, name="")
+            if m.has_effects and nameless not in seen:
+                seen.add(nameless)
+                out.append(m)
+        return tuple(out)
+
     def for_call(self, call: TaskCall) -> ActionModel | None:
-        return next((m for m in self.models if m.signature == call.signature), None)
+        return self._by_signature.get(call.signature)
 
     def excluding(self, signatures: Iterable[object]) -> ModelLibrary:
         """Without the given tasks: a task may not plan with itself or its callers."""

@@ -8,6 +8,7 @@ from __future__ import annotations
 import re
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
+from functools import lru_cache
 
 WILDCARD = "_"
 _ATOM = re.compile(r"^\s*(not\s+)?([a-z][\w-]*)\s*\(\s*([^()]*?)\s*\)\s*$", re.IGNORECASE)
@@ -89,6 +90,7 @@ def atom(pred: str, *args: str) -> Atom:
     return Atom(pred, tuple(args))
 
 
+@lru_cache(maxsize=1 << 16)  # a memory of many tasks reads the same literals many times
 def parse_literal(text: str) -> Literal:
     """Read `pred(a, b)` or `not pred(a)`; raises ValueError with the faulty text."""
     m = _ATOM.match(text)
