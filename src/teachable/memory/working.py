@@ -18,12 +18,17 @@ class WorkingMemory:
     def __init__(self, static: State) -> None:
         self.static = static
         self.remembered: frozenset[Atom] = frozenset()
+        # what of the static facts the looks below read (none, in the shipped worlds)
+        self._looked = frozenset(a for a in static if a.pred in ("visible", "at", "closed"))
 
     def update(self, perceived: State) -> State:
         """The beliefs now: the perception, plus the memories it does not contradict."""
-        visible = {a.args[0] for a in perceived if a.pred == "visible"}
-        here = {a.args[1] for a in perceived if a.pred == "at" and a.args[0] == SELF}
-        closed = {a.args[0] for a in perceived if a.pred == "closed"}
+        # Perception holds every static fact of the world: only the rest is looked at, one
+        # pass in Python over what changes rather than over the whole world.
+        dynamic = (perceived - self.static) | (self._looked & perceived)
+        visible = {a.args[0] for a in dynamic if a.pred == "visible"}
+        here = {a.args[1] for a in dynamic if a.pred == "at" and a.args[0] == SELF}
+        closed = {a.args[0] for a in dynamic if a.pred == "closed"}
 
         def still_believed(a: Atom) -> bool:
             if a.args[0] in visible:
@@ -36,8 +41,10 @@ class WorkingMemory:
 
         fresh = {
             a
-            for a in perceived
+            for a in dynamic
             if a not in self.static and a.pred != "visible" and SELF not in a.args and a.args
         }
         self.remembered = frozenset(fresh | {a for a in self.remembered if still_believed(a)})
+        if self.remembered <= perceived:
+            return perceived
         return perceived | self.remembered

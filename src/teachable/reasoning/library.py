@@ -6,7 +6,7 @@ from collections.abc import Iterable
 from dataclasses import dataclass, replace
 from functools import cached_property
 
-from teachable.reasoning.match import StateIndex, match
+from teachable.reasoning.match import index_of, match
 from teachable.reasoning.models import ActionModel, Step, ground, type_literals
 from teachable.world.atoms import Atom, Literal, State
 from teachable.world.calls import TaskCall
@@ -60,7 +60,7 @@ class ModelLibrary:
             if p.types
         ):
             return None
-        index = StateIndex(state)
+        index = index_of(state)
         if model.extra:
             literals = [*type_literals(model.extra), *model.pre]
             full = next(match(literals, index, binding), None)

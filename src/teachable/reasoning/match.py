@@ -23,6 +23,23 @@ class StateIndex:
         return self.by_pred.get(pattern.pred, [])
 
 
+_INDEXED: list[tuple[State, StateIndex]] = []  # the indexes of the last states matched
+
+
+def index_of(state: State | StateIndex) -> StateIndex:
+    """The state's index: one of the last few is reused when the very same state is matched
+    again (the beliefs of a decision are matched against every rule and model)."""
+    if isinstance(state, StateIndex):
+        return state
+    for known, index in _INDEXED:
+        if known is state:
+            return index
+    made = StateIndex(state)
+    _INDEXED.insert(0, (state, made))
+    del _INDEXED[4:]
+    return made
+
+
 def unify(pattern: Atom, ground: Atom, binding: Binding) -> dict[str, str] | None:
     """Extend `binding` so that `pattern` becomes `ground`, or None if it cannot."""
     if pattern.pred != ground.pred or len(pattern.args) != len(ground.args):
@@ -54,7 +71,7 @@ def match(
 
     Negative literals are tested by negation as failure once their variables are bound; a
     negative literal with a still-unbound variable holds if no atom matches it at all."""
-    index = state if isinstance(state, StateIndex) else StateIndex(state)
+    index = index_of(state)
     yield from _match(_order(literals), 0, index, dict(binding or {}))
 
 

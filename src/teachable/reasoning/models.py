@@ -11,7 +11,7 @@ from dataclasses import dataclass, replace
 from typing import Any
 
 from teachable.errors import ModelError
-from teachable.reasoning.match import StateIndex, match
+from teachable.reasoning.match import StateIndex, index_of, match
 from teachable.world.atoms import WILDCARD, Atom, Literal, State, parse_literal
 from teachable.world.calls import Arg, TaskCall
 
@@ -127,7 +127,7 @@ def ground(model: ActionModel, binding: Mapping[str, str], state: State | StateI
     """The step for one full binding; conditional effects are expanded over the state."""
     conditional = []
     if model.conditional:  # the index costs a pass over the state: build it only if needed
-        index = state if isinstance(state, StateIndex) else StateIndex(state)
+        index = index_of(state)
     for eff in model.conditional:
         for b in match([lit.substitute(binding) for lit in eff.when], index):
             full = {**binding, **b}
@@ -166,7 +166,7 @@ def bindings(
 ) -> Iterator[dict[str, str]]:
     """Every binding of the model's variables under which its types and preconditions hold
     (with `relaxed`, its positive preconditions only: what a relaxed search may reach)."""
-    index = state if isinstance(state, StateIndex) else StateIndex(state)
+    index = index_of(state)
     params = (*model.params, *model.extra)
     pre = [lit for lit in model.pre if lit.positive or not relaxed]
     literals = [*type_literals(params), *pre]

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from functools import cached_property
 
 from teachable.world.atoms import Atom, State
 
@@ -66,6 +67,10 @@ class World:
 
     def static_state(self) -> State:
         """Facts that never change: kinds, categories, properties, connected(a, b)."""
+        return self._static
+
+    @cached_property
+    def _static(self) -> State:  # made once: a world of 10,000 entities has 30,000 of them
         atoms: set[Atom] = set()
         for e in self.entities.values():
             atoms |= e.static_atoms()

@@ -113,14 +113,33 @@ class OfficeSimulator(FactSimulator):
         """Objects and persons in the robot's room not hidden in a closed container (the
         robot's own load and what visible persons hold included)."""
         if self._visible_for is not self._state:  # asked several times per step
-            here = self.room
-            self._visible_cache = frozenset(
-                e.id
-                for e in self.world.entities.values()
-                if e.kind in ("object", "person") and self.place(e.id) == (here, ())
-            )
+            self._visible_cache = self._in_view()
             self._visible_for = self._state
         return self._visible_cache
+
+    def _in_view(self) -> frozenset[str]:
+        """The things whose `place` is the robot's room with no closed container around
+        them, found from the room down (what is in or on it, what those hold, ...) rather
+        than by following every entity of the world up to its room."""
+        entities = self.world.entities
+        below: dict[str, list[str]] = {}
+        for x, up in self._links().items():
+            if x != SELF:
+                below.setdefault(up, []).append(x)
+        here = self.room
+        seen: set[str] = set()
+        edge = [SELF, *below.get(here, ())]  # the robot is where it is, whatever links say
+        while edge:
+            x = edge.pop()
+            if x in seen or x not in entities or entities[x].kind == "location":
+                continue
+            seen.add(x)
+            edge.extend(
+                y
+                for y in below.get(x, ())
+                if not (atom("in", y, x) in self._state and self.is_closed(x))
+            )
+        return frozenset(x for x in seen if entities[x].kind in ("object", "person"))
 
     def inside(self, x: str, container: str) -> bool:
         """Whether x is (directly or not) in or on `container`."""
