@@ -1,6 +1,7 @@
 """teachable's benchmarks: instructions needed, response time as the world grows, search
-against pyperplan and Fast Downward, a memory of 1,000 learned tasks, and how much of the
-English a person types is understood.
+against pyperplan and Fast Downward, memories of 1,000 and 10,000 learned tasks, whole
+`teachable run` processes of the dialog scripts, and how much of the English a person types
+is understood.
 
     python benchmarks/run.py [--quick] [--out results.json] [--only search,...]
 
@@ -16,7 +17,10 @@ import multiprocessing as mp
 import os
 import platform
 import resource
+import shlex
+import shutil
 import statistics
+import subprocess
 import sys
 import tempfile
 import time
@@ -59,9 +63,13 @@ class Settings:
     search_runs: int = 5
     timeout: float = 300.0  # seconds one planner run may take
     budget: float = 60.0  # seconds of runs per planner and problem before it stops repeating
-    memory_tasks: int = 1000
+    memory_tasks: int | tuple[int, ...] = (1000, 10_000)
     memory_runs: int = 5
+    process_runs: int = 10  # runs of each `teachable run` process, after one to warm up
     seed: int = 1
+
+    def memory_sizes(self) -> tuple[int, ...]:
+        return (self.memory_tasks,) if isinstance(self.memory_tasks, int) else self.memory_tasks
 
     def runs_for(self, size: int) -> int:
         if self.response_runs and size in self.response_runs:
@@ -80,6 +88,7 @@ QUICK = Settings(
     budget=20.0,
     memory_tasks=50,
     memory_runs=2,
+    process_runs=3,
 )
 
 
@@ -168,8 +177,21 @@ def _in_child(target: Callable[..., JSON], *args: Any) -> JSON:
     return result
 
 
+def _warm_up() -> None:
+    """What a process does once, whatever it is told, done before the worlds are forked:
+    loading the parser, wordfreq's table of English and the lexicon of verbs (the part
+    `processes` times whole processes, these included)."""
+    from teachable.language.grounding import is_english
+    from teachable.language.verbs import is_verb
+
+    parse("Discard the soda.")
+    is_english("discard")
+    is_verb("discard")
+
+
 def bench_response(settings: Settings) -> list[JSON]:
     """Median and 95th percentile of Agent.tell over every dialog that fits the world."""
+    _warm_up()
     baseline = round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, 1)
     worlds: list[tuple[str, int, Callable[[], World]]] = [("office", 0, office)]
     for size in settings.response_sizes:
@@ -427,21 +449,27 @@ def _measure_memory(path: Path, world: World, runs: int) -> JSON:
 
 
 def bench_memory(settings: Settings) -> list[JSON]:
+    """Each size of memory against an empty one and one holding only discard."""
     world = office()
+    rows = []
     with tempfile.TemporaryDirectory() as tmp:
-        big, one, empty = (
-            Path(tmp, "big.sqlite"),
-            Path(tmp, "one.sqlite"),
-            Path(tmp, "empty.sqlite"),
-        )
-        start = time.perf_counter()
-        _memory_with(big, settings.memory_tasks, world)
-        built = time.perf_counter() - start
+        one, empty = Path(tmp, "one.sqlite"), Path(tmp, "empty.sqlite")
         _memory_with(one, 1, world)
         Memory(empty).close()
-        m_big = _measure_memory(big, world, settings.memory_runs)
         m_one = _measure_memory(one, world, settings.memory_runs)
         m_empty = _measure_memory(empty, world, settings.memory_runs)
+        for tasks in settings.memory_sizes():
+            big = Path(tmp, f"big-{tasks}.sqlite")
+            start = time.perf_counter()
+            _memory_with(big, tasks, world)
+            built = time.perf_counter() - start
+            m_big = _measure_memory(big, world, settings.memory_runs)
+            rows += _memory_rows(m_big, m_one, m_empty, built)
+            print(f"  memory_scale: {tasks} tasks done", file=sys.stderr)
+    return rows
+
+
+def _memory_rows(m_big: JSON, m_one: JSON, m_empty: JSON, built: float) -> list[JSON]:
     rows = []
     for what, base, label in (
         ("startup_s", m_empty, "empty memory"),
@@ -463,7 +491,82 @@ def bench_memory(settings: Settings) -> list[JSON]:
     return rows
 
 
-# -- 5. understanding ------------------------------------------------------------------------
+# -- 5. whole processes ----------------------------------------------------------------------
+
+
+def _scripts() -> list[tuple[str, tuple[str, ...], list[str]]]:
+    """The scripts timed as whole processes: one line, then each teaching dialog (the lines
+    before it included), with the options its dialog needs."""
+    out: list[tuple[str, tuple[str, ...], list[str]]] = [
+        ("one line (Go to the main office.)", ("Go to the main office.",), [])
+    ]
+    for d in dialogs.DIALOGS:
+        options = [f"--search-depth={d.search_depth}"]
+        options += [f"--without-model={m}" for m in d.without_models]
+        out.append((f"teach {d.name}", (*d.before, *d.teach), options))
+    return out
+
+
+def _timed_runs(command: list[str], runs: int, env: dict[str, str]) -> tuple[list[float], str]:
+    """Wall-clock seconds of each run of the command: by hyperfine when it is installed,
+    else by /usr/bin/time, else by timing the subprocess from Python."""
+    hyperfine = shutil.which("hyperfine")
+    if hyperfine:
+        with tempfile.TemporaryDirectory() as tmp:
+            out = Path(tmp, "h.json")
+            subprocess.run(
+                [hyperfine, "-N", "--warmup", "1", "--runs", str(runs), "--export-json",
+                 str(out), "--output", "null", shlex.join(command)],
+                check=True, env=env, capture_output=True,
+            )  # fmt: skip
+            return json.loads(out.read_text())["results"][0]["times"], "hyperfine"
+    subprocess.run(command, check=True, env=env, capture_output=True)  # warm up
+    times = []
+    gnu_time = Path("/usr/bin/time")
+    for _ in range(runs):
+        if gnu_time.exists():
+            done = subprocess.run(
+                [str(gnu_time), "-f", "%e", *command], env=env, capture_output=True, text=True
+            )
+            times.append(float(done.stderr.strip().splitlines()[-1]))
+        else:
+            start = time.perf_counter()
+            subprocess.run(command, check=True, env=env, capture_output=True)
+            times.append(time.perf_counter() - start)
+    return times, "/usr/bin/time" if gnu_time.exists() else "python"
+
+
+def bench_processes(settings: Settings) -> list[JSON]:
+    """Whole `python -m teachable run SCRIPT --memory :memory:` processes, start-up
+    included, with the .pyc files Python writes for an installed package."""
+    import teachable
+
+    src = str(Path(teachable.__file__).resolve().parent.parent)
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+    env["PYTHONPATH"] = src + os.pathsep + env.get("PYTHONPATH", "")
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for name, lines, options in _scripts():
+            script = Path(tmp, "script.txt")
+            script.write_text("\n".join(lines) + "\n", encoding="utf-8")
+            command = [sys.executable, "-m", "teachable", "run", str(script)]
+            command += ["--memory", ":memory:", *options]
+            times, tool = _timed_runs(command, settings.process_runs, env)
+            rows.append(
+                {
+                    "script": name,
+                    "lines": len(lines),
+                    "runs": len(times),
+                    "median_s": _median(times),
+                    "min_s": min(times),
+                    "max_s": max(times),
+                    "tool": tool,
+                }
+            )
+    return rows
+
+
+# -- 6. understanding ------------------------------------------------------------------------
 
 
 def bench_understanding(cases: Sequence[understanding.Case] | None = None) -> list[JSON]:
@@ -585,6 +688,19 @@ def markdown(results: JSON) -> str:
                 f"| {_s(r.get('baseline_seconds'))} | {_n(r.get('ratio'))} |"
             )
         out.append("")
+    if results.get("processes"):
+        out += [
+            "### Whole `teachable run` processes (start-up included)",
+            "",
+            "| script | lines | runs | median | min | max | timed by |",
+            "|---|---|---|---|---|---|---|",
+        ]
+        for r in results["processes"]:
+            out.append(
+                f"| {r['script']} | {r['lines']} | {r['runs']} | {_s(r['median_s'])} | "
+                f"{_s(r['min_s'])} | {_s(r['max_s'])} | {r['tool']} |"
+            )
+        out.append("")
     if results.get("understanding"):
         out += [
             "### Understanding of the paraphrase suite",
@@ -608,7 +724,7 @@ def markdown(results: JSON) -> str:
     return "\n".join(out)
 
 
-PARTS = ("dialogs", "response", "search", "memory_scale", "understanding")
+PARTS = ("dialogs", "response", "search", "memory_scale", "processes", "understanding")
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -637,6 +753,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             results[part] = bench_search(settings)
         elif part == "memory_scale":
             results[part] = bench_memory(settings)
+        elif part == "processes":
+            results[part] = bench_processes(settings)
         else:
             results[part] = bench_understanding()
     results["seconds"] = round(time.perf_counter() - started, 1)

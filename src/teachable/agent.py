@@ -21,7 +21,7 @@ from teachable.memory.knowledge import Knowledge
 from teachable.memory.store import IN_MEMORY, Memory
 from teachable.memory.working import WorkingMemory
 from teachable.reasoning.library import ModelLibrary
-from teachable.reasoning.search import DEFAULT_DEPTH
+from teachable.reasoning.limits import DEFAULT_DEPTH
 from teachable.tasks.rules import PolicyRule, ProposalRule
 from teachable.tasks.run import TaskRun
 from teachable.tasks.tcn import TCN, Signature

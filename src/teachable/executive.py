@@ -17,7 +17,6 @@ from dataclasses import dataclass, replace
 from teachable.language import messages
 from teachable.language.interpret import Command, Goal
 from teachable.language.phrasing import Phrasing
-from teachable.learning.lesson import learn
 from teachable.learning.variables import general_call, general_literals
 from teachable.memory.knowledge import Kept, Knowledge
 from teachable.memory.store import Memory
@@ -25,7 +24,6 @@ from teachable.memory.working import WorkingMemory
 from teachable.reasoning.library import ModelLibrary
 from teachable.reasoning.match import match
 from teachable.reasoning.models import ActionModel, Step
-from teachable.reasoning.search import search
 from teachable.tasks.episode import Episode, EpisodeStep
 from teachable.tasks.rules import ProposalRule
 from teachable.tasks.run import Act, Decision, Impasse, Satisfied, TaskRun
@@ -276,6 +274,8 @@ class Executive:
         beliefs are the state its last step was to lead to), else of a new search."""
         goal, usable, plan = tuple(target), tuple(models), self.plan
         if not plan or (plan.target, plan.models, plan.expected) != (goal, usable, beliefs):
+            from teachable.reasoning.search import search  # on first use: start-up is faster
+
             found = search(beliefs, goal, usable, self.search_depth)
             plan = Plan(goal, usable, beliefs, found.plan) if found.found else None
         if not plan:
@@ -375,6 +375,8 @@ class Executive:
         if not run.steps and not run.tcn.subgoals and not run.tcn.goal:
             self.knowledge.record(episode)
             return False
+        from teachable.learning.lesson import learn  # on first use: start-up is faster
+
         library = self.library([*self._stack_signatures(), run.tcn.signature])
         lesson = learn(
             run.tcn,

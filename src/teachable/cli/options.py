@@ -9,7 +9,7 @@ from typing import Any
 
 from teachable.domains.worlds import DEFAULT_WORLD
 from teachable.memory.store import default_memory_path
-from teachable.reasoning.search import DEFAULT_DEPTH
+from teachable.reasoning.limits import DEFAULT_DEPTH
 
 
 def agent_options(p: argparse.ArgumentParser) -> None:

@@ -21,6 +21,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
 
+from teachable.reasoning.limits import DEFAULT_DEPTH
 from teachable.reasoning.models import ActionModel
 from teachable.reasoning.search.best_first import STRATEGIES, SearchResult, Status, solve
 from teachable.reasoning.search.grounding import goal_holds, ground_reachable, replay
@@ -39,7 +40,6 @@ __all__ = [
     "search",
 ]
 
-DEFAULT_DEPTH = 8
 NODE_LIMIT = 200_000
 SMALL_PROBLEM = 48  # entities: a problem this small is searched whole, as it always was
 
