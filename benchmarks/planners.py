@@ -25,7 +25,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from teachable.reasoning.models import ActionModel
-from teachable.reasoning.search import search
+from teachable.reasoning.search import forget_groundings, search
 from teachable.world.atoms import Literal, State
 
 FD_CONFIGS = {
@@ -50,6 +50,7 @@ def teachable(
     max_depth: int,
     strategy: str,
 ) -> Run:
+    forget_groundings()  # each run grounds the problem, as the other planners do
     start = time.perf_counter()
     result = search(state, goal, models, max_depth, strategy=strategy)
     seconds = time.perf_counter() - start

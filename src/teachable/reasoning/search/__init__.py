@@ -24,7 +24,12 @@ from collections.abc import Iterable, Sequence
 from teachable.reasoning.limits import DEFAULT_DEPTH
 from teachable.reasoning.models import ActionModel
 from teachable.reasoning.search.best_first import STRATEGIES, SearchResult, Status, solve
-from teachable.reasoning.search.grounding import goal_holds, ground_reachable, replay
+from teachable.reasoning.search.grounding import (
+    forget_groundings,
+    goal_holds,
+    ground_reachable,
+    replay,
+)
 from teachable.reasoning.search.relevance import entities, focused
 from teachable.world.atoms import Literal, State
 
@@ -34,6 +39,7 @@ __all__ = [
     "SMALL_PROBLEM",
     "SearchResult",
     "Status",
+    "forget_groundings",
     "goal_holds",
     "ground_reachable",
     "replay",

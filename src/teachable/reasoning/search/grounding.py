@@ -287,6 +287,11 @@ GROUNDINGS = 16  # the universes kept, the most recently used
 _universes: OrderedDict[tuple[tuple[ActionModel, ...], State], Universe] = OrderedDict()
 
 
+def forget_groundings() -> None:
+    """Drop every kept grounding (a benchmark times a search with its grounding)."""
+    _universes.clear()
+
+
 def _shareable(models: Sequence[ActionModel]) -> bool:
     """Whether the models' groundings can be shared: a negative condition of a conditional
     effect would hold over a small reachable set and not over a larger one, and a wildcard
