@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from teachable.language import compiled, parser
+from teachable.language import compiled, parser, wordlists
 
 GRAMMAR = """
 start: WORD+
@@ -68,3 +68,34 @@ def test_the_sentence_parser_loaded_from_the_cache_reads_the_same(folder: Path) 
     loaded = compiled.lalr_parser(grammar, maybe_placeholders=True, **options)
     for text in ("Pick up the soda.", "The goal is that the soda is in the garbage."):
         assert loaded.parse(text, start="sentence") == built.parse(text, start="sentence")
+
+
+# -- word lists kept in the cache folder ------------------------------------------------------
+
+
+def test_a_word_list_is_kept_and_asked_from_the_file(folder: Path, tmp_path: Path) -> None:
+    source = tmp_path / "words.txt"
+    source.write_text("x", encoding="utf-8")
+    made = wordlists.kept_words("test", source, lambda: ["fetch", "tidy"])
+    assert made == frozenset({"fetch", "tidy"})
+    kept = wordlists.kept_words("test", source, lambda: pytest.fail("made again"))
+    assert isinstance(kept, wordlists.KeptWords)
+    assert "tidy" in kept and "mug" not in kept and 5 not in kept and bool(kept)
+    [path] = folder.glob("test-*.sqlite")
+    path.write_bytes(b"not a database" * 100)  # damaged: made again and replaced
+    assert "fetch" in wordlists.kept_words("test", source, lambda: ["fetch"])
+    assert "fetch" in wordlists.kept_words("test", source, lambda: pytest.fail("made again"))
+    source.write_text("changed", encoding="utf-8")  # a new source gives a new list
+    assert "mug" in wordlists.kept_words("test", source, lambda: ["mug"])
+
+
+def test_english_words_agree_with_wordfreq(folder: Path) -> None:
+    from wordfreq import zipf_frequency
+
+    from teachable.language.grounding import ENGLISH_ZIPF, is_english
+
+    for _ in range(2):  # made, then read from the cache folder
+        wordlists.english_words.cache_clear()
+        is_english.cache_clear()
+        for word in ("discard", "Tidy", "MUG", "xyzzyq", "a", "naïve", "e-mail", "don't", "3d"):
+            assert is_english(word) == (zipf_frequency(word, "en") >= ENGLISH_ZIPF), word

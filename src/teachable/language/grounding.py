@@ -11,6 +11,7 @@ from functools import lru_cache
 
 from teachable.language.frames import NounPhrase
 from teachable.language.messages import english
+from teachable.language.wordlists import english_words
 from teachable.world.entities import SELF, Entity
 
 DEFINITE = frozenset({"the", "this", "that", "my", "your", "these", "those"})
@@ -57,6 +58,10 @@ Grounding = Grounded | Concept | UnknownWord | Unseen | Ambiguous | Unresolved
 
 @lru_cache(maxsize=4096)
 def is_english(word: str) -> bool:
+    plain = word.isascii() and word.isalpha()  # wordfreq's frequency is that of the word
+    known = english_words(ENGLISH_ZIPF) if plain else None
+    if known is not None:
+        return word.lower() in known
     from wordfreq import zipf_frequency  # imported on first use: about 90 ms
 
     return zipf_frequency(word, "en") >= ENGLISH_ZIPF

@@ -5,22 +5,28 @@ new task is started only by a command whose first word is one ("Fetch the staple
 The words come from lemminflect's lexicon of English lemmas and their inflections (a
 package from the registries; nothing is downloaded). Its lookup table is read directly:
 importing lemminflect itself also loads numpy for a model of unknown words, 170 ms that this
-check does not need; the table alone loads in about 40 ms, once, on first use."""
+check does not need; the table alone loads in about 40 ms, once, and its verbs are then kept
+in the cache folder (`wordlists.py`)."""
 
 from __future__ import annotations
 
 import functools
 import gzip
-import importlib.util
+from collections.abc import Container
 from pathlib import Path
+
+from teachable.language.wordlists import kept_words, verb_table
 
 
 @functools.cache
-def _verbs() -> frozenset[str]:
-    spec = importlib.util.find_spec("lemminflect")
-    if spec is None or spec.origin is None:
+def _verbs() -> Container[str]:
+    table = verb_table()
+    if table is None:
         return frozenset()
-    table = Path(spec.origin).parent / "resources" / "lemma_lu.csv.gz"
+    return kept_words("verbs", table, lambda: _read(table))  # read once, then from the cache
+
+
+def _read(table: Path) -> frozenset[str]:
     found: set[str] = set()
     with gzip.open(table, "rt", encoding="utf-8") as lines:
         for line in lines:

@@ -1,0 +1,122 @@
+"""Lists of words read from other packages' data (wordfreq's English, lemminflect's verbs),
+made once and kept in the user's cache folder as an SQLite file asked one word at a time.
+
+Importing wordfreq and reading its table of English takes about 200 ms, and lemminflect's
+table of verbs about 40 ms: more than all else a process does when it is first taught a
+task. A list is named by what it is made from (the data file's path, size and time), so an
+upgraded package gives a new list; it is written whole to a temporary name and renamed, and
+a folder that cannot be written only costs making the list in memory (see `compiled.py`
+for the folder)."""
+
+from __future__ import annotations
+
+import hashlib
+import importlib.util
+import os
+import sqlite3
+import tempfile
+import threading
+from collections.abc import Callable, Container, Iterable
+from contextlib import suppress
+from functools import cache
+from pathlib import Path
+
+from teachable.language.compiled import cache_folder
+
+FORMAT = 1  # bump when what is written changes
+
+
+class KeptWords(Container[str]):
+    """A list of words in an SQLite file, asked one word at a time."""
+
+    def __init__(self, db: sqlite3.Connection) -> None:
+        self.db = db
+        self.lock = threading.Lock()  # the web server asks from several threads
+
+    def __contains__(self, word: object) -> bool:
+        if not isinstance(word, str):
+            return False
+        with self.lock:
+            found = self.db.execute("SELECT 1 FROM words WHERE word = ?", (word,)).fetchone()
+        return found is not None
+
+    def __bool__(self) -> bool:
+        with self.lock:
+            return self.db.execute("SELECT 1 FROM words LIMIT 1").fetchone() is not None
+
+
+def kept_words(kind: str, source: Path, make: Callable[[], Iterable[str]]) -> Container[str]:
+    """The words `make` gives from `source`, from the cache folder when it holds them."""
+    folder = cache_folder()
+    try:
+        stat = source.stat()
+    except OSError:
+        folder = None
+    if folder is None:
+        return frozenset(make())
+    described = repr((FORMAT, kind, str(source), stat.st_size, stat.st_mtime_ns))
+    path = folder / f"{kind}-{hashlib.sha256(described.encode()).hexdigest()[:32]}.sqlite"
+    try:
+        db = sqlite3.connect(f"{path.as_uri()}?mode=ro", uri=True, check_same_thread=False)
+        db.execute("SELECT 1 FROM words LIMIT 1")
+        return KeptWords(db)
+    except sqlite3.Error:
+        pass
+    words = frozenset(make())
+    _keep(words, path)
+    return words
+
+
+def _keep(words: Iterable[str], path: Path) -> None:
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, temporary = tempfile.mkstemp(prefix=path.name, suffix=".part", dir=path.parent)
+        os.close(fd)
+    except OSError:
+        return
+    try:
+        db = sqlite3.connect(temporary)
+        with db:
+            db.execute("CREATE TABLE words (word TEXT PRIMARY KEY) WITHOUT ROWID")
+            db.executemany("INSERT OR IGNORE INTO words VALUES (?)", ((w,) for w in words))
+        db.close()
+        os.replace(temporary, path)
+    except (OSError, sqlite3.Error):
+        with suppress(OSError):
+            os.unlink(temporary)
+
+
+def _data(package: str, *parts: str) -> Path | None:
+    spec = importlib.util.find_spec(package)
+    if spec is None or spec.origin is None:
+        return None
+    return Path(spec.origin).parent.joinpath(*parts)
+
+
+@cache
+def english_words(min_zipf: float) -> Container[str] | None:
+    """The words of wordfreq's English list made only of ASCII letters, at least `min_zipf`
+    frequent: for such a word, in lower case, `zipf_frequency(word, "en")` is its frequency
+    in the list (wordfreq's tokenizer leaves it whole), and 0 when it is not in the list.
+    None when wordfreq is not installed."""
+    source = _data("wordfreq", "data", "large_en.msgpack.gz")
+    if source is None:
+        return None
+
+    def make() -> Iterable[str]:
+        from wordfreq import get_frequency_dict, zipf_frequency
+
+        by_frequency: dict[float, list[str]] = {}
+        for w, f in get_frequency_dict("en", "best").items():
+            if w.isascii() and w.isalpha():
+                by_frequency.setdefault(f, []).append(w)
+        for plain in by_frequency.values():  # the words of one frequency share their zipf
+            if zipf_frequency(plain[0], "en") >= min_zipf:
+                yield from plain
+
+    return kept_words(f"english-{min_zipf}", source, make)
+
+
+def verb_table() -> Path | None:
+    """lemminflect's table of English lemmas and their inflections."""
+    return _data("lemminflect", "resources", "lemma_lu.csv.gz")
