@@ -31,12 +31,11 @@ def index_of(state: State | StateIndex) -> StateIndex:
     again (the beliefs of a decision are matched against every rule and model)."""
     if isinstance(state, StateIndex):
         return state
-    for known, index in _INDEXED:
+    for known, index in tuple(_INDEXED):
         if known is state:
             return index
     made = StateIndex(state)
-    _INDEXED.insert(0, (state, made))
-    del _INDEXED[4:]
+    _INDEXED[:] = [(state, made), *_INDEXED[:3]]
     return made
 
 

@@ -11,6 +11,7 @@ found over a subset of the entities, and `teachable.pddl` for an external planne
 
 from __future__ import annotations
 
+import threading
 from collections import OrderedDict, defaultdict
 from collections.abc import Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, replace
@@ -285,11 +286,13 @@ class Universe:
 
 GROUNDINGS = 16  # the universes kept, the most recently used
 _universes: OrderedDict[tuple[tuple[ActionModel, ...], State], Universe] = OrderedDict()
+_lock = threading.Lock()
 
 
 def forget_groundings() -> None:
     """Drop every kept grounding (a benchmark times a search with its grounding)."""
-    _universes.clear()
+    with _lock:
+        _universes.clear()
 
 
 def _shareable(models: Sequence[ActionModel]) -> bool:
@@ -317,14 +320,16 @@ def grounding(state: State, models: Sequence[ActionModel]) -> Grounding:
         pairs = [(g, c) for g, c in zip(grounded, compiled, strict=True) if c is not None]
         return Grounding(fluent, static, start, [g for g, _ in pairs], [c for _, c in pairs])
     key = (usable, static)
-    universe = _universes.get(key)
+    with _lock:
+        universe = _universes.get(key)
     if universe is None or not start <= universe.fluents:
         fluents = start | universe.fluents if universe is not None else start
         universe = Universe(usable, static, fluents)
+    with _lock:  # agents of the web server may search in several threads
         _universes[key] = universe
-        if len(_universes) > GROUNDINGS:
+        _universes.move_to_end(key)
+        while len(_universes) > GROUNDINGS:
             _universes.popitem(last=False)
-    _universes.move_to_end(key)
     return universe.ground(start)
 
 
