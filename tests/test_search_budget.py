@@ -8,7 +8,8 @@ from typing import Any
 import pytest
 from conftest import questions
 
-from teachable import Agent, executive
+import teachable.reasoning.search as searching
+from teachable import Agent
 from teachable.reasoning.search import AGENT_BUDGET, SearchResult, Status, search
 from teachable.world.atoms import parse_literal
 
@@ -30,7 +31,7 @@ def test_a_hard_goal_ends_in_a_question_within_the_budget(
         searched.append((result.status, result.expanded))
         return result
 
-    monkeypatch.setattr(executive, "search", counted)  # the real search, its work counted
+    monkeypatch.setattr(searching, "search", counted)  # the real search, its work counted
     events = agent.tell(HARD)
     assert questions(events) == ["What do I do next?"]
     assert searched and all(expanded <= AGENT_BUDGET + 1 for _, expanded in searched)

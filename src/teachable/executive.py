@@ -12,20 +12,19 @@ from __future__ import annotations
 
 import typing
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
 from teachable.language import messages
 from teachable.language.interpret import Command, Goal
 from teachable.language.phrasing import Phrasing
-from teachable.learning.lesson import learn
 from teachable.learning.variables import general_call, general_literals
 from teachable.memory.knowledge import Kept, Knowledge
 from teachable.memory.store import Memory
 from teachable.memory.working import WorkingMemory
 from teachable.reasoning.library import ModelLibrary
+from teachable.reasoning.limits import AGENT_BUDGET
 from teachable.reasoning.match import match
-from teachable.reasoning.models import ActionModel
-from teachable.reasoning.search import AGENT_BUDGET, search
+from teachable.reasoning.models import ActionModel, Step
 from teachable.tasks.episode import Episode, EpisodeStep
 from teachable.tasks.rules import ProposalRule
 from teachable.tasks.run import Act, Decision, Impasse, Satisfied, TaskRun
@@ -40,6 +39,20 @@ MAX_STEPS = 60  # steps the agent takes on its own before it stops to ask
 Result = typing.Literal["done", "refused", "pushed"]  # what became of a subtask it did
 Question = typing.Literal["goal", "next"]  # "What is the goal...?", "What do I do next?"
 Emit = Callable[[str, str, TaskCall | None], None]  # kind, text, the primitive of an action
+
+
+@dataclass(frozen=True, slots=True)
+class Plan:
+    """The rest of a plan being followed: to this target with these models, from the state
+    its last step was to lead to (empty: nothing to follow)."""
+
+    target: tuple[Literal, ...]
+    models: tuple[ActionModel, ...]
+    expected: State
+    steps: tuple[Step, ...]
+
+    def __bool__(self) -> bool:
+        return bool(self.steps)
 
 
 class Executive:
@@ -74,6 +87,7 @@ class Executive:
         self.working_memory = WorkingMemory(world.static_state())
         self.stack: list[TaskRun] = []
         self.beliefs: State = frozenset()
+        self.plan: Plan | None = None
         self.perceive()
 
     def perceive(self) -> State:
@@ -231,9 +245,8 @@ class Executive:
     def _by_policy(self, run: TaskRun, key: str, beliefs: State) -> TaskCall | None:
         """The applicable policy rule nearest the subgoal."""
         best: tuple[int, str, TaskCall] | None = None
-        task = run.tcn.key
-        for rule in self.knowledge.policy:
-            if rule.task != task or rule.subgoal != key:
+        for rule in self.knowledge.policy_of(run.tcn.key):
+            if rule.subgoal != key:
                 continue
             for b in match(rule.conditions, beliefs, run.binding):
                 call = rule.action.substitute(b)
@@ -255,9 +268,26 @@ class Executive:
         return not model.has_effects or step.apply(beliefs) != beliefs
 
     def _by_search(self, target: Sequence[Literal], beliefs: State) -> TaskCall | None:
-        library = self.library(self._stack_signatures())
-        found = search(beliefs, target, library.models, self.search_depth, self.search_budget)
-        return found.plan[0].call if found.found and found.plan else None
+        return self._planned(target, self.library(self._stack_signatures()).planning, beliefs)
+
+    def _planned(
+        self, target: Sequence[Literal], models: Sequence[ActionModel], beliefs: State
+    ) -> TaskCall | None:
+        """The first step of a plan to the target: the next one of the plan being followed
+        while the world does what the models predicted (same target and models, and the
+        beliefs are the state its last step was to lead to), else of a new search."""
+        goal, usable, plan = tuple(target), tuple(models), self.plan
+        if not plan or (plan.target, plan.models, plan.expected) != (goal, usable, beliefs):
+            from teachable.reasoning.search import search  # on first use: start-up is faster
+
+            found = search(beliefs, goal, usable, self.search_depth, self.search_budget)
+            plan = Plan(goal, usable, beliefs, found.plan) if found.found else None
+        if not plan:
+            self.plan = None
+            return None
+        step = plan.steps[0]
+        self.plan = Plan(goal, usable, step.apply(beliefs), plan.steps[1:])
+        return step.call
 
     def _do(
         self,
@@ -301,12 +331,10 @@ class Executive:
             required = primitives.required(call)
             if required is None or all(lit.holds(beliefs) for lit in required):
                 break
-            found = search(
-                beliefs, required, primitives.models, self.search_depth, self.search_budget
-            )
-            if not found.found or not found.plan:
+            helper = self._planned(required, primitives.planning, beliefs)
+            if helper is None:
                 break
-            if self._do(run, found.plan[0].call, key, False) != "done":
+            if self._do(run, helper, key, False) != "done":
                 return "refused"
         return self._do(run, call, key, False, instructed=True)
 
@@ -351,6 +379,8 @@ class Executive:
         if not run.steps and not run.tcn.subgoals and not run.tcn.goal:
             self.knowledge.record(episode)
             return False
+        from teachable.learning.lesson import learn  # on first use: start-up is faster
+
         library = self.library([*self._stack_signatures(), run.tcn.signature])
         lesson = learn(
             run.tcn,
@@ -359,8 +389,8 @@ class Executive:
             library,
             self.search_depth,
             self.kinds,
-            self.knowledge.policy,
-            self.knowledge.proposals,
+            self.knowledge.policy_of(run.tcn.key),  # the lesson's rules are all of its task
+            self.knowledge.proposals_of(run.tcn.key),
             run.proposals,
             self.search_budget,
         )

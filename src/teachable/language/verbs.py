@@ -5,47 +5,50 @@ new task is started only by a command whose first word is one ("Fetch the staple
 The words come from lemminflect's lexicon of English lemmas and their inflections (a
 package from the registries; nothing is downloaded). Its lookup table is read directly:
 importing lemminflect itself also loads numpy for a model of unknown words, 170 ms that this
-check does not need; the table alone loads in about 40 ms, once, on first use."""
+check does not need; the table alone loads in about 40 ms, once, and its verbs are then kept
+in the cache folder (`wordlists.py`)."""
 
 from __future__ import annotations
 
 import functools
 import gzip
-import importlib.util
+from collections.abc import Container
 from pathlib import Path
 
 from teachable.language.english import english
+from teachable.language.wordlists import kept_words, verb_table
+
+
+@functools.cache
+def _verbs() -> Container[str]:
+    """The base forms of English verbs ("discard", "be", not "is")."""
+    table = verb_table()
+    if table is None:
+        return frozenset()
+    return kept_words("verb-bases", table, lambda: _read_bases(table))  # then from the cache
+
+
+def _lines(table: Path) -> list[tuple[str, list[str]]]:
+    out = []
+    with gzip.open(table, "rt", encoding="utf-8") as lines:
+        for line in lines:
+            word, pos, lemmas = line.rstrip("\n").split(",", 2)
+            if pos == "verb":
+                out.append((word, lemmas.split("/")))
+    return out
+
+
+def _read_bases(table: Path) -> frozenset[str]:
+    return frozenset(word for word, forms in _lines(table) if word in forms)
 
 
 @functools.cache
 def _table() -> dict[str, str]:
     """Every form of an English verb -> its base form ("picking" -> "pick")."""
-    spec = importlib.util.find_spec("lemminflect")
-    if spec is None or spec.origin is None:
+    table = verb_table()
+    if table is None:
         return {}
-    table = Path(spec.origin).parent / "resources" / "lemma_lu.csv.gz"
-    found: dict[str, str] = {}
-    with gzip.open(table, "rt", encoding="utf-8") as lines:
-        for line in lines:
-            word, pos, lemmas = line.rstrip("\n").split(",", 2)
-            if pos == "verb":
-                forms = lemmas.split("/")
-                found[word] = word if word in forms else forms[0]
-    return found
-
-
-def _verbs() -> frozenset[str]:
-    return _base_forms()
-
-
-@functools.cache
-def _base_forms() -> frozenset[str]:
-    modals = _modals()
-    return frozenset(w for w, base in _table().items() if w == base and w not in modals)
-
-
-def _modals() -> frozenset[str]:
-    return english().modals
+    return {word: word if word in forms else forms[0] for word, forms in _lines(table)}
 
 
 def base_form(word: str) -> str | None:
@@ -54,11 +57,14 @@ def base_form(word: str) -> str | None:
 
 
 def is_verb(word: str) -> bool:
-    """Whether `word` is the base form of an English verb ("discard", not "discards");
-    words joined by a hyphen count by their first part ("re-stock"). True for every word
-    if the lexicon cannot be read, so that a damaged install never stops teaching."""
-    verbs = _verbs()
-    if not _table():
+    """Whether `word` is the base form of an English verb ("discard", not "discards"), and
+    no modal ("can", "would"); words joined by a hyphen count by their first part
+    ("re-stock"). True for every word if the lexicon cannot be read, so that a damaged
+    install never stops teaching."""
+    if verb_table() is None:
         return True
     low = word.lower()
+    if low in english().modals:
+        return False
+    verbs = _verbs()
     return low in verbs or low.split("-")[0] in verbs

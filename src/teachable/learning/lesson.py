@@ -9,7 +9,7 @@ from dataclasses import replace
 
 from teachable.learning.retrospective import learn_policy, learn_preconditions, merge_rules
 from teachable.reasoning.library import ModelLibrary
-from teachable.reasoning.search import NODE_LIMIT
+from teachable.reasoning.limits import NODE_LIMIT
 from teachable.tasks.episode import Episode, Lesson
 from teachable.tasks.rules import PolicyRule, ProposalRule
 from teachable.tasks.tcn import TCN

@@ -14,9 +14,10 @@ from dataclasses import dataclass, replace
 
 from teachable.learning.variables import general_call, general_literals, general_rule
 from teachable.reasoning.library import ModelLibrary
+from teachable.reasoning.limits import NODE_LIMIT
 from teachable.reasoning.models import Step
 from teachable.reasoning.regression import explain
-from teachable.reasoning.search import NODE_LIMIT, search
+from teachable.reasoning.search import search
 from teachable.tasks.episode import Episode, EpisodeStep
 from teachable.tasks.rules import PolicyRule
 from teachable.tasks.tcn import TCN, Subgoal
@@ -54,7 +55,7 @@ def explain_subtask(
     if first is None or not target:
         return None
     after = first.apply(step.start_state)
-    found = search(after, target, models.models, depth, budget)
+    found = search(after, target, models.planning, depth, budget)
     if not found.found:
         return None
     trajectory: list[tuple[Step, State]] = [(first, step.start_state)]

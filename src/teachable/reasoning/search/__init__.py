@@ -21,9 +21,15 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
 
+from teachable.reasoning.limits import AGENT_BUDGET, DEFAULT_DEPTH, NODE_LIMIT
 from teachable.reasoning.models import ActionModel
 from teachable.reasoning.search.best_first import STRATEGIES, SearchResult, Status, solve
-from teachable.reasoning.search.grounding import goal_holds, ground_reachable, replay
+from teachable.reasoning.search.grounding import (
+    forget_groundings,
+    goal_holds,
+    ground_reachable,
+    replay,
+)
 from teachable.reasoning.search.relevance import entities, focused
 from teachable.world.atoms import Literal, State
 
@@ -34,19 +40,13 @@ __all__ = [
     "SMALL_PROBLEM",
     "SearchResult",
     "Status",
+    "forget_groundings",
     "goal_holds",
     "ground_reachable",
     "replay",
     "search",
 ]
 
-DEFAULT_DEPTH = 8
-NODE_LIMIT = 200_000
-AGENT_BUDGET = 1_000
-"""States one search of the agent may expand: the longest search then takes 0.5 to 0.8 s on
-a 2-core machine (a four-part goal in the office), so that an utterance is answered within a
-second; a search that runs out of budget is a search that failed, and the agent asks. The
-tasks of the test suite need at most 90 (a search that fails, 440)."""
 SMALL_PROBLEM = 48  # entities: a problem this small is searched whole, as it always was
 
 _solve = solve  # the whole problem, never focused (tests compare the two)
