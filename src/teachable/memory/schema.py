@@ -12,7 +12,8 @@ from __future__ import annotations
 
 import sqlite3
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from pathlib import Path
 
 from teachable.errors import MemoryBusy, MemoryFileError, MemoryReadOnly
@@ -175,31 +176,33 @@ def _probe_write(db: sqlite3.Connection, path: str) -> None:
         ) from e
 
 
-def _create(db: sqlite3.Connection) -> None:
+@contextmanager
+def _writing(db: sqlite3.Connection) -> Iterator[None]:
+    """One write transaction: all of it, or (on any error) none of it."""
     db.execute("BEGIN IMMEDIATE")
     try:
+        yield
+    except BaseException:
+        db.execute("ROLLBACK")
+        raise
+    db.execute("COMMIT")
+
+
+def _create(db: sqlite3.Connection) -> None:
+    with _writing(db):
         for statement in (*TABLES.values(), *INDEXES):
             db.execute(statement)
         db.execute("INSERT INTO meta VALUES ('schema_version', ?)", (str(SCHEMA_VERSION),))
         db.execute(f"PRAGMA application_id = {APPLICATION_ID}")
-    except BaseException:
-        db.execute("ROLLBACK")
-        raise
-    db.execute("COMMIT")
 
 
 def _migrate(db: sqlite3.Connection, version: int) -> None:
     """Bring an older memory up to this schema in one transaction."""
-    db.execute("BEGIN IMMEDIATE")
-    try:
+    with _writing(db):
         for v in range(version, SCHEMA_VERSION):
             MIGRATIONS[v](db)
         db.execute("UPDATE meta SET value=? WHERE key='schema_version'", (str(SCHEMA_VERSION),))
         db.execute(f"PRAGMA application_id = {APPLICATION_ID}")
-    except BaseException:
-        db.execute("ROLLBACK")
-        raise
-    db.execute("COMMIT")
 
 
 def restore_tables(db: sqlite3.Connection, read_only: bool) -> list[str]:
