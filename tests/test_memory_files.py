@@ -110,9 +110,20 @@ def test_another_programs_database_is_refused_unchanged(
 # -- read-only files and folders -------------------------------------------------------------
 
 
+OFFICE = Agent().world  # read here: the child may not be able to read the package's files
+
+
+def _warm() -> None:
+    """Read, before the child loses its rights, what the agent reads on first use (the
+    parser, the word lists, the English data), as a real session would have."""
+    agent = Agent(world=OFFICE)
+    tell_all(agent, [*DISCARD, "Discard the mug.", *TOUR, "Could you go to the kitchen?"])
+
+
 def unprivileged(work: Callable[[], Any]) -> Any:
     """Run `work` in a child process that cannot write what its owner may not (root would
     write anyway, so as root the child becomes nobody); return what it returned."""
+    _warm()
     read, write = os.pipe()
     pid = os.fork()
     if pid == 0:  # the child
@@ -172,7 +183,7 @@ def test_a_read_only_file_is_refused_at_start_unless_read_only_is_asked(open_dir
     assert said[0] == "ok" and "cannot be written" in said[1] and "--read-only" in said[1]
 
     def use() -> tuple[list[str], list[str]]:
-        agent = Agent(memory=Memory(path, read_only=True))
+        agent = Agent(world=OFFICE, memory=Memory(path, read_only=True))
         repeat = agent.tell("Discard the mug.")
         taught = tell_all(agent, TOUR)
         return actions(repeat), [e.text for e in taught if e.type == "message"]
@@ -205,11 +216,14 @@ def test_the_cli_refuses_a_read_only_memory_in_one_line(open_dir: Path) -> None:
     script = tmp_path / "script.txt"
     script.write_text("Discard the mug.\n")
     script.chmod(0o444)
+    world = tmp_path / "office.toml"  # where the child can read it
+    shutil.copyfile(OFFICE.source, world)
+    world.chmod(0o444)
 
     def run(*extra: str) -> tuple[int, str, str]:
         out, err = io.StringIO(), io.StringIO()
         with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
-            code = main(["run", str(script), "--memory", str(path), *extra])
+            code = main(["run", str(script), "--world", str(world), "--memory", str(path), *extra])
         return code, out.getvalue(), err.getvalue()
 
     refused = unprivileged(run)

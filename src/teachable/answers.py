@@ -35,7 +35,7 @@ class Answerer:
 
     def answer(self, q: QuestionFrame, pending: Question | None) -> tuple[str, bool]:
         """The answer, and whether it is one (False: why the question cannot be answered)."""
-        if q.subject is not None and q.kind not in ("abilities", "doing", "task"):
+        if q.subject is not None and q.kind not in ("abilities", "doing", "holding", "task"):
             grounded = self.interpreter.ground(q.subject, self.executive.beliefs, {})
             if not isinstance(grounded, Grounded):
                 problem = self.interpreter.problem_of(grounded)
@@ -51,6 +51,9 @@ class Answerer:
             return self.abilities()
         if q.kind == "doing":
             return self.doing(pending)
+        if q.kind == "holding":
+            held = [a.args[0] for a in beliefs if a.pred == "grabbed"]
+            return f"I am holding {self._name(held[0])}." if held else "I am holding nothing."
         if q.kind == "task" and q.task is not None:
             return self.task(q.task)
         if q.subject is None:

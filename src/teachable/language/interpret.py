@@ -49,7 +49,7 @@ from teachable.language.thesaurus import near
 from teachable.language.verbs import is_verb
 from teachable.reasoning.models import ActionModel
 from teachable.tasks.tcn import TCN, identity_of
-from teachable.world.atoms import Literal, State
+from teachable.world.atoms import Atom, Literal, State
 from teachable.world.calls import Arg, TaskCall
 from teachable.world.entities import World
 
@@ -88,6 +88,7 @@ class Interpreter:
             words |= e.words
         self.vocabulary = frozenset(words)
         self.referents = Referents(world)
+        self.static = world.static_state()
         self.named: set[str] = set()  # what the command being read names, for its pronouns
 
     # -- noun phrases ----------------------------------------------------------------------
@@ -314,6 +315,7 @@ class Interpreter:
         arities = [len(sig) for name, sig in self.signatures if any(v.task == name for v in senses)]
         if arities and len(args) < min(arities):
             return None, Problem(messages.say("too_few", verb=phrase))
+        fitting: list[TaskCall] = []
         for sense in senses:
             shaped = [Arg(sense.roles.get(a.role, a.role), a.value, a.kind) for a in args]
             if sense.double_object and len(shaped) == 2 and all(not a.role for a in shaped):
@@ -321,14 +323,31 @@ class Interpreter:
                 shaped = [o, Arg(sense.double_object, p.value, p.kind)]
             call = TaskCall(sense.task, tuple(shaped))
             if call.signature in self.signatures:
-                return call, None
+                fitting.append(call)
+                continue
             roles = tuple(a.role for a in shaped)
             renamed = any(a.role != b.role for a, b in zip(args, shaped, strict=True))
             for name, sig in self.signatures:
                 if name == sense.task and tuple(r for r, _ in sig) == roles and near_miss is None:
                     # "Drive in a square" reads as go-to only by renaming "in": no near miss
                     near_miss = None if renamed else self._kind_miss(phrase, shaped, sig)
+        if fitting:  # "Go to the garbage": approach it, since go-to takes a place
+            return next((c for c in fitting if self._types_fit(c)), fitting[0]), None
         return None, near_miss
+
+    def _types_fit(self, call: TaskCall) -> bool:
+        """Whether the call's things have the types one of its models asks for."""
+        static = self.static
+        for model in self.models:
+            if model.signature != call.signature:
+                continue
+            if all(
+                not p.types or any(Atom(t, (a.value,)) in static for t in p.types)
+                for p, a in zip(model.params, call.args, strict=True)
+                if a.kind == "entity"
+            ):
+                return True
+        return False
 
     def _kind_miss(
         self, verb: str, args: list[Arg], sig: tuple[tuple[str, str], ...]

@@ -195,6 +195,9 @@ class _ToFrames(Transformer[Token, object]):
     def ask_doing(self, *words: Token) -> QuestionFrame:
         return QuestionFrame(self.text.strip(), "doing")
 
+    def ask_holding(self, *words: Token) -> QuestionFrame:
+        return QuestionFrame(self.text.strip(), "holding")
+
     def ask_where(self, subject: NounPhrase) -> QuestionFrame:
         return QuestionFrame(self.text.strip(), "where", subject)
 
@@ -225,6 +228,11 @@ class _ToFrames(Transformer[Token, object]):
         return bool(words)
 
     def clause(
+        self, subjects: tuple[NounPhrase, ...], negated: bool, predicate: Predicate
+    ) -> Clauses:
+        return _clauses(subjects, predicate, negated)
+
+    def copula_clause(
         self, subjects: tuple[NounPhrase, ...], negated: bool, predicate: Predicate
     ) -> Clauses:
         return _clauses(subjects, predicate, negated)
@@ -293,8 +301,9 @@ def _failure(text: str, error: LarkError) -> ParseFailure:
 def _parse(text: str, start: str) -> object:
     if len(text) > MAX_LENGTH:
         raise ParseFailure(text)
+    lark = _lark()  # a grammar that does not build is a bug, never "I don't understand"
     try:
-        tree = _lark().parse(_CURLY_APOSTROPHE.sub("'", text), start=start)
+        tree = lark.parse(_CURLY_APOSTROPHE.sub("'", text), start=start)
         return _ToFrames(text).transform(tree)
     except VisitError as error:
         if isinstance(error.orig_exc, _NoParse):
