@@ -202,3 +202,13 @@ def test_the_paraphrase_suite_does_not_fall_back() -> None:
     overall = report.overall
     assert overall.score >= 0.80, overall
     assert overall.wrong <= 15, overall
+
+
+def test_which_one_is_answered_by_where_it_is() -> None:
+    agent = Agent(world="tabletop")
+    assert questions(agent.tell("Point to the small block.")) == [
+        "Which one do you mean: the green block or the yellow block?"
+    ]
+    assert actions(agent.tell("The one on the table.")) == ["point(green-block)"]
+    agent.tell("Point to the block.")
+    assert actions(agent.tell("The one on the red block.")) == ["point(yellow-block)"]

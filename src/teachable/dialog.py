@@ -26,7 +26,7 @@ from teachable.language.frames import (
     StopFrame,
     SynonymFrame,
 )
-from teachable.language.grounding import Grounded, distinguishing, ground_noun_phrase
+from teachable.language.grounding import Grounded, distinguishing
 from teachable.language.interpret import Command, Interpreter, Offer, Overrides, Problem, Which
 from teachable.language.lexicon import Lexicon
 from teachable.language.parser import MAX_LENGTH, parse, parse_noun_phrase
@@ -223,9 +223,7 @@ class Dialog:
         except ParseFailure:
             return False
         world = self.executive.world
-        g = ground_noun_phrase(
-            np, world.entities, set(), self.interpreter.vocabulary, among=c.candidates
-        )
+        g = self.interpreter.ground_among(np, self.executive.beliefs, c.candidates)
         if not isinstance(g, Grounded):
             options = messages.alternatives(
                 distinguishing(c.candidates, world.entities, self.interpreter.affordances)

@@ -5,6 +5,7 @@ A domain package `teachable.domains.<name>` has a module `domain` that defines `
 
 from __future__ import annotations
 
+import functools
 import importlib
 import pkgutil
 import tomllib
@@ -55,7 +56,14 @@ def make_domain(name: str, folder: Path, make_simulator: Callable[[World], Simul
 
 
 def available() -> list[str]:
-    return sorted(m.name for m in pkgutil.iter_modules(__path__) if m.ispkg)
+    """The names of the shipped domains (the folder is listed once: domains do not come and
+    go while the agent runs)."""
+    return list(_available())
+
+
+@functools.cache
+def _available() -> tuple[str, ...]:
+    return tuple(sorted(m.name for m in pkgutil.iter_modules(__path__) if m.ispkg))
 
 
 def load_domain(name: str) -> Domain:

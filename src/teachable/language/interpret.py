@@ -7,7 +7,7 @@ Outcomes are values: the meaning, a problem to tell the instructor about, or a q
 from __future__ import annotations
 
 import difflib
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Collection, Mapping, Sequence
 from dataclasses import replace
 
 from teachable.language import messages
@@ -107,11 +107,19 @@ class Interpreter:
         visible = {a.args[0] for a in beliefs if a.pred == "visible"}
         return ground_noun_phrase(np, self.world.entities, visible, self.vocabulary)
 
-    def _restricted(self, np: NounPhrase, beliefs: State, overrides: Overrides) -> Grounding:
-        """ "the block on the red block": the things the words fit, narrowed to those where
-        the phrase says."""
+    def _restricted(
+        self,
+        np: NounPhrase,
+        beliefs: State,
+        overrides: Overrides,
+        among: Collection[str] | None = None,
+    ) -> Grounding:
+        """ "the block on the red block": the things the words fit (of `among`, when it
+        answers "Which one?"), narrowed to those where the phrase says."""
         base = replace(np, where=())
-        g = ground_noun_phrase(base, self.world.entities, set(), self.vocabulary)
+        g = ground_noun_phrase(base, self.world.entities, set(), self.vocabulary, among=among)
+        if among is not None and not isinstance(g, Grounded | Ambiguous):
+            g = Ambiguous(np, tuple(sorted(among)))  # "the one on the table": the words say little
         if isinstance(g, Grounded):
             candidates: list[str] = [g.entity]
         elif isinstance(g, Ambiguous):
@@ -128,6 +136,12 @@ class Interpreter:
         if len(candidates) == 1:
             return Grounded(candidates[0])
         return Ambiguous(np, tuple(candidates)) if candidates else Unseen(np)
+
+    def ground_among(self, np: NounPhrase, beliefs: State, among: Collection[str]) -> Grounding:
+        """The answer to "Which one do you mean?": one of `among`."""
+        if np.where:
+            return self._restricted(np, beliefs, {}, among)
+        return ground_noun_phrase(np, self.world.entities, set(), self.vocabulary, among=among)
 
     def note(self, call: TaskCall) -> None:
         """Remember what a command named, for the pronouns of what follows."""

@@ -123,6 +123,11 @@ class _ToFrames(Transformer[Token, object]):
         place = next(i for i in items if isinstance(i, NounPhrase))
         return Restriction(relation, place)
 
+    def np_where(self, np: NounPhrase, relation: str, place: NounPhrase) -> NounPhrase:
+        return NounPhrase(
+            np.text, np.head, np.modifiers, np.determiner, (Restriction(relation, place),)
+        )
+
     def of_np(self, container: NounPhrase, contents: NounPhrase) -> NounPhrase:
         return contents  # "the can of soda" names the soda
 
