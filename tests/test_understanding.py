@@ -194,14 +194,14 @@ def test_a_version_2_memory_is_migrated_and_keeps_its_tasks(tmp_path: Path) -> N
 
 
 def test_the_paraphrase_suite_does_not_fall_back() -> None:
-    """The rate measured when this was written: 82% (363 of 424 understood, 14 wrong)."""
+    """The rate measured when this was written: 90% (390 of 424 understood, 7 wrong)."""
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "benchmarks"))
     import understanding
 
     report = understanding.run_suite()
     overall = report.overall
-    assert overall.score >= 0.80, overall
-    assert overall.wrong <= 15, overall
+    assert overall.score >= 0.88, overall
+    assert overall.wrong <= 8, overall
 
 
 def test_which_one_is_answered_by_where_it_is() -> None:
@@ -212,3 +212,23 @@ def test_which_one_is_answered_by_where_it_is() -> None:
     assert actions(agent.tell("The one on the table.")) == ["point(green-block)"]
     agent.tell("Point to the block.")
     assert actions(agent.tell("The one on the red block.")) == ["point(yellow-block)"]
+
+
+def test_the_same_with_another_thing_and_the_other_one() -> None:
+    agent = Agent()
+    tell_all(agent, DISCARD)
+    assert actions(agent.tell("Do the same with the mug.")) == [
+        "pick-up(mug)",
+        "put-down(mug,garbage)",
+    ]
+    assert "nothing yet" not in agent.tell("Same for the package, please.")[-1].text
+    assert parse_atom("in(package, garbage)") in agent.state
+    assert errors(Agent().tell("Do the same with the mug.")) == [
+        "I have not done anything yet that I could do the same with."
+    ]
+    agent = Agent()
+    tell_all(agent, ["Go to the room.", "The copy room."])
+    assert actions(agent.tell("Go to the other one.")) == ["go-to(conference-room)"]
+    table = Agent(world="tabletop")
+    table.tell("Point to the red block.")
+    assert actions(table.tell("Point to the other large block.")) == ["point(blue-block)"]

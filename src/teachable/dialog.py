@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import logging
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from teachable.answers import Answerer
 from teachable.errors import ParseFailure
@@ -16,6 +16,7 @@ from teachable.events import Event
 from teachable.executive import Executive, Question
 from teachable.language import messages
 from teachable.language.frames import (
+    AgainFrame,
     CommandFrame,
     DoneFrame,
     Frame,
@@ -42,6 +43,7 @@ from teachable.language.utterance import (
     yes_or_no,
 )
 from teachable.memory.knowledge import Kept
+from teachable.tasks.tcn import identity_of
 from teachable.world.calls import TaskCall
 
 log = logging.getLogger(__name__)
@@ -85,6 +87,7 @@ class Dialog:
         self.pending: Question | None = None  # the question waiting for its answer
         self.clarifying: Clarification | None = None
         self.confirming: Confirmation | None = None
+        self.last: Command | None = None  # the last command that was done, for "the same"
         self.transcript: list[Event] = []
         self.listeners: list[Callable[[Event], None]] = []  # told of each event as it happens
         self._events: list[Event] = []
@@ -190,6 +193,27 @@ class Dialog:
             self._hear_steps(c.rest, {})
         return True
 
+    def _again(self, frame: AgainFrame) -> None:
+        """The last command again, with another thing in place of its first."""
+        last = self.last
+        thing = self.interpreter.ground(frame.thing, self.executive.beliefs, {})
+        args = list(last.call.args) if last is not None else []
+        first = next((i for i, a in enumerate(args) if a.kind == "entity"), None)
+        if last is None or first is None or not isinstance(thing, Grounded):
+            problem = None if isinstance(thing, Grounded) else self.interpreter.problem_of(thing)
+            if isinstance(problem, Problem):
+                self.emit("error", problem.text)
+            else:
+                self.emit("error", messages.say("nothing_to_repeat"))
+            self._repeat_question()
+            return
+        args[first] = replace(args[first], value=thing.entity)
+        call = replace(last.call, args=tuple(args))
+        kind = last.kind
+        if kind == "new" and identity_of(call) in self.interpreter.learned():
+            kind = "learned"  # taught since: "Discard the soda." ... "Do the same with the mug."
+        self._run(Command(call, kind), quiet=False)
+
     def _teach_synonym(self, frame: SynonymFrame) -> None:
         word, task = frame.word, frame.task
         if not self.interpreter.knows_task(task):
@@ -231,6 +255,7 @@ class Dialog:
             self.emit("question", messages.say("still_which", options=options))
             return True
         self.clarifying = None
+        self.interpreter.referents.choices = c.candidates  # for "the other one" later
         overrides = {**c.overrides, c.phrase: g.entity}
         if c.rest and isinstance(c.frame, CommandFrame):
             self._hear_steps((c.frame, *c.rest), overrides)
@@ -258,7 +283,9 @@ class Dialog:
 
     def _dispatch(self, frame: Frame, overrides: Overrides) -> None:
         executive = self.executive
-        if isinstance(frame, SynonymFrame):
+        if isinstance(frame, AgainFrame):
+            self._again(frame)
+        elif isinstance(frame, SynonymFrame):
             self._teach_synonym(frame)
         elif isinstance(frame, QuestionFrame):
             text, answered = self.answerer.answer(frame, self.pending)
@@ -331,6 +358,7 @@ class Dialog:
     def _run(self, command: Command, quiet: bool) -> bool:
         """Hand a command to the executive; False if it could not start."""
         self.interpreter.note(command.call)
+        self.last = command
         asked = self.executive.instruct(command)
         if asked == "refused":
             self._repeat_question()

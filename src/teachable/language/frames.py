@@ -144,4 +144,21 @@ class SynonymFrame:
     task: str
 
 
-Frame = SynonymFrame | CommandFrame | StepsFrame | GoalFrame | DoneFrame | StopFrame | QuestionFrame
+@dataclass(frozen=True, slots=True)
+class AgainFrame:
+    """ "Do the same with the mug.": the last command, with `thing` for its first thing."""
+
+    text: str
+    thing: NounPhrase
+
+
+Frame = (
+    AgainFrame
+    | SynonymFrame
+    | CommandFrame
+    | StepsFrame
+    | GoalFrame
+    | DoneFrame
+    | StopFrame
+    | QuestionFrame
+)

@@ -99,6 +99,8 @@ class Interpreter:
         if self.referents.pronoun(np) is not None:
             meant = self.referents.resolve(np, exclude=self.named)
             return Grounded(meant) if meant is not None else Unresolved(np.text)
+        if "other" in np.modifiers:
+            return self._other(np, beliefs)
         if np.where:
             base = replace(np, where=())
             if base in overrides:  # the answer to "Which one?" about the phrase before
@@ -136,6 +138,19 @@ class Interpreter:
         if len(candidates) == 1:
             return Grounded(candidates[0])
         return Ambiguous(np, tuple(candidates)) if candidates else Unseen(np)
+
+    def _other(self, np: NounPhrase, beliefs: State) -> Grounding:
+        """ "the other large block", "the other one": what fits, but not what was named last."""
+        rest = replace(np, modifiers=tuple(m for m in np.modifiers if m != "other"))
+        pool: tuple[str, ...] = ()
+        if rest.head not in ("one", "thing") or rest.modifiers:
+            g = ground_noun_phrase(rest, self.world.entities, set(), self.vocabulary)
+            pool = g.candidates if isinstance(g, Ambiguous) else ()
+            pool = (g.entity,) if isinstance(g, Grounded) else pool
+        left = self.referents.others(pool)
+        if len(left) == 1:
+            return Grounded(left[0])
+        return Ambiguous(np, tuple(left)) if left else Unseen(np)
 
     def ground_among(self, np: NounPhrase, beliefs: State, among: Collection[str]) -> Grounding:
         """The answer to "Which one do you mean?": one of `among`."""

@@ -90,6 +90,7 @@ TEMPLATES = {
         "I don't know how to {task} yet, so '{word}' can't mean it. Teach me to {task} first."
     ),
     "synonym_taken": "'{word}' already names something I know how to do.",
+    "nothing_to_repeat": "I have not done anything yet that I could do the same with.",
     "bad_text": (
         "Your message holds a character that is not valid text (shown as \ufffd), so I "
         "ignored it. Please type it again."

@@ -20,6 +20,7 @@ from lark.exceptions import LarkError, UnexpectedCharacters, UnexpectedToken, Vi
 from teachable.errors import ParseFailure
 from teachable.language.compiled import lalr_parser
 from teachable.language.frames import (
+    AgainFrame,
     ArgValue,
     Clause,
     CommandFrame,
@@ -186,6 +187,10 @@ class _ToFrames(Transformer[Token, object]):
 
     def clause_become(self, subjects: tuple[NounPhrase, ...], predicate: Predicate) -> Clauses:
         return _clauses(subjects, predicate)
+
+    def again(self, *items: Token | NounPhrase) -> AgainFrame:
+        thing = next(i for i in items if isinstance(i, NounPhrase))
+        return AgainFrame(self.text.strip(), thing)
 
     def synonym(self, word: str, task: str) -> SynonymFrame:
         return SynonymFrame(self.text.strip(), word, task)

@@ -33,6 +33,7 @@ class Referents:
     world: World
     last: dict[str, list[str]] = field(default_factory=dict)  # kind -> ids, the latest first
     place_role: str = "in"  # how the last place was named as a destination ("in", "on")
+    choices: tuple[str, ...] = ()  # the things the last "Which one?" offered
 
     def pronoun(self, np: NounPhrase) -> str | None:
         """The kind of referent the phrase stands for, if it is a pronoun."""
@@ -54,6 +55,12 @@ class Referents:
         if kind == "place":  # "there" is a place, or else a thing one puts things in
             pool = pool + self.last.get("thing", [])
         return next((e for e in pool if e not in exclude), None)
+
+    def others(self, pool: Collection[str]) -> list[str]:
+        """ "the other one": of `pool` (or of the last choices offered), those not named last."""
+        pool = list(pool) or list(self.choices)
+        latest = [e for kind in ("thing", "place", "person") for e in self.last.get(kind, [])[:1]]
+        return [e for e in pool if e not in latest]
 
     def note(self, entity: str, role: str = "") -> None:
         """The dialog named `entity` (with the preposition `role`, if any)."""
