@@ -24,6 +24,8 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+from dialogs import DISCARD, TOUR  # the taught tasks of the suite's dialogs
+
 CLASSES: dict[int, str] = {
     1: "requests and politeness",
     2: "goal forms",
@@ -157,16 +159,7 @@ def starts(
 
 # -- contexts -------------------------------------------------------------------------------
 
-DISCARD = ("Discard the soda.", "The goal is that the soda is in the garbage.")
 DELIVER = ("Deliver the package to David.", "The goal is that David is holding the package.")
-TOUR = (
-    "Lead a tour.",
-    "Go to the main office.",
-    "Say 'This is the main office.'",
-    "Go to the copy room.",
-    "Say 'Here is where you can print papers.'",
-    "You are done.",
-)
 AT_FRIDGE = ("Approach the fridge.",)
 FRIDGE_OPEN = ("Approach the fridge.", "Open the fridge.")
 PANTRY_OPEN = ("Approach the pantry.", "Open the pantry.")
