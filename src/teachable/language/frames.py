@@ -73,6 +73,9 @@ class CommandFrame:
         return f"{self.verb} {self.particle}" if self.particle else self.verb
 
 
+CATEGORY = "is-a"  # the relation of a clause "X is a Y": Y names a kind or category of X
+
+
 @dataclass(frozen=True, slots=True)
 class Clause:
     """One clause of a goal: "the soda is in the garbage" -> subject (the soda), relation

@@ -8,7 +8,7 @@ from collections.abc import Mapping
 from typing import Protocol
 
 from teachable.language import messages
-from teachable.language.frames import Clause, GoalFrame, NounPhrase
+from teachable.language.frames import CATEGORY, Clause, GoalFrame, NounPhrase
 from teachable.language.grounding import Concept, Grounded, Grounding, is_english
 from teachable.language.lexicon import Lexicon
 from teachable.language.meanings import Goal, Overrides, Phrases, Problem, Which
@@ -77,6 +77,8 @@ def _clause(
     subject = _entity(reader, clause.subject, beliefs, overrides, phrases)
     if not isinstance(subject, str):
         return subject
+    if clause.relation == CATEGORY and clause.object is not None:
+        return _category(reader, subject, clause.object, clause.negated)
     obj: str | None = None
     if clause.object is not None:
         o = _entity(reader, clause.object, beliefs, overrides, phrases)
@@ -104,3 +106,11 @@ def _clause(
     if clause.negated and complement is not None and len(args) == 1:
         return Literal(Atom(complement, args))  # "the fridge isn't open": it is closed
     return Literal(Atom(pred, args), positive=not clause.negated)
+
+
+def _category(reader: Reader, subject: str, kind: NounPhrase, negated: bool) -> Literal | Problem:
+    """ "the fork is a utensil": the kind or category, a one-place predicate of the world."""
+    for pred in ("-".join(kind.words), kind.head):
+        if reader.arity.get(pred) == 1:
+            return Literal(Atom(pred, (subject,)), positive=not negated)
+    return Problem(messages.say("unknown_word", word=" ".join(kind.words)))

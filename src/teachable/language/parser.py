@@ -20,6 +20,7 @@ from lark.exceptions import LarkError, UnexpectedCharacters, UnexpectedToken, Vi
 from teachable.errors import ParseFailure
 from teachable.language.compiled import lalr_parser
 from teachable.language.frames import (
+    CATEGORY,
     AgainFrame,
     ArgValue,
     Clause,
@@ -258,6 +259,12 @@ class _ToFrames(Transformer[Token, object]):
 
     def state(self, word: Token, obj: NounPhrase | None = None) -> tuple[str, NounPhrase | None]:
         return word.lower(), obj
+
+    def category(self, *words: Token) -> tuple[str, NounPhrase | None]:
+        """ "is a person": the relation CATEGORY with the kind as its object."""
+        *modifiers, head = (w.lower() for w in words)
+        text = "a " + " ".join(words)
+        return CATEGORY, NounPhrase(text, head, tuple(modifiers), "a")
 
     # the end of a task
     def done(self, *words: Token) -> DoneFrame:
