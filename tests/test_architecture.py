@@ -23,6 +23,7 @@ LAYERS = [
     {"learning"},
     {"memory"},
     {"language"},
+    {"deciding"},
     {"executive"},
     {"answers"},
     {"dialog"},

@@ -69,10 +69,10 @@ BINDING = {"?arg1": "soda", "?arg2": "garbage"}
 
 def test_steps_that_explain_become_policy_rules() -> None:
     tcn = discard()
-    key = tcn.current_subgoals()[0].key()
+    key = tcn.current_subgoals()[0].tag
     run = episode(tcn, EpisodeStep(PICK_SODA, key, START), EpisodeStep(PUT_SODA, key, HOLDING))
     learned = learn_policy(tcn, run, BINDING, ModelLibrary((PICK, PUT)), 4, KINDS)
-    assert learned.tcn.subgoals == (Subgoal(GOAL),)  # no procedural subgoal: all explained
+    assert [sg.atoms for sg in learned.tcn.subgoals] == [GOAL]  # no procedural subgoal
     assert sorted(str(r.action) for r in learned.policy) == [
         "pick-up(?arg1)",
         "put-down(?arg1, in: ?arg2)",
@@ -85,7 +85,7 @@ def test_steps_that_explain_become_policy_rules() -> None:
 
 def test_a_step_the_models_cannot_explain_becomes_a_procedural_subgoal() -> None:
     tcn = discard()
-    key = tcn.current_subgoals()[0].key()
+    key = tcn.current_subgoals()[0].tag
     run = episode(tcn, EpisodeStep(PICK_SODA, key, START), EpisodeStep(PUT_SODA, key, HOLDING))
     without_pick = ModelLibrary((PICK.without_effects(), PUT))
     learned = learn_policy(tcn, run, BINDING, without_pick, 4, KINDS)
@@ -112,10 +112,11 @@ def test_without_a_goal_the_steps_told_are_procedural_subgoals_in_order() -> Non
 
 
 def test_an_instructed_step_of_a_procedure_is_kept_though_a_model_explains_it() -> None:
-    put_subgoal = Subgoal(perform=call("put-down", ("", "?arg1"), ("in", "?arg2")))
+    put_subgoal = Subgoal(perform=call("put-down", ("", "?arg1"), ("in", "?arg2")), id=1)
     tcn = discard()
-    tcn = TCN(tcn.name, tcn.domain, tcn.slots, tcn.goal, subgoals=(put_subgoal, Subgoal(GOAL)))
-    key = put_subgoal.key()
+    nodes = (put_subgoal, Subgoal(GOAL, id=2))
+    tcn = TCN(tcn.name, tcn.domain, tcn.slots, tcn.goal, subgoals=nodes)
+    key = put_subgoal.tag
     chosen = episode(tcn, EpisodeStep(PICK_SODA, key, START), EpisodeStep(PUT_SODA, key, HOLDING))
     told = episode(
         tcn,
@@ -137,7 +138,7 @@ def test_an_instructed_step_of_a_procedure_is_kept_though_a_model_explains_it() 
 
 def test_a_lesson_carries_only_new_rules_and_the_preconditions_every_run_shares() -> None:
     tcn = discard()
-    key = tcn.current_subgoals()[0].key()
+    key = tcn.current_subgoals()[0].tag
     run = episode(tcn, EpisodeStep(PICK_SODA, key, START), EpisodeStep(PUT_SODA, key, HOLDING))
     library = ModelLibrary((PICK, PUT))
     first = learn(tcn, run, BINDING, library, 4, KINDS)

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import contextlib
 import io
+import json
 import os
 import pickle
 import shutil
@@ -365,3 +366,25 @@ def test_a_world_of_an_unknown_domain_names_its_file(tmp_path: Path) -> None:
     with pytest.raises(WorldFileError) as caught:
         Agent(world=world)
     assert str(world) in str(caught.value) and "no domain 'spaceship'" in str(caught.value)
+
+
+def test_a_version_3_memory_numbers_its_subgoals_as_graph_nodes_and_runs_unchanged(
+    tmp_path: Path,
+) -> None:
+    """Made by the code before the goal graph: tasks kept as lists of subgoals."""
+    path = tmp_path / "v3.sqlite"
+    shutil.copyfile(V1.parent / "memory-v3.sqlite", path)
+    assert header(path) == (APPLICATION_ID, "3")
+    agent = Agent(memory=path)
+    assert header(path) == (APPLICATION_ID, str(SCHEMA_VERSION))
+    (tour,) = [t for t in agent.learned_tasks() if t.name == "lead"]
+    assert [sg.id for sg in tour.subgoals] == [1, 2, 3, 4]
+    with sqlite3.connect(path) as db:
+        (body,) = db.execute("SELECT body FROM tcn WHERE name = 'lead'").fetchone()
+    assert [node["id"] for node in json.loads(body)["subgoals"]] == [1, 2, 3, 4]
+    led = agent.tell("Lead a tour.")
+    assert questions(led) == []
+    assert [a.split("(")[0] for a in actions(led)] == ["go-to", "say", "go-to", "say"]
+    assert questions(agent.tell("Toss the mug.")) == []  # a synonym kept by version 3
+    delivered = Agent(memory=path, without_models=["pick-up"]).tell("Deliver the soda to Bethany.")
+    assert questions(delivered) == [] and "give(soda,bethany)" in actions(delivered)

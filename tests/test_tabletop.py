@@ -30,7 +30,6 @@ from teachable.language.grounding import (
 from teachable.language.parser import parse_noun_phrase
 from teachable.memory.store import Memory
 from teachable.reasoning.library import ModelLibrary
-from teachable.tasks.tcn import Subgoal
 from teachable.world.atoms import State, atom
 from teachable.world.calls import Arg, TaskCall
 from teachable.world.entities import SELF, World
@@ -402,7 +401,7 @@ def test_blended_store_learns_a_procedural_subgoal_then_a_policy() -> None:
     assert store.name == "store"
     first, second = store.subgoals
     assert first.perform is not None and str(first.perform) == "open(?arg2)"
-    assert second == Subgoal(atoms=store.goal or ())
+    assert second.atoms == store.goal and second.perform is None
     assert [s.description for s in store.implicit_slots] == [("pantry",)]
     shown = agent.show("store")
     assert shown is not None and "then do pick-up(e1)" in shown

@@ -12,47 +12,35 @@ from __future__ import annotations
 
 import typing
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass, replace
+from dataclasses import replace
 
+from teachable.deciding import Decider
 from teachable.language import messages
 from teachable.language.interpret import Command, Goal
 from teachable.language.phrasing import Phrasing
-from teachable.learning.variables import general_call, general_literals
+from teachable.learning.variables import general_call, proposal
 from teachable.memory.knowledge import Kept, Knowledge
 from teachable.memory.store import Memory
 from teachable.memory.working import WorkingMemory
 from teachable.reasoning.library import ModelLibrary
 from teachable.reasoning.limits import AGENT_BUDGET
-from teachable.reasoning.match import match
-from teachable.reasoning.models import ActionModel, Step
+from teachable.reasoning.models import ActionModel
+from teachable.tasks import shaping
 from teachable.tasks.episode import Episode, EpisodeStep
-from teachable.tasks.rules import ProposalRule
-from teachable.tasks.run import Act, Decision, Impasse, Satisfied, TaskRun
-from teachable.tasks.tcn import TCN, Signature, Subgoal, identity_of
-from teachable.tasks.teaching import Unbound, add_goal, elaborate, new_tcn
-from teachable.world.atoms import Literal, State
+from teachable.tasks.graph import sealed
+from teachable.tasks.run import Impasse, Satisfied, TaskRun
+from teachable.tasks.tcn import END, NEXT, TCN, Condition, Signature, Subgoal, identity_of
+from teachable.tasks.teaching import Unbound, elaborate, new_tcn
+from teachable.world.atoms import State
 from teachable.world.calls import TaskCall
 from teachable.world.entities import World
 from teachable.world.simulator import Simulator
 
 MAX_STEPS = 60  # steps the agent takes on its own before it stops to ask
 Result = typing.Literal["done", "refused", "pushed"]  # what became of a subtask it did
-Question = typing.Literal["goal", "next"]  # "What is the goal...?", "What do I do next?"
+# "What is the goal...?", "What do I do next?", "What is the next goal or subtask of ...?"
+Question = typing.Literal["goal", "next", "more"]
 Emit = Callable[[str, str, TaskCall | None], None]  # kind, text, the primitive of an action
-
-
-@dataclass(frozen=True, slots=True)
-class Plan:
-    """The rest of a plan being followed: to this target with these models, from the state
-    its last step was to lead to (empty: nothing to follow)."""
-
-    target: tuple[Literal, ...]
-    models: tuple[ActionModel, ...]
-    expected: State
-    steps: tuple[Step, ...]
-
-    def __bool__(self) -> bool:
-        return bool(self.steps)
 
 
 class Executive:
@@ -87,7 +75,7 @@ class Executive:
         self.working_memory = WorkingMemory(world.static_state())
         self.stack: list[TaskRun] = []
         self.beliefs: State = frozenset()
-        self.plan: Plan | None = None
+        self.decider = Decider(knowledge, search_depth, search_budget)
         self.perceive()
 
     def perceive(self) -> State:
@@ -103,22 +91,54 @@ class Executive:
 
     # -- what the instructor says -------------------------------------------------------------
 
-    def set_goal(self, goal: Goal) -> Question | None:
-        """The goal of the task on top of the stack (it replaces one said before)."""
-        run = self.stack[-1]
-        tcn, binding = add_goal(
-            replace(run.tcn, subgoals=()),
-            run.binding,
-            goal.literals,
-            goal.phrases,
-            self.world.static_state(),
-            {e.id: e.categories for e in self.world.entities.values()},
-        )
-        run.tcn, run.binding, run.index = tcn, binding, 0
-        run.seen.clear()
-        # What was done before the goal was given served the goal all along.
-        key = run.current_key()
-        run.steps = [s if s.subgoal is not None else replace(s, subgoal=key) for s in run.steps]
+    def set_goal(
+        self,
+        goal: Goal,
+        whole: bool = True,
+        when: Condition | None = None,
+        witness: Mapping[str, str] | None = None,
+    ) -> Question | None:
+        """A goal of the task on top of the stack. The paper's "The goal is ..." said of a task
+        with no structure yet is its whole goal: it replaces one said before, and what was
+        done before it served it all along. Otherwise the goal is the next node of the
+        task's graph: a goal in turn ("The next goal is ..."), or a branch ("If ... then the
+        only goal is ..."); `whole` says the task is over once it holds. `witness` says
+        which thing the goal was said of for each variable of the condition."""
+        run = self.task_at_hand()
+        static, kinds = self.world.static_state(), self._categories()
+        if whole and when is None and not run.loops and all(n.perform for n in run.tcn.subgoals):
+            shaping.whole_goal(run, goal.literals, goal.phrases, static, kinds)
+        else:
+            node = shaping.goal_node(run, goal.literals, goal.phrases, static, kinds, witness)
+            node = replace(node, when=when, goto=END if whole else NEXT)
+            shaping.teach(run, node, shaping.entered_now(run, when, self.beliefs))
+        return self.advance()
+
+    def _categories(self) -> dict[str, tuple[str, ...]]:
+        return {e.id: e.categories for e in self.world.entities.values()}
+
+    def task_at_hand(self) -> TaskRun:
+        """The run on top of the stack; a structure said outside any task ("Turn right four
+        times.") runs in a task of its own that is not learned."""
+        if not self.stack:
+            call = TaskCall("", ())
+            self.stack.append(
+                TaskRun(TCN("", self.domain, ()), call, {}, self.beliefs, anonymous=True)
+            )
+        return self.stack[-1]
+
+    def otherwise(self) -> bool:
+        """ "Otherwise ...": False when the node taught last has no condition."""
+        return bool(self.stack) and shaping.otherwise(self.stack[-1])
+
+    def close_loop(self) -> Question | None:
+        """ "Repeat.": the body of the innermost loop is complete; go on with the loop."""
+        shaping.end_loop(self.stack[-1])
+        return self.advance()
+
+    def begin_loop(self, when: Condition) -> Question | None:
+        """ "Repeat the following tasks three times.": what is taught next is the body."""
+        shaping.begin_loop(self.task_at_hand(), when)
         return self.advance()
 
     def unsee(self) -> None:
@@ -127,24 +147,64 @@ class Executive:
         for r in self.stack:
             r.seen.clear()
 
-    def instruct(self, command: Command) -> Question | typing.Literal["refused"] | None:
+    def instruct(
+        self,
+        command: Command,
+        when: Condition | None = None,
+        repeat: Condition | None = None,
+        witness: Mapping[str, str] | None = None,
+    ) -> Question | typing.Literal["refused"] | None:
         """Do a command: a primitive now (in the task at hand, if any), or start a task.
-        "refused" when a learned task cannot start here (the reason is said)."""
+        "refused" when a learned task cannot start here (the reason is said). In a task, the
+        command is a step of it: a node of its graph, entered now if `when` holds now (and
+        if it is not the other branch of one that was). `repeat` makes it a loop of one
+        step ("... three times", "... until ...", "every can"); `witness` says which thing
+        the command was said of for each variable of a condition."""
         run = self.stack[-1] if self.stack else None
-        if command.kind == "primitive":
-            if run is None:
+        if run is None and when is None and repeat is None:
+            if command.kind == "primitive":
                 self._top_level_primitive(command.call)
                 return None
-            self._note_proposal(run, command.call)
-            self._with_prerequisites(run, command.call, run.current_key())
+            return self._step(None, command, None, False)
+        at_hand = run.current() if run is not None else None
+        if run is not None and at_hand is not None and when is None and repeat is None:
+            # Said at an impasse of the node at hand: a step towards it, as in the paper.
+            return self._step(run, command, at_hand.tag, False)
+        run = self.task_at_hand()
+        if repeat is not None:
+            shaping.begin_loop(run, repeat)
+        now = shaping.entered_now(run, when, self.beliefs)
+        general = general_call(command.call, {**(witness or {}), **run.binding})
+        taught = shaping.teach(run, Subgoal(perform=general, when=when), now)
+        if repeat is not None:
+            run.closing.add(run.loops[-1])
+        if not now:
             return self.advance()
-        if not self._push(command, run.current_key() if run else None, False, True):
-            return "refused"
+        return self._step(run, command, taught.tag, True)
+
+    def _step(
+        self, run: TaskRun | None, command: Command, tag: str | None, node: bool
+    ) -> Question | typing.Literal["refused"] | None:
+        """Do an instructed subtask in the run (marking its steps with `tag`); `node` says
+        it is a node of the run's graph, done once the subtask is."""
+        if command.kind != "primitive":
+            if not self._push(command, tag, node, True):
+                return "refused"
+            return self.advance()
+        assert run is not None
+        self._note_proposal(run, command.call)
+        self._with_prerequisites(run, command.call, tag)
+        done = run.current()
+        if node and done is not None:
+            run.go(done.goto)
         return self.advance()
 
     def done(self) -> Question | None:
-        """ "You are done.": the task on top ends now."""
-        self.finish(self.stack[-1])
+        """ "You are done.": the task on top ends now (or the body of the loop being taught)."""
+        run = self.stack[-1]
+        if run.loops:
+            return self.close_loop()
+        self.finish(run)
         return self.advance()
 
     def stop(self) -> TaskRun:
@@ -181,113 +241,74 @@ class Executive:
                 parent_subgoal=parent_key,
                 advances_parent=advances,
                 instructed=instructed,
+                open=command.kind == "new",
             )
         )
         return True
 
     def advance(self) -> Question | None:
         """Work on the task on top of the stack until it needs the instructor: the question
-        to ask, or None when every task is over."""
+        to ask, or None when every task is over. The task goes from node to node of its
+        goal graph; a node's condition is tested once, when the node is reached."""
         taken = 0
         while self.stack:
             run = self.stack[-1]
             subgoals = run.subgoals()
-            if not subgoals:
-                return "goal" if not run.steps else "next"
             if run.index >= len(subgoals):
-                self.finish(run)
+                question = self._at_end(run)
+                if question is not None:
+                    return question
                 continue
             if taken >= MAX_STEPS:
                 self.emit("message", messages.say("circles", count=taken), None)
                 return "next"
-            subgoal = subgoals[run.index]
+            node = subgoals[run.index]
             beliefs = self.beliefs
-            if subgoal.perform is None:
+            if run.entered != node.id:
+                if not run.passes(node, beliefs):
+                    run.go(node.otherwise)
+                    continue
+                run.entered = node.id
+                if node.empty:
+                    run.seen.clear()  # a loop's head: a new pass may see the same states
+                else:
+                    run.entered_any = True
+            if node.perform is None and not node.empty:
                 if (run.index, beliefs) in run.seen:
                     self.emit("message", messages.say("loop"), None)
                     return "next"
                 run.seen.add((run.index, beliefs))
-            decision = self.decide(run, subgoal, beliefs)
+            decision = self.decider.decide(run, node, beliefs, self._stack_signatures())
             if isinstance(decision, Satisfied):
-                run.index += 1
+                run.go(node.goto)
                 continue
             if isinstance(decision, Impasse):
                 return "next"
             taken += 1
-            result = self._do(run, decision.call, subgoal.key(), decision.completes)
+            result = self._do(run, decision.call, node.tag, decision.completes)
             if result == "refused":
                 return "next"
             if result == "done" and decision.completes:
-                run.index += 1
+                run.go(node.goto)
         return None
 
-    def decide(self, run: TaskRun, subgoal: Subgoal, beliefs: State) -> Decision:
-        """The next subtask for the current subgoal: by policy, then by search."""
-        key = subgoal.key()
-        if subgoal.perform is None:
-            if run.holds(subgoal, beliefs):
-                return Satisfied()
-            target = tuple(lit.substitute(run.binding) for lit in subgoal.atoms)
-            call = self._by_policy(run, key, beliefs) or self._by_search(target, beliefs)
-            return Act(call, False) if call else Impasse()
-        wanted = subgoal.perform.substitute(run.binding)
-        seen_before = [lit.substitute(run.binding) for lit in subgoal.expect]
-        if seen_before and all(lit.holds(beliefs) for lit in seen_before):
-            return Satisfied()  # what performing it brought about last time holds already
-        if self.library().achieved(wanted, beliefs):
-            return Satisfied()  # e.g. go to the main office when already there
-        required = self.library().required(wanted)
-        if required is None or all(lit.holds(beliefs) for lit in required):
-            return Act(wanted, True)
-        helper = self._by_policy(run, key, beliefs) or self._by_search(required, beliefs)
-        return Act(helper, False) if helper else Act(wanted, True)
-
-    def _by_policy(self, run: TaskRun, key: str, beliefs: State) -> TaskCall | None:
-        """The applicable policy rule nearest the subgoal."""
-        best: tuple[int, str, TaskCall] | None = None
-        for rule in self.knowledge.policy_of(run.tcn.key):
-            if rule.subgoal != key:
-                continue
-            for b in match(rule.conditions, beliefs, run.binding):
-                call = rule.action.substitute(b)
-                if self._useful(call, beliefs):
-                    candidate = (rule.distance, str(call), call)
-                    best = candidate if best is None or candidate < best else best
-                    break
-        return best[2] if best else None
-
-    def _useful(self, call: TaskCall, beliefs: State) -> bool:
-        """Whether the models expect the call to be possible and to change something."""
-        library = self.library(self._stack_signatures())
-        model = library.for_call(call)
-        if model is None:
-            return call.signature not in self._stack_signatures()
-        step = library.step(call, beliefs)
-        if step is None:
-            return False
-        return not model.has_effects or step.apply(beliefs) != beliefs
-
-    def _by_search(self, target: Sequence[Literal], beliefs: State) -> TaskCall | None:
-        return self._planned(target, self.library(self._stack_signatures()).planning, beliefs)
-
-    def _planned(
-        self, target: Sequence[Literal], models: Sequence[ActionModel], beliefs: State
-    ) -> TaskCall | None:
-        """The first step of a plan to the target: the next one of the plan being followed
-        while the world does what the models predicted (same target and models, and the
-        beliefs are the state its last step was to lead to), else of a new search."""
-        goal, usable, plan = tuple(target), tuple(models), self.plan
-        if not plan or (plan.target, plan.models, plan.expected) != (goal, usable, beliefs):
-            from teachable.reasoning.search import search  # on first use: start-up is faster
-
-            found = search(beliefs, goal, usable, self.search_depth, self.search_budget)
-            plan = Plan(goal, usable, beliefs, found.plan) if found.found else None
-        if not plan:
-            self.plan = None
+    def _at_end(self, run: TaskRun) -> Question | None:
+        """The run has no node left: a loop's body said in one sentence closes; a task being
+        taught asks what comes next; a learned task that did nothing of what it was taught
+        met a case it was not taught, and asks; any other ends (None)."""
+        if run.loops and run.loops[-1] in run.closing:
+            shaping.end_loop(run)
             return None
-        step = plan.steps[0]
-        self.plan = Plan(goal, usable, step.apply(beliefs), plan.steps[1:])
-        return step.call
+        nodes = run.subgoals()
+        if run.open and not (run.anonymous and not run.loops):
+            if not nodes and not run.steps:
+                return "goal"
+            return "more" if any(n.atoms for n in nodes) else "next"
+        if nodes and not run.entered_any and not run.anonymous:
+            run.open = True
+            return "more"
+        self.finish(run)
+        return None
 
     def _do(
         self,
@@ -314,7 +335,7 @@ class Executive:
         self.perceive()
         self.emit("action", self.phrasing.action(call), call)
         if run is not None:
-            run.steps.append(EpisodeStep(call, key, before, instructed))
+            run.steps.append(EpisodeStep(call, key, before, instructed, tuple(run.binding.items())))
         return "done"
 
     def _cannot(self, call: TaskCall, reason: str) -> str:
@@ -331,7 +352,7 @@ class Executive:
             required = primitives.required(call)
             if required is None or all(lit.holds(beliefs) for lit in required):
                 break
-            helper = self._planned(required, primitives.planning, beliefs)
+            helper = self.decider.planned(required, primitives.planning, beliefs)
             if helper is None:
                 break
             if self._do(run, helper, key, False) != "done":
@@ -349,27 +370,18 @@ class Executive:
 
     def _note_proposal(self, run: TaskRun, call: TaskCall) -> None:
         """Keep the instructed subtask with the constraints its own model puts on it."""
-        required = self.library().required(call) or ()
-        rule = ProposalRule(
-            run.tcn.key,
-            general_literals(required, run.binding),
-            general_call(call, run.binding, {s.var: s.kind for s in run.tcn.slots}),
-        )
+        kinds = {s.var: s.kind for s in run.tcn.slots}
+        rule = proposal(run.tcn.key, self.library().required(call), call, run.binding, kinds)
         if rule not in run.proposals:
             run.proposals.append(rule)
 
     def finish(self, run: TaskRun) -> None:
         """The task is over: learn from it, and return to the task that called it."""
         self.stack.remove(run)
-        learned = self._learn(run)
+        run.tcn = replace(run.tcn, subgoals=sealed(run.tcn.subgoals))
+        learned = False if run.anonymous else self._learn(run)
         if self.stack:
-            parent = self.stack[-1]
-            if learned:  # a subtask that did and taught nothing is no step of its parent
-                parent.steps.append(
-                    EpisodeStep(run.call, run.parent_subgoal, run.start_state, run.instructed)
-                )
-            if run.advances_parent:
-                parent.index += 1
+            shaping.subtask_over(self.stack[-1], run, learned)
         else:
             self.emit("message", messages.say("ready"), None)
 
@@ -399,11 +411,8 @@ class Executive:
 
     def _say_kept(self, kept: Kept, call: TaskCall) -> None:
         """Tell the instructor when a lesson is not (yet) in the memory file."""
-        phrase = self.phrasing.phrase(call)
-        if kept is Kept.WAITING:
-            self.emit("message", messages.say("memory_busy", phrase=phrase), None)
-        elif kept is Kept.UNSAVED and self.memory.read_only:
-            self.emit("message", messages.say("memory_read_only", phrase=phrase), None)
-        elif kept is Kept.UNSAVED:
-            error = self.knowledge.write_error or "the write failed"
-            self.emit("error", messages.say("memory_failed", phrase=phrase, error=error), None)
+        said = messages.kept(
+            kept, self.phrasing.phrase(call), self.memory.read_only, self.knowledge.write_error
+        )
+        if said is not None:
+            self.emit(*said, None)

@@ -8,6 +8,8 @@ from collections.abc import Sequence
 from functools import cache
 from typing import TYPE_CHECKING
 
+from teachable.memory.knowledge import Kept
+
 if TYPE_CHECKING:
     import inflect
 
@@ -122,3 +124,15 @@ def alternatives(options: Sequence[str], joiner: str = "or") -> str:
     if len(options) <= 1:
         return "".join(options)
     return ", ".join(options[:-1]) + f" {joiner} " + options[-1]
+
+
+def kept(kept: Kept, phrase: str, read_only: bool, error: str | None) -> tuple[str, str] | None:
+    """What to tell the instructor (kind and text) when a lesson is not (yet) in the memory
+    file; None when it is."""
+    if kept is Kept.WAITING:
+        return "message", say("memory_busy", phrase=phrase)
+    if kept is Kept.UNSAVED and read_only:
+        return "message", say("memory_read_only", phrase=phrase)
+    if kept is Kept.UNSAVED:
+        return "error", say("memory_failed", phrase=phrase, error=error or "the write failed")
+    return None

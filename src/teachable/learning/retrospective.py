@@ -19,6 +19,7 @@ from teachable.reasoning.models import Step
 from teachable.reasoning.regression import explain
 from teachable.reasoning.search import search
 from teachable.tasks.episode import Episode, EpisodeStep
+from teachable.tasks.graph import insert_before, new_id, numbered
 from teachable.tasks.rules import PolicyRule
 from teachable.tasks.tcn import TCN, Subgoal
 from teachable.world.atoms import Literal, State
@@ -80,25 +81,29 @@ def learn_policy(
 ) -> Learned:
     """`kinds` says what kind of thing each entity is, for the variables of the rules;
     `budget` bounds each search that explains a step."""
-    subgoals: list[Subgoal] = list(tcn.current_subgoals())
-    by_key = {sg.key(): sg for sg in subgoals}
+    nodes: tuple[Subgoal, ...] = numbered(tcn.current_subgoals())
+    by_tag = {sg.tag: sg for sg in nodes}
     slot_kinds = {s.var: s.kind for s in tcn.slots}
     front: dict[str | None, Subgoal] = {}  # the procedural subgoal now in front of each one
+    performed: dict[int, int] = {}  # node id -> the step that performed it, when only one did
     rules: list[PolicyRule] = []
     key = tcn.key
     for i, step in reversed(list(enumerate(episode.steps))):
-        target = front.get(step.subgoal) or by_key.get(step.subgoal or "")
-        subtask = general_call(step.subtask, binding, slot_kinds)
-        if target is not None and target.perform == subtask:
+        at = dict(step.binding) or dict(binding)
+        node = by_tag.get(step.subgoal or "")
+        target = front.get(step.subgoal) or node
+        subtask = general_call(step.subtask, at, slot_kinds)
+        if node is not None and node.perform is not None and performs(node.perform, subtask):
+            performed[node.id] = -1 if node.id in performed else i
             continue  # this was the procedural subgoal itself being performed
         # What the instructor named in a procedure is a step of it in its own right; what
         # the agent chose to make a procedural step possible is explained by that step.
         explicable = target is not None and not (target.procedural and step.instructed)
-        wanted = subgoal_target(target, binding, models) if target else ()
+        wanted = subgoal_target(target, at, models) if target else ()
         explained = explain_subtask(step, wanted, models, depth, budget) if explicable else None
         if explained is not None and target is not None:
             conditions, distance = explained
-            general, action = general_rule(conditions, step.subtask, binding, kinds, slot_kinds)
+            general, action = general_rule(conditions, step.subtask, at, kinds, slot_kinds)
             rules.append(
                 PolicyRule(
                     task=key,
@@ -110,16 +115,35 @@ def learn_policy(
                 )
             )
             continue
-        new = Subgoal(perform=subtask, expect=observed(episode, i, subtask, binding))
-        at = subgoals.index(target) if target in subgoals else 0
-        subgoals.insert(at, new)
+        new = Subgoal(perform=subtask, expect=observed(episode, i, subtask, at), id=new_id(nodes))
+        if target is not None and target in nodes:
+            nodes = insert_before(nodes, target.id, new)
+        else:
+            nodes = (new, *nodes)
         front[step.subgoal] = new
+    nodes = tuple(
+        replace(n, expect=observed(episode, performed[n.id], n.perform, binding))
+        if n.perform is not None and performed.get(n.id, -1) >= 0 and not n.expect
+        else n
+        for n in nodes
+    )
     subtasks = list(tcn.subtasks)
     for step in episode.steps:
-        g = general_call(step.subtask, binding, slot_kinds)
+        g = general_call(step.subtask, dict(step.binding) or binding, slot_kinds)
         if g not in subtasks:
             subtasks.append(g)
-    return Learned(replace(tcn, subgoals=tuple(subgoals), subtasks=tuple(subtasks)), tuple(rules))
+    return Learned(replace(tcn, subgoals=nodes, subtasks=tuple(subtasks)), tuple(rules))
+
+
+def performs(perform: TaskCall, subtask: TaskCall) -> bool:
+    """Whether a step over slots is the procedural subgoal's subtask (its variables may
+    stand for anything, as a loop's variable stands for a new thing each pass)."""
+    if perform.name != subtask.name or len(perform.args) != len(subtask.args):
+        return False
+    return all(
+        a.role == b.role and (a.value == b.value or a.value.startswith("?"))
+        for a, b in zip(perform.args, subtask.args, strict=True)
+    )
 
 
 def observed(

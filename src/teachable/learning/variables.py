@@ -11,6 +11,7 @@ from __future__ import annotations
 from collections import Counter
 from collections.abc import Iterable, Mapping
 
+from teachable.tasks.rules import ProposalRule
 from teachable.world.atoms import Atom, Literal
 from teachable.world.calls import Arg, TaskCall
 from teachable.world.entities import SELF, World
@@ -86,3 +87,17 @@ def rule_kinds(world: World) -> dict[str, tuple[str, ...]]:
     things = [e for e in world.entities.values() if e.kind != "robot"]
     count = Counter(c for e in things for c in set(e.categories))
     return {e.id: (e.kind, *(c for c in e.categories if count[c] > 1)) for e in things}
+
+
+def proposal(
+    task: str,
+    required: Iterable[Literal] | None,
+    call: TaskCall,
+    binding: Mapping[str, str],
+    kinds: Mapping[str, str],
+) -> ProposalRule:
+    """The rule that proposes an instructed subtask of `task`, under what its own model
+    requires, over the slots."""
+    return ProposalRule(
+        task, general_literals(required or (), binding), general_call(call, binding, kinds)
+    )

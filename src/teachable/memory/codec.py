@@ -4,10 +4,12 @@ one (atoms, literals), so that the database stays readable with the sqlite3 shel
 from __future__ import annotations
 
 from collections.abc import Iterable
+from dataclasses import replace
 from typing import Any
 
+from teachable.tasks.graph import numbered
 from teachable.tasks.rules import PolicyRule, ProposalRule
-from teachable.tasks.tcn import TCN, Slot, Subgoal
+from teachable.tasks.tcn import NEXT, TCN, Condition, Slot, Subgoal
 from teachable.world.atoms import Atom, Literal, parse_literal
 from teachable.world.calls import Arg, TaskCall
 
@@ -38,16 +40,48 @@ def call_in(data: JSON) -> TaskCall:
     return TaskCall(data["name"], tuple(Arg(r, v, k) for r, v, k in data["args"]))
 
 
+def condition_out(c: Condition) -> JSON:
+    return {
+        "literals": literals_out(c.literals),
+        "negated": c.negated,
+        "times": c.times,
+        "each": c.each,
+    }
+
+
+def condition_in(data: JSON) -> Condition:
+    return Condition(
+        literals_in(data["literals"]), bool(data["negated"]), int(data["times"]), bool(data["each"])
+    )
+
+
 def subgoal_out(sg: Subgoal) -> JSON:
-    if sg.perform is not None:
-        return {"perform": call_out(sg.perform), "expect": literals_out(sg.expect)}
-    return {"atoms": literals_out(sg.atoms)}
+    """A node of the goal graph; its edges only where they are not the plain next one."""
+    out: JSON = (
+        {"perform": call_out(sg.perform), "expect": literals_out(sg.expect)}
+        if sg.perform is not None
+        else {"atoms": literals_out(sg.atoms)}
+    )
+    out["id"] = sg.id
+    if sg.when is not None:
+        out["when"] = condition_out(sg.when)
+    if sg.otherwise != NEXT:
+        out["otherwise"] = sg.otherwise
+    if sg.goto != NEXT:
+        out["goto"] = sg.goto
+    return out
 
 
 def subgoal_in(data: JSON) -> Subgoal:
+    node = Subgoal(
+        id=int(data.get("id", 0)),
+        when=condition_in(data["when"]) if "when" in data else None,
+        otherwise=int(data.get("otherwise", NEXT)),
+        goto=int(data.get("goto", NEXT)),
+    )
     if "perform" in data:
-        return Subgoal(perform=call_in(data["perform"]), expect=literals_in(data["expect"]))
-    return Subgoal(atoms=literals_in(data["atoms"]))
+        return replace(node, perform=call_in(data["perform"]), expect=literals_in(data["expect"]))
+    return replace(node, atoms=literals_in(data["atoms"]))
 
 
 def tcn_out(tcn: TCN) -> JSON:
@@ -83,7 +117,7 @@ def tcn_in(data: JSON) -> TCN:
             for s in data["slots"]
         ),
         goal=None if data["goal"] is None else literals_in(data["goal"]),
-        subgoals=tuple(subgoal_in(sg) for sg in data["subgoals"]),
+        subgoals=numbered([subgoal_in(sg) for sg in data["subgoals"]]),
         subtasks=tuple(call_in(c) for c in data["subtasks"]),
         preconditions=None if data["preconditions"] is None else literals_in(data["preconditions"]),
     )

@@ -10,6 +10,7 @@ and that its tables are all there."""
 
 from __future__ import annotations
 
+import json
 import sqlite3
 import time
 from collections.abc import Callable, Iterator
@@ -19,7 +20,7 @@ from pathlib import Path
 from teachable.errors import MemoryBusy, MemoryFileError, MemoryReadOnly
 
 APPLICATION_ID = 0x54544348  # "TTCH": what marks a teachable memory
-SCHEMA_VERSION = 3
+SCHEMA_VERSION = 4
 BUSY_WAIT = 10.0  # seconds to wait for another process that holds the file locked
 
 TABLES = {
@@ -62,7 +63,28 @@ def _v2_to_v3(db: sqlite3.Connection) -> None:
     db.execute(TABLES["synonym"])
 
 
-MIGRATIONS: dict[int, Callable[[sqlite3.Connection], None]] = {1: _v1_to_v2, 2: _v2_to_v3}
+def _v3_to_v4(db: sqlite3.Connection) -> None:
+    """Version 4 keeps each task's subgoals as the nodes of a goal graph: each is numbered,
+    in order (its edges, where there are none, lead to the next)."""
+    rows = db.execute("SELECT domain, key, body FROM tcn").fetchall()
+    for domain, key, body in rows:
+        try:
+            data = json.loads(body)
+            for i, node in enumerate(data.get("subgoals", []), start=1):
+                node.setdefault("id", i)
+        except (ValueError, AttributeError, TypeError):
+            continue  # a damaged task stays as it is: opening it names it (store.py)
+        db.execute(
+            "UPDATE tcn SET body = ? WHERE domain = ? AND key = ?",
+            (json.dumps(data, sort_keys=True, ensure_ascii=False), domain, key),
+        )
+
+
+MIGRATIONS: dict[int, Callable[[sqlite3.Connection], None]] = {
+    1: _v1_to_v2,
+    2: _v2_to_v3,
+    3: _v3_to_v4,
+}
 
 
 def connect(path: str, read_only: bool, busy_wait: float) -> sqlite3.Connection:

@@ -21,6 +21,9 @@ class EpisodeStep:
     subgoal: str | None
     start_state: State
     instructed: bool = False  # named by the instructor, not chosen by the agent
+    # The run's binding when the step was done (variables of conditions change from one pass
+    # of a loop to the next); kept for learning in this session, not in the memory file.
+    binding: tuple[tuple[str, str], ...] = ()
 
 
 @dataclass(frozen=True, slots=True)

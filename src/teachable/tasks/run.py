@@ -1,12 +1,14 @@
 """One run of a task: the frame of the executive's task stack (the TCN, the binding of its
-slots, the subgoal at hand, the steps done so far), and what the executive can decide about
-its next step."""
+slots, the node of its goal graph at hand, the steps done so far), and what the executive
+can decide about its next step."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from teachable.reasoning.match import match
 from teachable.tasks.episode import EpisodeStep
+from teachable.tasks.graph import position
 from teachable.tasks.rules import ProposalRule
 from teachable.tasks.tcn import TCN, Subgoal
 from teachable.world.atoms import State
@@ -44,19 +46,71 @@ class TaskRun:
     binding: dict[str, str]
     start_state: State
     steps: list[EpisodeStep] = field(default_factory=list)
-    index: int = 0  # the current subgoal
+    index: int = 0  # the node at hand, by its place in the order of the graph
     proposals: list[ProposalRule] = field(default_factory=list)
     parent_subgoal: str | None = None
     advances_parent: bool = False  # finishing it satisfies the parent's procedural subgoal
     instructed: bool = False  # the instructor named it (else the agent chose it)
     seen: set[tuple[int, State]] = field(default_factory=set)  # to notice going in circles
+    # Teaching: the task is open while the instructor is still saying what it is (a new
+    # task, or a learned one that met a case it was not taught); an open task that runs out
+    # of nodes asks what comes next instead of ending.
+    open: bool = False
+    anonymous: bool = False  # a structure said outside any task ("Turn right four times.")
+    loops: list[int] = field(default_factory=list)  # heads of loops whose body is being taught
+    closing: set[int] = field(default_factory=set)  # loops that close once their body is done
+    entered: int | None = None  # the node whose condition held when it was reached
+    taught_entered: bool = False  # whether the node taught last was entered when taught
+    branch_taken: bool | None = None  # after "Otherwise": whether the first branch was
+    entered_any: bool = False  # whether any node with content was entered in this run
+    counters: dict[int, int] = field(default_factory=dict)  # passes of counted conditions
+    chosen: dict[int, set[tuple[str, ...]]] = field(default_factory=dict)  # "every"/"a new"
 
     def subgoals(self) -> tuple[Subgoal, ...]:
         return self.tcn.current_subgoals()
 
-    def current_key(self) -> str | None:
+    def current(self) -> Subgoal | None:
         subgoals = self.subgoals()
-        return subgoals[self.index].key() if self.index < len(subgoals) else None
+        return subgoals[self.index] if self.index < len(subgoals) else None
+
+    def current_key(self) -> str | None:
+        """The tag of the node at hand, which the steps done for it are marked with."""
+        node = self.current()
+        return node.tag if node is not None else None
 
     def holds(self, subgoal: Subgoal, beliefs: State) -> bool:
         return all(lit.substitute(self.binding).holds(beliefs) for lit in subgoal.atoms)
+
+    def go(self, target: int) -> None:
+        """Follow an edge from the node at hand."""
+        self.index = position(self.subgoals(), target, self.index)
+        self.entered = None
+
+    def passes(self, node: Subgoal, beliefs: State) -> bool:
+        """Test the node's condition on reaching it; bind its variables when it holds."""
+        condition = node.when
+        if condition is None:
+            return True
+        if condition.times:
+            done = self.counters.get(node.id, 0)
+            if done >= condition.times:
+                self.counters[node.id] = 0  # the loop may be reached again later
+                return False
+            self.counters[node.id] = done + 1
+            return True
+        variables = condition.variables()
+        free = [v for v in variables if v not in self.binding or condition.each]
+        base = {k: v for k, v in self.binding.items() if k not in free}
+        chosen = self.chosen.setdefault(node.id, set())
+        for found in match(condition.literals, beliefs, base):
+            if condition.negated:
+                return False
+            values = tuple(found[v] for v in free)
+            if condition.each and values in chosen:
+                continue
+            chosen.add(values)
+            self.binding.update({v: found[v] for v in free})
+            return True
+        if condition.each:
+            chosen.clear()  # every one was done: the set may be gone through again later
+        return condition.negated

@@ -13,6 +13,28 @@ from teachable.world.calls import Arg, TaskCall
 
 Signature = tuple[str, tuple[tuple[str, str], ...]]
 
+# Where a next edge of the goal graph leads (graph.py), besides a node's id:
+NEXT = 0  # the node after this one in order
+END = -1  # the task is over
+OPEN = -2  # while teaching: the node taught next (the task is over if none is)
+
+
+@dataclass(frozen=True, slots=True)
+class Condition:
+    """What must hold for a node to be entered. Variables of the literals that are no slot
+    (`?c1`) are bound by the match, for the node and the nodes after it ("If a plate is on
+    the table then move the plate into the sink.")."""
+
+    literals: tuple[Literal, ...] = ()
+    negated: bool = False  # holds when the literals do not ("until ...", "if not ...")
+    times: int = 0  # holds for the first `times` passes ("three times")
+    each: bool = False  # holds while a thing not chosen before fits ("every can")
+
+    def variables(self) -> tuple[str, ...]:
+        return tuple(
+            dict.fromkeys(a for lit in self.literals for a in lit.atom.args if a.startswith("?"))
+        )
+
 
 @dataclass(frozen=True, slots=True)
 class Slot:
@@ -29,13 +51,27 @@ class Slot:
 
 @dataclass(frozen=True, slots=True)
 class Subgoal:
-    """A set of predicates to reach, or a procedural subgoal: perform one subtask."""
+    """A node of the task's goal graph (graph.py): a set of predicates to reach, or a
+    procedural subgoal: perform one subtask; with no content, a branch or loop point."""
 
     atoms: tuple[Literal, ...] = ()
     perform: TaskCall | None = None
     # What performing the subtask was seen to bring about: when it already holds, there is
     # nothing to perform (the package is already grabbed), even without a model.
     expect: tuple[Literal, ...] = ()
+    id: int = 0  # stable within the TCN: what edges and episode steps name the node by
+    when: Condition | None = None  # tested each time the node is reached
+    otherwise: int = NEXT  # where to go when `when` fails
+    goto: int = NEXT  # where to go once the node is done
+
+    @property
+    def tag(self) -> str:
+        """What the steps done for this node are marked with in the episode."""
+        return f"#{self.id}"
+
+    @property
+    def empty(self) -> bool:
+        return not self.atoms and self.perform is None
 
     @property
     def procedural(self) -> bool:
@@ -101,7 +137,7 @@ class TCN:
         as the one subgoal (none for a task taught without a goal)."""
         if self.subgoals:
             return self.subgoals
-        return (Subgoal(atoms=self.goal),) if self.goal else ()
+        return (Subgoal(atoms=self.goal, id=1, goto=END),) if self.goal else ()
 
     def head(self) -> TaskCall:
         """The task over its explicit slots: `deliver(?arg1, to: ?arg2)`."""

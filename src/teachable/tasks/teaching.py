@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import itertools
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from teachable.reasoning.match import match
 from teachable.tasks.tcn import TCN, Slot
@@ -54,14 +54,32 @@ def add_goal(
     static: State,
     categories: Mapping[str, Sequence[str]] | None = None,
 ) -> tuple[TCN, dict[str, str]]:
-    """The goal over slots. Parameters that are arguments of the command are explicit; the
-    others become implicit slots described by the words that named them, or stay constants
-    when no such words describe them (a room named by its name)."""
-    explicit = tcn.explicit_slots
-    out = {s.var: binding[s.var] for s in explicit}
-    back = {out[s.var]: s.var for s in reversed(explicit) if s.kind == "entity"}
-    implicit: list[Slot] = []  # a goal said again replaces the one before, slots and all
-    n = len(explicit)
+    """The whole goal over slots. A goal said again replaces the one before, slots and all."""
+    explicit = replace(tcn, slots=tcn.explicit_slots)
+    kept = {s.var: binding[s.var] for s in tcn.explicit_slots}
+    taught, out, general = goal_over_slots(explicit, kept, goal, phrases, static, categories)
+    return taught.with_goal(general, taught.implicit_slots), out
+
+
+def goal_over_slots(
+    tcn: TCN,
+    binding: Mapping[str, str],
+    goal: tuple[Literal, ...],
+    phrases: Mapping[str, Sequence[str]],
+    static: State,
+    categories: Mapping[str, Sequence[str]] | None = None,
+) -> tuple[TCN, dict[str, str], tuple[Literal, ...]]:
+    """A goal over slots (and the variables of a condition, in `binding` too): the TCN with
+    any new implicit slots, the binding of every slot, and the goal. Parameters that are
+    arguments of the command are explicit; the others become implicit slots described by
+    the words that named them, or stay constants when no such words describe them (a room
+    named by its name)."""
+    out = dict(binding)
+    back: dict[str, str] = {}
+    for var, value in binding.items():
+        back.setdefault(value, var)
+    slots = list(tcn.slots)
+    n = len(slots)
     for lit in goal:
         for e in lit.atom.args:
             if e in back or e == SELF:
@@ -70,11 +88,11 @@ def add_goal(
             if desc:
                 n += 1
                 slot = Slot(var=f"?arg{n}", explicit=False, description=desc)
-                implicit.append(slot)
+                slots.append(slot)
                 back[e] = slot.var
                 out[slot.var] = e
     general = tuple(lit.substitute(back) for lit in goal)
-    return tcn.with_goal(general, tuple(implicit)), out
+    return replace(tcn, slots=tuple(slots)), out, general
 
 
 @dataclass(frozen=True, slots=True)

@@ -1,0 +1,118 @@
+"""Deciding the next subtask for the node at hand: the policy it learned first, then a
+search with its models, keeping the plan found while the world does what it predicted (so a
+plan is searched for once, not before every step)."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from teachable.memory.knowledge import Knowledge
+from teachable.reasoning.match import match
+from teachable.reasoning.models import ActionModel, Step
+from teachable.tasks.run import Act, Decision, Impasse, Satisfied, TaskRun
+from teachable.tasks.tcn import Signature, Subgoal
+from teachable.world.atoms import Literal, State
+from teachable.world.calls import TaskCall
+
+
+@dataclass(frozen=True, slots=True)
+class Plan:
+    """The rest of a plan being followed: to this target with these models, from the state
+    its last step was to lead to (empty: nothing to follow)."""
+
+    target: tuple[Literal, ...]
+    models: tuple[ActionModel, ...]
+    expected: State
+    steps: tuple[Step, ...]
+
+    def __bool__(self) -> bool:
+        return bool(self.steps)
+
+
+class Decider:
+    """Policy, then search, for one agent's knowledge."""
+
+    def __init__(self, knowledge: Knowledge, search_depth: int, search_budget: int) -> None:
+        self.knowledge = knowledge
+        self.search_depth = search_depth
+        self.search_budget = search_budget  # states one search may expand
+        self.plan: Plan | None = None
+
+    def decide(
+        self, run: TaskRun, subgoal: Subgoal, beliefs: State, stack: Sequence[Signature] = ()
+    ) -> Decision:
+        """The next subtask for the current subgoal: by policy, then by search."""
+        key = subgoal.key()
+        if subgoal.perform is None:
+            if run.holds(subgoal, beliefs):
+                return Satisfied()
+            target = tuple(lit.substitute(run.binding) for lit in subgoal.atoms)
+            call = self._by_policy(run, key, beliefs, stack) or self._by_search(
+                target, beliefs, stack
+            )
+            return Act(call, False) if call else Impasse()
+        wanted = subgoal.perform.substitute(run.binding)
+        seen_before = [lit.substitute(run.binding) for lit in subgoal.expect]
+        if seen_before and all(lit.holds(beliefs) for lit in seen_before):
+            return Satisfied()  # what performing it brought about last time holds already
+        if self.knowledge.library().achieved(wanted, beliefs):
+            return Satisfied()  # e.g. go to the main office when already there
+        required = self.knowledge.library().required(wanted)
+        if required is None or all(lit.holds(beliefs) for lit in required):
+            return Act(wanted, True)
+        helper = self._by_policy(run, key, beliefs, stack) or self._by_search(
+            required, beliefs, stack
+        )
+        return Act(helper, False) if helper else Act(wanted, True)
+
+    def _by_policy(
+        self, run: TaskRun, key: str, beliefs: State, stack: Sequence[Signature]
+    ) -> TaskCall | None:
+        """The applicable policy rule nearest the subgoal."""
+        best: tuple[int, str, TaskCall] | None = None
+        for rule in self.knowledge.policy_of(run.tcn.key):
+            if rule.subgoal != key:
+                continue
+            for b in match(rule.conditions, beliefs, run.binding):
+                call = rule.action.substitute(b)
+                if self._useful(call, beliefs, stack):
+                    candidate = (rule.distance, str(call), call)
+                    best = candidate if best is None or candidate < best else best
+                    break
+        return best[2] if best else None
+
+    def _useful(self, call: TaskCall, beliefs: State, stack: Sequence[Signature]) -> bool:
+        """Whether the models expect the call to be possible and to change something."""
+        library = self.knowledge.library(stack)
+        model = library.for_call(call)
+        if model is None:
+            return call.signature not in stack
+        step = library.step(call, beliefs)
+        if step is None:
+            return False
+        return not model.has_effects or step.apply(beliefs) != beliefs
+
+    def _by_search(
+        self, target: Sequence[Literal], beliefs: State, stack: Sequence[Signature]
+    ) -> TaskCall | None:
+        return self.planned(target, self.knowledge.library(stack).planning, beliefs)
+
+    def planned(
+        self, target: Sequence[Literal], models: Sequence[ActionModel], beliefs: State
+    ) -> TaskCall | None:
+        """The first step of a plan to the target: the next one of the plan being followed
+        while the world does what the models predicted (same target and models, and the
+        beliefs are the state its last step was to lead to), else of a new search."""
+        goal, usable, plan = tuple(target), tuple(models), self.plan
+        if not plan or (plan.target, plan.models, plan.expected) != (goal, usable, beliefs):
+            from teachable.reasoning.search import search  # on first use: start-up is faster
+
+            found = search(beliefs, goal, usable, self.search_depth, self.search_budget)
+            plan = Plan(goal, usable, beliefs, found.plan) if found.found else None
+        if not plan:
+            self.plan = None
+            return None
+        step = plan.steps[0]
+        self.plan = Plan(goal, usable, step.apply(beliefs), plan.steps[1:])
+        return step.call

@@ -1,0 +1,130 @@
+"""Teaching the structure of a task as the instructor speaks: each step, goal, branch or
+loop said in a task is a node added at the end of its goal graph (graph.py), entered at once
+when it applies now, so that the task is done as it is taught. Operations on one run of
+the task stack; no I/O."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import replace
+
+from teachable.tasks.episode import EpisodeStep
+from teachable.tasks.graph import append, close_loop
+from teachable.tasks.run import TaskRun
+from teachable.tasks.tcn import NEXT, OPEN, Condition, Subgoal
+from teachable.tasks.teaching import add_goal, goal_over_slots
+from teachable.world.atoms import Literal, State
+
+Phrases = Mapping[str, Sequence[str]]
+Kinds = Mapping[str, Sequence[str]]
+
+
+def whole_goal(
+    run: TaskRun, goal: tuple[Literal, ...], phrases: Phrases, static: State, kinds: Kinds
+) -> None:
+    """The paper's "The goal is ...", said of a task with no structure yet: its whole goal.
+    It replaces one said before, and what was done before it served it all along."""
+    tcn, binding = add_goal(
+        replace(run.tcn, subgoals=()), run.binding, goal, phrases, static, kinds
+    )
+    run.tcn, run.binding, run.index, run.open = tcn, binding, 0, False
+    run.seen.clear()
+    key = run.current_key()
+    run.steps = [replace(s, subgoal=key) for s in run.steps]
+
+
+def goal_node(
+    run: TaskRun,
+    goal: tuple[Literal, ...],
+    phrases: Phrases,
+    static: State,
+    kinds: Kinds,
+    witness: Mapping[str, str] | None = None,
+) -> Subgoal:
+    """A goal as a node of the graph, over the slots (new implicit ones added to the task)
+    and the variables of its condition (`witness`: what each stood for when it was said)."""
+    if not run.tcn.subgoals and run.tcn.goal:  # a second goal after the paper's one
+        run.tcn = replace(run.tcn, subgoals=run.tcn.current_subgoals())
+    over = {**run.binding, **(witness or {})}
+    tcn, binding, literals = goal_over_slots(run.tcn, over, goal, phrases, static, kinds)
+    run.tcn, run.binding = tcn, {**run.binding, **binding}
+    return Subgoal(atoms=literals)
+
+
+def entered_now(run: TaskRun, when: Condition | None, beliefs: State) -> bool:
+    """Whether a node taught now is entered now: its condition holds (binding its
+    variables), and it is not the other branch of one that was entered."""
+    branch, run.branch_taken = run.branch_taken, None
+    if branch is not None:
+        return not branch
+    if when is None:
+        return True
+    probe = Subgoal(when=when, id=0)
+    entered = run.passes(probe, beliefs)
+    run.counters.pop(0, None)
+    run.chosen.pop(0, None)
+    return entered
+
+
+def teach(run: TaskRun, node: Subgoal, now: bool) -> Subgoal:
+    """Add a node to the graph of the task being taught and make it the one at hand, or,
+    when it is not entered now, go past it."""
+    nodes, node = append(run.tcn.subgoals, node)
+    run.tcn = replace(run.tcn, subgoals=nodes)
+    run.open = True
+    run.seen.clear()
+    run.taught_entered = now
+    run.index = len(nodes) - 1 if now else len(nodes)
+    run.entered = node.id if now else None
+    run.entered_any = run.entered_any or now
+    return node
+
+
+def otherwise(run: TaskRun) -> bool:
+    """ "Otherwise ...": what is taught next is the branch taken when the condition of the
+    node taught last fails. False when that node has no condition."""
+    nodes = run.tcn.subgoals
+    if not nodes or nodes[-1].when is None or nodes[-1].when.times or not run.open:
+        return False
+    run.tcn = replace(run.tcn, subgoals=(*nodes[:-1], replace(nodes[-1], goto=OPEN)))
+    run.branch_taken = run.taught_entered
+    return True
+
+
+def begin_loop(run: TaskRun, when: Condition) -> None:
+    """The head of a loop; what is taught next is its body, done as it is taught for the
+    first pass, until the loop is closed."""
+    head = teach(run, Subgoal(when=when), now=True)
+    if when.times:
+        run.counters[head.id] = 1
+    run.loops.append(head.id)
+    run.index = len(run.subgoals())
+
+
+def end_loop(run: TaskRun) -> None:
+    """The body of the innermost loop is complete: go back to its head."""
+    head = run.loops.pop()
+    run.closing.discard(head)
+    run.tcn = replace(run.tcn, subgoals=close_loop(run.tcn.subgoals, head))
+    run.go(head)
+
+
+def subtask_over(parent: TaskRun, run: TaskRun, learned: bool) -> None:
+    """The run of a subtask is over: it is a step of its parent (unless it did and taught
+    nothing), and the parent goes past the node it served when it was that node's own."""
+    if learned:
+        step = EpisodeStep(
+            run.call,
+            run.parent_subgoal,
+            run.start_state,
+            run.instructed,
+            tuple(parent.binding.items()),
+        )
+        parent.steps.append(step)
+    nodes = parent.tcn.subgoals
+    if not learned and run.instructed and nodes and nodes[-1].tag == run.parent_subgoal:
+        parent.tcn = replace(parent.tcn, subgoals=nodes[:-1])  # no step after all
+        parent.index = len(nodes) - 1
+    elif run.advances_parent:
+        node = parent.current()
+        parent.go(node.goto if node is not None else NEXT)
