@@ -25,7 +25,7 @@ LAYERS = [
     {"language"},
     {"deciding"},
     {"executive"},
-    {"answers"},
+    {"answers", "structure"},
     {"dialog"},
     {"domains"},
     {"agent", "pddl"},

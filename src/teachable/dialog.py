@@ -18,11 +18,14 @@ from teachable.language import messages
 from teachable.language.frames import (
     AgainFrame,
     CommandFrame,
+    ConditionFrame,
     DoneFrame,
     Frame,
     GoalFrame,
+    LoopFrame,
     NounPhrase,
     QuestionFrame,
+    RepeatFrame,
     StepsFrame,
     StopFrame,
     SynonymFrame,
@@ -43,6 +46,7 @@ from teachable.language.utterance import (
     yes_or_no,
 )
 from teachable.memory.knowledge import Kept
+from teachable.structure import Asked, Outcome, Structures
 from teachable.tasks.tcn import identity_of
 from teachable.world.calls import TaskCall
 
@@ -84,6 +88,7 @@ class Dialog:
         self.lexicon = lexicon
         self.phrasing = phrasing
         self.answerer = Answerer(executive, interpreter, lexicon, phrasing)
+        self.structures = Structures(executive, interpreter)
         self.pending: Question | None = None  # the question waiting for its answer
         self.clarifying: Clarification | None = None
         self.confirming: Confirmation | None = None
@@ -235,7 +240,10 @@ class Dialog:
     def _ask(self, kind: Question | None) -> None:
         """Ask what the executive needs to know, or wait for a new task when it needs nothing."""
         self.pending = kind
-        if kind is not None:
+        if kind == "more":
+            name = self.executive.stack[-1].tcn.name if self.executive.stack else ""
+            self.emit("question", messages.say("ask_more", task=name or "this"))
+        elif kind is not None:
             self.emit("question", messages.say("ask_goal" if kind == "goal" else "ask_next"))
 
     def _clarify(self, text: str) -> bool:
@@ -302,8 +310,28 @@ class Dialog:
             self._ask(executive.done())
         elif isinstance(frame, GoalFrame):
             self._hear_goal(frame, overrides)
+        elif isinstance(frame, ConditionFrame):
+            self._structure(frame, self.structures.condition(frame, overrides), overrides)
+        elif isinstance(frame, LoopFrame):
+            self._structure(frame, self.structures.loop(frame, overrides), overrides)
+        elif isinstance(frame, RepeatFrame):
+            if not (executive.stack and executive.stack[-1].loops):
+                self.emit("error", messages.say("no_loop"))
+                return self._repeat_question()
+            self._ask(executive.close_loop())
         else:
             self._hear_command(frame, overrides)
+        return None
+
+    def _structure(self, frame: Frame, outcome: Outcome, overrides: Overrides) -> None:
+        """Say what came of a step, goal or loop with a condition."""
+        if isinstance(outcome, Asked):
+            if outcome.question == "refused":
+                return self._repeat_question()
+            return self._ask(outcome.question)
+        if isinstance(outcome, Offer):  # a new word in a structure: taken as a new task
+            return self._structure(frame, Asked(self.executive.instruct(outcome.new)), overrides)
+        return self._problem(outcome, frame, overrides)
 
     def _stop(self) -> None:
         if not self.executive.stack:
@@ -345,6 +373,10 @@ class Dialog:
         """Do one command; False if it could not be taken (the reason or a question said).
         `quiet` leaves the question that follows unasked (a step follows in the sentence)."""
         self.executive.unsee()  # an instruction is new knowledge
+        over_set = self.structures.quantified(frame, overrides)
+        if over_set is not None:
+            self._structure(frame, over_set, overrides)
+            return isinstance(over_set, Asked) and over_set.question != "refused"
         command = self.interpreter.command(frame, self.executive.beliefs, overrides)
         if isinstance(command, Problem | Which):
             self._problem(command, frame, overrides, rest)

@@ -18,7 +18,7 @@ from teachable.deciding import Decider
 from teachable.language import messages
 from teachable.language.interpret import Command, Goal
 from teachable.language.phrasing import Phrasing
-from teachable.learning.variables import general_call, proposal
+from teachable.learning.variables import general_call, general_condition, proposal
 from teachable.memory.knowledge import Kept, Knowledge
 from teachable.memory.store import Memory
 from teachable.memory.working import WorkingMemory
@@ -105,6 +105,7 @@ class Executive:
         only goal is ..."); `whole` says the task is over once it holds. `witness` says
         which thing the goal was said of for each variable of the condition."""
         run = self.task_at_hand()
+        when = general_condition(when, run.binding)
         static, kinds = self.world.static_state(), self._categories()
         if whole and when is None and not run.loops and all(n.perform for n in run.tcn.subgoals):
             shaping.whole_goal(run, goal.literals, goal.phrases, static, kinds)
@@ -118,13 +119,9 @@ class Executive:
         return {e.id: e.categories for e in self.world.entities.values()}
 
     def task_at_hand(self) -> TaskRun:
-        """The run on top of the stack; a structure said outside any task ("Turn right four
-        times.") runs in a task of its own that is not learned."""
+        """The run on top of the stack (a task of its own, not learned, if there is none)."""
         if not self.stack:
-            call = TaskCall("", ())
-            self.stack.append(
-                TaskRun(TCN("", self.domain, ()), call, {}, self.beliefs, anonymous=True)
-            )
+            self.stack.append(shaping.anonymous(self.domain, self.beliefs))
         return self.stack[-1]
 
     def otherwise(self) -> bool:
@@ -171,8 +168,9 @@ class Executive:
             # Said at an impasse of the node at hand: a step towards it, as in the paper.
             return self._step(run, command, at_hand.tag, False)
         run = self.task_at_hand()
+        when, repeat = general_condition(when, run.binding), general_condition(repeat, run.binding)
         if repeat is not None:
-            shaping.begin_loop(run, repeat)
+            shaping.begin_loop(run, repeat, witness)
         now = shaping.entered_now(run, when, self.beliefs)
         general = general_call(command.call, {**(witness or {}), **run.binding})
         taught = shaping.teach(run, Subgoal(perform=general, when=when), now)
@@ -264,11 +262,13 @@ class Executive:
                 return "next"
             node = subgoals[run.index]
             beliefs = self.beliefs
-            if run.entered != node.id:
-                if not run.passes(node, beliefs):
-                    run.go(node.otherwise)
+            at, owner = shaping.owner(subgoals, node)
+            if run.entered != owner.id:
+                if not run.passes(owner, beliefs):
+                    run.index = at
+                    run.go(owner.otherwise)
                     continue
-                run.entered = node.id
+                run.entered = owner.id
                 if node.empty:
                     run.seen.clear()  # a loop's head: a new pass may see the same states
                 else:
@@ -280,6 +280,8 @@ class Executive:
                 run.seen.add((run.index, beliefs))
             decision = self.decider.decide(run, node, beliefs, self._stack_signatures())
             if isinstance(decision, Satisfied):
+                if node.goto == END:
+                    run.open = False  # "the only goal" holds: the task is over
                 run.go(node.goto)
                 continue
             if isinstance(decision, Impasse):

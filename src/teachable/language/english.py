@@ -10,6 +10,19 @@ from pathlib import Path
 
 
 @dataclass(frozen=True)
+class Structure:
+    """Words that make a command a loop, and noun phrases that stand for anything."""
+
+    repeat: frozenset[str]
+    sequence: frozenset[str]
+    following: frozenset[str]
+    steps: frozenset[str]
+    times: frozenset[str]
+    counts: dict[str, int]
+    indefinite: frozenset[str]
+
+
+@dataclass(frozen=True)
 class English:
     openers: tuple[tuple[str, ...], ...]  # longest first
     closers: tuple[tuple[str, ...], ...]
@@ -21,6 +34,7 @@ class English:
     no: frozenset[str]
     phrasal_verbs: dict[str, str]
     light_verbs: frozenset[str]
+    structure: Structure
 
 
 @functools.cache
@@ -42,4 +56,8 @@ def english() -> English:
         no=frozenset(data["no"]),
         phrasal_verbs={k.lower(): v for k, v in data["phrasal_verbs"].items()},
         light_verbs=frozenset(data["light_verbs"]),
+        structure=Structure(
+            **{k: frozenset(v) for k, v in data["structure"].items() if k != "counts"},
+            counts={k: int(v) for k, v in data["structure"]["counts"].items()},
+        ),
     )

@@ -96,6 +96,7 @@ class GoalFrame:
     text: str
     clauses: tuple[Clause, ...]
     only: bool = False
+    turn: bool = False  # "The next goal is ...": one goal in turn, more may follow
 
 
 @dataclass(frozen=True, slots=True)
@@ -155,8 +156,43 @@ class AgainFrame:
     thing: NounPhrase
 
 
+@dataclass(frozen=True, slots=True)
+class ConditionFrame:
+    """ "If the fridge is closed then open the fridge." (`otherwise`: "Otherwise ...", with
+    no clauses of its own): a step or goal taken only when the clauses hold."""
+
+    text: str
+    clauses: tuple[Clause, ...]
+    body: CommandFrame | GoalFrame
+    otherwise: bool = False
+
+
+@dataclass(frozen=True, slots=True)
+class LoopFrame:
+    """ "Repeat the following tasks three times." (no body: the steps said next are it),
+    "Turn right four times.", "Move the mug into the sink until the table is clear."
+    `times` counts the passes; else the clauses are tested before each (`until`: the loop
+    ends once they hold; else it goes on while they hold)."""
+
+    text: str
+    body: CommandFrame | None
+    times: int = 0
+    clauses: tuple[Clause, ...] = ()
+    until: bool = False
+
+
+@dataclass(frozen=True, slots=True)
+class RepeatFrame:
+    """ "Repeat.": the steps of the loop being taught are all said."""
+
+    text: str
+
+
 Frame = (
-    AgainFrame
+    ConditionFrame
+    | LoopFrame
+    | RepeatFrame
+    | AgainFrame
     | SynonymFrame
     | CommandFrame
     | StepsFrame

@@ -4,7 +4,7 @@ complement), as literals over what the beliefs know."""
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from typing import Protocol
 
 from teachable.language import messages
@@ -40,7 +40,7 @@ def read_goal(
     literals: list[Literal] = []
     phrases: Phrases = {}
     for clause in frame.clauses:
-        lit = _clause(reader, clause, beliefs, overrides, phrases)
+        lit = clause_literal(reader, clause, beliefs, overrides, phrases)
         if not isinstance(lit, Literal):
             return lit
         literals.append(lit)
@@ -67,21 +67,32 @@ def _entity(
     return problem
 
 
-def _clause(
+Resolve = Callable[[NounPhrase], "str | Problem | Which | None"]
+
+
+def clause_literal(
     reader: Reader,
     clause: Clause,
     beliefs: State,
     overrides: Overrides,
     phrases: dict[str, tuple[str, ...]],
+    resolve: Resolve | None = None,
 ) -> Literal | Problem | Which:
-    subject = _entity(reader, clause.subject, beliefs, overrides, phrases)
+    """The literal a clause says; `resolve` may stand a phrase for something other than an
+    entity (a variable of a condition: "a plate")."""
+
+    def entity(np: NounPhrase) -> str | Problem | Which:
+        found = resolve(np) if resolve is not None else None
+        return found if found is not None else _entity(reader, np, beliefs, overrides, phrases)
+
+    subject = entity(clause.subject)
     if not isinstance(subject, str):
         return subject
     if clause.relation == CATEGORY and clause.object is not None:
-        return _category(reader, subject, clause.object, clause.negated)
+        return category(reader, subject, clause.object, clause.negated)
     obj: str | None = None
     if clause.object is not None:
-        o = _entity(reader, clause.object, beliefs, overrides, phrases)
+        o = entity(clause.object)
         if not isinstance(o, str):
             return o
         obj = o
@@ -108,7 +119,7 @@ def _clause(
     return Literal(Atom(pred, args), positive=not clause.negated)
 
 
-def _category(reader: Reader, subject: str, kind: NounPhrase, negated: bool) -> Literal | Problem:
+def category(reader: Reader, subject: str, kind: NounPhrase, negated: bool) -> Literal | Problem:
     """ "the fork is a utensil": the kind or category, a one-place predicate of the world."""
     for pred in ("-".join(kind.words), kind.head):
         if reader.arity.get(pred) == 1:

@@ -16,6 +16,11 @@ if TYPE_CHECKING:
 TEMPLATES = {
     "ask_goal": "What is the goal or first subtask?",
     "ask_next": "What do I do next?",
+    "ask_more": "What is the next goal or subtask of {task}?",
+    "otherwise_alone": "'Otherwise' needs a step with 'If' just before it, as in 'If the "
+    "fridge is closed then open the fridge.'",
+    "no_loop": "There is no loop to end: say 'Repeat the following tasks three times.' first, "
+    "then its steps, then 'Repeat.'",
     "ready": "I am ready for a new task.",
     "stopped": "I have stopped trying to {phrase}. I am ready for a new task.",
     "action": "I {phrase}.",

@@ -25,10 +25,12 @@ from teachable.language.frames import (
     ArgValue,
     Clause,
     CommandFrame,
+    ConditionFrame,
     DoneFrame,
     Frame,
     FrameArg,
     GoalFrame,
+    LoopFrame,
     NounPhrase,
     Number,
     QuestionFrame,
@@ -38,6 +40,7 @@ from teachable.language.frames import (
     StopFrame,
     SynonymFrame,
 )
+from teachable.language.structures import structured
 
 MAX_LENGTH = 1000
 """Characters in one utterance: longer texts are rejected without parsing (the dialog says
@@ -93,6 +96,9 @@ class _ToFrames(Transformer[Token, object]):
     def verb(self, word: Token) -> str:
         return word.lower()
 
+    def how_often(self, value: Number) -> FrameArg:
+        return FrameArg("", value)
+
     def particle(self, word: Token) -> str:
         return word.lower()
 
@@ -116,6 +122,8 @@ class _ToFrames(Transformer[Token, object]):
     def det_np(self, det: Token, *words: Token | Restriction) -> NounPhrase:
         where = tuple(w for w in words if isinstance(w, Restriction))
         tokens = [w for w in words if isinstance(w, Token)]
+        while det.lower() == "all" and len(tokens) > 1 and tokens[0].lower() in ("the", "of"):
+            tokens = tokens[1:]  # "all the blocks", "all of the blocks"
         *modifiers, head = (word.lower() for word in tokens)
         text = self._span(det, tokens[-1])
         return NounPhrase(text, head, tuple(modifiers), det.lower(), where)
@@ -151,8 +159,26 @@ class _ToFrames(Transformer[Token, object]):
         return args
 
     # goals: every clause rule gives one Clause per subject ("the soda and the mug are ...")
-    def goal(self, *items: Clauses | bool | NounPhrase) -> GoalFrame:
-        return GoalFrame(self.text.strip(), _flat(items), any(i is True for i in items))
+    def goal(self, *items: Clauses | bool | str | NounPhrase) -> GoalFrame:
+        return GoalFrame(
+            self.text.strip(), _flat(items), any(i is True for i in items), "turn" in items
+        )
+
+    def turn(self, *words: Token) -> str:
+        return "turn"
+
+    def conditional(self, *items: Clauses | CommandFrame | GoalFrame) -> ConditionFrame:
+        body = next(i for i in items if isinstance(i, CommandFrame | GoalFrame))
+        return ConditionFrame(self.text.strip(), _flat(items), body)
+
+    def otherwise(self, body: CommandFrame | GoalFrame) -> ConditionFrame:
+        return ConditionFrame(self.text.strip(), (), body, otherwise=True)
+
+    def repeated(self, body: CommandFrame, test: str, *clauses: Clauses) -> LoopFrame:
+        return LoopFrame(self.text.strip(), body, 0, _flat(clauses), test == "until")
+
+    def loop_test(self, word: Token) -> str:
+        return word.lower()
 
     def wish(self, *items: Clauses | NounPhrase) -> GoalFrame:
         return GoalFrame(self.text.strip(), _flat(items))
@@ -345,7 +371,7 @@ def parse(text: str) -> Frame:
             raise _further(first, second) from None
     if not isinstance(frame, Frame):
         raise ParseFailure(text)
-    return frame
+    return structured(frame)
 
 
 def _further(first: ParseFailure, second: ParseFailure) -> ParseFailure:

@@ -10,8 +10,10 @@ from __future__ import annotations
 
 from collections import Counter
 from collections.abc import Iterable, Mapping
+from dataclasses import replace
 
 from teachable.tasks.rules import ProposalRule
+from teachable.tasks.tcn import Condition
 from teachable.world.atoms import Atom, Literal
 from teachable.world.calls import Arg, TaskCall
 from teachable.world.entities import SELF, World
@@ -101,3 +103,10 @@ def proposal(
     return ProposalRule(
         task, general_literals(required or (), binding), general_call(call, binding, kinds)
     )
+
+
+def general_condition(when: Condition | None, binding: Mapping[str, str]) -> Condition | None:
+    """A condition over the task's slots: "if David is a person" -> person(?arg2)."""
+    if when is None:
+        return None
+    return replace(when, literals=general_literals(when.literals, binding))

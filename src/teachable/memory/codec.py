@@ -69,6 +69,8 @@ def subgoal_out(sg: Subgoal) -> JSON:
         out["otherwise"] = sg.otherwise
     if sg.goto != NEXT:
         out["goto"] = sg.goto
+    if sg.serves:
+        out["serves"] = sg.serves
     return out
 
 
@@ -78,6 +80,7 @@ def subgoal_in(data: JSON) -> Subgoal:
         when=condition_in(data["when"]) if "when" in data else None,
         otherwise=int(data.get("otherwise", NEXT)),
         goto=int(data.get("goto", NEXT)),
+        serves=int(data.get("serves", 0)),
     )
     if "perform" in data:
         return replace(node, perform=call_in(data["perform"]), expect=literals_in(data["expect"]))

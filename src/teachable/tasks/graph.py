@@ -52,20 +52,31 @@ def numbered(nodes: Sequence[Subgoal]) -> tuple[Subgoal, ...]:
 
 def insert_before(nodes: Sequence[Subgoal], target: int, new: Subgoal) -> tuple[Subgoal, ...]:
     """`new` in front of the node `target`: every edge that led to the target leads to it,
-    and it takes over the target's condition (so the condition is tested once, before the
-    whole of what the target needs)."""
+    and it serves the target (or what the target serves), so the target's condition is
+    tested once, before the whole of what the target needs."""
+    owner = next((n.serves or n.id for n in nodes if n.id == target), target)
+    new = replace(new, serves=owner)
     out: list[Subgoal] = []
     for node in nodes:
-        moved = replace(
-            node,
-            goto=new.id if node.goto == target else node.goto,
-            otherwise=new.id if node.otherwise == target else node.otherwise,
-        )
         if node.id == target:
-            out.append(replace(new, when=node.when, otherwise=node.otherwise))
-            moved = replace(moved, when=None, otherwise=NEXT)
-        out.append(moved)
+            out.append(new)
+        out.append(
+            replace(
+                node,
+                goto=new.id if node.goto == target else node.goto,
+                otherwise=new.id if node.otherwise == target else node.otherwise,
+            )
+        )
     return tuple(out)
+
+
+def owner(nodes: Sequence[Subgoal], node: Subgoal) -> tuple[int, Subgoal]:
+    """The index and node whose condition applies to `node`: itself, or the node it serves."""
+    if node.serves:
+        for i, n in enumerate(nodes):
+            if n.id == node.serves:
+                return i, n
+    return next(i for i, n in enumerate(nodes) if n.id == node.id), node
 
 
 def replaced(nodes: Sequence[Subgoal], node: Subgoal) -> tuple[Subgoal, ...]:

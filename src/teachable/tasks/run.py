@@ -10,7 +10,7 @@ from teachable.reasoning.match import match
 from teachable.tasks.episode import EpisodeStep
 from teachable.tasks.graph import position
 from teachable.tasks.rules import ProposalRule
-from teachable.tasks.tcn import TCN, Subgoal
+from teachable.tasks.tcn import NEXT, TCN, Subgoal
 from teachable.world.atoms import State
 from teachable.world.calls import TaskCall
 
@@ -62,6 +62,7 @@ class TaskRun:
     entered: int | None = None  # the node whose condition held when it was reached
     taught_entered: bool = False  # whether the node taught last was entered when taught
     branch_taken: bool | None = None  # after "Otherwise": whether the first branch was
+    skip_from: int = 0  # after "Otherwise": the first branch, to go past the second
     entered_any: bool = False  # whether any node with content was entered in this run
     counters: dict[int, int] = field(default_factory=dict)  # passes of counted conditions
     chosen: dict[int, set[tuple[str, ...]]] = field(default_factory=dict)  # "every"/"a new"
@@ -82,9 +83,19 @@ class TaskRun:
         return all(lit.substitute(self.binding).holds(beliefs) for lit in subgoal.atoms)
 
     def go(self, target: int) -> None:
-        """Follow an edge from the node at hand."""
-        self.index = position(self.subgoals(), target, self.index)
-        self.entered = None
+        """Follow an edge from the node at hand. Going on to the next node that serves the
+        same one keeps its condition entered; any other edge leaves it."""
+        nodes = self.subgoals()
+        here = nodes[self.index] if self.index < len(nodes) else None
+        self.index = position(nodes, target, self.index)
+        there = nodes[self.index] if self.index < len(nodes) else None
+        if (
+            here is None
+            or there is None
+            or target != NEXT
+            or (there.serves or there.id) != (here.serves or here.id)
+        ):
+            self.entered = None
 
     def passes(self, node: Subgoal, beliefs: State) -> bool:
         """Test the node's condition on reaching it; bind its variables when it holds."""
@@ -114,3 +125,7 @@ class TaskRun:
         if condition.each:
             chosen.clear()  # every one was done: the set may be gone through again later
         return condition.negated
+
+
+def _owner(node: Subgoal) -> int:
+    return node.serves or node.id

@@ -9,11 +9,14 @@ from collections.abc import Mapping, Sequence
 from dataclasses import replace
 
 from teachable.tasks.episode import EpisodeStep
-from teachable.tasks.graph import append, close_loop
+from teachable.tasks.graph import append, close_loop, owner
 from teachable.tasks.run import TaskRun
-from teachable.tasks.tcn import NEXT, OPEN, Condition, Subgoal
+from teachable.tasks.tcn import NEXT, OPEN, TCN, Condition, Subgoal
 from teachable.tasks.teaching import add_goal, goal_over_slots
 from teachable.world.atoms import Literal, State
+from teachable.world.calls import TaskCall
+
+__all__ = ["owner"]
 
 Phrases = Mapping[str, Sequence[str]]
 Kinds = Mapping[str, Sequence[str]]
@@ -70,6 +73,9 @@ def teach(run: TaskRun, node: Subgoal, now: bool) -> Subgoal:
     """Add a node to the graph of the task being taught and make it the one at hand, or,
     when it is not entered now, go past it."""
     nodes, node = append(run.tcn.subgoals, node)
+    if run.skip_from:  # the first branch of "Otherwise" goes past the second one
+        nodes = tuple(replace(n, goto=OPEN) if n.id == run.skip_from else n for n in nodes)
+        run.skip_from = 0
     run.tcn = replace(run.tcn, subgoals=nodes)
     run.open = True
     run.seen.clear()
@@ -86,17 +92,20 @@ def otherwise(run: TaskRun) -> bool:
     nodes = run.tcn.subgoals
     if not nodes or nodes[-1].when is None or nodes[-1].when.times or not run.open:
         return False
-    run.tcn = replace(run.tcn, subgoals=(*nodes[:-1], replace(nodes[-1], goto=OPEN)))
+    run.skip_from = nodes[-1].id
     run.branch_taken = run.taught_entered
     return True
 
 
-def begin_loop(run: TaskRun, when: Condition) -> None:
+def begin_loop(run: TaskRun, when: Condition, witness: Mapping[str, str] | None = None) -> None:
     """The head of a loop; what is taught next is its body, done as it is taught for the
-    first pass, until the loop is closed."""
+    first pass (over `witness`, for a loop over a set), until the loop is closed."""
     head = teach(run, Subgoal(when=when), now=True)
     if when.times:
         run.counters[head.id] = 1
+    if when.each and witness:
+        run.chosen[head.id] = {tuple(witness[v] for v in when.variables())}
+        run.binding.update(witness)
     run.loops.append(head.id)
     run.index = len(run.subgoals())
 
@@ -128,3 +137,9 @@ def subtask_over(parent: TaskRun, run: TaskRun, learned: bool) -> None:
     elif run.advances_parent:
         node = parent.current()
         parent.go(node.goto if node is not None else NEXT)
+
+
+def anonymous(domain: str, beliefs: State) -> TaskRun:
+    """A structure said outside any task ("Turn right four times.") runs in a task of its
+    own, which is not learned."""
+    return TaskRun(TCN("", domain, ()), TaskCall("", ()), {}, beliefs, anonymous=True)

@@ -63,6 +63,7 @@ class Subgoal:
     when: Condition | None = None  # tested each time the node is reached
     otherwise: int = NEXT  # where to go when `when` fails
     goto: int = NEXT  # where to go once the node is done
+    serves: int = 0  # a procedural subgoal learned in front of this node: its condition holds
 
     @property
     def tag(self) -> str:

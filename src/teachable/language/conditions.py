@@ -1,0 +1,122 @@
+"""Conditions of steps, goals and loops: "if the fridge is closed", "until the table is
+clear", "while a plate is on the table", and the sets and new things of "every can in the
+kitchen" and "an object from the table".
+
+A definite phrase names an entity, as in a goal; an indefinite one ("a plate", "something")
+is a variable (`?c1`) that the condition binds when it is tested, described by its kind
+(`plate(?c1)`). What is said after the condition may name the same thing again ("the
+plate", "it"): `witness` is what each variable stands for now, so that the rest of the
+sentence is read about it and then kept over the variable."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+from teachable.language import messages
+from teachable.language.english import english
+from teachable.language.frames import Clause, NounPhrase
+from teachable.language.goals import Reader, category, clause_literal
+from teachable.language.meanings import Overrides, Phrases, Problem, Which
+from teachable.language.messages import english as inflection
+from teachable.reasoning.match import match
+from teachable.world.atoms import Atom, Literal, State
+
+INDEFINITE = ("a", "an", "some", "any")
+QUANTIFIED = ("every", "each", "all")
+
+
+@dataclass
+class Reading:
+    """A condition read: its literals, what each variable stands for now (when anything
+    does) and the words that name each variable."""
+
+    literals: tuple[Literal, ...] = ()
+    witness: dict[str, str] = field(default_factory=dict)
+    words: dict[str, str] = field(default_factory=dict)  # variable -> head word ("plate")
+
+
+def is_indefinite(np: NounPhrase) -> bool:
+    if np.determiner is None:
+        return np.head in english().structure.indefinite and not np.modifiers
+    return np.determiner in INDEFINITE
+
+
+def read_condition(
+    reader: Reader,
+    clauses: Sequence[Clause],
+    beliefs: State,
+    overrides: Overrides,
+    first: int = 1,
+) -> Reading | Problem | Which:
+    """The literals the clauses say, over entities and variables ?c<first>, ..."""
+    reading = Reading()
+    kinds: list[Literal] = []
+    by_text: dict[str, str] = {}
+    phrases: Phrases = {}
+
+    def variable(np: NounPhrase) -> str | Problem | None:
+        if not is_indefinite(np):
+            return None
+        if np.text.lower() in by_text:
+            return by_text[np.text.lower()]
+        var = f"?c{first + len(by_text)}"
+        by_text[np.text.lower()] = var
+        reading.words[var] = np.head
+        described = describe(reader, np, var)
+        if isinstance(described, Problem):
+            return described
+        kinds.extend(described)
+        return var
+
+    literals: list[Literal] = []
+    for clause in clauses:
+        lit = clause_literal(reader, clause, beliefs, overrides, phrases, variable)
+        if not isinstance(lit, Literal):
+            return lit
+        literals.append(lit)
+    reading.literals = (*kinds, *literals)
+    variables = list(by_text.values())
+    found = next(match(reading.literals, beliefs), None) or next(match(kinds, beliefs), None)
+    if found is not None:
+        reading.witness = {v: found[v] for v in variables if v in found}
+    return reading
+
+
+def describe(reader: Reader, np: NounPhrase, var: str) -> tuple[Literal, ...] | Problem:
+    """What a phrase for any one thing says of it: its kind ("a plate", "every can"; in the
+    singular), nothing for "something"."""
+    if np.determiner is None and np.head in english().structure.indefinite:
+        return ()
+    singular = inflection().singular_noun(np.head)
+    head = singular if isinstance(singular, str) and singular else np.head
+    kind = NounPhrase(np.text, head, np.modifiers, np.determiner)
+    found = category(reader, var, kind, False)
+    if isinstance(found, Problem):
+        return Problem(messages.say("unknown_word", word=" ".join(np.words)))
+    return (found,)
+
+
+def members(
+    reader: Reader, np: NounPhrase, var: str, beliefs: State, overrides: Overrides
+) -> Reading | Problem | Which:
+    """ "every can in the kitchen": the kind of the members and where they are, and one of
+    them now."""
+    kind = describe(reader, np, var)
+    if isinstance(kind, Problem):
+        return kind
+    literals = list(kind)
+    for restriction in np.where:
+        place = reader.ground(restriction.place, beliefs, overrides)
+        entity = getattr(place, "entity", None)
+        if entity is None:
+            problem = reader.problem_of(place)
+            return problem if problem is not None else Problem(messages.say("nothing_to_repeat"))
+        relation = reader.lexicon.relations.get(restriction.relation, restriction.relation)
+        literals.append(Literal(Atom(relation, (var, entity))))
+    reading = Reading(tuple(literals), words={var: np.head})
+    found = next(match(reading.literals, beliefs), None)
+    if found is None:
+        return Problem(messages.say("unseen", what=messages.indefinite(np.words)))
+    reading.witness = {var: found[var]}
+    return reading

@@ -1,0 +1,154 @@
+"""Hearing what gives a task its structure: "If ... then ...", "Otherwise ...", "Repeat the
+following tasks three times.", "... until ...", "Repeat.", and commands over a set ("Put
+all the blocks on the table.") or over a new thing each time ("Move an object from the
+table into the sink." in a loop). The conditions are read here (language/conditions.py)
+and handed to the executive, which adds the nodes to the task's goal graph; the dialog
+says what comes of it."""
+
+from __future__ import annotations
+
+import typing
+from dataclasses import dataclass
+
+from teachable.executive import Executive, Question
+from teachable.language import messages
+from teachable.language.conditions import (
+    QUANTIFIED,
+    Reading,
+    is_indefinite,
+    members,
+    read_condition,
+)
+from teachable.language.frames import CommandFrame, ConditionFrame, GoalFrame, LoopFrame, NounPhrase
+from teachable.language.interpret import Command, Interpreter, Offer, Overrides, Problem, Which
+from teachable.tasks.tcn import Condition
+from teachable.world.atoms import Atom, Literal
+
+PRONOUNS = ("it", "them", "him", "her", "one")
+
+
+@dataclass(frozen=True, slots=True)
+class Asked:
+    """The structure was taken; what the executive needs to know next."""
+
+    question: Question | typing.Literal["refused"] | None
+
+
+Outcome = Asked | Problem | Which | Offer
+
+
+class Structures:
+    def __init__(self, executive: Executive, interpreter: Interpreter) -> None:
+        self.executive = executive
+        self.interpreter = interpreter
+
+    def condition(self, frame: ConditionFrame, overrides: Overrides) -> Outcome:
+        """ "If <clauses> then <step or goal>." and "Otherwise <step or goal>."."""
+        ex = self.executive
+        if frame.otherwise:
+            if not ex.otherwise():
+                return Problem(messages.say("otherwise_alone"))
+            reading = Reading()
+            when = None
+        else:
+            read = read_condition(self.interpreter, frame.clauses, ex.beliefs, overrides)
+            if not isinstance(read, Reading):
+                return read
+            reading, when = read, Condition(read.literals)
+        told = {**overrides, **self._standing(frame.body, reading)}
+        if isinstance(frame.body, GoalFrame):
+            goal = self.interpreter.goal(frame.body, ex.beliefs, told)
+            if isinstance(goal, Problem | Which):
+                return goal
+            self.interpreter.note_entities(goal.phrases)
+            whole = frame.body.only
+            return Asked(ex.set_goal(goal, whole=whole, when=when, witness=reading.witness))
+        command = self.interpreter.command(frame.body, ex.beliefs, told)
+        if not isinstance(command, Command):
+            return command
+        return Asked(ex.instruct(command, when=when, witness=reading.witness))
+
+    def loop(self, frame: LoopFrame, overrides: Overrides) -> Outcome:
+        """ "Repeat the following tasks three times.", "Turn right four times.", "... until
+        the table is clear."."""
+        ex = self.executive
+        if frame.clauses:
+            read = read_condition(self.interpreter, frame.clauses, ex.beliefs, overrides)
+            if not isinstance(read, Reading):
+                return read
+            test = Condition(read.literals, negated=frame.until)
+        else:
+            test = Condition(times=frame.times or 1)
+        if frame.body is None:
+            return Asked(ex.begin_loop(test))
+        command = self.interpreter.command(frame.body, ex.beliefs, overrides)
+        if not isinstance(command, Command):
+            return command
+        return Asked(ex.instruct(command, repeat=test))
+
+    def quantified(self, frame: CommandFrame, overrides: Overrides) -> Outcome | None:
+        """A command over every member of a set ("Discard every can in the kitchen."), or,
+        in a loop being taught, over a new thing each pass ("Move an object from the table
+        into the sink."); None for any other command."""
+        ex = self.executive
+        in_loop = bool(ex.stack and ex.stack[-1].loops)
+        for arg in frame.args:
+            np = arg.value
+            if not isinstance(np, NounPhrase) or np in overrides:
+                continue
+            every = np.determiner in QUANTIFIED
+            if not every and not (in_loop and is_indefinite(np) and np.determiner):
+                continue
+            var = f"?c{sum(1 for r in ex.stack for v in r.binding if v.startswith('?c')) + 1}"
+            read = members(self.interpreter, np, var, ex.beliefs, overrides)
+            if not isinstance(read, Reading):
+                return read
+            literals = read.literals + self._from(frame, read.witness[var], var, overrides)
+            command = self.interpreter.command(
+                frame, ex.beliefs, {**overrides, np: read.witness[var]}
+            )
+            if not isinstance(command, Command):
+                return command
+            each = Condition(literals, each=True)
+            if every:
+                return Asked(ex.instruct(command, repeat=each, witness=read.witness))
+            return Asked(ex.instruct(command, when=each, witness=read.witness))
+        return None
+
+    def _from(
+        self, frame: CommandFrame, thing: str, var: str, overrides: Overrides
+    ) -> tuple[Literal, ...]:
+        """ "an object from the table": where the thing is now, of the place it comes from."""
+        beliefs = self.executive.beliefs
+        out: list[Literal] = []
+        for arg in frame.args:
+            if arg.role != "from" or not isinstance(arg.value, NounPhrase):
+                continue
+            place = getattr(self.interpreter.ground(arg.value, beliefs, overrides), "entity", None)
+            if not isinstance(place, str):
+                continue
+            for atom in beliefs:
+                if len(atom.args) == 2 and atom.args == (thing, place):
+                    out.append(Literal(Atom(atom.pred, (var, place))))
+        return tuple(out)
+
+    def _standing(self, body: CommandFrame | GoalFrame, reading: Reading) -> dict[NounPhrase, str]:
+        """The phrases of what follows a condition that name what its variables stand for:
+        "it", or the same kind ("a plate" ... "the plate")."""
+        if not reading.witness:
+            return {}
+        phrases: list[NounPhrase] = []
+        if isinstance(body, CommandFrame):
+            phrases = [a.value for a in body.args if isinstance(a.value, NounPhrase)]
+        else:
+            for c in body.clauses:
+                phrases += [c.subject] + ([c.object] if c.object is not None else [])
+        out: dict[NounPhrase, str] = {}
+        for np in phrases:
+            for var, word in reading.words.items():
+                if var in reading.witness and (
+                    np.head == word or (np.head in PRONOUNS and np.determiner is None)
+                ):
+                    out[np] = reading.witness[var]
+                    break
+        return out
