@@ -349,7 +349,7 @@ class Dialog:
         if isinstance(goal, Problem | Which):
             return self._problem(goal, frame, overrides)
         self.interpreter.note_entities(goal.phrases)
-        self._ask(self.executive.set_goal(goal))
+        self._ask(self.executive.set_goal(goal, whole=not frame.turn))
         return None
 
     def _hear_steps(self, steps: Sequence[CommandFrame], overrides: Overrides) -> None:

@@ -66,6 +66,7 @@ class Structures:
         command = self.interpreter.command(frame.body, ex.beliefs, told)
         if not isinstance(command, Command):
             return command
+        self.interpreter.note(command.call)
         return Asked(ex.instruct(command, when=when, witness=reading.witness))
 
     def loop(self, frame: LoopFrame, overrides: Overrides) -> Outcome:
@@ -84,6 +85,7 @@ class Structures:
         command = self.interpreter.command(frame.body, ex.beliefs, overrides)
         if not isinstance(command, Command):
             return command
+        self.interpreter.note(command.call)
         return Asked(ex.instruct(command, repeat=test))
 
     def quantified(self, frame: CommandFrame, overrides: Overrides) -> Outcome | None:
@@ -109,6 +111,7 @@ class Structures:
             )
             if not isinstance(command, Command):
                 return command
+            self.interpreter.note(command.call)
             each = Condition(literals, each=True)
             if every:
                 return Asked(ex.instruct(command, repeat=each, witness=read.witness))

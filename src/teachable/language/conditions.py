@@ -86,8 +86,14 @@ def read_condition(
 def describe(reader: Reader, np: NounPhrase, var: str) -> tuple[Literal, ...] | Problem:
     """What a phrase for any one thing says of it: its kind ("a plate", "every can"; in the
     singular), nothing for "something"."""
-    if np.determiner is None and np.head in english().structure.indefinite:
+    words = english().structure
+    if np.determiner is None and np.head in words.indefinite:
         return ()
+    if np.head in words.things:  # "every grabbable thing": what its modifiers say
+        said = [Literal(Atom(m, (var,))) for m in np.modifiers if reader.arity.get(m) == 1]
+        if len(said) != len(np.modifiers) or not said:
+            return Problem(messages.say("unknown_word", word=" ".join(np.words)))
+        return tuple(said)
     singular = inflection().singular_noun(np.head)
     head = singular if isinstance(singular, str) and singular else np.head
     kind = NounPhrase(np.text, head, np.modifiers, np.determiner)

@@ -20,6 +20,7 @@ class Structure:
     times: frozenset[str]
     counts: dict[str, int]
     indefinite: frozenset[str]
+    things: frozenset[str]
 
 
 @dataclass(frozen=True)

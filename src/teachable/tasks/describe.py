@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
+from teachable.tasks.graph import is_structured
 from teachable.tasks.rules import (
     PolicyRule,
     ProposalRule,
@@ -14,7 +15,7 @@ from teachable.tasks.rules import (
     proposal_text,
     tcn_name,
 )
-from teachable.tasks.tcn import TCN, Slot, Subgoal
+from teachable.tasks.tcn import END, NEXT, OPEN, TCN, Condition, Slot, Subgoal
 from teachable.world.atoms import Literal, Naming
 
 
@@ -35,12 +36,33 @@ def subgoal_text(sg: Subgoal, naming: Naming | None = None) -> str:
     return " and ".join(lit.readable(naming) for lit in sorted(sg.atoms, key=Literal.readable))
 
 
-def subgoal_line(sg: Subgoal) -> str:
-    text = subgoal_text(sg, tcn_name)
-    if not sg.expect:
+def subgoal_line(sg: Subgoal, numbered: bool = False) -> str:
+    """One node of the goal graph: its condition, what it is, and where it leads (with its
+    id, which edges name, when `numbered`)."""
+    text = subgoal_text(sg, tcn_name) if not sg.empty else "loop"
+    if sg.expect:
+        seen = " and ".join(lit.readable(tcn_name) for lit in sg.expect)
+        text = f"{text} (done once {seen})"
+    if sg.when is not None:
+        text = f"{_condition(sg.when)}: {text}, else {_edge(sg.otherwise)}"
+    if sg.serves:
+        text = f"{text} (for {sg.serves})"
+    if not numbered:
         return text
-    seen = " and ".join(lit.readable(tcn_name) for lit in sg.expect)
-    return f"{text} (done once {seen})"
+    return f"[{sg.id}] {text}" + (f"; then {_edge(sg.goto)}" if sg.goto != NEXT else "")
+
+
+def _condition(c: Condition) -> str:
+    if c.times:
+        return f"{c.times} times"
+    said = conjunction(c.literals)
+    if c.each:
+        return f"for each {said}"
+    return f"unless {said}" if c.negated else f"if {said}"
+
+
+def _edge(target: int) -> str:
+    return {NEXT: "next", END: "end", OPEN: "end"}.get(target, f"[{target}]")
 
 
 def conjunction(literals: Sequence[Literal], sep: str = " and ") -> str:
@@ -56,9 +78,10 @@ def describe(
     goal = conjunction(tcn.goal) if tcn.goal else ""
     lines.append(f"  goal: {goal or 'none (a procedure)'}")
     lines.append("  subgoals:")
-    lines += [f"    {i}. {subgoal_line(sg)}" for i, sg in enumerate(tcn.subgoals, start=1)] or [
-        "    none"
-    ]
+    graph = is_structured(tcn.subgoals)
+    lines += [
+        f"    {i}. {subgoal_line(sg, graph)}" for i, sg in enumerate(tcn.subgoals, start=1)
+    ] or ["    none"]
     subtasks = ", ".join(c.readable(tcn_name) for c in tcn.subtasks)
     lines.append("  subtasks: " + (subtasks or "none"))
     if tcn.preconditions is None and not tcn.goal:

@@ -52,10 +52,11 @@ def numbered(nodes: Sequence[Subgoal]) -> tuple[Subgoal, ...]:
 
 def insert_before(nodes: Sequence[Subgoal], target: int, new: Subgoal) -> tuple[Subgoal, ...]:
     """`new` in front of the node `target`: every edge that led to the target leads to it,
-    and it serves the target (or what the target serves), so the target's condition is
-    tested once, before the whole of what the target needs."""
-    owner = next((n.serves or n.id for n in nodes if n.id == target), target)
-    new = replace(new, serves=owner)
+    and it serves the target (or what the target serves) when that has a condition, so the
+    condition is tested once, before the whole of what the target needs."""
+    at = next((n for n in nodes if n.id == target), None)
+    owner = next((n for n in nodes if at is not None and n.id == (at.serves or at.id)), None)
+    new = replace(new, serves=owner.id if owner is not None and owner.when else 0)
     out: list[Subgoal] = []
     for node in nodes:
         if node.id == target:
@@ -86,7 +87,11 @@ def replaced(nodes: Sequence[Subgoal], node: Subgoal) -> tuple[Subgoal, ...]:
 
 def is_structured(nodes: Sequence[Subgoal]) -> bool:
     """Whether the graph is more than a list: a condition or an edge that jumps."""
-    return any(n.when is not None or n.goto != NEXT for n in nodes)
+    last = len(nodes) - 1
+    return any(
+        n.when is not None or n.serves or (n.goto != NEXT and not (i == last and n.goto == END))
+        for i, n in enumerate(nodes)
+    )
 
 
 # -- teaching: the graph grows at its end as the instructor speaks ---------------------------

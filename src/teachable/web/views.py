@@ -9,6 +9,7 @@ from collections.abc import Iterable
 from teachable.agent import Agent
 from teachable.memory.codec import tcn_out
 from teachable.tasks.describe import conjunction, describe, subgoal_line
+from teachable.tasks.graph import is_structured
 from teachable.tasks.rules import (
     goal_text,
     policy_text,
@@ -220,7 +221,7 @@ def graph(tcn: TCN, learned: Iterable[tuple[str, tuple[tuple[str, str], ...]]]) 
             label = sg.perform.readable(tcn_name)
             mentions = _mentions(tcn, calls=[sg.perform])
         else:
-            label = subgoal_line(sg)
+            label = subgoal_line(sg, is_structured(tcn.subgoals))
             mentions = _mentions(tcn, literals=(*sg.atoms, *sg.expect))
         subgoals.append(
             GraphSubgoal(

@@ -1,0 +1,161 @@
+"""Tasks with branches, loops and several goals: the goal graph (Rosie's task structures).
+Each form is taught once, then repeated with no questions, on new arguments and after a
+restart (a memory file in tmp_path)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from conftest import actions, questions, tell_all
+
+from teachable import Agent
+from teachable.world.atoms import parse_atom
+
+
+def holds(agent: Agent, atom: str) -> bool:
+    return parse_atom(atom) in agent.state
+
+
+def test_a_goal_for_each_case_branches_on_the_arguments(tmp_path: Path) -> None:
+    memory = tmp_path / "memory.sqlite"
+    agent = Agent(memory=memory)
+    taught = tell_all(
+        agent,
+        [
+            "Deliver the apple to Bethany.",
+            "If Bethany is a person then the only goal is that Bethany is holding the apple.",
+        ],
+    )
+    assert holds(agent, "holding(bethany, apple)") and not agent.stack
+    assert questions(taught) == ["What is the goal or first subtask?"]
+    # A case it was not taught: it asks for the goal of this one.
+    other = agent.tell("Deliver the book to the copy room.")
+    assert questions(other) == ["What is the next goal or subtask of deliver?"]
+    tell_all(
+        agent,
+        [
+            "If the copy room is a room then the goal is that the book is in the copy room.",
+            "You are done.",
+        ],
+    )
+    assert holds(agent, "in(book, copy-room)") and not agent.stack
+    again = Agent(memory=memory)
+    person = again.tell("Deliver the soda to David.")
+    assert questions(person) == [] and holds(again, "holding(david, soda)")
+    room = again.tell("Deliver the mug to the conference room.")
+    assert questions(room) == [] and holds(again, "in(mug, conference-room)")
+
+
+def test_a_conditional_step_and_its_otherwise_depend_on_the_state_when_reached() -> None:
+    agent = Agent()
+    tell_all(
+        agent,
+        [
+            "Go to the kitchen.",
+            "Tidy the kitchen.",
+            "If the fridge is closed then open the fridge.",
+            "Otherwise close the fridge.",
+            "Say 'Done.'",
+            "You are done.",
+        ],
+    )
+    assert holds(agent, "open(fridge)") or not holds(agent, "closed(fridge)")
+    opened = agent.tell("Tidy the kitchen.")  # the fridge is open now: the other branch
+    assert questions(opened) == [] and actions(opened) == ["close(fridge)", "say(Done.)"]
+    closed = agent.tell("Tidy the kitchen.")
+    assert questions(closed) == [] and actions(closed) == ["open(fridge)", "say(Done.)"]
+
+
+def test_a_condition_over_something_binds_what_the_step_names() -> None:
+    agent = Agent()
+    tell_all(agent, ["Go to the kitchen.", "Pick up the soda.", "Rest."])
+    events = agent.tell("If you are holding something then put it down.")
+    assert actions(events) == ["put-down(soda)"]
+    tell_all(agent, ["You are done.", "Pick up the milk."])
+    assert holds(agent, "grabbed(milk)")
+    again = agent.tell("Rest.")
+    assert questions(again) == [] and actions(again) == ["put-down(milk)"]
+    empty = agent.tell("Rest.")  # nothing held: the step is not taken
+    assert actions(empty) == []
+
+
+def test_a_counted_loop_is_taught_once_and_repeats_after_a_restart(tmp_path: Path) -> None:
+    memory = tmp_path / "memory.sqlite"
+    agent = Agent(memory=memory)
+    taught = tell_all(
+        agent,
+        [
+            "Patrol the office.",
+            "Repeat the following tasks two times.",
+            "Go to the copy room.",
+            "Go to the kitchen.",
+            "Repeat.",
+            "You are done.",
+        ],
+    )
+    assert actions(taught) == ["go-to(copy-room)", "go-to(kitchen)"] * 2
+    again = Agent(memory=memory).tell("Patrol the office.")
+    assert questions(again) == []
+    assert actions(again) == ["go-to(copy-room)", "go-to(kitchen)"] * 2
+
+
+def test_a_command_said_with_how_often_is_a_loop() -> None:
+    agent = Agent()
+    events = agent.tell("Turn right four times.")
+    assert actions(events) == ["turn(right)"] * 4
+    assert actions(Agent().tell("Turn left for three times.")) == ["turn(left)"] * 3
+
+
+def test_a_loop_until_a_state_holds_stops_there() -> None:
+    agent = Agent()
+    events = tell_all(
+        agent,
+        [
+            "Check the kitchen.",
+            "Repeat the following tasks until the fridge is open.",
+            "Go to the kitchen.",
+            "Open the fridge.",
+            "Repeat.",
+            "You are done.",
+        ],
+    )
+    assert actions(events).count("open(fridge)") == 1
+    assert holds(agent, "open(fridge)") or not holds(agent, "closed(fridge)")
+
+
+def test_several_goals_in_turn_ask_for_the_next_one() -> None:
+    agent = Agent()
+    first = tell_all(
+        agent, ["Store the mug.", "The first goal is that the mug is on the table."]
+    )
+    assert questions(first)[-1] == "What is the next goal or subtask of store?"
+    tell_all(agent, ["The next goal is that the mug is in the pantry.", "You are done."])
+    assert holds(agent, "in(mug, pantry)") and not agent.stack
+    again = agent.tell("Store the apple.")
+    assert questions(again) == [] and holds(agent, "in(apple, pantry)")
+
+
+def test_a_set_is_gone_through_one_member_at_a_time() -> None:
+    agent = Agent()
+    tell_all(agent, ["Go to the kitchen."])
+    events = agent.tell("Discard every grabbable thing in the kitchen.")
+    assert questions(events) == ["What is the goal or first subtask?"]
+    rest = agent.tell("The goal is that it is in the garbage.")
+    assert questions(rest) == [] and not agent.stack
+    grabbable = [a.args[0] for a in agent.world.static_state() if a.pred == "grabbable"]
+    in_kitchen = [t for t in grabbable if holds(agent, f"in({t}, garbage)")]
+    assert len(in_kitchen) >= 2  # the first taught, the others with no question
+
+
+def test_the_paper_goal_form_is_still_the_whole_goal() -> None:
+    agent = Agent()
+    events = tell_all(agent, ["Discard the soda.", "The goal is that the soda is in the garbage."])
+    assert events[-1].text == "I am ready for a new task." and not agent.stack
+
+
+def test_otherwise_without_if_is_explained() -> None:
+    agent = Agent()
+    agent.tell("Tidy the kitchen.")
+    events = agent.tell("Otherwise close the fridge.")
+    assert "needs a step with 'If'" in events[1].text
+    assert agent.stack  # the task goes on
