@@ -125,9 +125,7 @@ def test_a_loop_until_a_state_holds_stops_there() -> None:
 
 def test_several_goals_in_turn_ask_for_the_next_one() -> None:
     agent = Agent()
-    first = tell_all(
-        agent, ["Store the mug.", "The first goal is that the mug is on the table."]
-    )
+    first = tell_all(agent, ["Store the mug.", "The first goal is that the mug is on the table."])
     assert questions(first)[-1] == "What is the next goal or subtask of store?"
     tell_all(agent, ["The next goal is that the mug is in the pantry.", "You are done."])
     assert holds(agent, "in(mug, pantry)") and not agent.stack
