@@ -1,17 +1,19 @@
 """What every domain's dynamics share: a table of primitives, each with the argument forms
 it accepts and the function that runs it, the dispatch of a call through that table,
 refusals as values (never exceptions), and `FactSimulator`, the base of a simulator that
-keeps the world's dynamic facts as a set of atoms."""
+keeps the world's dynamic facts as a set of atoms (and changes them behind the robot's back,
+for a `!` line: `change`)."""
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Generic, TypeVar
 
-from teachable.world.atoms import Atom, State, atom
+from teachable.world.atoms import Atom, Literal, State, atom
 from teachable.world.calls import TaskCall
-from teachable.world.entities import World
+from teachable.world.changes import changed
+from teachable.world.entities import SELF, World
 from teachable.world.simulator import Outcome
 
 Form = tuple[tuple[str, str], ...]  # the (role, kind) of each argument, as TaskCall.signature
@@ -61,6 +63,30 @@ class FactSimulator:
         self.world = world
         self._static = world.static_state()
         self._state: State = frozenset(a for a in world.initial if a.pred not in derived)
+        self.trail: list[str] = self._rooms()
+
+    def _rooms(self) -> list[str]:
+        return [a.args[1] for a in self._state if a.pred == "at" and a.args[0] == SELF]
+
+    def change(self, literals: Sequence[Literal]) -> Outcome:
+        """Make the literals hold in the world, behind the robot's back (a `!` line), with
+        what they move along (world/changes.py); refused, changing nothing, when the world
+        can't be so."""
+        result = changed(
+            self._state, self._static, self.world.entities, literals, self._placing_refused
+        )
+        if isinstance(result, str):
+            return refuse(result)
+        before = self._rooms()
+        self._state = result
+        if self._rooms() != before:
+            self.trail.extend(self._rooms())
+        return OK
+
+    def _placing_refused(self, x: str, relation: str, d: str, state: State) -> str | None:
+        """A domain's own reason why x can't be put `relation` (in, on, holding,
+        grabbed) d in `state`, beyond the world file's rules; None when it can."""
+        return None
 
     def grabbed(self) -> str | None:
         """What the arm holds, if anything."""

@@ -3,10 +3,11 @@ dynamics; the agent only sees what `perceive` gives it."""
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Protocol
 
-from teachable.world.atoms import State
+from teachable.world.atoms import Literal, State
 from teachable.world.calls import TaskCall
 from teachable.world.entities import World
 
@@ -45,6 +46,11 @@ class Simulator(Protocol):
 
     def execute(self, call: TaskCall) -> Outcome:
         """Run one primitive in the world; never raises for a refusal."""
+        ...
+
+    def change(self, literals: Sequence[Literal]) -> Outcome:
+        """Make the literals hold in the true world, behind the robot's back (a `!` line),
+        or refuse, changing nothing, when the world can't be so."""
         ...
 
     def primitives(self) -> frozenset[str]:

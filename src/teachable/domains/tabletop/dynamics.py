@@ -192,6 +192,17 @@ class TabletopSimulator(FactSimulator):
     def _close(self, call: TaskCall) -> Outcome:
         return self._open_or_close(call.args[0].value, "closed")
 
+    def _placing_refused(self, x: str, relation: str, d: str, state: State) -> str | None:
+        """A block holds one block: a change may not put a second one on it, nor have the
+        arm hold a block with another on it."""
+        under = x if relation == "grabbed" else d
+        if relation not in ("on", "grabbed") or not self._has(under, "grabbable"):
+            return None
+        above = next((a.args[0] for a in state if a.pred == "on" and a.args[1] == under), None)
+        if above is None or above == x:
+            return None
+        return f"{self._describe(above)} is on {self._describe(under)}"
+
     def _hand_busy(self) -> Outcome | None:
         """The arm opens and closes the pantry with its gripper: it must hold nothing."""
         held = self.grabbed()
