@@ -9,7 +9,7 @@ agent runs."""
 from __future__ import annotations
 
 import enum
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from contextlib import suppress
 from typing import TypeVar
 
@@ -22,6 +22,7 @@ from teachable.tasks.describe import describe
 from teachable.tasks.episode import Episode, Lesson
 from teachable.tasks.rules import PolicyRule, ProposalRule
 from teachable.tasks.tcn import TCN, Signature
+from teachable.world.atoms import Atom
 
 
 class Kept(enum.Enum):
@@ -33,9 +34,12 @@ class Kept(enum.Enum):
 
 
 class Knowledge:
-    def __init__(self, memory: Memory, domain: str, primitives: tuple[ActionModel, ...]) -> None:
+    def __init__(
+        self, memory: Memory, domain: str, primitives: tuple[ActionModel, ...], world: str = ""
+    ) -> None:
         self.memory = memory
         self.domain = domain
+        self.world = world  # the world whose things the facts told are about
         self.primitives = primitives  # the primitives' models, as this agent knows them
         self.tcns: dict[Signature, TCN] = {}
         self.policy: list[PolicyRule] = []
@@ -52,6 +56,7 @@ class Knowledge:
         self.policy = self.memory.policy(self.domain)
         self.proposals = self.memory.proposals(self.domain)
         self.synonyms: dict[str, str] = self.memory.synonyms(self.domain)
+        self.facts: set[Atom] = set(self.memory.facts(self.domain, self.world))
         self._forget_indexes()
 
     def _forget_indexes(self) -> None:
@@ -117,6 +122,24 @@ class Knowledge:
             return Kept.UNSAVED
         try:
             self.memory.add_synonym(self.domain, word, task)
+        except MemoryFileError:
+            return Kept.UNSAVED
+        return Kept.SAVED
+
+    def add_fact(self, fact: Atom) -> Kept:
+        """Know a fact told of a thing that lasts ("The fork is a utensil.")."""
+        self.facts.add(fact)
+        return self._write(lambda: self.memory.add_fact(self.domain, self.world, fact))
+
+    def forget_fact(self, fact: Atom) -> Kept:
+        self.facts.discard(fact)
+        return self._write(lambda: self.memory.forget_fact(self.domain, self.world, fact))
+
+    def _write(self, write: Callable[[], None]) -> Kept:
+        if self.memory.read_only:
+            return Kept.UNSAVED
+        try:
+            write()
         except MemoryFileError:
             return Kept.UNSAVED
         return Kept.SAVED

@@ -20,7 +20,7 @@ from pathlib import Path
 from teachable.errors import MemoryBusy, MemoryFileError, MemoryReadOnly
 
 APPLICATION_ID = 0x54544348  # "TTCH": what marks a teachable memory
-SCHEMA_VERSION = 4
+SCHEMA_VERSION = 5
 BUSY_WAIT = 10.0  # seconds to wait for another process that holds the file locked
 
 TABLES = {
@@ -41,6 +41,9 @@ TABLES = {
     "synonym": """CREATE TABLE synonym (
         domain TEXT NOT NULL, word TEXT NOT NULL, task TEXT NOT NULL,
         PRIMARY KEY (domain, word))""",
+    "fact": """CREATE TABLE fact (
+        domain TEXT NOT NULL, world TEXT NOT NULL, atom TEXT NOT NULL, told TEXT NOT NULL,
+        PRIMARY KEY (domain, world, atom))""",
 }
 WHAT = {
     "tcn": "the learned tasks",
@@ -48,6 +51,7 @@ WHAT = {
     "episode": "the episodes",
     "episode_step": "the steps of the episodes",
     "synonym": "the verbs taught as other words for tasks",
+    "fact": "the facts told about things (their categories, properties and owners)",
 }
 INDEXES = ("CREATE INDEX IF NOT EXISTS rule_by_domain ON rule (domain, kind)",)
 
@@ -80,10 +84,17 @@ def _v3_to_v4(db: sqlite3.Connection) -> None:
         )
 
 
+def _v4_to_v5(db: sqlite3.Connection) -> None:
+    """Version 5 keeps what the instructor told of things that lasts: "The fork is a
+    utensil.", "The mug is David's." (semantic memory, by domain and world)."""
+    db.execute(TABLES["fact"])
+
+
 MIGRATIONS: dict[int, Callable[[sqlite3.Connection], None]] = {
     1: _v1_to_v2,
     2: _v2_to_v3,
     3: _v3_to_v4,
+    4: _v4_to_v5,
 }
 
 

@@ -1,9 +1,9 @@
 """The agent's long-term memory in one SQLite database.
 
-Semantic memory holds TCNs, procedural memory the learned rules, episodic memory every task
-run (the state at its start, and each subtask with the state at its start). What one task
-teaches is written in one transaction, so a process killed while learning leaves the memory
-as it was before that task."""
+Semantic memory holds TCNs and what was told of things that lasts, procedural memory the
+learned rules, episodic memory every task run (the state at its start, and each subtask with
+the state at its start). What one task teaches is written in one transaction, so a process
+killed while learning leaves the memory as it was before that task."""
 
 from __future__ import annotations
 
@@ -23,6 +23,7 @@ from teachable.memory.schema import BUSY_WAIT, SCHEMA_VERSION
 from teachable.tasks.episode import Episode, EpisodeStep, Lesson
 from teachable.tasks.rules import PolicyRule, ProposalRule
 from teachable.tasks.tcn import TCN
+from teachable.world.atoms import Atom, parse_atom
 
 IN_MEMORY = ":memory:"
 __all__ = ["IN_MEMORY", "SCHEMA_VERSION", "Memory", "default_memory_path"]
@@ -166,6 +167,32 @@ class Memory:
     def add_synonym(self, domain: str, word: str, task: str) -> None:
         with self.transaction():
             self.db.execute("INSERT OR REPLACE INTO synonym VALUES (?, ?, ?)", (domain, word, task))
+
+    def facts(self, domain: str, world: str) -> list[Atom]:
+        """What the instructor told of the things of a world that lasts (semantic memory:
+        "The fork is a utensil." is utensil(fork)); a fact that cannot be read is named in
+        `problems`."""
+        out = []
+        query = "SELECT atom FROM fact WHERE domain=? AND world=? ORDER BY atom"
+        for (text,) in self._rows(query, (domain, world)):
+            try:
+                out.append(parse_atom(str(text)))
+            except ValueError as e:
+                self._damaged(f"a fact told about the {world} world is damaged ({_fault(e)})")
+        return out
+
+    def add_fact(self, domain: str, world: str, fact: Atom) -> None:
+        with self.transaction():
+            self.db.execute(
+                "INSERT OR REPLACE INTO fact VALUES (?, ?, ?, ?)",
+                (domain, world, str(fact), _now()),
+            )
+
+    def forget_fact(self, domain: str, world: str, fact: Atom) -> None:
+        with self.transaction():
+            self.db.execute(
+                "DELETE FROM fact WHERE domain=? AND world=? AND atom=?", (domain, world, str(fact))
+            )
 
     def record(self, domain: str, episode: Episode) -> None:
         """Keep the episode of a run that teaches nothing (a primitive command)."""

@@ -4,20 +4,28 @@ Perception only shows what is in view; the agent remembers where it last saw the
 milk it put in the pantry stays in the pantry after the door is closed). A memory is dropped
 when the thing comes into view again, or when the agent looks where the thing was and it is
 no longer there. The words of perception that every domain shares are used here: visible,
-and the placing relations in and on, and closed."""
+and the placing relations in and on, holding, and closed.
+
+What the instructor tells of things out of view ("The milk is in the fridge.") is believed
+the same way, until perception says otherwise (`tell`); what it tells that lasts ("The fork
+is a utensil.", semantic memory) is part of every belief (`know`)."""
 
 from __future__ import annotations
+
+from collections.abc import Iterable
 
 from teachable.world.atoms import Atom, State
 from teachable.world.entities import SELF
 
 PLACING = frozenset({"in", "on"})
+HELD = "holding"  # holding(person, thing): what the person holds is seen with the thing
 
 
 class WorkingMemory:
     def __init__(self, static: State) -> None:
         self.static = static
         self.remembered: frozenset[Atom] = frozenset()
+        self.known: frozenset[Atom] = frozenset()  # told facts that last
         # what of the static facts the looks below read (none, in the shipped worlds)
         self._looked = frozenset(a for a in static if a.pred in ("visible", "at", "closed"))
 
@@ -31,7 +39,7 @@ class WorkingMemory:
         closed = {a.args[0] for a in dynamic if a.pred == "closed"}
 
         def still_believed(a: Atom) -> bool:
-            if a.args[0] in visible:
+            if a.args[0] in visible or (a.pred == HELD and a.args[1] in visible):
                 return False  # perception says what holds of it now
             if a.pred in PLACING and len(a.args) == 2:
                 place = a.args[1]
@@ -45,6 +53,17 @@ class WorkingMemory:
             if a not in self.static and a.pred != "visible" and SELF not in a.args and a.args
         }
         self.remembered = frozenset(fresh | {a for a in self.remembered if still_believed(a)})
-        if self.remembered <= perceived:
+        if self.remembered <= perceived and not self.known:
             return perceived
-        return perceived | self.remembered
+        return perceived | self.remembered | self.known
+
+    def tell(self, add: Iterable[Atom] = (), retract: Iterable[Atom] = ()) -> None:
+        """Believe what the instructor told of things out of view, in place of the memories
+        it replaces (`retract`: patterns, "_" for any entity); `update` makes it a belief."""
+        patterns = list(retract)
+        kept = {a for a in self.remembered if not any(p.matches(a) for p in patterns)}
+        self.remembered = frozenset(kept | set(add))
+
+    def know(self, facts: Iterable[Atom]) -> None:
+        """The told facts that last, believed from now on beside what is perceived."""
+        self.known = frozenset(facts)
