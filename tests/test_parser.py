@@ -19,6 +19,7 @@ from teachable.language.frames import (
     Clause,
     CommandFrame,
     DoneFrame,
+    FactFrame,
     Frame,
     FrameArg,
     GoalFrame,
@@ -418,7 +419,7 @@ def test_noun_phrase_failure(text: str) -> None:
         ("Say 'hello", 5, "'hello"),
         ("Go to the % room.", 11, "%"),
         ("Put the soda in.", 16, None),
-        ("The soda is in the garbage.", 10, "is"),  # a fact, not a goal: "should be"
+        ("The soda was in the garbage.", 14, "in"),  # neither a fact nor a goal
         ("Pick up the soda. Put it down.", 19, "Put"),
         ("Go to the kitchen, and then", 28, None),  # a second step is missing
     ],
@@ -489,7 +490,9 @@ def test_parse_returns_a_frame_or_raises_parse_failure(text: str) -> None:
         assert failure.column is None or 1 <= failure.column <= len(text) + 1
         assert failure.word is None or failure.word in text
     else:
-        assert isinstance(frame, CommandFrame | StepsFrame | GoalFrame | DoneFrame | QuestionFrame)
+        assert isinstance(
+            frame, CommandFrame | StepsFrame | GoalFrame | DoneFrame | QuestionFrame | FactFrame
+        )
         assert frame.text == text.strip()
     try:
         phrase = parse_noun_phrase(text)

@@ -235,6 +235,10 @@ class Answerer:
         neg = "" if lit.positive else " not"
         verb = "am" if a.args[0] == SELF else "is"
         if len(a.args) == 1:
+            known = self.interpreter.entities.get(a.args[0])
+            kinds = (known.kind, *known.categories) if known is not None else ()
+            if a.pred in kinds and a.pred not in words:  # "the fork is a utensil"
+                word = messages.indefinite(a.pred.split("-"))
             return f"{subject} {verb}{neg} {word}"
         return f"{subject} {verb}{neg} {word} {self._name(a.args[1])}"
 

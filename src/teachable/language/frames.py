@@ -74,6 +74,7 @@ class CommandFrame:
 
 
 CATEGORY = "is-a"  # the relation of a clause "X is a Y": Y names a kind or category of X
+IDENTITY = "is-the"  # "David's office is the main office": the object is the same thing
 
 
 @dataclass(frozen=True, slots=True)
@@ -97,6 +98,15 @@ class GoalFrame:
     clauses: tuple[Clause, ...]
     only: bool = False
     turn: bool = False  # "The next goal is ...": one goal in turn, more may follow
+
+
+@dataclass(frozen=True, slots=True)
+class FactFrame:
+    """What the instructor tells as true: "The milk is in the fridge.", "The fork is a
+    utensil.", "The mug is David's." (language/facts.py reads it)."""
+
+    text: str
+    clauses: tuple[Clause, ...]
 
 
 @dataclass(frozen=True, slots=True)
@@ -200,4 +210,5 @@ Frame = (
     | DoneFrame
     | StopFrame
     | QuestionFrame
+    | FactFrame
 )

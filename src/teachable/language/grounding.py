@@ -53,7 +53,15 @@ class Unresolved:
     word: str
 
 
-Grounding = Grounded | Concept | UnknownWord | Unseen | Ambiguous | Unresolved
+@dataclass(frozen=True, slots=True)
+class Unowned:
+    """ "David's office" when no office is known to be David's (language/known.py)."""
+
+    owner: str
+    phrase: NounPhrase  # the thing's words: "office"
+
+
+Grounding = Grounded | Concept | UnknownWord | Unseen | Ambiguous | Unresolved | Unowned
 
 
 @lru_cache(maxsize=4096)

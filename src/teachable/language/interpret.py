@@ -27,12 +27,14 @@ from teachable.language.grounding import (
     Grounded,
     Grounding,
     UnknownWord,
+    Unowned,
     Unresolved,
     Unseen,
     distinguishing,
     ground_noun_phrase,
     is_english,
 )
+from teachable.language.known import POSSESSIVE, Naming, owned, possessive, unowned
 from teachable.language.lexicon import Lexicon
 from teachable.language.meanings import (
     Command,
@@ -51,7 +53,7 @@ from teachable.reasoning.models import ActionModel
 from teachable.tasks.tcn import TCN, identity_of
 from teachable.world.atoms import Atom, Literal, State
 from teachable.world.calls import Arg, TaskCall
-from teachable.world.entities import World
+from teachable.world.entities import Entity, World
 
 __all__ = ["Command", "Goal", "Interpreter", "Offer", "Overrides", "Phrases", "Problem", "Which"]
 
@@ -64,6 +66,7 @@ class Interpreter:
         models: Sequence[ActionModel],
         learned: Callable[[], Mapping[tuple[str, tuple[tuple[str, str], ...]], TCN]],
         synonyms: Callable[[], Mapping[str, str]] = dict,
+        told: Callable[[], Collection[Atom]] = frozenset,
     ) -> None:
         self.world = world
         self.lexicon = lexicon
@@ -90,6 +93,12 @@ class Interpreter:
         self.referents = Referents(world)
         self.static = world.static_state()
         self.named: set[str] = set()  # what the command being read names, for its pronouns
+        self.naming = Naming(world.entities, told, self.arity)  # "The fork is a utensil."
+
+    @property
+    def entities(self) -> Mapping[str, Entity]:
+        """The world's entities, named also by the kinds told of them."""
+        return self.naming.entities()
 
     # -- noun phrases ----------------------------------------------------------------------
 
@@ -107,7 +116,12 @@ class Interpreter:
                 return Grounded(overrides[base])
             return self._restricted(np, beliefs, overrides)
         visible = {a.args[0] for a in beliefs if a.pred == "visible"}
-        return ground_noun_phrase(np, self.world.entities, visible, self.vocabulary)
+        g = ground_noun_phrase(np, self.entities, visible, self.vocabulary)
+        split = possessive(np) if not isinstance(g, Grounded | Ambiguous) else None
+        if split is None:
+            return g
+        relation = self.lexicon.relations.get(POSSESSIVE, POSSESSIVE)  # "David's mug"
+        return owned(np, split, lambda p: self.ground(p, beliefs, overrides), relation, beliefs)
 
     def _restricted(
         self,
@@ -119,7 +133,7 @@ class Interpreter:
         """ "the block on the red block": the things the words fit (of `among`, when it
         answers "Which one?"), narrowed to those where the phrase says."""
         base = replace(np, where=())
-        g = ground_noun_phrase(base, self.world.entities, set(), self.vocabulary, among=among)
+        g = ground_noun_phrase(base, self.entities, set(), self.vocabulary, among=among)
         if among is not None and not isinstance(g, Grounded | Ambiguous):
             g = Ambiguous(np, tuple(sorted(among)))  # "the one on the table": the words say little
         if isinstance(g, Grounded):
@@ -144,7 +158,7 @@ class Interpreter:
         rest = replace(np, modifiers=tuple(m for m in np.modifiers if m != "other"))
         pool: tuple[str, ...] = ()
         if rest.head not in ("one", "thing") or rest.modifiers:
-            g = ground_noun_phrase(rest, self.world.entities, set(), self.vocabulary)
+            g = ground_noun_phrase(rest, self.entities, set(), self.vocabulary)
             pool = g.candidates if isinstance(g, Ambiguous) else ()
             pool = (g.entity,) if isinstance(g, Grounded) else pool
         left = self.referents.others(pool)
@@ -156,7 +170,7 @@ class Interpreter:
         """The answer to "Which one do you mean?": one of `among`."""
         if np.where:
             return self._restricted(np, beliefs, {}, among)
-        return ground_noun_phrase(np, self.world.entities, set(), self.vocabulary, among=among)
+        return ground_noun_phrase(np, self.entities, set(), self.vocabulary, among=among)
 
     def note(self, call: TaskCall) -> None:
         """Remember what a command named, for the pronouns of what follows."""
@@ -175,9 +189,11 @@ class Interpreter:
             return Problem(messages.say("unknown_word", word=g.word))
         if isinstance(g, Unseen):
             return Problem(messages.say("unseen", what=messages.indefinite(g.phrase.words)))
+        if isinstance(g, Unowned):
+            return Problem(unowned(g, self.entities))
         if isinstance(g, Ambiguous):
             options = messages.alternatives(
-                distinguishing(g.candidates, self.world.entities, self.affordances)
+                distinguishing(g.candidates, self.entities, self.affordances)
             )
             return Which(g.phrase, g.candidates, messages.say("which", options=options))
         return None

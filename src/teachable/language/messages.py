@@ -98,6 +98,32 @@ TEMPLATES = {
     ),
     "synonym_taken": "'{word}' already names something I know how to do.",
     "nothing_to_repeat": "I have not done anything yet that I could do the same with.",
+    "told": "Ok.",
+    "told_for_now": "Ok, until I stop: the memory is read-only.",
+    "told_unsaved": "Ok, but I could not write it to the memory file: I know it until I stop.",
+    "no_such_thing": "I don't know of any {what}.",
+    "two_things": "'{one}' and '{other}' are two different things to me.",
+    "unowned": "I don't know which {what} is {owner}'s.",
+    "cannot_be": "That can't be: {reason}.",
+    "no_it_is": "No, {clause}.",
+    "no_i_see": "No, I see {what}.",
+    "no_i_see_that": "No, I see that {clause}.",
+    "no_i_dont_see": "No, I don't see that {clause}.",
+    "changed": "Now {clauses}.",
+    "unchanged": "Nothing changed: {reason}.",
+    "change_which": "Nothing changed: '{phrase}' may be {options}; say which.",
+    "change_empty": (
+        "Nothing changed: after '!' say what is now true of the world, as in "
+        "'! The soda is in the pantry.'"
+    ),
+    "change_not_fact": (
+        "Nothing changed: after '!' say what is now true of the world, as in "
+        "'! The soda is in the pantry.', not '{text}'"
+    ),
+    "change_lasting": (
+        "Nothing changed: a '!' line says where things are and what state they are in. To "
+        "tell me that {clause}, say it without '!'."
+    ),
     "bad_text": (
         "Your message holds a character that is not valid text (shown as \ufffd), so I "
         "ignored it. Please type it again."

@@ -21,12 +21,14 @@ from teachable.errors import ParseFailure
 from teachable.language.compiled import lalr_parser
 from teachable.language.frames import (
     CATEGORY,
+    IDENTITY,
     AgainFrame,
     ArgValue,
     Clause,
     CommandFrame,
     ConditionFrame,
     DoneFrame,
+    FactFrame,
     Frame,
     FrameArg,
     GoalFrame,
@@ -71,7 +73,7 @@ def _lark() -> Lark:
     return lalr_parser(  # built once per grammar text, then loaded from the user's cache
         grammar,
         lexer="contextual",
-        start=["sentence", "statement", "noun_phrase"],
+        start=["sentence", "statement", "noun_phrase", "fact"],
         maybe_placeholders=True,
     )
 
@@ -292,6 +294,19 @@ class _ToFrames(Transformer[Token, object]):
         text = "a " + " ".join(words)
         return CATEGORY, NounPhrase(text, head, tuple(modifiers), "a")
 
+    # facts told
+    def facts(self, *items: Clauses | NounPhrase) -> FactFrame:
+        return FactFrame(self.text.strip(), _flat(items))
+
+    def fact_copula(self, *words: Token) -> bool:
+        return self.copula(*words)
+
+    def identity(self, subjects: tuple[NounPhrase, ...], negated: bool, the: NounPhrase) -> Clauses:
+        return _clauses(subjects, (IDENTITY, the), negated)
+
+    def the_np(self, det: Token, *words: Token) -> NounPhrase:
+        return self.det_np(det, *words)
+
     # the end of a task
     def done(self, *words: Token) -> DoneFrame:
         return DoneFrame(self.text.strip())
@@ -360,18 +375,36 @@ def parse(text: str) -> Frame:
     """One sentence to a frame: "Pick up the soda." -> CommandFrame(verb "pick", particle "up").
 
     Questions and goals said as wishes are read first (their first words say so: "Where
-    is ...", "The soda should be ..."), then commands, goals and the rest; when neither
-    reads, the failure is the one that read further."""
+    is ...", "The soda should be ..."), then commands, goals and the rest. A fact told
+    ("Bethany is in the kitchen.") is read where the sentence would be a command, for a
+    sentence "X is ..." never starts one ("bethany" is no verb), and never from a
+    sentence left unfinished ("The goal is that"). When none reads, the failure is the one
+    that read furthest."""
     try:
         frame = _parse(text, "statement")
     except ParseFailure as first:
         try:
             frame = _parse(text, "sentence")
         except ParseFailure as second:
-            raise _further(first, second) from None
+            if second.word is None and second.column is not None:
+                raise _further(first, second) from None  # "The goal is that": unfinished
+            frame = _fact(text, _further(first, second))
+        else:
+            if isinstance(frame, CommandFrame | StepsFrame):
+                frame = _fact(text, None) or frame
     if not isinstance(frame, Frame):
         raise ParseFailure(text)
     return structured(frame)
+
+
+def _fact(text: str, failure: ParseFailure | None) -> object:
+    """The fact the text tells; else None, or the failure that read further (when given)."""
+    try:
+        return _parse(text, "fact")
+    except ParseFailure as third:
+        if failure is None:
+            return None
+        raise _further(failure, third) from None
 
 
 def _further(first: ParseFailure, second: ParseFailure) -> ParseFailure:
