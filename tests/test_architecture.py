@@ -25,7 +25,7 @@ LAYERS = [
     {"language"},
     {"deciding"},
     {"executive"},
-    {"answers", "structure"},
+    {"answers", "structure", "telling"},
     {"dialog"},
     {"domains"},
     {"agent", "pddl"},

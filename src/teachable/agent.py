@@ -66,7 +66,9 @@ class Agent:
         self.kinds = rule_kinds(self.world)
         self.memory = memory if isinstance(memory, Memory) else Memory(memory)
         self.search_depth = max(0, search_depth)
-        self.knowledge = Knowledge(self.memory, self.domain.name, self.primitive_models)
+        self.knowledge = Knowledge(
+            self.memory, self.domain.name, self.primitive_models, self.world.name
+        )
         self.phrasing = Phrasing(self.world, self.domain.lexicon, self.primitive_signatures)
         self.interpreter = Interpreter(
             self.world,
@@ -74,6 +76,7 @@ class Agent:
             self.domain.models,
             lambda: self.tcns,
             lambda: self.knowledge.synonyms,
+            lambda: self.knowledge.facts,
         )
         self.dialog = Dialog(
             Executive(
@@ -94,6 +97,9 @@ class Agent:
             self.phrasing,
         )
         self.executive = self.dialog.executive
+        if self.knowledge.facts:  # what was told in an earlier session, believed at once
+            self.executive.working_memory.know(self.knowledge.facts)
+            self.executive.perceive()
 
     # -- what can be read ------------------------------------------------------------------
 

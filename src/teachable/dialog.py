@@ -20,6 +20,7 @@ from teachable.language.frames import (
     CommandFrame,
     ConditionFrame,
     DoneFrame,
+    FactFrame,
     Frame,
     GoalFrame,
     LoopFrame,
@@ -48,6 +49,7 @@ from teachable.language.utterance import (
 from teachable.memory.knowledge import Kept
 from teachable.structure import Asked, Outcome, Structures
 from teachable.tasks.tcn import identity_of
+from teachable.telling import CHANGE, Teller
 from teachable.world.calls import TaskCall
 
 log = logging.getLogger(__name__)
@@ -89,6 +91,7 @@ class Dialog:
         self.phrasing = phrasing
         self.answerer = Answerer(executive, interpreter, lexicon, phrasing)
         self.structures = Structures(executive, interpreter)
+        self.teller = Teller(executive, interpreter)  # facts told, and `!` lines
         self.pending: Question | None = None  # the question waiting for its answer
         self.clarifying: Clarification | None = None
         self.confirming: Confirmation | None = None
@@ -114,8 +117,11 @@ class Dialog:
                 self._repeat_question()
             else:
                 self.executive.perceive()  # the world may have changed since the last utterance
-                for sentence in sentences(text) or [text]:
-                    self._hear(sentence)  # each as if said alone
+                if text.lstrip().startswith(CHANGE):  # "! The soda is in the pantry."
+                    self.emit(*self.teller.change(text))  # the world changes: no word to me
+                else:
+                    for sentence in sentences(text) or [text]:
+                        self._hear(sentence)  # each as if said alone
         except Exception:  # the last guard: a bug must not end the session
             log.exception("internal error on %r", text)
             self.executive.stack.clear()
@@ -319,6 +325,8 @@ class Dialog:
                 self.emit("error", messages.say("no_loop"))
                 return self._repeat_question()
             self._ask(executive.close_loop())
+        elif isinstance(frame, FactFrame):
+            self._hear_fact(frame, overrides)
         else:
             self._hear_command(frame, overrides)
         return None
@@ -350,6 +358,20 @@ class Dialog:
             return self._problem(goal, frame, overrides)
         self.interpreter.note_entities(goal.phrases)
         self._ask(self.executive.set_goal(goal, whole=not frame.turn))
+        return None
+
+    def _hear_fact(self, frame: FactFrame, overrides: Overrides) -> None:
+        """ "The milk is in the fridge.": "Ok." (or what is seen); a task waiting for the
+        instructor tries again with what it now knows."""
+        said = self.teller.tell(frame, overrides)
+        if isinstance(said, Problem | Which):
+            return self._problem(said, frame, overrides)
+        self.emit(*said)
+        if self.executive.stack and said[1] == messages.say("told"):
+            self.executive.unsee()
+            self._ask(self.executive.advance())
+        else:
+            self._repeat_question()
         return None
 
     def _hear_steps(self, steps: Sequence[CommandFrame], overrides: Overrides) -> None:

@@ -30,11 +30,14 @@ from teachable.world.atoms import format_state, parse_literal
 
 
 def render(event: Event) -> str:
-    """One transcript line: instructor `> ...`, actions in parentheses, errors with `!`."""
+    """One transcript line: instructor `> ...`, actions in parentheses, a change to the
+    world (a `!` line) in brackets, errors with `!`."""
     if event.type == "instructor":
         return f"> {event.text}"
     if event.type == "action":
         return f"  ({event.text})"
+    if event.type == "world":
+        return f"  [{event.text}]"
     if event.type == "error":
         return f"! {event.text}"
     return event.text

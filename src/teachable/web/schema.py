@@ -33,7 +33,9 @@ class EventOut(BaseModel):
     """One line of the transcript, as `Event.to_json()` gives it; `name` and `args` are set
     only for `action` events (the primitive executed)."""
 
-    type: str = Field(description="instructor, question, message, action or error")
+    type: str = Field(
+        description="instructor, question, message, action, world (a `!` line's change) or error"
+    )
     text: str
     name: str | None = None
     args: list[str] | None = None

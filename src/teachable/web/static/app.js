@@ -31,7 +31,7 @@ const page = {
 
 // -- the chat ---------------------------------------------------------------------------------
 
-const WHO = { instructor: "You", question: "Robot asks", message: "Robot", action: "Robot does", error: "Problem" };
+const WHO = { instructor: "You", question: "Robot asks", message: "Robot", action: "Robot does", error: "Problem", world: "World" };
 
 function addEvent(event, index) {
   const log = $("transcript");
