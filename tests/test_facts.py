@@ -245,9 +245,10 @@ def test_which_one_is_asked_and_the_answer_completes_the_fact() -> None:
 
 def test_search_plans_with_what_it_was_told() -> None:
     agent = Agent()
+    agent.tell("Approach the fridge.")
     agent.tell("The milk is in the fridge.")
     done = tell_all(agent, ["Discard the milk.", "The goal is that the milk is in the garbage."])
-    assert actions(done)[:2] == ["approach(fridge)", "open(fridge)"]  # not find(milk)
+    assert actions(done)[:2] == ["open(fridge)", "pick-up(milk)"]  # not find(milk)
     assert atom("in", "milk", "garbage") in agent.state
 
 
