@@ -106,6 +106,7 @@ SODA = NounPhrase("The soda", "soda", (), "the")
         ("The soda is a drink.", Clause(SODA, CATEGORY, NounPhrase("a drink", "drink", (), "a"))),
         ("The soda is David's.", Clause(SODA, "david's")),
         ("The soda isn't open.", Clause(SODA, "open", negated=True)),
+        ("The soda is now open.", Clause(SODA, "open")),
         (
             "David's office is the main office.",
             Clause(
