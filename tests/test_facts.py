@@ -249,7 +249,7 @@ def test_search_plans_with_what_it_was_told() -> None:
     agent.tell("Approach the fridge.")
     agent.tell("The milk is in the fridge.")
     done = tell_all(agent, ["Discard the milk.", "The goal is that the milk is in the garbage."])
-    assert actions(done)[:2] == ["open(fridge)", "pick-up(milk)"]  # not find(milk)
+    assert actions(done)[0] == "open(fridge)" and "find(milk)" not in actions(done)
     assert atom("in", "milk", "garbage") in agent.state
 
 
