@@ -351,8 +351,15 @@ def test_a_learned_task_finds_its_thing_by_a_kind_told(tmp_path: Path) -> None:
     agent.tell("The garbage is a bin.")
     taught = tell_all(agent, ["Discard the soda.", "The goal is that the soda is in the bin."])
     assert "put-down(soda,garbage)" in actions(taught)
+    (discard,) = agent.learned_tasks()
+    assert discard.implicit_slots[0].description == ("bin",)  # the kind it was told
     again = Agent(memory=tmp_path / "m.sqlite")
     assert questions(again.tell("Discard the mug.")) == []
+    assert "put-down(mug,garbage)" in actions(again.transcript)
+    elsewhere = Agent(world=cutlery(tmp_path), memory=tmp_path / "m.sqlite")
+    assert errors(elsewhere.tell("Discard the mug.")) == [
+        "I don't know of any bin, so I can't discard the mug."
+    ]
 
 
 def test_a_read_only_memory_knows_a_fact_until_it_stops(tmp_path: Path) -> None:

@@ -106,7 +106,7 @@ class Executive:
         which thing the goal was said of for each variable of the condition."""
         run = self.task_at_hand()
         when = general_condition(when, run.binding)
-        static, kinds = self.world.static_state(), self._categories()
+        static, kinds = self.world.static_state() | self.working_memory.known, self._categories()
         if whole and when is None and not run.loops and all(n.perform for n in run.tcn.subgoals):
             shaping.whole_goal(run, goal.literals, goal.phrases, static, kinds)
         else:
