@@ -159,6 +159,9 @@ def test_where_a_thing_out_of_view_is_becomes_a_belief() -> None:
     assert atom("in", "milk", "fridge") in agent.beliefs
     assert agent.knowledge.facts == set()  # a belief, not kept in memory
     assert said(agent.tell("What is in the fridge?")) == ["In the fridge there is the milk."]
+    assert said(agent.tell("Where is the milk?")) == [
+        "I was told that the milk is in the fridge, in the kitchen."
+    ]
     assert said(agent.tell("Pick it up.")) == []  # "it" is the milk
 
 
@@ -168,6 +171,9 @@ def test_a_belief_told_is_corrected_by_what_the_robot_then_sees() -> None:
     assert atom("in", "david", "copy-room") in agent.beliefs
     agent.tell("Go to the copy room.")
     assert atom("in", "david", "copy-room") not in agent.beliefs  # he is not there
+    assert said(agent.tell("Where is David?")) == [
+        "I don't know where David is: I have not seen it."
+    ]
     agent.tell("The stapler is in the kitchen.")  # told while it sees the stapler here
     assert atom("in", "stapler", "copy-room") in agent.beliefs
 

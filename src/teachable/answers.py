@@ -143,6 +143,9 @@ class Answerer:
             return messages.say("not_seen", what=self._name(entity))
         if seen:
             return f"{name} is {place}."
+        told = self.executive.working_memory.told
+        if any(a.args[0] == entity and a.pred in PLACING for a in told):
+            return f"I was told that {self._name(entity)} is {place}."
         return f"I last saw {self._name(entity)} {place}."
 
     def _placement(self, entity: str, beliefs: State, depth: int = 0) -> str | None:

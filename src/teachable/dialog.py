@@ -363,11 +363,11 @@ class Dialog:
     def _hear_fact(self, frame: FactFrame, overrides: Overrides) -> None:
         """ "The milk is in the fridge.": "Ok." (or what is seen); a task waiting for the
         instructor tries again with what it now knows."""
-        said = self.teller.tell(frame, overrides)
-        if isinstance(said, Problem | Which):
-            return self._problem(said, frame, overrides)
-        self.emit(*said)
-        if self.executive.stack and said[1] == messages.say("told"):
+        heard = self.teller.tell(frame, overrides)
+        if isinstance(heard, Problem | Which):
+            return self._problem(heard, frame, overrides)
+        self.emit(*heard.said)
+        if self.executive.stack and heard.taken:
             self.executive.unsee()
             self._ask(self.executive.advance())
         else:

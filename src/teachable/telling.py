@@ -16,6 +16,7 @@ why."""
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import dataclass
 
 from teachable.errors import ParseFailure
 from teachable.executive import Executive
@@ -37,6 +38,15 @@ CHANGE = "!"  # a line that starts with it changes the world
 Said = tuple[str, str]  # the kind of event and its text
 
 
+@dataclass(frozen=True, slots=True)
+class Heard:
+    """What the agent says to a fact told, and whether it took it (it did not when it sees
+    otherwise)."""
+
+    said: Said
+    taken: bool = False
+
+
 class Teller:
     def __init__(self, executive: Executive, interpreter: Interpreter) -> None:
         self.executive = executive
@@ -52,7 +62,7 @@ class Teller:
 
     # -- facts told --------------------------------------------------------------------------
 
-    def tell(self, frame: FactFrame, overrides: Overrides) -> Said | Problem | Which:
+    def tell(self, frame: FactFrame, overrides: Overrides) -> Heard | Problem | Which:
         """Take a fact told: "Ok.", the answer of what is seen, or why it cannot be taken."""
         ex = self.executive
         told = read_facts(self.interpreter, frame, ex.beliefs, overrides)
@@ -66,19 +76,19 @@ class Teller:
             if lit.atom.pred not in self.dynamic:
                 answer = self._against_knowledge(lit)
                 if answer is not None:
-                    return "message", answer
+                    return Heard(("message", answer))
                 lasting.append(lit)
                 continue
             verdict = judge(lit, perceived)
             x = about(lit)
             if verdict is Verdict.UNLIKE and (x == SELF or atom("visible", x) in perceived):
-                return "message", self._seen_otherwise(lit, perceived)  # seen is believed
+                return Heard(("message", self._seen_otherwise(lit, perceived)))  # seen wins
             static = ex.working_memory.static
             why = impossible(ex.beliefs - static, static, ex.world.entities, lit)
             if why is not None:
-                return "error", messages.say("cannot_be", reason=why)
+                return Heard(("error", messages.say("cannot_be", reason=why)))
             if verdict is Verdict.UNLIKE:
-                return "message", self._seen_otherwise(lit, perceived)
+                return Heard(("message", self._seen_otherwise(lit, perceived)))
             if verdict is Verdict.OUT_OF_VIEW:
                 believe.append(lit)
         self._believe(believe)
@@ -86,8 +96,9 @@ class Teller:
         ex.working_memory.know(ex.knowledge.facts)
         ex.perceive()
         if kept is not Kept.UNSAVED:
-            return "message", messages.say("told")
-        return "message", messages.say("told_for_now" if ex.memory.read_only else "told_unsaved")
+            return Heard(("message", messages.say("told")), taken=True)
+        key = "told_for_now" if ex.memory.read_only else "told_unsaved"
+        return Heard(("message", messages.say(key)), taken=True)
 
     def _against_knowledge(self, lit: Literal) -> str | None:
         """The answer when what lasts is known otherwise: the soda is an object, not a person."""

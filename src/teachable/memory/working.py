@@ -26,6 +26,7 @@ class WorkingMemory:
         self.static = static
         self.remembered: frozenset[Atom] = frozenset()
         self.known: frozenset[Atom] = frozenset()  # told facts that last
+        self.told: frozenset[Atom] = frozenset()  # the memories told, not seen
         # what of the static facts the looks below read (none, in the shipped worlds)
         self._looked = frozenset(a for a in static if a.pred in ("visible", "at", "closed"))
 
@@ -53,6 +54,7 @@ class WorkingMemory:
             if a not in self.static and a.pred != "visible" and SELF not in a.args and a.args
         }
         self.remembered = frozenset(fresh | {a for a in self.remembered if still_believed(a)})
+        self.told = (self.told & self.remembered) - fresh
         if self.remembered <= perceived and not self.known:
             return perceived
         return perceived | self.remembered | self.known
@@ -63,6 +65,7 @@ class WorkingMemory:
         patterns = list(retract)
         kept = {a for a in self.remembered if not any(p.matches(a) for p in patterns)}
         self.remembered = frozenset(kept | set(add))
+        self.told = (self.told & self.remembered) | frozenset(add)
 
     def know(self, facts: Iterable[Atom]) -> None:
         """The told facts that last, believed from now on beside what is perceived."""
