@@ -318,6 +318,8 @@ def test_an_owner_names_the_thing(tmp_path: Path) -> None:
         agent.beliefs
     )
     assert actions(agent.tell("Pick up David's mug.")) == ["pick-up(mug)"]
+    assert said(agent.tell("Is the mug David's?")) == ["Yes: the mug is David's."]
+    assert said(agent.tell("Is the soda David's?")) == ["No, as far as I can see."]
     assert actions(agent.tell("Go to David's office.")) == ["go-to(main-office)"]
     again = Agent(memory=memory)
     assert actions(again.tell("Go to David's office.")) == ["go-to(main-office)"]
@@ -422,3 +424,16 @@ def test_a_damaged_fact_is_named_and_the_rest_is_used(tmp_path: Path) -> None:
         "a fact told about the office world is damaged (ValueError: 'not an atom' is not of "
         "the form pred(a, b) or not pred(a))"
     ]
+
+
+def test_a_condition_tests_what_was_told() -> None:
+    agent = Agent()
+    agent.tell("The mug is David's.")
+    tell_all(agent, ["Restore the soda.", "If the soda is David's then give the soda to David."])
+    assert atom("holding", "david", "soda") not in agent.state  # the soda is nobody's
+    agent = Agent()
+    agent.tell("The soda is David's.")
+    taught = tell_all(
+        agent, ["Restore the soda.", "If the soda is David's then give the soda to David."]
+    )
+    assert "give(soda,david)" in actions(taught)

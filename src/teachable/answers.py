@@ -10,6 +10,7 @@ from teachable.language import messages
 from teachable.language.frames import Clause, GoalFrame, QuestionFrame
 from teachable.language.grounding import Grounded
 from teachable.language.interpret import Interpreter, Problem, Which
+from teachable.language.known import POSSESSIVE
 from teachable.language.lexicon import Lexicon
 from teachable.language.phrasing import Phrasing
 from teachable.tasks.tcn import TCN
@@ -243,6 +244,8 @@ class Answerer:
             if a.pred in kinds and a.pred not in words:  # "the fork is a utensil"
                 word = messages.indefinite(a.pred.split("-"))
             return f"{subject} {verb}{neg} {word}"
+        if word == POSSESSIVE:  # "the mug is David's"
+            return f"{subject} {verb}{neg} {self._name(a.args[1])}{POSSESSIVE}"
         return f"{subject} {verb}{neg} {word} {self._name(a.args[1])}"
 
     def _name(self, entity: str) -> str:

@@ -361,18 +361,14 @@ class Dialog:
         return None
 
     def _hear_fact(self, frame: FactFrame, overrides: Overrides) -> None:
-        """ "The milk is in the fridge.": "Ok." (or what is seen); a task waiting for the
-        instructor tries again with what it now knows."""
+        """ "The milk is in the fridge.": "Ok." or what is seen; a waiting task goes on."""
         heard = self.teller.tell(frame, overrides)
         if isinstance(heard, Problem | Which):
             return self._problem(heard, frame, overrides)
         self.emit(*heard.said)
         if self.executive.stack and heard.taken:
-            self.executive.unsee()
-            self._ask(self.executive.advance())
-        else:
-            self._repeat_question()
-        return None
+            return self._ask(self.executive.advance())
+        return self._repeat_question()
 
     def _hear_steps(self, steps: Sequence[CommandFrame], overrides: Overrides) -> None:
         """Each command of the sentence in order, as if said alone; only the last one's

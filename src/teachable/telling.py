@@ -95,6 +95,7 @@ class Teller:
         kept = self._keep(lasting)
         ex.working_memory.know(ex.knowledge.facts)
         ex.perceive()
+        ex.unsee()  # new knowledge: a run may come back to a state it has been in
         if kept is not Kept.UNSAVED:
             return Heard(("message", messages.say("told")), taken=True)
         key = "told_for_now" if ex.memory.read_only else "told_unsaved"

@@ -10,6 +10,7 @@ from typing import Protocol
 from teachable.language import messages
 from teachable.language.frames import CATEGORY, Clause, GoalFrame, NounPhrase
 from teachable.language.grounding import Concept, Grounded, Grounding, is_english
+from teachable.language.known import POSSESSIVE, owner_word
 from teachable.language.lexicon import Lexicon
 from teachable.language.meanings import Goal, Overrides, Phrases, Problem, Which
 from teachable.world.atoms import Atom, Literal, State
@@ -90,6 +91,13 @@ def clause_literal(
         return subject
     if clause.relation == CATEGORY and clause.object is not None:
         return category(reader, subject, clause.object, clause.negated)
+    owner = owner_word(clause.relation) if clause.object is None else None
+    if owner is not None:  # "the mug is David's": the lexicon's relation for "'s"
+        whose = entity(NounPhrase(owner, owner))
+        if not isinstance(whose, str):
+            return whose
+        owns = reader.lexicon.relations.get(POSSESSIVE, POSSESSIVE)
+        return Literal(Atom(owns, (subject, whose)), positive=not clause.negated)
     obj: str | None = None
     if clause.object is not None:
         o = entity(clause.object)

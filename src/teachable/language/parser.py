@@ -298,14 +298,11 @@ class _ToFrames(Transformer[Token, object]):
     def facts(self, *items: Clauses | NounPhrase) -> FactFrame:
         return FactFrame(self.text.strip(), _flat(items))
 
-    def fact_copula(self, *words: Token) -> bool:
-        return self.copula(*words)
-
     def identity(self, subjects: tuple[NounPhrase, ...], negated: bool, the: NounPhrase) -> Clauses:
         return _clauses(subjects, (IDENTITY, the), negated)
 
-    def the_np(self, det: Token, *words: Token) -> NounPhrase:
-        return self.det_np(det, *words)
+    fact_copula = copula  # "is", "is not", "isn't" (and "now", "still" after them)
+    the_np = det_np  # "the main office", after "David's office is"
 
     # the end of a task
     def done(self, *words: Token) -> DoneFrame:
