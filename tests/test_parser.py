@@ -515,7 +515,7 @@ def test_the_grammar_has_only_the_intended_conflicts(caplog: pytest.LogCaptureFi
             grammar,
             parser="lalr",
             lexer="contextual",
-            start=["sentence", "statement", "noun_phrase"],
+            start=["sentence", "statement", "noun_phrase", "fact"],
             debug=True,
         )
     conflicts = {
