@@ -437,3 +437,10 @@ def test_a_condition_tests_what_was_told() -> None:
         agent, ["Restore the soda.", "If the soda is David's then give the soda to David."]
     )
     assert "give(soda,david)" in actions(taught)
+
+
+def test_a_condition_over_a_kind_told_in_an_earlier_session(tmp_path: Path) -> None:
+    Agent(memory=tmp_path / "m.sqlite").tell("The mug is a cup.")
+    agent = Agent(memory=tmp_path / "m.sqlite")
+    taught = tell_all(agent, ["Clean up.", "If something is a cup then put it in the garbage."])
+    assert actions(taught)[-1] == "put-down(mug,garbage)"

@@ -94,6 +94,7 @@ class Teller:
         self._believe(believe)
         kept = self._keep(lasting)
         ex.working_memory.know(ex.knowledge.facts)
+        self.interpreter.naming.entities()  # a new kind is a word from now on
         ex.perceive()
         ex.unsee()  # new knowledge: a run may come back to a state it has been in
         if kept is not Kept.UNSAVED:

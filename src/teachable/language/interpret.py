@@ -94,6 +94,7 @@ class Interpreter:
         self.static = world.static_state()
         self.named: set[str] = set()  # what the command being read names, for its pronouns
         self.naming = Naming(world.entities, told, self.arity)  # "The fork is a utensil."
+        self.naming.entities()  # the kinds told before are words from the start
 
     @property
     def entities(self) -> Mapping[str, Entity]:
