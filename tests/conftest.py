@@ -3,14 +3,20 @@
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 import sys
+import tempfile
 from collections.abc import Iterable
 from pathlib import Path
 
 import pytest
 
 from teachable import Agent, Event
+
+# The tests (and the commands they start) never touch the user's own memory file: the
+# default memory lives under a data folder of their own for the whole session.
+os.environ["XDG_DATA_HOME"] = tempfile.mkdtemp(prefix="teachable-test-data-")
 
 TOUR = [
     "Lead a tour.",
