@@ -157,3 +157,70 @@ def test_otherwise_without_if_is_explained() -> None:
     events = agent.tell("Otherwise close the fridge.")
     assert "needs a step with 'If'" in events[1].text
     assert agent.stack  # the task goes on
+
+
+def test_a_task_said_with_another_preposition_is_the_same_task(tmp_path: Path) -> None:
+    """A predicate slot: the relation of the goal comes from the preposition."""
+    memory = tmp_path / "memory.sqlite"
+    agent = Agent(memory=memory)
+    tell_all(
+        agent,
+        [
+            "Go to the kitchen.",
+            "Move the mug onto the table.",
+            "The goal is that the mug is on the table.",
+        ],
+    )
+    into = agent.tell("Move the mug into the pantry.")
+    assert questions(into) == [] and holds(agent, "in(mug, pantry)")
+    again = Agent(memory=memory)
+    tell_all(again, ["Go to the kitchen."])
+    onto = again.tell("Move the apple onto the table.")
+    assert questions(onto) == [] and holds(again, "on(apple, table)")
+    garbage = again.tell("Move the soda into the garbage.")
+    assert questions(garbage) == [] and holds(again, "in(soda, garbage)")
+
+
+def test_an_argument_the_goal_does_without_is_optional() -> None:
+    agent = Agent()
+    tell_all(
+        agent,
+        ["Fetch the stapler from the copy room.", "The goal is that you are holding the stapler."],
+    )
+    fetched = agent.tell("Fetch the papers.")
+    assert questions(fetched) == [] and holds(agent, "grabbed(papers)")
+
+
+def test_a_new_thing_each_pass_until_the_condition_holds() -> None:
+    agent = Agent(world="tabletop")
+    events = tell_all(
+        agent,
+        [
+            "Clear the table.",
+            "Repeat the following tasks while a block is on the table.",
+            "Put a block in the bin.",
+            "Repeat.",
+            "You are done.",
+        ],
+    )
+    assert not agent.stack
+    assert not any(a.pred == "on" and a.args[1] == "table" for a in agent.state), events
+
+
+def test_complete_the_following_tasks_groups_steps_into_one_task() -> None:
+    agent = Agent()
+    taught = tell_all(
+        agent,
+        [
+            "Prepare the office.",
+            "Complete the following tasks.",
+            "Go to the copy room.",
+            "Say 'Ready.'",
+            "You are done.",
+            "You are done.",
+        ],
+    )
+    assert actions(taught) == ["go-to(copy-room)", "say(Ready.)"] and not agent.stack
+    tell_all(agent, ["Go to the kitchen."])
+    again = agent.tell("Prepare the office.")
+    assert questions(again) == [] and actions(again) == ["go-to(copy-room)", "say(Ready.)"]

@@ -30,7 +30,7 @@ from teachable.tasks.episode import Episode, EpisodeStep
 from teachable.tasks.graph import sealed
 from teachable.tasks.run import Impasse, Satisfied, TaskRun
 from teachable.tasks.tcn import END, NEXT, TCN, Condition, Signature, Subgoal, identity_of
-from teachable.tasks.teaching import Unbound, elaborate, new_tcn
+from teachable.tasks.teaching import Unbound, elaborate, new_tcn, variant
 from teachable.world.atoms import State
 from teachable.world.calls import TaskCall
 from teachable.world.entities import World
@@ -216,13 +216,13 @@ class Executive:
     def _push(
         self, command: Command, parent_key: str | None, advances: bool, instructed: bool
     ) -> bool:
-        """Start a task run on top of the stack; False (with the reason said) if a slot
-        cannot be filled here."""
-        beliefs = self.beliefs
-        if command.kind == "new":
+        """Start a task run; False (with the reason said) if a slot cannot be filled here."""
+        beliefs, tcns = self.beliefs, self.knowledge.tcns
+        derived = variant(tcns.values(), command.call, self.phrasing.lexicon.relations)
+        if command.kind == "new" and derived is None:
             tcn, binding = new_tcn(command.call, self.domain)
-        else:
-            tcn = self.knowledge.tcns[identity_of(command.call)]
+        else:  # a learned task, or one in another form (its goal's relation from "into")
+            tcn = derived if command.kind == "new" and derived else tcns[identity_of(command.call)]
             bound = elaborate(tcn, command.call, beliefs)
             if isinstance(bound, Unbound):
                 what = " ".join(bound.slot.description)
@@ -239,7 +239,7 @@ class Executive:
                 parent_subgoal=parent_key,
                 advances_parent=advances,
                 instructed=instructed,
-                open=command.kind == "new",
+                open=command.kind == "new" and derived is None,
             )
         )
         return True
@@ -296,8 +296,8 @@ class Executive:
 
     def _at_end(self, run: TaskRun) -> Question | None:
         """The run has no node left: a loop's body said in one sentence closes; a task being
-        taught asks what comes next; a learned task that did nothing of what it was taught
-        met a case it was not taught, and asks; any other ends (None)."""
+        taught asks what comes next; a learned task none of whose goal branches applied met
+        a case it was not taught, and asks; any other ends (None)."""
         if run.loops and run.loops[-1] in run.closing:
             shaping.end_loop(run)
             return None
@@ -306,7 +306,7 @@ class Executive:
             if not nodes and not run.steps:
                 return "goal"
             return "more" if any(n.atoms for n in nodes) else "next"
-        if nodes and not run.entered_any and not run.anonymous:
+        if any(n.when and n.atoms for n in nodes) and not (run.entered_any or run.anonymous):
             run.open = True
             return "more"
         self.finish(run)
@@ -340,8 +340,8 @@ class Executive:
             run.steps.append(EpisodeStep(call, key, before, instructed, tuple(run.binding.items())))
         return "done"
 
-    def _cannot(self, call: TaskCall, reason: str) -> str:
-        return messages.say("cannot", phrase=self.phrasing.phrase(call), reason=reason)
+    def _cannot(self, call: TaskCall, why: str) -> str:
+        return messages.say("cannot", phrase=self.phrasing.phrase(call), reason=why)
 
     def _with_prerequisites(self, run: TaskRun | None, call: TaskCall, key: str | None) -> Result:
         """Do an instructed primitive; first, if its preconditions do not hold yet, what

@@ -110,7 +110,9 @@ class TaskRun:
             self.counters[node.id] = done + 1
             return True
         variables = condition.variables()
-        free = [v for v in variables if v not in self.binding or condition.each]
+        # A condition's own variables (?c1: "a block") stand for what fits each time it is
+        # tested; the slots keep their values.
+        free = [v for v in variables if v.startswith("?c") or v not in self.binding]
         base = {k: v for k, v in self.binding.items() if k not in free}
         chosen = self.chosen.setdefault(node.id, set())
         for found in match(condition.literals, beliefs, base):

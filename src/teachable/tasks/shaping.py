@@ -83,6 +83,9 @@ def teach(run: TaskRun, node: Subgoal, now: bool) -> Subgoal:
     run.index = len(nodes) - 1 if now else len(nodes)
     run.entered = node.id if now else None
     run.entered_any = run.entered_any or now
+    if now and node.when is not None and node.when.each:  # the thing it was taught with
+        chosen = tuple(run.binding.get(v, "") for v in node.when.variables())
+        run.chosen.setdefault(node.id, set()).add(chosen)
     return node
 
 

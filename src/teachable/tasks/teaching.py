@@ -5,7 +5,7 @@ any new arguments."""
 from __future__ import annotations
 
 import itertools
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, replace
 
 from teachable.reasoning.match import match
@@ -130,3 +130,55 @@ def elaborate(tcn: TCN, call: TaskCall, beliefs: State) -> dict[str, str] | Unbo
 
 
 MAX_CHOICES = 1000  # bindings of the implicit slots considered
+
+
+def variant(tcns: Iterable[TCN], call: TaskCall, relations: Mapping[str, str]) -> TCN | None:
+    """A learned task the call names in another form: with other prepositions that name
+    relations ("Move the fork into the drawer." after "Move the fork onto the table.": the
+    relation of its goal comes from the preposition, a predicate slot), or without an
+    argument its goal does without ("Fetch a stapler." after "Fetch a stapler from the copy
+    room.": an optional slot). The task for this call, its goal reused and its way of
+    reaching it left to search and learning; None when no learned task fits."""
+    for tcn in tcns:
+        if tcn.name == call.name and tcn.goal:
+            derived = _fitted(tcn, call, relations)
+            if derived is not None:
+                return derived
+    return None
+
+
+def _fitted(tcn: TCN, call: TaskCall, relations: Mapping[str, str]) -> TCN | None:
+    slots = list(tcn.explicit_slots)
+    kept: list[Slot] = []
+    renamed: dict[tuple[str, str], str] = {}  # (relation, slot) -> the relation it becomes
+    i = 0
+    for arg in call.args:
+        while i < len(slots) and slots[i].kind != arg.kind:
+            i += 1
+        if i == len(slots):
+            return None
+        slot = slots[i]
+        if slot.role != arg.role:
+            old, new = relations.get(slot.role), relations.get(arg.role)
+            if old is None or new is None or (slot.kind == "concept" and slot.concept != arg.value):
+                return None
+            renamed[(old, slot.var)] = new
+        kept.append(replace(slot, role=arg.role))
+        i += 1
+    dropped = {s.var for s in slots} - {s.var for s in kept}
+    goal = tcn.goal or ()
+    if (not renamed and not dropped) or any(v in dropped for lit in goal for v in lit.atom.args):
+        return None
+
+    def moved(lit: Literal) -> Literal:
+        for (old, var), new in renamed.items():
+            if lit.atom.pred == old and var in lit.atom.args:
+                return Literal(Atom(new, lit.atom.args), lit.positive)
+        return lit
+
+    return TCN(
+        tcn.name,
+        tcn.domain,
+        (*kept, *tcn.implicit_slots),
+        goal=tuple(moved(lit) for lit in goal),
+    )
