@@ -224,3 +224,21 @@ def test_complete_the_following_tasks_groups_steps_into_one_task() -> None:
     tell_all(agent, ["Go to the kitchen."])
     again = agent.tell("Prepare the office.")
     assert questions(again) == [] and actions(again) == ["go-to(copy-room)", "say(Ready.)"]
+
+
+def test_tabletop_branches_and_sets() -> None:
+    agent = Agent(world="tabletop")
+    tell_all(
+        agent,
+        [
+            "Store the red block.",
+            "If the red block is a block then the only goal is that the red block is in the pantry.",
+        ],
+    )
+    assert holds(agent, "in(red-block, pantry)") and not agent.stack
+    stored = agent.tell("Store the green block.")
+    assert questions(stored) == [] and holds(agent, "in(green-block, pantry)")
+    every = agent.tell("Put all the blocks in the garbage.")
+    assert questions(every) == []
+    blocks = [a.args[0] for a in agent.world.static_state() if a.pred == "block"]
+    assert blocks and all(holds(agent, f"in({b}, garbage)") for b in blocks)
