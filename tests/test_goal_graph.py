@@ -232,7 +232,7 @@ def test_tabletop_branches_and_sets() -> None:
         agent,
         [
             "Store the red block.",
-            "If the red block is a block then the only goal is that the red block is in the pantry.",
+            "If the red block is a block then the only goal is that it is in the pantry.",
         ],
     )
     assert holds(agent, "in(red-block, pantry)") and not agent.stack
@@ -242,3 +242,28 @@ def test_tabletop_branches_and_sets() -> None:
     assert questions(every) == []
     blocks = [a.args[0] for a in agent.world.static_state() if a.pred == "block"]
     assert blocks and all(holds(agent, f"in({b}, garbage)") for b in blocks)
+
+
+def test_several_steps_under_one_condition_and_if_not() -> None:
+    agent = Agent()
+    tell_all(
+        agent,
+        [
+            "Go to the kitchen.",
+            "Check the soda.",
+            "If the soda is not in the fridge, then pick it up and say 'Got it.'",
+            "If not, say 'Nothing.'",
+            "You are done.",
+            "Put the soda in the fridge.",
+        ],
+    )
+    inside = agent.tell("Check the soda.")
+    assert questions(inside) == [] and actions(inside) == ["say(Nothing.)"]
+
+
+def test_there_is_binds_the_thing_a_step_names_and_twice_is_a_count() -> None:
+    agent = Agent()
+    tell_all(agent, ["Go to the kitchen.", "Put the mug on the table.", "Tidy up the kitchen."])
+    events = agent.tell("If there is a mug on the table then put it in the garbage.")
+    assert "put-down(mug,garbage)" in actions(events)
+    assert actions(Agent().tell("Turn right twice.")) == ["turn(right)"] * 2

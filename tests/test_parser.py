@@ -15,6 +15,7 @@ from lark import Lark
 from teachable.errors import ParseFailure
 from teachable.language import parser
 from teachable.language.frames import (
+    NUMBER_WORDS,
     ArgValue,
     Clause,
     CommandFrame,
@@ -463,8 +464,8 @@ def test_every_number_word_of_the_grammar_has_a_value() -> None:
     rule = re.search(r"^!_number_word:(.*?)\n\n", grammar, re.MULTILINE | re.DOTALL)
     assert rule is not None
     words = re.findall(r'"(\w+)"i', rule.group(1))
-    assert sorted(words) == sorted(parser._NUMBER_WORDS)
-    for word, value in parser._NUMBER_WORDS.items():
+    assert sorted(words) == sorted(NUMBER_WORDS)
+    for word, value in NUMBER_WORDS.items():
         assert parse(f"Drive {word} meters") == cmd(
             f"Drive {word} meters", "drive", obj(Number(float(value), "meters"))
         )
@@ -507,8 +508,10 @@ def test_the_grammar_has_only_the_intended_conflicts(caplog: pytest.LogCaptureFi
     """Shift/reduce conflicts only where a noun phrase or a number's unit may go on (WORD,
     "one", "of": "the can of soda"), where a comma may join another step or clause or end the
     sentence before "please" (COMMA), where "and" joins subjects before it joins clauses
-    (AND: "the soda and the mug are ..."), and where "and that" joins clauses (THAT); any
-    other is a new ambiguity that lark would settle silently."""
+    (AND: "the soda and the mug are ..."), where "and that" joins clauses (THAT), and where
+    "there is" begins a clause of being somewhere (IS, ARE: "there is a mug on the table",
+    never the place "there" said to be something); any other is a new ambiguity that lark
+    would settle silently."""
     grammar = (Path(parser.__file__).parent / "grammar.lark").read_text(encoding="utf-8")
     with caplog.at_level(logging.DEBUG, logger="lark"):
         Lark(
@@ -523,7 +526,7 @@ def test_the_grammar_has_only_the_intended_conflicts(caplog: pytest.LogCaptureFi
         for record in caplog.records
         if record.msg.startswith("Shift/Reduce") and isinstance(record.args, tuple)
     }
-    assert conflicts == {"WORD", "ONE", "OF", "COMMA", "AND", "THAT"}
+    assert conflicts == {"WORD", "ONE", "OF", "COMMA", "AND", "THAT", "IS", "ARE"}
 
 
 def test_the_lark_parser_is_built_once() -> None:

@@ -19,8 +19,16 @@ from teachable.language.conditions import (
     members,
     read_condition,
 )
-from teachable.language.frames import CommandFrame, ConditionFrame, GoalFrame, LoopFrame, NounPhrase
+from teachable.language.frames import (
+    CommandFrame,
+    ConditionFrame,
+    GoalFrame,
+    LoopFrame,
+    NounPhrase,
+    StepsFrame,
+)
 from teachable.language.interpret import Command, Interpreter, Offer, Overrides, Problem, Which
+from teachable.tasks import shaping
 from teachable.tasks.tcn import Condition
 from teachable.world.atoms import Atom, Literal
 
@@ -63,11 +71,44 @@ class Structures:
             self.interpreter.note_entities(goal.phrases)
             whole = frame.body.only
             return Asked(ex.set_goal(goal, whole=whole, when=when, witness=reading.witness))
+        if isinstance(frame.body, StepsFrame):
+            return self._block(frame.body, when, reading, told)
         command = self.interpreter.command(frame.body, ex.beliefs, told)
         if not isinstance(command, Command):
             return command
         self.interpreter.note(command.call)
         return Asked(ex.instruct(command, when=when, witness=reading.witness))
+
+    def _block(
+        self, steps: StepsFrame, when: Condition | None, reading: Reading, told: Overrides
+    ) -> Outcome:
+        """Several steps under one condition: the first carries it, the others are entered
+        when it was, and when it fails the task goes past them all."""
+        ex = self.executive
+        commands = []
+        for step in steps.steps:  # every step is read before any is done
+            command = self.interpreter.command(
+                step, ex.beliefs, {**told, **self._standing(step, reading)}
+            )
+            if not isinstance(command, Command):
+                return command
+            commands.append(command)
+        run = ex.task_at_hand()
+        asked: Question | typing.Literal["refused"] | None = None
+        first, entered = None, False
+        for i, command in enumerate(commands):
+            self.interpreter.note(command.call)
+            if first is not None:
+                run.branch_taken = not entered
+            asked = ex.instruct(
+                command, when=when if first is None else None, witness=reading.witness
+            )
+            if first is None:
+                first, entered = run.tcn.subgoals[-1], run.taught_entered
+            shaping.joined(run, first, i == len(commands) - 1)
+            if asked == "refused" or (ex.stack and ex.stack[-1] is not run):
+                break  # a step that cannot be taken, or a task to teach first, ends it
+        return Asked(asked)
 
     def loop(self, frame: LoopFrame, overrides: Overrides) -> Outcome:
         """ "Repeat the following tasks three times.", "Turn right four times.", "... until
@@ -135,12 +176,16 @@ class Structures:
                     out.append(Literal(Atom(atom.pred, (var, place))))
         return tuple(out)
 
-    def _standing(self, body: CommandFrame | GoalFrame, reading: Reading) -> dict[NounPhrase, str]:
+    def _standing(
+        self, body: CommandFrame | GoalFrame | StepsFrame, reading: Reading
+    ) -> dict[NounPhrase, str]:
         """The phrases of what follows a condition that name what its variables stand for:
         "it", or the same kind ("a plate" ... "the plate")."""
         if not reading.witness:
             return {}
         phrases: list[NounPhrase] = []
+        if isinstance(body, StepsFrame):
+            return {}  # each step is read on its own
         if isinstance(body, CommandFrame):
             phrases = [a.value for a in body.args if isinstance(a.value, NounPhrase)]
         else:

@@ -73,6 +73,23 @@ class CommandFrame:
         return f"{self.verb} {self.particle}" if self.particle else self.verb
 
 
+NUMBER_WORDS = {
+    "one": 1,
+    "two": 2,
+    "three": 3,
+    "four": 4,
+    "five": 5,
+    "six": 6,
+    "seven": 7,
+    "eight": 8,
+    "nine": 9,
+    "ten": 10,
+    "twenty": 20,
+    "thirty": 30,
+    "ninety": 90,
+    "hundred": 100,
+}  # the number words of the grammar
+
 CATEGORY = "is-a"  # the relation of a clause "X is a Y": Y names a kind or category of X
 IDENTITY = "is-the"  # "David's office is the main office": the object is the same thing
 
@@ -173,7 +190,7 @@ class ConditionFrame:
 
     text: str
     clauses: tuple[Clause, ...]
-    body: CommandFrame | GoalFrame
+    body: CommandFrame | GoalFrame | StepsFrame
     otherwise: bool = False
 
 

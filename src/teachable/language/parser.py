@@ -22,6 +22,7 @@ from teachable.language.compiled import lalr_parser
 from teachable.language.frames import (
     CATEGORY,
     IDENTITY,
+    NUMBER_WORDS,
     AgainFrame,
     ArgValue,
     Clause,
@@ -48,22 +49,6 @@ MAX_LENGTH = 1000
 """Characters in one utterance: longer texts are rejected without parsing (the dialog says
 so before it parses); no sentence is that long."""
 
-_NUMBER_WORDS = {
-    "one": 1,
-    "two": 2,
-    "three": 3,
-    "four": 4,
-    "five": 5,
-    "six": 6,
-    "seven": 7,
-    "eight": 8,
-    "nine": 9,
-    "ten": 10,
-    "twenty": 20,
-    "thirty": 30,
-    "ninety": 90,
-    "hundred": 100,
-}
 _CURLY_APOSTROPHE = re.compile(r"(?<=\w)’(?=\w)")
 
 
@@ -117,7 +102,7 @@ class _ToFrames(Transformer[Token, object]):
         return Quoted(self._span(token, token)[1:-1])
 
     def number(self, value: Token, unit: Token | None) -> Number:
-        number = float(value) if value.type == "NUMBER" else float(_NUMBER_WORDS[value.lower()])
+        number = float(value) if value.type == "NUMBER" else float(NUMBER_WORDS[value.lower()])
         return Number(number, unit.lower() if unit is not None else None)
 
     # noun phrases
@@ -166,11 +151,14 @@ class _ToFrames(Transformer[Token, object]):
             self.text.strip(), _flat(items), any(i is True for i in items), "turn" in items
         )
 
+    def there_is(self, thing: NounPhrase, relation: str, place: NounPhrase) -> Clauses:
+        return (Clause(thing, relation, place),)
+
     def turn(self, *words: Token) -> str:
         return "turn"
 
     def conditional(self, *items: Clauses | CommandFrame | GoalFrame) -> ConditionFrame:
-        body = next(i for i in items if isinstance(i, CommandFrame | GoalFrame))
+        body = next(i for i in items if isinstance(i, CommandFrame | GoalFrame | StepsFrame))
         return ConditionFrame(self.text.strip(), _flat(items), body)
 
     def otherwise(self, body: CommandFrame | GoalFrame) -> ConditionFrame:

@@ -9,6 +9,7 @@ from dataclasses import replace
 
 from teachable.language.english import english
 from teachable.language.frames import (
+    NUMBER_WORDS,
     CommandFrame,
     Frame,
     FrameArg,
@@ -27,6 +28,9 @@ def structured(frame: Frame) -> Frame:
         return frame
     if not isinstance(frame, CommandFrame):
         return frame
+    counted = _trailing_count(frame)
+    if isinstance(counted, LoopFrame):
+        return counted
     words = english().structure
     times = _times(frame.args[-1]) if frame.args else None
     if times is not None:
@@ -63,3 +67,27 @@ def _times(arg: FrameArg) -> int | None:
     if isinstance(value, NounPhrase) and not value.modifiers and value.determiner is None:
         return words.counts.get(value.head)
     return None
+
+
+def _trailing_count(frame: CommandFrame) -> CommandFrame | LoopFrame:
+    """ "Repeat the following tasks twice.", "Repeat this three times.": a count the noun
+    phrase took along as its last words."""
+    words = english().structure
+    if not frame.args or not isinstance(frame.args[-1].value, NounPhrase):
+        return frame
+    np = frame.args[-1].value
+    count = None
+    if np.head in words.counts and np.modifiers:
+        count, rest = words.counts[np.head], np.modifiers
+    elif np.head in words.times and np.modifiers and np.modifiers[-1] in NUMBER_WORDS:
+        count, rest = NUMBER_WORDS[np.modifiers[-1]], np.modifiers[:-1]
+    if count is None:
+        return frame
+    if rest:
+        kept = NounPhrase(np.text.rsplit(" ", 1)[0], rest[-1], rest[:-1], np.determiner)
+        args = (*frame.args[:-1], replace(frame.args[-1], value=kept))
+    else:  # "this three times": "this" alone
+        kept = NounPhrase(np.determiner or "", np.determiner or "", (), None)
+        args = (*frame.args[:-1], replace(frame.args[-1], value=kept))
+    body = replace(frame, args=args)
+    return LoopFrame(frame.text, None if _the_following(body) else body, count)

@@ -93,7 +93,9 @@ def otherwise(run: TaskRun) -> bool:
     """ "Otherwise ...": what is taught next is the branch taken when the condition of the
     node taught last fails. False when that node has no condition."""
     nodes = run.tcn.subgoals
-    if not nodes or nodes[-1].when is None or nodes[-1].when.times or not run.open:
+    last = nodes[-1] if nodes else None
+    owner = next((n for n in nodes if last is not None and n.id == last.serves), last)
+    if owner is None or owner.when is None or owner.when.times or not run.open:
         return False
     run.skip_from = nodes[-1].id
     run.branch_taken = run.taught_entered
@@ -146,3 +148,15 @@ def anonymous(domain: str, beliefs: State) -> TaskRun:
     """A structure said outside any task ("Turn right four times.") runs in a task of its
     own, which is not learned."""
     return TaskRun(TCN("", domain, ()), TaskCall("", ()), {}, beliefs, anonymous=True)
+
+
+def joined(run: TaskRun, first: Subgoal, last_of_block: bool) -> None:
+    """The step just taught is part of the block `first` heads; when the block is complete,
+    the first step's condition failing goes past all of it."""
+    nodes = list(run.tcn.subgoals)
+    step = nodes[-1]
+    if step.id != first.id:
+        nodes[-1] = replace(step, serves=first.id)
+    if last_of_block:
+        nodes = [replace(n, otherwise=OPEN) if n.id == first.id else n for n in nodes]
+    run.tcn = replace(run.tcn, subgoals=tuple(nodes))
