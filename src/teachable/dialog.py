@@ -225,18 +225,6 @@ class Dialog:
             kind = "learned"  # taught since: "Discard the soda." ... "Do the same with the mug."
         self._run(Command(call, kind), quiet=False)
 
-    def _teach_synonym(self, frame: SynonymFrame) -> None:
-        word, task = frame.word, frame.task
-        if not self.interpreter.knows_task(task):
-            self.emit("error", messages.say("synonym_unknown", word=word, task=task))
-        elif self.interpreter.knows_task(word):
-            self.emit("error", messages.say("synonym_taken", word=word))
-        else:
-            kept = self.executive.knowledge.add_synonym(word, task)
-            key = "synonym_kept" if kept is Kept.SAVED else "synonym_for_now"
-            self.emit("message", messages.say(key, word=word, task=task))
-        self._repeat_question()
-
     def _repeat_question(self) -> None:
         if self.clarifying is not None:
             self.emit("question", self.clarifying.question)
@@ -300,7 +288,8 @@ class Dialog:
         if isinstance(frame, AgainFrame):
             self._again(frame)
         elif isinstance(frame, SynonymFrame):
-            self._teach_synonym(frame)
+            self.emit(*self.teller.synonym(frame.word, frame.task))
+            self._repeat_question()
         elif isinstance(frame, QuestionFrame):
             text, answered = self.answerer.answer(frame, self.pending)
             self.emit("message" if answered else "error", text)

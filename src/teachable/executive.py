@@ -393,22 +393,12 @@ class Executive:
         if not run.steps and not run.tcn.subgoals and not run.tcn.goal:
             self.knowledge.record(episode)
             return False
-        from teachable.learning.lesson import learn  # on first use: start-up is faster
-
-        library = self.library([*self._stack_signatures(), run.tcn.signature])
-        lesson = learn(
-            run.tcn,
-            episode,
-            run.binding,
-            library,
-            self.search_depth,
-            self.kinds,
-            self.knowledge.policy_of(run.tcn.key),  # the lesson's rules are all of its task
-            self.knowledge.proposals_of(run.tcn.key),
-            run.proposals,
-            self.search_budget,
-        )
-        self._say_kept(self.knowledge.keep(lesson), run.call)
+        exclude = [*self._stack_signatures(), run.tcn.signature]
+        kept = self.knowledge.learn(
+            run.tcn, episode, run.binding, exclude, self.search_depth, self.kinds,
+            run.proposals, self.search_budget,
+        )  # fmt: skip
+        self._say_kept(kept, run.call)
         return True
 
     def _say_kept(self, kept: Kept, call: TaskCall) -> None:

@@ -60,6 +60,18 @@ class Teller:
         self.dynamic = frozenset(changing | seen | {a.pred for a in world.initial} | {"visible"})
         self._words = {v: k for k, v in reversed(list(self.lexicon.relations.items()))}
 
+    # -- words told --------------------------------------------------------------------------
+
+    def synonym(self, word: str, task: str) -> Said:
+        """ "Toss means discard.": another word for a task, kept in memory."""
+        if not self.interpreter.knows_task(task):
+            return "error", messages.say("synonym_unknown", word=word, task=task)
+        if self.interpreter.knows_task(word):
+            return "error", messages.say("synonym_taken", word=word)
+        kept = self.executive.knowledge.add_synonym(word, task)
+        key = "synonym_kept" if kept is Kept.SAVED else "synonym_for_now"
+        return "message", messages.say(key, word=word, task=task)
+
     # -- facts told --------------------------------------------------------------------------
 
     def tell(self, frame: FactFrame, overrides: Overrides) -> Heard | Problem | Which:

@@ -9,7 +9,7 @@ agent runs."""
 from __future__ import annotations
 
 import enum
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from contextlib import suppress
 from typing import TypeVar
 
@@ -89,6 +89,35 @@ class Knowledge:
         if self._proposals_by_task is None:
             self._proposals_by_task = _by_task(self.proposals)
         return self._proposals_by_task.get(task, [])
+
+    def learn(
+        self,
+        tcn: TCN,
+        episode: Episode,
+        binding: Mapping[str, str],
+        exclude: Iterable[Signature],
+        depth: int,
+        kinds: Mapping[str, tuple[str, ...]],
+        proposals: Sequence[ProposalRule],
+        budget: int,
+    ) -> Kept:
+        """Learn from an episode of the task (retrospective learning, with the learned tasks
+        but those in `exclude` as models) and keep the lesson."""
+        from teachable.learning.lesson import learn  # on first use: start-up is faster
+
+        lesson = learn(
+            tcn,
+            episode,
+            binding,
+            self.library(exclude),
+            depth,
+            kinds,
+            self.policy_of(tcn.key),  # the lesson's rules are all of its task
+            self.proposals_of(tcn.key),
+            proposals,
+            budget,
+        )
+        return self.keep(lesson)
 
     def keep(self, lesson: Lesson) -> Kept:
         """Know what a task taught, and write it to memory (one transaction) if it can."""
