@@ -133,5 +133,23 @@ def test_literals_round_trip(text: str) -> None:
     assert str(parse_literal(text)) == text.replace(", ", ",")
 
 
+@pytest.mark.parametrize(
+    "said", ["Hello, David.", "Lunch (soup) is ready.", 'She said "hi".', "I don't know.", " x"]
+)
+def test_an_atom_over_a_text_reads_back_as_itself(said: str) -> None:
+    """Something said is a term like any other (heard(bethany, text)): its text form quotes
+    it, so that a stored state or rule reads back the same."""
+    heard = atom("heard", "bethany", said)
+    assert parse_literal(str(heard)).atom == heard
+    assert parse_literal(f"not {heard.readable()}") == Literal(heard, positive=False)
+    assert str(atom("heard", "?p", "?t")) == "heard(?p,?t)"  # words are written as they are
+
+
+@pytest.mark.parametrize("text", ["p(a(b))", "p(a,)", 'p("x" y)', 'p(a"b)', 'p("open'])
+def test_a_malformed_atom_is_refused(text: str) -> None:
+    with pytest.raises(ValueError):
+        parse_literal(text)
+
+
 def test_atom_helper() -> None:
     assert str(atom("in", "soda", "garbage")) == "in(soda,garbage)"

@@ -5,13 +5,16 @@ forms take an optional naming of the variables (`?arg1` -> `e1`), used term by t
 
 from __future__ import annotations
 
+import json
 import re
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 from functools import lru_cache
 
 WILDCARD = "_"
-_ATOM = re.compile(r"^\s*(not\s+)?([a-z][\w-]*)\s*\(\s*([^()]*?)\s*\)\s*$", re.IGNORECASE)
+_ATOM = re.compile(r"^\s*(not\s+)?([a-z][\w-]*)\s*\(\s*(.*?)\s*\)\s*$", re.IGNORECASE | re.DOTALL)
+_PLAIN = re.compile(r"[\w?.'-]+")  # an id, a variable, a word: written as it is
+_TERM = re.compile(r'\s*("(?:[^"\\]|\\.)*"|[^,"]*?)\s*(,|$)', re.DOTALL)
 
 State = frozenset["Atom"]
 Naming = Callable[[str], str]  # a variable -> how a text names it
@@ -25,12 +28,12 @@ class Atom:
     args: tuple[str, ...]
 
     def __str__(self) -> str:
-        return f"{self.pred}({','.join(self.args)})"
+        return f"{self.pred}({','.join(map(written, self.args))})"
 
     def readable(self, naming: Naming | None = None) -> str:
         """`in(soda, garbage)`; with a naming, each variable as it names it."""
         args = self.args if naming is None else (named(a, naming) for a in self.args)
-        return f"{self.pred}({', '.join(args)})"
+        return f"{self.pred}({', '.join(map(written, args))})"
 
     def substitute(self, binding: Mapping[str, str]) -> Atom:
         return Atom(self.pred, tuple(binding.get(a, a) for a in self.args))
@@ -74,6 +77,13 @@ def is_variable(term: str) -> bool:
     return term.startswith("?")
 
 
+def written(term: str) -> str:
+    """A term as the text forms write it: an id, a variable or a word as it is, and any
+    other text (something said: `heard(bethany, "Hello, Bethany.")`) in double quotes, with
+    JSON's escapes, so that the text form reads back as the same atom."""
+    return term if _PLAIN.fullmatch(term) else json.dumps(term, ensure_ascii=False)
+
+
 def named(term: str, naming: Naming | None) -> str:
     """A term as a text shows it: a variable as the naming names it, anything else as is."""
     return naming(term) if naming is not None and is_variable(term) else term
@@ -97,10 +107,36 @@ def parse_literal(text: str) -> Literal:
     if not m:
         raise ValueError(f"'{text}' is not of the form pred(a, b) or not pred(a)")
     negated, pred, inner = m.groups()
-    args = tuple(a.strip() for a in inner.split(",")) if inner.strip() else ()
+    if '"' in inner:
+        args = _terms(text, inner)
+    elif "(" in inner or ")" in inner:
+        raise ValueError(f"'{text}' is not of the form pred(a, b) or not pred(a)")
+    else:
+        args = tuple(a.strip() for a in inner.split(",")) if inner.strip() else ()
     if any(not a for a in args):
         raise ValueError(f"'{text}' has an empty argument")
     return Literal(Atom(pred.lower(), args), positive=not negated)
+
+
+def _terms(text: str, inner: str) -> tuple[str, ...]:
+    """The arguments of an atom's text form where some are quoted texts."""
+    out: list[str] = []
+    at = 0
+    while at < len(inner):
+        m = _TERM.match(inner, at)
+        if m is None or m.end() == at:
+            raise ValueError(f"'{text}' has an argument that is not a word or a quoted text")
+        term = m.group(1)
+        if term.startswith('"'):
+            out.append(json.loads(term))
+        elif "(" in term or ")" in term:
+            raise ValueError(f"'{text}' is not of the form pred(a, b) or not pred(a)")
+        else:
+            out.append(term)
+        at = m.end()
+        if m.group(2) == "," and at == len(inner):
+            out.append("")  # a comma at the end: an empty argument
+    return tuple(out)
 
 
 def parse_atom(text: str) -> Atom:
