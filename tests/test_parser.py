@@ -297,6 +297,30 @@ def test_goal(text: str, expected: Clause) -> None:
     assert parse(text) == GoalFrame(text, (expected,))
 
 
+@pytest.mark.parametrize(
+    ("text", "verb_phrase", "args"),
+    [
+        ("Turn on the light.", "turn on", (obj(NounPhrase("the light", "light", (), "the")),)),
+        ("Look around.", "look around", ()),
+        ("Look for the soda.", "look for", (obj(SODA),)),
+    ],
+)
+def test_the_word_after_the_verb_can_be_read_as_its_particle(
+    text: str, verb_phrase: str, args: tuple[FrameArg, ...]
+) -> None:
+    """The grammar's particles are up, down, away, off, out, back and over; the interpreter
+    may read a preposition or a lone word right after the verb as one too, when the
+    domain's lexicon has the verb phrase ("turn on", "look around")."""
+    frame = parse(text)
+    assert isinstance(frame, CommandFrame)
+    particled = frame.particled()
+    assert particled is not None
+    assert (particled.verb_phrase, particled.args) == (verb_phrase, args)
+    for other in ("Pick up the soda.", "Put the soda in the garbage.", "Turn the mug."):
+        command = parse(other)
+        assert isinstance(command, CommandFrame) and command.particled() is None, other
+
+
 def test_goal_with_several_clauses() -> None:
     text = (
         "The goal is that David is holding the package and the fridge is closed"

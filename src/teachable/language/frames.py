@@ -72,6 +72,23 @@ class CommandFrame:
     def verb_phrase(self) -> str:
         return f"{self.verb} {self.particle}" if self.particle else self.verb
 
+    def particled(self) -> CommandFrame | None:
+        """The command with the word right after its verb read as the verb's particle, where
+        the grammar has no such particle: a preposition ("Turn on the light": "turn on", the
+        light) or a lone word ("Look around.": "look around"). None if there is no such word;
+        the domain's lexicon says whether the verb phrase is one of its own."""
+        if self.particle is not None or not self.args:
+            return None
+        first, rest = self.args[0], self.args[1:]
+        if first.role:  # a phrase with a preposition comes first only right after the verb
+            return CommandFrame(
+                self.text, self.verb, first.role, (FrameArg("", first.value), *rest)
+            )
+        v = first.value
+        if isinstance(v, NounPhrase) and not (v.determiner or v.modifiers or v.where):
+            return CommandFrame(self.text, self.verb, v.head, rest)
+        return None
+
 
 @dataclass(frozen=True, slots=True)
 class Clause:

@@ -5,6 +5,7 @@ complement), as literals over what the beliefs know."""
 from __future__ import annotations
 
 from collections.abc import Mapping
+from dataclasses import replace
 from typing import Protocol
 
 from teachable.language import messages
@@ -67,6 +68,24 @@ def _entity(
     return problem
 
 
+def _phrasal(lexicon: Lexicon, clause: Clause) -> Clause:
+    """A relation of several words that the parser read as a state word and the start of a
+    bare noun phrase ("the light is switched on", "the mug is full of water"), when the
+    lexicon names it: the relation "switched on" with no object, "full of" with water."""
+    np = clause.object
+    if np is None or np.determiner is not None or np.where:
+        return clause
+    words = np.words
+    for n in range(len(words), 0, -1):
+        relation = " ".join((clause.relation, *words[:n]))
+        if relation in lexicon.relations or relation in lexicon.robot_relations:
+            rest = words[n:]
+            text = " ".join(np.text.split()[n:])
+            obj = NounPhrase(text, rest[-1], tuple(rest[:-1])) if rest else None
+            return replace(clause, relation=relation, object=obj)
+    return clause
+
+
 def _clause(
     reader: Reader,
     clause: Clause,
@@ -74,6 +93,7 @@ def _clause(
     overrides: Overrides,
     phrases: dict[str, tuple[str, ...]],
 ) -> Literal | Problem | Which:
+    clause = _phrasal(reader.lexicon, clause)
     subject = _entity(reader, clause.subject, beliefs, overrides, phrases)
     if not isinstance(subject, str):
         return subject
