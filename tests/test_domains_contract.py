@@ -46,7 +46,7 @@ DOMAINS = available()
 VALUES: dict[str, tuple[str, ...]] = {
     "text": ("Hello.",),
     "number": ("1",),
-    "concept": ("forward", "left", "right", "around", "up", "down", "backward"),
+    "concept": ("forward", "left", "right", "around", "up", "down", "backward", "north"),
 }
 PLAN_DEPTH = 6
 PLAN_NODES = 20_000
@@ -127,32 +127,48 @@ class Exercise:
     call: TaskCall
 
 
+def _entity_part(model: ActionModel) -> ActionModel:
+    """The model over its entity arguments only: what grounding and search can bind."""
+    return replace(model, params=tuple(p for p in model.params if p.kind == "entity"))
+
+
+def _with_values(model: ActionModel, binding: dict[str, str]) -> Iterator[dict[str, str]]:
+    """The binding of the entity arguments, with the values in VALUES for the others."""
+    others = [p for p in model.params if p.kind != "entity"]
+    for values in itertools.product(*(VALUES[p.kind] for p in others)):
+        yield {**binding, **{p.var: v for p, v in zip(others, values, strict=True)}}
+
+
 def _steps_now(model: ActionModel, beliefs: State) -> Iterator[Step]:
     """Ground steps of the model possible in the beliefs; arguments that are not entities
     take the values in VALUES."""
-    others = [p for p in model.params if p.kind != "entity"]
-    entity_part = replace(model, params=tuple(p for p in model.params if p.kind == "entity"))
-    for b in bindings(entity_part, beliefs):
-        for values in itertools.product(*(VALUES[p.kind] for p in others)):
-            chosen = {p.var: v for p, v in zip(others, values, strict=True)}
-            step = ground(model, {**b, **chosen}, beliefs)
+    for b in bindings(_entity_part(model), beliefs):
+        for full in _with_values(model, b):
+            step = ground(model, full, beliefs)
             if step.applicable(beliefs):
                 yield step
 
 
 def exercises(domain: Domain, model: ActionModel, beliefs: State) -> Iterator[Exercise]:
-    """Calls of the model to try: possible now, or after a plan found with the models."""
+    """Calls of the model to try: possible now, or after a plan found with the models (a
+    model with arguments that are not entities, such as a text to say to someone, is
+    grounded over its entity arguments, then given the values in VALUES)."""
     now = list(_steps_now(model, beliefs))
     for step in now:
         yield Exercise((), step.call)
     if now:
         return
-    for step in ground_reachable(domain.models, beliefs):
-        if step.call.signature != model.signature:
-            continue
+    part = _entity_part(model)
+    for step in ground_reachable((*domain.models, part), beliefs):
+        binding = part.binding_for(step.call) if step.call.name == model.name else None
+        if binding is None or any(
+            replace(lit, positive=not lit.positive) in step.pre for lit in step.pre
+        ):
+            continue  # not this model's, or never possible (pouring the mug into itself)
         found = search(beliefs, step.pre, domain.models, PLAN_DEPTH, PLAN_NODES)
         if found.found:
-            yield Exercise(tuple(s.call for s in found.plan), step.call)
+            for full in _with_values(model, binding):
+                yield Exercise(tuple(s.call for s in found.plan), model.call(full))
 
 
 def _predicted_changes_happen(step: Step, before: State, after: State) -> None:
