@@ -65,6 +65,16 @@ def test_is_a_simulator(sim: OfficeSimulator) -> None:
         "close",
         "drive",
         "turn",
+        "rotate",
+        "face",
+        "scan",
+        "explore",
+        "press",
+        "switch-on",
+        "switch-off",
+        "pour",
+        "fill",
+        "wait",
     }
     assert s.pose == Pose()
     assert sim.trail == ["kitchen"]
@@ -110,7 +120,7 @@ def test_nothing_is_perceived_of_unseen_things(sim: OfficeSimulator) -> None:
         beliefs = s.perceive()
         visible = {a.args[0] for a in beliefs if a.pred == "visible"}
         for a in beliefs:
-            if a.pred in ("in", "on", "open", "closed", "holding"):
+            if a.pred in ("in", "on", "open", "closed", "holding", "contains", "switched-off"):
                 assert a.args[0] in visible, a
         assert beliefs <= s.true_state()
 
@@ -132,7 +142,11 @@ def test_leaving_a_room_forgets_where_its_things_are(sim: OfficeSimulator) -> No
 
 def test_locations_and_the_robot_are_never_visible(sim: OfficeSimulator) -> None:
     visible = {a.args[0] for a in sim.true_state() if a.pred == "visible"}
-    assert visible == {"soda", "garbage", "fridge", "table", "package", "pantry", "mug"}
+    assert visible == {
+        *("soda", "garbage", "fridge", "table", "package", "pantry", "mug"),
+        *("water-cooler", "water", "blue-button", "coffee-machine", "coffee", "sink"),
+        "kitchen-light",
+    }
 
 
 def test_what_the_robot_holds_and_what_visible_persons_hold_is_visible(

@@ -67,7 +67,10 @@ def test_pyperplan_solves_the_strips_export_and_teachable_accepts_its_plan(
     state, models, _ = office()
     g = goal(*texts)
     ex = export(state, g, models, "strips")
-    assert {"open: conditional effects", "close: conditional effects"} == set(ex.left_out)
+    conditional = {"open", "close", "press", "pour"}
+    assert {f"{m}: conditional effects" for m in conditional} | {
+        "say: a parameter is not an entity"  # say 'Hello.' to David
+    } == set(ex.left_out)
     lines = pyperplan_plan(tmp_path, ex.domain, ex.problem)
     assert lines is not None
     steps = replay(state, g, read_plan(ex, lines))

@@ -155,3 +155,20 @@ class Building(FactSimulator):
             add=[atom("at", SELF, path[-1])],
         )
         self.trail.extend(path)
+
+    def nearest_unvisited(self) -> str | None:
+        """The room nearest the robot that it has not been in (the first of those as near,
+        in the order of the map's connections), or None when it has been in every room it
+        can get to."""
+        been = set(self.trail)
+        seen = {self.room}
+        queue = deque([self.room])
+        while queue:
+            here = queue.popleft()
+            if here not in been:
+                return here
+            for nxt in self._neighbours.get(here, []):
+                if nxt not in seen:
+                    seen.add(nxt)
+                    queue.append(nxt)
+        return None

@@ -1,20 +1,21 @@
 """The true dynamics of the office robot: a mobile robot with one arm in a building of rooms.
 
 The simulator keeps the world's dynamic facts (at, in, on, open, closed, holding, grabbed,
-near) as a frozenset of atoms, changed immutably: `(state - delete) | add`, with the helpers
-of `teachable.world.dynamics.FactSimulator`. Visibility and a free arm are derived from them.
-The agent sees only what `perceive` gives it.
+near; contains, switched-on, switched-off, heard) as a frozenset of atoms, changed
+immutably: `(state - delete) | add`, with the helpers of `teachable.world.dynamics
+.FactSimulator`. Visibility, a free arm and empty vessels are derived from them. The agent
+sees only what `perceive` gives it. Where things are is building.py's business; liquids and
+devices (press, switch-on, switch-off, pour, fill) are appliances.py's.
 
 Refusals are Outcomes with a short reason in the robot's voice ("I don't see the soda");
-`execute` never raises. Where things are (rooms, what is in or on what, what is in view) is
-building.py's business."""
+`execute` never raises."""
 
 from __future__ import annotations
 
 import math
 from collections.abc import Mapping
 
-from teachable.domains.office.building import Building
+from teachable.domains.office.appliances import Appliances
 from teachable.world.atoms import WILDCARD, State, atom
 from teachable.world.calls import TaskCall
 from teachable.world.dynamics import OK, THING, Primitive, dispatch, refuse
@@ -22,18 +23,23 @@ from teachable.world.entities import SELF, World
 from teachable.world.simulator import Outcome, Pose
 
 # Facts computed from the others, never stored.
-DERIVED = frozenset({"visible", "arm-free"})
+DERIVED = frozenset({"visible", "arm-free", "empty"})
 TURNS: Mapping[str, float] = {"left": 90.0, "right": -90.0, "around": 180.0}
+HEADINGS: Mapping[str, float] = {"east": 0.0, "north": 90.0, "west": 180.0, "south": 270.0}
 DRIVES: Mapping[str, float] = {"forward": 1.0, "backward": -1.0}
 
-_SEEN_FACTS = frozenset({"in", "on", "open", "closed", "holding"})
+# what the robot perceives of each thing in view (heard: what a person in view was told)
+_SEEN_FACTS = frozenset(
+    {"in", "on", "open", "closed", "holding", "contains", "switched-on", "switched-off", "heard"}
+)
 
 
-class OfficeSimulator(Building):
+class OfficeSimulator(Appliances):
     """The office world's truth and dynamics; implements the Simulator protocol."""
 
     def __init__(self, world: World) -> None:
         super().__init__(world, DERIVED)
+        self._change(add=self._appliance_facts())
         self.said: list[str] = []
 
     # -- the Simulator protocol ------------------------------------------------------------
@@ -47,7 +53,7 @@ class OfficeSimulator(Building):
         return frozenset(PRIMITIVES)
 
     def true_state(self) -> State:
-        derived = {atom("visible", x) for x in self.visible()}
+        derived = {atom("visible", x) for x in self.visible()} | self._empty()
         if self.grabbed() is None:
             derived.add(atom("arm-free", SELF))
         return self._static | self._state | derived
@@ -59,7 +65,7 @@ class OfficeSimulator(Building):
             beliefs.add(atom("arm-free", SELF))
         # where each visible thing is, whether it is open, and what visible persons hold
         beliefs |= {a for a in self._state if a.pred in _SEEN_FACTS and a.args[0] in seen}
-        beliefs |= {atom("visible", x) for x in seen}
+        beliefs |= {atom("visible", x) for x in seen} | self._empty(seen)
         return self._static | frozenset(beliefs)
 
     def execute(self, call: TaskCall) -> Outcome:
@@ -176,7 +182,17 @@ class OfficeSimulator(Building):
         return None
 
     def _say(self, call: TaskCall) -> Outcome:
-        self.said.append(call.args[0].value)
+        """Everyone in view hears what the robot says; said to someone, they must be in view."""
+        text = call.args[0].value
+        if len(call.args) == 2:
+            p = call.args[1].value
+            if self.world.entities[p].kind != "person":
+                return refuse(f"{self._describe(p)} is not a person")
+            if p not in self.visible():
+                return refuse(f"I don't see {self._describe(p)}")
+        self.said.append(text)
+        people = (x for x in self.visible() if self.world.entities[x].kind == "person")
+        self._change(add=[atom("heard", p, text) for p in people])
         return OK
 
     def _drive(self, call: TaskCall) -> Outcome:
@@ -200,11 +216,61 @@ class OfficeSimulator(Building):
 
     def _turn(self, call: TaskCall) -> Outcome:
         direction = call.args[0].value
+        if direction in HEADINGS:  # "Turn north." faces north
+            return self._face(call)
         if direction not in TURNS:
             return refuse("I can only turn left, right or around")
-        heading = (self._pose.heading + TURNS[direction]) % 360.0
-        self._pose = Pose(self._pose.x, self._pose.y, heading)
+        self._heading((self._pose.heading + TURNS[direction]) % 360.0)
         return OK
+
+    def _rotate(self, call: TaskCall) -> Outcome:
+        """Turning by degrees: to the left (counter-clockwise) unless told right."""
+        direction = call.args[0].value if len(call.args) == 2 else "left"
+        amount = call.args[-1].value
+        if direction not in ("left", "right"):
+            return refuse("I can only turn left or right by degrees")
+        degrees = _finite(amount)
+        if degrees is None:
+            return refuse(f"'{amount}' is not an angle")
+        sign = 1.0 if direction == "left" else -1.0
+        self._heading(round((self._pose.heading + sign * degrees) % 360.0, 9))
+        return OK
+
+    def _face(self, call: TaskCall) -> Outcome:
+        direction = call.args[0].value
+        if direction not in HEADINGS:
+            return refuse("I can only face north, south, east or west")
+        self._heading(HEADINGS[direction])
+        return OK
+
+    def _heading(self, heading: float) -> None:
+        self._pose = Pose(self._pose.x, self._pose.y, heading)
+
+    def _scan(self, call: TaskCall) -> Outcome:
+        """Looking around: the robot sees all of the room it is in from where it stands, so
+        the world does not change; the agent learns again what is in view."""
+        return OK
+
+    def _explore(self, call: TaskCall) -> Outcome:
+        """Going to the nearest room not visited yet; when every room has been visited, it
+        looks around where it is."""
+        room = self.nearest_unvisited()
+        path = self.route(self.room, room) if room is not None else None
+        if not path:
+            return OK
+        self._move_along(path)
+        return Outcome(ok=True, path=tuple(path))
+
+    def _wait(self, call: TaskCall) -> Outcome:
+        return OK
+
+
+def _finite(amount: str) -> float | None:
+    try:
+        value = float(amount)
+    except ValueError:
+        return None
+    return value if math.isfinite(value) else None
 
 
 PRIMITIVES: Mapping[str, Primitive[OfficeSimulator]] = {
@@ -217,9 +283,21 @@ PRIMITIVES: Mapping[str, Primitive[OfficeSimulator]] = {
     "go-to": Primitive((THING,), OfficeSimulator._go_to),
     "find": Primitive((THING,), OfficeSimulator._find),
     "give": Primitive(((*THING, ("to", "entity")),), OfficeSimulator._give),
-    "say": Primitive(((("", "text"),),), OfficeSimulator._say),
+    "say": Primitive(((("", "text"),), (("", "text"), ("to", "entity"))), OfficeSimulator._say),
     "open": Primitive((THING,), OfficeSimulator._open),
     "close": Primitive((THING,), OfficeSimulator._close),
     "drive": Primitive(((("", "concept"), ("", "number")),), OfficeSimulator._drive),
     "turn": Primitive(((("", "concept"),),), OfficeSimulator._turn),
+    "rotate": Primitive(
+        ((("", "number"),), (("", "concept"), ("by", "number"))), OfficeSimulator._rotate
+    ),
+    "face": Primitive(((("", "concept"),),), OfficeSimulator._face),
+    "scan": Primitive(((),), OfficeSimulator._scan),
+    "explore": Primitive(((),), OfficeSimulator._explore),
+    "press": Primitive((THING,), OfficeSimulator._press),
+    "switch-on": Primitive((THING,), OfficeSimulator._switch_on),
+    "switch-off": Primitive((THING,), OfficeSimulator._switch_off),
+    "pour": Primitive(((*THING, ("in", "entity")),), OfficeSimulator._pour),
+    "fill": Primitive(((*THING, ("with", "entity")),), OfficeSimulator._fill),
+    "wait": Primitive(((),), OfficeSimulator._wait),
 }
