@@ -13,6 +13,8 @@ printer) is `switched-on` or `switched-off`, off at the start."""
 
 from __future__ import annotations
 
+import functools
+
 from teachable.domains.office.building import Building
 from teachable.world.atoms import WILDCARD, Atom, atom
 from teachable.world.calls import TaskCall
@@ -45,12 +47,17 @@ class Appliances(Building):
         """The liquids x contains, in order."""
         return sorted(a.args[1] for a in self._state if a.pred == "contains" and a.args[0] == x)
 
+    @functools.cached_property
+    def _vessels(self) -> tuple[str, ...]:
+        return tuple(x for x in self.world.entities if self._has(x, "vessel"))
+
     def _empty(self, among: frozenset[str] | None = None) -> set[Atom]:
         """empty(v) for each vessel (of `among`, if given) that contains nothing."""
         full = {a.args[0] for a in self._state if a.pred == "contains"}
-        vessels = (a.args[0] for a in self._static if a.pred == "vessel")
         return {
-            atom("empty", v) for v in vessels if v not in full and (among is None or v in among)
+            atom("empty", v)
+            for v in self._vessels
+            if v not in full and (among is None or v in among)
         }
 
     def _fill_with(self, vessel: str, liquids: list[str]) -> None:

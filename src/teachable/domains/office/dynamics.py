@@ -46,7 +46,7 @@ class OfficeSimulator(Appliances):
 
     @property
     def pose(self) -> Pose:
-        """Odometry from the start: only drive and turn change it."""
+        """Odometry from the start: only drive, turn, rotate and face change it."""
         return self._pose
 
     def primitives(self) -> frozenset[str]:
