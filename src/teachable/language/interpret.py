@@ -203,11 +203,8 @@ class Interpreter:
             return args
         phrase = frame.verb_phrase
         fitted, near_miss = self._primitive(phrase, args)
-        particled = frame.particled() if fitted is None else None
-        if particled is not None and self.lexicon.senses(particled.verb_phrase):
-            kept = len(particled.args) == len(args)  # "Turn on the light": "turn on" + it
-            shifted = [replace(args[0], role=""), *args[1:]] if kept else args[1:]
-            fitted = self._primitive(particled.verb_phrase, shifted)[0]
+        reading = self.lexicon.particle_reading(frame, args) if fitted is None else None
+        fitted = self._primitive(*reading)[0] if reading is not None else fitted  # "turn on"
         if fitted is not None:
             return Command(fitted, "primitive")
         name = phrase.replace(" ", "-")

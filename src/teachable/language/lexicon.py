@@ -4,13 +4,15 @@ relations of goal clauses. Read from the domain's lexicon.toml (see docs/domains
 from __future__ import annotations
 
 import tomllib
-from collections.abc import Mapping
-from dataclasses import dataclass, field
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from types import MappingProxyType
 from typing import Any
 
 from teachable.errors import DomainError
+from teachable.language.frames import CommandFrame
+from teachable.world.calls import Arg
 
 # Sentences the agent offers as examples in its help; a domain gives its own in its
 # lexicon's [examples] table, with the names of its world's things.
@@ -48,6 +50,19 @@ class Lexicon:
 
     def senses(self, verb_phrase: str) -> list[VerbSense]:
         return [v for v in self.verbs if verb_phrase in v.words]
+
+    def particle_reading(
+        self, frame: CommandFrame, args: Sequence[Arg]
+    ) -> tuple[str, list[Arg]] | None:
+        """The command's verb phrase and arguments with the word right after its verb read
+        as the verb's particle ("Turn on the light.": "turn on", the light; "Look around.":
+        "look around"), when the two are one of these verb phrases; None otherwise."""
+        particled = frame.particled()
+        if particled is None or not self.senses(particled.verb_phrase):
+            return None
+        if len(particled.args) < len(args):  # a lone word
+            return particled.verb_phrase, list(args[1:])
+        return particled.verb_phrase, [replace(args[0], role=""), *args[1:]]
 
     def role(self, preposition: str) -> str:
         return self.prepositions.get(preposition, preposition)
