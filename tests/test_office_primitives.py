@@ -234,12 +234,14 @@ def test_fill_at_a_source_in_view_or_the_nearest_one() -> None:
     assert errors(agent.tell("Fill the mug with water.")) == [
         "I can't fill the mug with water: the mug already has water in it."
     ]
-    # from another room, it takes the cup to the kitchen's coffee machine
-    tell_all(agent, ["Go to the main office.", "Put down the mug.", "Pick up the cup."])
-    assert said(agent, "Fill the cup with coffee.") == ["  (I fill the cup with coffee.)"]
-    assert holds(agent, "contains(cup, coffee)", "at(self, kitchen)", "near(self, coffee-machine)")
-    assert errors(agent.tell("Fill the cup with the soda.")) == [
-        "I can't fill the cup with the soda: the soda is not something to fill it with."
+    # from another room, it takes the glass to the kitchen's coffee machine
+    tell_all(agent, ["Go to the main office.", "Put down the mug.", "Pick up the glass."])
+    assert said(agent, "Fill the glass with coffee.") == ["  (I fill the glass with coffee.)"]
+    assert holds(
+        agent, "contains(glass, coffee)", "at(self, kitchen)", "near(self, coffee-machine)"
+    )
+    assert errors(agent.tell("Fill the glass with the soda.")) == [
+        "I can't fill the glass with the soda: the soda is not something to fill it with."
     ]
 
 
@@ -325,15 +327,15 @@ def test_a_goal_that_a_vessel_contains_water_is_reached_by_search_and_repeated(
         "I am ready for a new task.",
     ]
     assert holds(teacher, "contains(mug, water)")
-    # in a new world, with the same memory: the cup is on David's desk; the sink's tap is
+    # in a new world, with the same memory: the glass is on David's desk; the sink's tap is
     # the first source of water in the kitchen
     agent = Agent(memory=memory)
-    events = agent.tell("Refill the cup.")
+    events = agent.tell("Refill the glass.")
     assert questions(events) == [] and errors(events) == []
-    assert actions(events) == ["find(cup)", "pick-up(cup)", "fill(cup,water)"]
+    assert actions(events) == ["find(glass)", "pick-up(glass)", "fill(glass,water)"]
     assert holds(agent, "near(self, sink)", "at(self, kitchen)")  # the tap is the nearest
     assert events[-1].text == "I am ready for a new task."
-    assert holds(agent, "contains(cup, water)") and not holds(agent, "contains(mug, water)")
+    assert holds(agent, "contains(glass, water)") and not holds(agent, "contains(mug, water)")
 
 
 def test_refill_repeats_on_a_second_mug(tmp_path: Path) -> None:
@@ -382,11 +384,11 @@ def test_a_goal_that_a_vessel_is_empty_is_reached_by_pouring_it_out(tmp_path: Pa
     assert actions(events) == ["pour(mug,sink)"]  # filled at the sink, it is near it
     assert holds(teacher, "empty(mug)")
     agent = Agent(memory=memory)
-    tell_all(agent, ["Go to the main office.", "Pick up the cup.", "Fill the cup with coffee."])
-    events = agent.tell("Empty the cup.")
+    tell_all(agent, ["Go to the main office.", "Pick up the glass.", "Fill the glass with coffee."])
+    events = agent.tell("Empty the glass.")
     assert questions(events) == [] and errors(events) == []
-    assert actions(events)[-1] in ("pour(cup,sink)", "pour(cup,mug)")
-    assert holds(agent, "empty(cup)")
+    assert actions(events)[-1] in ("pour(glass,sink)", "pour(glass,mug)")
+    assert holds(agent, "empty(glass)")
 
 
 def test_goals_that_a_light_is_on_or_off_are_reached_and_repeated(tmp_path: Path) -> None:

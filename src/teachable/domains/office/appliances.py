@@ -5,7 +5,7 @@ A liquid is an object with the property `liquid`. Water and coffee sit in their 
 water cooler, the coffee machine: objects with the property `source`), and a source gives the
 liquids in it; a source with the property `tap` (the sink) gives water too. The milk and the
 juice are their own cartons: grabbable liquids, poured as they are. A `vessel` (the mug, the
-cup) holds liquids: `contains(mug, water)` is kept as a fact, and so is `contains(source,
+glass) holds liquids: `contains(mug, water)` is kept as a fact, and so is `contains(source,
 liquid)` for what each source gives, for ever; `empty(vessel)` is derived (a vessel that
 contains nothing). A `drain` (the sink) takes what is poured into it. A `pressable` button on
 a source fills every vessel standing in that source. A `switchable` thing (a light, the
