@@ -5,6 +5,7 @@ complement), as literals over what the beliefs know."""
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
+from dataclasses import replace
 from typing import Protocol
 
 from teachable.language import messages
@@ -71,6 +72,24 @@ def _entity(
 Resolve = Callable[[NounPhrase], "str | Problem | Which | None"]
 
 
+def _phrasal(lexicon: Lexicon, clause: Clause) -> Clause:
+    """A relation of several words that the parser read as a state word and the start of a
+    bare noun phrase ("the light is switched on", "the mug is full of water"), when the
+    lexicon names it: the relation "switched on" with no object, "full of" with water."""
+    np = clause.object
+    if np is None or np.determiner is not None or np.where:
+        return clause
+    words = np.words
+    for n in range(len(words), 0, -1):
+        relation = " ".join((clause.relation, *words[:n]))
+        if relation in lexicon.relations or relation in lexicon.robot_relations:
+            rest = words[n:]
+            text = " ".join(np.text.split()[n:])
+            obj = NounPhrase(text, rest[-1], tuple(rest[:-1])) if rest else None
+            return replace(clause, relation=relation, object=obj)
+    return clause
+
+
 def clause_literal(
     reader: Reader,
     clause: Clause,
@@ -81,6 +100,7 @@ def clause_literal(
 ) -> Literal | Problem | Which:
     """The literal a clause says; `resolve` may stand a phrase for something other than an
     entity (a variable of a condition: "a plate")."""
+    clause = _phrasal(reader.lexicon, clause)
 
     def entity(np: NounPhrase) -> str | Problem | Which:
         found = resolve(np) if resolve is not None else None

@@ -220,6 +220,8 @@ class Interpreter:
             return args
         phrase = frame.verb_phrase
         fitted, near_miss = self._primitive(phrase, args)
+        reading = self.lexicon.particle_reading(frame, args) if fitted is None else None
+        fitted = self._primitive(*reading)[0] if reading is not None else fitted  # "turn on"
         if fitted is not None:
             return Command(fitted, "primitive")
         name = phrase.replace(" ", "-")

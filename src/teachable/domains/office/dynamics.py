@@ -1,9 +1,11 @@
 """The true dynamics of the office robot: a mobile robot with one arm in a building of rooms.
 
 The simulator keeps the world's dynamic facts (at, in, on, open, closed, holding, grabbed,
-near) as a frozenset of atoms, changed immutably: `(state - delete) | add`, with the helpers
-of `teachable.world.dynamics.FactSimulator`. Visibility and a free arm are derived from them.
-The agent sees only what `perceive` gives it.
+near; contains, switched-on, switched-off, heard) as a frozenset of atoms, changed
+immutably: `(state - delete) | add`, with the helpers of `teachable.world.dynamics
+.FactSimulator`. Visibility, a free arm and empty vessels are derived from them. The agent
+sees only what `perceive` gives it. Where things are is building.py's business; liquids and
+devices (press, switch-on, switch-off, pour, fill) are appliances.py's.
 
 Refusals are Outcomes with a short reason in the robot's voice ("I don't see the soda");
 `execute` never raises."""
@@ -11,52 +13,47 @@ Refusals are Outcomes with a short reason in the robot's voice ("I don't see the
 from __future__ import annotations
 
 import math
-from collections import deque
 from collections.abc import Mapping
 
+from teachable.domains.office.appliances import Appliances
 from teachable.world.atoms import WILDCARD, State, atom
 from teachable.world.calls import TaskCall
-from teachable.world.dynamics import OK, THING, FactSimulator, Primitive, dispatch, refuse
+from teachable.world.dynamics import OK, THING, Primitive, dispatch, refuse
 from teachable.world.entities import SELF, World
 from teachable.world.simulator import Outcome, Pose
 
 # Facts computed from the others, never stored.
-DERIVED = frozenset({"visible", "arm-free"})
+DERIVED = frozenset({"visible", "arm-free", "empty"})
 TURNS: Mapping[str, float] = {"left": 90.0, "right": -90.0, "around": 180.0}
+HEADINGS: Mapping[str, float] = {"east": 0.0, "north": 90.0, "west": 180.0, "south": 270.0}
 DRIVES: Mapping[str, float] = {"forward": 1.0, "backward": -1.0}
 
-_SEEN_FACTS = frozenset({"in", "on", "open", "closed", "holding"})
+# what the robot perceives of each thing in view (heard: what a person in view was told)
+_SEEN_FACTS = frozenset(
+    {"in", "on", "open", "closed", "holding", "contains", "switched-on", "switched-off", "heard"}
+)
 
 
-class OfficeSimulator(FactSimulator):
+class OfficeSimulator(Appliances):
     """The office world's truth and dynamics; implements the Simulator protocol."""
 
     def __init__(self, world: World) -> None:
         super().__init__(world, DERIVED)
-        self._pose = Pose()
-        self._neighbours: dict[str, list[str]] = {}
-        for a, b in sorted(world.connections):
-            self._neighbours.setdefault(a, []).append(b)
-            self._neighbours.setdefault(b, []).append(a)
-        self._links_cache: dict[str, str] = {}
-        self._links_for: State | None = None
-        self._visible_cache: frozenset[str] = frozenset()
-        self._visible_for: State | None = None
-        self.trail: list[str] = [self.room]
+        self._change(add=self._appliance_facts())
         self.said: list[str] = []
 
     # -- the Simulator protocol ------------------------------------------------------------
 
     @property
     def pose(self) -> Pose:
-        """Odometry from the start: only drive and turn change it."""
+        """Odometry from the start: only drive, turn, rotate and face change it."""
         return self._pose
 
     def primitives(self) -> frozenset[str]:
         return frozenset(PRIMITIVES)
 
     def true_state(self) -> State:
-        derived = {atom("visible", x) for x in self.visible()}
+        derived = {atom("visible", x) for x in self.visible()} | self._empty()
         if self.grabbed() is None:
             derived.add(atom("arm-free", SELF))
         return self._static | self._state | derived
@@ -68,140 +65,11 @@ class OfficeSimulator(FactSimulator):
             beliefs.add(atom("arm-free", SELF))
         # where each visible thing is, whether it is open, and what visible persons hold
         beliefs |= {a for a in self._state if a.pred in _SEEN_FACTS and a.args[0] in seen}
-        beliefs |= {atom("visible", x) for x in seen}
+        beliefs |= {atom("visible", x) for x in seen} | self._empty(seen)
         return self._static | frozenset(beliefs)
 
     def execute(self, call: TaskCall) -> Outcome:
         return dispatch(self, PRIMITIVES, self.world, call)
-
-    # -- what is where -----------------------------------------------------------------------
-
-    @property
-    def room(self) -> str:
-        """The room the robot is in."""
-        return self._first("at", SELF)
-
-    def near(self) -> str | None:
-        return next((a.args[1] for a in self._state if a.pred == "near"), None)
-
-    def holder(self, x: str) -> str | None:
-        """The person holding x, if any."""
-        return next(
-            (a.args[0] for a in self._state if a.pred == "holding" and a.args[1] == x), None
-        )
-
-    def place(self, x: str) -> tuple[str, tuple[str, ...]]:
-        """The room x is in, following in/on, who holds it and the robot's arm, and the closed
-        containers around it, innermost first."""
-        closed: list[str] = []
-        seen = {x}
-        current = x
-        while self.world.entities[current].kind != "location":
-            if current == SELF:
-                current = self.room
-                continue
-            up = self._up(current)
-            if up is None or up in seen:  # the loader forbids this; be safe anyway
-                return "", tuple(closed)
-            if atom("in", current, up) in self._state and self.is_closed(up):
-                closed.append(up)
-            seen.add(up)
-            current = up
-        return current, tuple(closed)
-
-    def visible(self) -> frozenset[str]:
-        """Objects and persons in the robot's room not hidden in a closed container (the
-        robot's own load and what visible persons hold included)."""
-        if self._visible_for is not self._state:  # asked several times per step
-            self._visible_cache = self._in_view()
-            self._visible_for = self._state
-        return self._visible_cache
-
-    def _in_view(self) -> frozenset[str]:
-        """The things whose `place` is the robot's room with no closed container around
-        them, found from the room down (what is in or on it, what those hold, ...) rather
-        than by following every entity of the world up to its room."""
-        entities = self.world.entities
-        below: dict[str, list[str]] = {}
-        for x, up in self._links().items():
-            if x != SELF:
-                below.setdefault(up, []).append(x)
-        here = self.room
-        seen: set[str] = set()
-        edge = [SELF, *below.get(here, ())]  # the robot is where it is, whatever links say
-        while edge:
-            x = edge.pop()
-            if x in seen or x not in entities or entities[x].kind == "location":
-                continue
-            seen.add(x)
-            edge.extend(
-                y
-                for y in below.get(x, ())
-                if not (atom("in", y, x) in self._state and self.is_closed(x))
-            )
-        return frozenset(x for x in seen if entities[x].kind in ("object", "person"))
-
-    def inside(self, x: str, container: str) -> bool:
-        """Whether x is (directly or not) in or on `container`."""
-        current: str | None = self._up(x)
-        seen = {x}
-        while current is not None and current not in seen:
-            if current == container:
-                return True
-            seen.add(current)
-            current = self._up(current)
-        return False
-
-    def route(self, start: str, goal: str) -> list[str] | None:
-        """The rooms passed from start to goal (goal included, start not), or None."""
-        previous: dict[str, str] = {start: start}
-        queue = deque([start])
-        while queue:
-            here = queue.popleft()
-            if here == goal:
-                path = []
-                while here != start:
-                    path.append(here)
-                    here = previous[here]
-                return path[::-1]
-            for nxt in self._neighbours.get(here, []):
-                if nxt not in previous:
-                    previous[nxt] = here
-                    queue.append(nxt)
-        return None
-
-    def _up(self, x: str) -> str | None:
-        """What x is directly in or on, the person holding it, or the robot if grabbed."""
-        return self._links().get(x)
-
-    def _links(self) -> dict[str, str]:
-        """_up for every entity at once, indexed once per state: perception asks for each
-        entity, and scanning the whole state each time grows with the square of the world."""
-        if self._links_for is not self._state:
-            links: dict[str, str] = {}
-            for a in self._state:
-                if a.pred == "holding":
-                    links[a.args[1]] = a.args[0]
-            for a in self._state:
-                if a.pred in ("in", "on"):
-                    links[a.args[0]] = a.args[1]
-            for a in self._state:
-                if a.pred == "grabbed":
-                    links[a.args[0]] = SELF
-            self._links_cache, self._links_for = links, self._state
-        return self._links_cache
-
-    def _first(self, pred: str, subject: str) -> str:
-        return next(a.args[1] for a in self._state if a.pred == pred and a.args[0] == subject)
-
-    def _move_along(self, path: list[str]) -> None:
-        if not path:
-            return
-        self._change(
-            delete=[atom("at", SELF, WILDCARD), atom("near", SELF, WILDCARD)],
-            add=[atom("at", SELF, path[-1])],
-        )
-        self.trail.extend(path)
 
     # -- the primitives: one function each --------------------------------------------------
 
@@ -314,7 +182,17 @@ class OfficeSimulator(FactSimulator):
         return None
 
     def _say(self, call: TaskCall) -> Outcome:
-        self.said.append(call.args[0].value)
+        """Everyone in view hears what the robot says; said to someone, they must be in view."""
+        text = call.args[0].value
+        if len(call.args) == 2:
+            p = call.args[1].value
+            if self.world.entities[p].kind != "person":
+                return refuse(f"{self._describe(p)} is not a person")
+            if p not in self.visible():
+                return refuse(f"I don't see {self._describe(p)}")
+        self.said.append(text)
+        people = (x for x in self.visible() if self.world.entities[x].kind == "person")
+        self._change(add=[atom("heard", p, text) for p in people])
         return OK
 
     def _drive(self, call: TaskCall) -> Outcome:
@@ -338,11 +216,61 @@ class OfficeSimulator(FactSimulator):
 
     def _turn(self, call: TaskCall) -> Outcome:
         direction = call.args[0].value
+        if direction in HEADINGS:  # "Turn north." faces north
+            return self._face(call)
         if direction not in TURNS:
             return refuse("I can only turn left, right or around")
-        heading = (self._pose.heading + TURNS[direction]) % 360.0
-        self._pose = Pose(self._pose.x, self._pose.y, heading)
+        self._heading((self._pose.heading + TURNS[direction]) % 360.0)
         return OK
+
+    def _rotate(self, call: TaskCall) -> Outcome:
+        """Turning by degrees: to the left (counter-clockwise) unless told right."""
+        direction = call.args[0].value if len(call.args) == 2 else "left"
+        amount = call.args[-1].value
+        if direction not in ("left", "right"):
+            return refuse("I can only turn left or right by degrees")
+        degrees = _finite(amount)
+        if degrees is None:
+            return refuse(f"'{amount}' is not an angle")
+        sign = 1.0 if direction == "left" else -1.0
+        self._heading(round((self._pose.heading + sign * degrees) % 360.0, 9))
+        return OK
+
+    def _face(self, call: TaskCall) -> Outcome:
+        direction = call.args[0].value
+        if direction not in HEADINGS:
+            return refuse("I can only face north, south, east or west")
+        self._heading(HEADINGS[direction])
+        return OK
+
+    def _heading(self, heading: float) -> None:
+        self._pose = Pose(self._pose.x, self._pose.y, heading)
+
+    def _scan(self, call: TaskCall) -> Outcome:
+        """Looking around: the robot sees all of the room it is in from where it stands, so
+        the world does not change; the agent learns again what is in view."""
+        return OK
+
+    def _explore(self, call: TaskCall) -> Outcome:
+        """Going to the nearest room not visited yet; when every room has been visited, it
+        looks around where it is."""
+        room = self.nearest_unvisited()
+        path = self.route(self.room, room) if room is not None else None
+        if not path:
+            return OK
+        self._move_along(path)
+        return Outcome(ok=True, path=tuple(path))
+
+    def _wait(self, call: TaskCall) -> Outcome:
+        return OK
+
+
+def _finite(amount: str) -> float | None:
+    try:
+        value = float(amount)
+    except ValueError:
+        return None
+    return value if math.isfinite(value) else None
 
 
 PRIMITIVES: Mapping[str, Primitive[OfficeSimulator]] = {
@@ -355,9 +283,21 @@ PRIMITIVES: Mapping[str, Primitive[OfficeSimulator]] = {
     "go-to": Primitive((THING,), OfficeSimulator._go_to),
     "find": Primitive((THING,), OfficeSimulator._find),
     "give": Primitive(((*THING, ("to", "entity")),), OfficeSimulator._give),
-    "say": Primitive(((("", "text"),),), OfficeSimulator._say),
+    "say": Primitive(((("", "text"),), (("", "text"), ("to", "entity"))), OfficeSimulator._say),
     "open": Primitive((THING,), OfficeSimulator._open),
     "close": Primitive((THING,), OfficeSimulator._close),
     "drive": Primitive(((("", "concept"), ("", "number")),), OfficeSimulator._drive),
     "turn": Primitive(((("", "concept"),),), OfficeSimulator._turn),
+    "rotate": Primitive(
+        ((("", "number"),), (("", "concept"), ("by", "number"))), OfficeSimulator._rotate
+    ),
+    "face": Primitive(((("", "concept"),),), OfficeSimulator._face),
+    "scan": Primitive(((),), OfficeSimulator._scan),
+    "explore": Primitive(((),), OfficeSimulator._explore),
+    "press": Primitive((THING,), OfficeSimulator._press),
+    "switch-on": Primitive((THING,), OfficeSimulator._switch_on),
+    "switch-off": Primitive((THING,), OfficeSimulator._switch_off),
+    "pour": Primitive(((*THING, ("in", "entity")),), OfficeSimulator._pour),
+    "fill": Primitive(((*THING, ("with", "entity")),), OfficeSimulator._fill),
+    "wait": Primitive(((),), OfficeSimulator._wait),
 }
