@@ -44,7 +44,7 @@ def subgoal_line(sg: Subgoal, numbered: bool = False) -> str:
         seen = " and ".join(lit.readable(tcn_name) for lit in sg.expect)
         text = f"{text} (done once {seen})"
     if sg.when is not None:
-        text = f"{_condition(sg.when)}: {text}, else {_edge(sg.otherwise)}"
+        text = f"{condition_text(sg.when)}: {text}, else {_edge(sg.otherwise)}"
     if sg.serves:
         text = f"{text} (for {sg.serves})"
     if not numbered:
@@ -52,7 +52,9 @@ def subgoal_line(sg: Subgoal, numbered: bool = False) -> str:
     return f"[{sg.id}] {text}" + (f"; then {_edge(sg.goto)}" if sg.goto != NEXT else "")
 
 
-def _condition(c: Condition) -> str:
+def condition_text(c: Condition) -> str:
+    """A node's condition as `teachable show` says it: `if closed(fridge)`, `3 times`,
+    `for each can(?c1)`, `unless clear(table)`."""
     if c.times:
         return f"{c.times} times"
     said = conjunction(c.literals)

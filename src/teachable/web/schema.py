@@ -27,6 +27,8 @@ def unencodable(text: str) -> str | None:
 
 Relation = Literal["in", "on", "holding", "grabbed"]
 TaskKind = Literal["goal", "procedural", "blended"]
+NodeKind = Literal["goal", "perform", "loop", "branch"]
+EdgeKind = Literal["next", "condition", "else"]
 
 
 class EventOut(BaseModel):
@@ -110,12 +112,57 @@ class StateView(BaseModel):
     beliefs: Scene
 
 
+class GraphEdge(BaseModel):
+    """An edge of the goal graph: where the task goes from a node."""
+
+    to: int | Literal["end"] = Field(
+        description='the id of the node it leads to, or "end": the task is over there'
+    )
+    kind: EdgeKind = Field(
+        description="next: a plain next edge; condition: the edge of a node entered under a "
+        "condition, taken once the node is done (for a loop's head, into its body); else: "
+        "taken when the condition fails as the node is reached"
+    )
+    label: str = Field(
+        description='"" for a plain next edge; else the condition ("if closed(fridge)", '
+        '"unless clear(table)", "2 times", "for each can(?c1)") or "else", with "again" for '
+        'an edge back to a loop\'s head ("again", "else, again")'
+    )
+    back: bool = Field(description="it leads back to this node or one before it: a loop")
+
+
+class GraphNode(BaseModel):
+    """A node of the task's goal graph (tasks/graph.py), with its edges."""
+
+    id: int = Field(description="the node's id, which edges name; stable within the TCN")
+    index: int = Field(description="1, 2, ...: the order of the subgoals")
+    kind: NodeKind = Field(
+        description="goal (predicates to reach), perform (a procedural subgoal), loop (a "
+        "loop's head) or branch (a branch point, with no content)"
+    )
+    label: str = Field(description="what the node is, without its condition or edges")
+    condition: str | None = Field(
+        description="the condition tested when the node is reached, as `teachable show` "
+        'says it ("if closed(fridge)", "2 times"); null if none'
+    )
+    serves: int | None = Field(
+        description="the id of the conditional node this procedural subgoal was learned in "
+        "front of: it is entered under that node's condition; null if none"
+    )
+    next: GraphEdge = Field(description="where the task goes once the node is done")
+    otherwise: GraphEdge | None = Field(
+        description="where it goes when the condition fails (its own, or that of the node "
+        "it serves); null for a node without one"
+    )
+
+
 class TaskSummary(BaseModel):
     name: str
     key: str = Field(description="name and argument structure, e.g. discard(entity)")
     kind: TaskKind
     head: str = Field(description="the task over its slots, e.g. discard(arg1)")
-    subgoals: int
+    subgoals: int = Field(description="how many nodes its goal graph has")
+    nodes: list[GraphNode] = Field(description="the goal graph: its nodes in order, with edges")
 
 
 class GraphSlot(BaseModel):
@@ -124,9 +171,10 @@ class GraphSlot(BaseModel):
     note: str = Field(description="its kind (explicit) or description (implicit)")
 
 
-class GraphSubgoal(BaseModel):
-    index: int = Field(description="1, 2, ...: the order of the subgoals")
-    label: str
+class GraphSubgoal(GraphNode):
+    """A node of the goal graph as the page draws it, with its slots and subtask."""
+
+    text: str = Field(description="the node's line in `teachable show`, condition and edges")
     procedural: bool
     subtask: int | None = Field(description="for a procedural subgoal, its subtask's index")
     slots: list[str]
@@ -142,6 +190,9 @@ class TaskGraph(BaseModel):
     """The TCN as the page draws it (after Figures 3 and 4 of the paper)."""
 
     task: str
+    structured: bool = Field(
+        description="the goal graph is more than a list: a condition or an edge that jumps"
+    )
     slots: list[GraphSlot]
     goal: str | None
     subgoals: list[GraphSubgoal]

@@ -19,6 +19,7 @@ from teachable.tasks.rules import (
     variables_in,
 )
 from teachable.tasks.tcn import TCN, Slot, identity_of
+from teachable.web.goalgraph import nodes_out
 from teachable.web.schema import (
     EntityOut,
     EventOut,
@@ -190,6 +191,7 @@ def summary(tcn: TCN) -> TaskSummary:
         kind=task_kind(tcn),
         head=tcn.head().readable(tcn_name),
         subgoals=len(tcn.subgoals),
+        nodes=nodes_out(tcn.subgoals),
     )
 
 
@@ -215,18 +217,17 @@ def graph(tcn: TCN, learned: Iterable[tuple[str, tuple[tuple[str, str], ...]]]) 
     for sg in tcn.subgoals:
         if sg.perform is not None and sg.perform not in calls:
             calls.append(sg.perform)
+    structured = is_structured(tcn.subgoals)
     subgoals = []
-    for i, sg in enumerate(tcn.subgoals, start=1):
+    for sg, node in zip(tcn.subgoals, nodes_out(tcn.subgoals), strict=True):
         if sg.perform is not None:
-            label = sg.perform.readable(tcn_name)
             mentions = _mentions(tcn, calls=[sg.perform])
         else:
-            label = subgoal_line(sg, is_structured(tcn.subgoals))
             mentions = _mentions(tcn, literals=(*sg.atoms, *sg.expect))
         subgoals.append(
             GraphSubgoal(
-                index=i,
-                label=label,
+                **node.model_dump(),
+                text=subgoal_line(sg, structured),
                 procedural=sg.procedural,
                 subtask=calls.index(sg.perform) if sg.perform is not None else None,
                 slots=mentions,
@@ -235,6 +236,7 @@ def graph(tcn: TCN, learned: Iterable[tuple[str, tuple[tuple[str, str], ...]]]) 
     goal = conjunction(tcn.goal) if tcn.goal else None
     return TaskGraph(
         task=tcn.head().readable(tcn_name),
+        structured=structured,
         slots=[
             GraphSlot(var=tcn_name(s.var), explicit=s.explicit, note=_slot_note(s))
             for s in tcn.slots
