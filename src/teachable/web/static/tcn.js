@@ -1,7 +1,10 @@
 // A learned task's Task Concept Network drawn as in Figures 3 and 4 of the paper: the task,
 // its argument slots as squares, the subgoals in order (a procedural subgoal links to the
 // subtask it performs) and the subtasks, other concepts, as dashed boxes. Slot names in the
-// labels take their slot's colour. The graph comes ready-made from GET /api/tasks/{name}.
+// labels take their slot's colour. A goal graph with conditions or loops has its edges
+// labelled: "if closed(fridge)" and "2 times" (blue), "else" (orange, dashed), "again" (violet,
+// back to a loop's head), and an "end" node. The graph comes ready-made from
+// GET /api/tasks/{name}.
 
 import { clear, svg, textWidth } from "./dom.js";
 
@@ -14,6 +17,8 @@ const ROW_GAP = 34;
 const STACK_GAP = 14;
 const COLUMN_GAP = 64;
 const INDENT = 30;
+const EDGE_GAP = 36; // between subgoals, when their edges carry labels
+const LANE = 12; // between the lanes of the edges that jump
 
 /** Draw `graph` (a TaskGraph) into the <svg> `root`. */
 export function drawTCN(root, graph) {
@@ -63,44 +68,106 @@ export function drawTCN(root, graph) {
     right = Math.max(right, x);
   }
 
-  // the subgoals, in order, down the left column
+  // the subgoals, in order, down the left column, with the edges of the goal graph: the
+  // next edge to the node below straight down, any other (a jump, "else", a loop's "again")
+  // through a lane on the left; each labelled under the node it leaves
   const top = slotY + SLOT + 18 + ROW_GAP;
-  const colX = M + INDENT;
+  const gap = graph.structured ? EDGE_GAP : STACK_GAP;
+  const plan = planEdges(graph);
+  const colX = M + INDENT + plan.lanes * LANE;
   const subgoalBoxes = [];
+  const boxOf = new Map();
+  const indexOf = new Map(graph.subgoals.map((sg) => [sg.id, sg.index]));
   let y = top;
   for (const sg of graph.subgoals) {
-    const text = sg.procedural ? "perform" : sg.label;
+    let text = sg.procedural ? "perform" : sg.label;
+    if (sg.serves !== null && indexOf.has(sg.serves)) text += ` (for ${indexOf.get(sg.serves)})`;
     const w = width(text) + 44;
     const box = { x: colX, y, w, h: BOX_H };
     subgoalBoxes.push(box);
+    boxOf.set(sg.id, box);
     const n = svg("g", {
-      class: `node node-subgoal${sg.procedural ? " procedural" : ""}`,
+      class: `node node-subgoal kind-${sg.kind}${sg.procedural ? " procedural" : ""}`,
       "data-node": "subgoal",
       "data-index": sg.index,
+      "data-id": sg.id,
+      "data-kind": sg.kind,
       "data-procedural": String(sg.procedural),
       "data-label": sg.label,
+      "data-condition": sg.condition,
     });
-    n.appendChild(svg("title", {}, `subgoal ${sg.index}: ${sg.procedural ? "perform " : ""}${sg.label}`));
-    n.appendChild(svg("rect", { x: box.x, y: box.y, width: box.w, height: box.h, rx: 6 }));
+    n.appendChild(svg("title", {}, `subgoal ${sg.index}: ${sg.text}`));
+    n.appendChild(svg("rect", { x: box.x, y: box.y, width: box.w, height: box.h, rx: sg.kind === "loop" ? 13 : 6 }));
     n.appendChild(svg("circle", { cx: box.x + 14, cy: box.y + box.h / 2, r: 9, class: "index" }));
     n.appendChild(svg("text", { x: box.x + 14, y: box.y + box.h / 2 + 4, "text-anchor": "middle", class: "index-text" }, sg.index));
     n.appendChild(label(text, box.x + 30, box.y + 17, colour));
     nodes.appendChild(n);
-    y += BOX_H + STACK_GAP;
+    y += BOX_H + gap;
   }
-  const leftW = Math.max(140, ...subgoalBoxes.map((b) => b.w));
+  let leftW = Math.max(140, ...subgoalBoxes.map((b) => b.w));
+  if (subgoalBoxes.length && graph.structured) {
+    const end = { x: colX, y, w: width("end") + 24, h: BOX_H - 6 };
+    boxOf.set("end", end);
+    const n = svg("g", { class: "node node-end", "data-node": "end" });
+    n.appendChild(svg("title", {}, "the task is over"));
+    n.appendChild(svg("rect", { x: end.x, y: end.y, width: end.w, height: end.h, rx: end.h / 2 }));
+    n.appendChild(svg("text", { x: end.x + end.w / 2, y: end.y + end.h / 2 + 4, "text-anchor": "middle" }, "end"));
+    nodes.appendChild(n);
+    y += end.h + gap;
+  }
   if (subgoalBoxes.length) {
     const first = subgoalBoxes[0];
     edge("goal", `M${M + 10},${task.y + task.h} L${M + 10},${first.y + first.h / 2} L${first.x},${first.y + first.h / 2}`);
-    for (let i = 1; i < subgoalBoxes.length; i++) {
-      const a = subgoalBoxes[i - 1];
-      const b = subgoalBoxes[i];
-      edge("next", `M${a.x + 14},${a.y + a.h} L${b.x + 14},${b.y}`);
-    }
+    graph.subgoals.forEach((sg, i) => {
+      const a = subgoalBoxes[i];
+      let port = a.x + 14;
+      for (const e of plan.edges[i]) {
+        const b = boxOf.get(e.to);
+        if (!b) continue; // "end" in a list of subgoals: the task is over after the last
+        const bottom = a.y + a.h;
+        let d;
+        if (e.lane === null) {
+          d = `M${port},${bottom} L${port},${b.y}`;
+        } else {
+          const laneX = colX - 10 - e.lane * LANE;
+          const drop = bottom + gap - 9;
+          const ty = b.y + b.h - 7;
+          d = `M${port},${bottom} L${port},${drop} L${laneX},${drop} L${laneX},${ty} L${b.x},${ty}`;
+        }
+        const kind = e.kind + (e.back ? " edge-back" : "");
+        edges.appendChild(svg("path", {
+          d,
+          class: `edge edge-${kind}`,
+          "data-edge": e.kind,
+          "data-from": sg.id,
+          "data-to": e.to,
+          "data-back": String(e.back),
+          "data-label": e.label || null,
+          "marker-end": `url(#${arrow(e)})`,
+        }));
+        if (e.label) {
+          const t = svg("text", {
+            x: port + 5,
+            y: bottom + 13,
+            class: `edge-label edge-label-${e.kind}${e.back ? " edge-label-back" : ""}`,
+            "data-edge-label": e.kind,
+            "data-from": sg.id,
+            "data-to": e.to,
+          }, e.label);
+          edges.appendChild(t);
+          port += 5 + width(e.label, NOTE_FONT) + 14;
+        } else {
+          port += 14;
+        }
+        leftW = Math.max(leftW, port - a.x);
+      }
+    });
   } else {
     nodes.appendChild(svg("text", { x: colX, y: top + 16, class: "empty-note" }, graph.goal ? `goal: ${graph.goal}` : "no subgoals yet"));
   }
-  edges.appendChild(svg("text", { x: colX, y: top - 10, class: "column-title" }, "goal: the subgoals, in order"));
+  const title = graph.structured ? "goal: the goal graph" : "goal: the subgoals, in order";
+  edges.appendChild(svg("text", { x: colX, y: top - 10, class: "column-title" }, title));
+  leftW = Math.max(leftW, width(title, NOTE_FONT) + 8);
 
   // the subtasks, in the right column, each beside the first subgoal that performs it
   const subX = colX + leftW + COLUMN_GAP;
@@ -156,6 +223,36 @@ export function drawTCN(root, graph) {
   root.setAttribute("height", Math.ceil(bottom));
 }
 
+/** Each subgoal's edges in the order they leave it (the one straight down first), and a
+ * lane on the left for each edge that does not go to the node below: nearer edges nearer. */
+function planEdges(graph) {
+  const at = new Map(graph.subgoals.map((sg, i) => [sg.id, i]));
+  const count = graph.subgoals.length;
+  const jumps = [];
+  const edges = graph.subgoals.map((sg, i) => {
+    const out = [sg.next, sg.otherwise].filter((e) => e !== null).map((e) => ({ ...e, lane: null }));
+    const target = (e) => (e.to === "end" ? count : at.get(e.to));
+    const straight = out.findIndex((e) => target(e) === i + 1);
+    if (straight > 0) out.unshift(...out.splice(straight, 1));
+    out.forEach((e, k) => {
+      if (k === 0 && straight !== -1) return;
+      if (!graph.structured) return;
+      const to = target(e);
+      jumps.push({ e, span: Math.abs((to ?? count) - i) });
+    });
+    return out;
+  });
+  jumps.sort((a, b) => a.span - b.span);
+  jumps.forEach((j, k) => { j.e.lane = k; });
+  return { edges, lanes: jumps.length };
+}
+
+/** The arrow head of an edge's kind. */
+function arrow(e) {
+  if (e.back) return "tcn-arrow-back";
+  return e.kind === "next" ? "tcn-arrow" : `tcn-arrow-${e.kind}`;
+}
+
 function width(text, font = FONT) {
   return textWidth(text, font);
 }
@@ -172,10 +269,12 @@ function label(text, x, y, colour) {
 
 function defs() {
   const d = svg("defs");
-  const m = svg("marker", {
-    id: "tcn-arrow", viewBox: "0 0 10 10", refX: 9, refY: 5, markerWidth: 6, markerHeight: 6, orient: "auto-start-reverse",
-  });
-  m.appendChild(svg("path", { d: "M0,0 L10,5 L0,10 z", class: "arrow-head" }));
-  d.appendChild(m);
+  for (const [id, kind] of [["tcn-arrow", ""], ["tcn-arrow-condition", " condition"], ["tcn-arrow-else", " else"], ["tcn-arrow-back", " back"]]) {
+    const m = svg("marker", {
+      id, viewBox: "0 0 10 10", refX: 9, refY: 5, markerWidth: 6, markerHeight: 6, orient: "auto-start-reverse",
+    });
+    m.appendChild(svg("path", { d: "M0,0 L10,5 L0,10 z", class: `arrow-head${kind}` }));
+    d.appendChild(m);
+  }
   return d;
 }
