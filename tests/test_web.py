@@ -17,17 +17,36 @@ from starlette.testclient import WebSocketDenialResponse, WebSocketTestSession
 from starlette.websockets import WebSocketDisconnect
 
 from teachable import Agent
+from teachable.tasks.tcn import END, OPEN, TCN, Condition, Subgoal
 from teachable.web import views
+from teachable.web.goalgraph import nodes_out
 from teachable.web.guard import BODY_LIMIT, SECURITY_HEADERS, host_name
 from teachable.web.hosts import LOOPBACK_NAMES, normal_host, protection
 from teachable.web.protocol import MAX_FRAME
 from teachable.web.schema import MAX_TEXT
 from teachable.web.server import address, app_for, create_app, warning
 from teachable.web.session import Page, Session
-from teachable.world.atoms import atom
+from teachable.world.atoms import Atom, Literal, atom
+from teachable.world.calls import Arg, TaskCall
 from teachable.world.entities import SELF
 
 DISCARD = ["Discard the soda.", "The goal is that the soda is in the garbage."]
+TIDY = [
+    "Go to the kitchen.",
+    "Tidy the kitchen.",
+    "If the fridge is closed then open the fridge.",
+    "Otherwise close the fridge.",
+    "Say 'Done.'",
+    "You are done.",
+]
+PATROL = [
+    "Patrol the office.",
+    "Repeat the following tasks two times.",
+    "Go to the copy room.",
+    "Go to the kitchen.",
+    "Repeat.",
+    "You are done.",
+]
 XSS = "Say '<script>alert(1)</script>'"
 STATIC = Path(__file__).resolve().parent.parent / "src" / "teachable" / "web" / "static"
 DOC = Path(__file__).resolve().parent.parent / "docs" / "web.md"
@@ -117,6 +136,9 @@ def test_openapi_documents_the_models(client: TestClient) -> None:
     models = schema["components"]["schemas"]
     for name in ("StateView", "Scene", "Placement", "TaskDetails", "TaskGraph", "ErrorOut"):
         assert name in models, name
+    for name, field in [("GraphNode", "kind"), ("GraphNode", "otherwise"), ("GraphEdge", "to")]:
+        assert models[name]["properties"][field]["description"], (name, field)
+    assert "nodes" in models["TaskSummary"]["properties"]
     assert "404" in schema["paths"]["/api/tasks/{name}"]["get"]["responses"]
 
 
@@ -579,6 +601,109 @@ def test_the_graph_of_a_procedure_links_each_subgoal_to_its_subtask() -> None:
         "say('Hello.')",
     ]
     assert views.task_kind(tcn) == "procedural"
+
+
+def edges(node: dict[str, Any]) -> list[tuple[str, object, str, bool]]:
+    """A node's edges as (kind, to, label, back): the next edge, then the otherwise one."""
+    found = [node["next"]] + ([node["otherwise"]] if node["otherwise"] else [])
+    return [(e["kind"], e["to"], e["label"], e["back"]) for e in found]
+
+
+def test_the_goal_graph_of_a_branch_and_a_loop_has_labelled_edges(client: TestClient) -> None:
+    """Taught over the websocket and POST /api/tell, the tasks come back from /api/tasks and
+    /api/tasks/{name} with their goal graphs: nodes, conditions and labelled edges."""
+    with client.websocket_connect("/ws") as ws:
+        hello(ws)
+        for line in TIDY:
+            events, state = say(ws, line)
+        assert ("message", "I am ready for a new task.") in texts(events)
+    for line in PATROL:
+        assert client.post("/api/tell", json={"text": line}).status_code == 200
+    tasks = {t["name"]: t for t in client.get("/api/tasks").json()}
+    assert [t["name"] for t in state["tasks"]] == ["tidy"]
+    assert state["tasks"][0] == tasks["tidy"]  # the pages get the same graph
+
+    tidy = tasks["tidy"]["nodes"]
+    assert [(n["id"], n["kind"], n["label"], n["condition"]) for n in tidy] == [
+        (1, "perform", "open(fridge)", "if closed(fridge)"),
+        (2, "perform", "close(fridge)", None),
+        (3, "perform", "say('Done.')", None),
+    ]
+    assert [edges(n) for n in tidy] == [
+        [("condition", 3, "if closed(fridge)", False), ("else", 2, "else", False)],
+        [("next", 3, "", False)],
+        [("next", "end", "", False)],
+    ]
+    patrol = tasks["patrol"]["nodes"]
+    assert [(n["id"], n["kind"], n["label"], n["condition"]) for n in patrol] == [
+        (1, "loop", "loop", "2 times"),
+        (2, "perform", "go-to(copy-room)", None),
+        (3, "perform", "go-to(kitchen)", None),
+    ]
+    assert [edges(n) for n in patrol] == [
+        [("condition", 2, "2 times", False), ("else", "end", "else", False)],
+        [("next", 3, "", False)],
+        [("next", 1, "again", True)],
+    ]
+
+    graph = client.get("/api/tasks/patrol").json()["tasks"][0]["graph"]
+    assert graph["structured"] is True
+    assert [(g["id"], g["index"], g["kind"], g["procedural"]) for g in graph["subgoals"]] == [
+        (1, 1, "loop", False),
+        (2, 2, "perform", True),
+        (3, 3, "perform", True),
+    ]
+    assert [edges(g) for g in graph["subgoals"]] == [edges(n) for n in patrol]
+    assert graph["subgoals"][0]["text"] == "[1] 2 times: loop, else end"
+    assert graph["subgoals"][2]["text"] == "[3] perform go-to(kitchen); then [1]"
+    discard = views.graph(learned_tcn(DISCARD), [])
+    assert discard.structured is False
+    assert [(g.kind, g.label, g.next.to, g.otherwise) for g in discard.subgoals] == [
+        ("goal", "in(arg1, arg2)", "end", None)
+    ]
+
+
+def learned_tcn(lines: list[str]) -> TCN:
+    """The one task an agent learns from the lines."""
+    agent = Agent()
+    for line in lines:
+        agent.tell(line)
+    (tcn,) = agent.learned_tasks()
+    return tcn
+
+
+def test_graph_edges_of_a_set_a_branch_point_and_a_subgoal_that_serves() -> None:
+    """Shapes the dialog makes more rarely: a loop over a set, a node that serves a
+    conditional node (its else edge is that node's), empty branch points, OPEN as the end."""
+    can = Literal(Atom("can", ("?c1",)))
+    closed = Literal(Atom("closed", ("fridge",)))
+    nodes = (
+        Subgoal(id=1, when=Condition((can,), each=True), otherwise=END),
+        Subgoal(id=4, perform=TaskCall("approach", (Arg("", "fridge"),)), serves=2),
+        Subgoal(
+            id=2,
+            perform=TaskCall("open", (Arg("", "fridge"),)),
+            when=Condition((closed,)),
+            otherwise=3,
+        ),
+        Subgoal(id=3, goto=1),
+        Subgoal(id=5, when=Condition((closed,), negated=True), otherwise=OPEN),
+    )
+    out = nodes_out(nodes)
+    assert [(n.kind, n.label, n.condition, n.serves) for n in out] == [
+        ("loop", "loop", "for each can(?c1)", None),
+        ("perform", "approach(fridge)", None, 2),
+        ("perform", "open(fridge)", "if closed(fridge)", None),
+        ("branch", "branch", None, None),  # empty, and no edge comes back to it
+        ("branch", "branch", "unless closed(fridge)", None),
+    ]
+    assert [[(e.kind, e.to, e.label, e.back) for e in (n.next, n.otherwise) if e] for n in out] == [
+        [("condition", 4, "for each can(?c1)", False), ("else", "end", "else", False)],
+        [("condition", 2, "if closed(fridge)", False), ("else", 3, "else", False)],
+        [("condition", 3, "if closed(fridge)", False), ("else", 3, "else", False)],
+        [("next", 1, "again", True)],
+        [("condition", "end", "unless closed(fridge)", False), ("else", "end", "else", False)],
+    ]
 
 
 def test_the_python_examples_in_the_web_doc_run() -> None:
