@@ -223,6 +223,82 @@ def test_teaching_discard_through_the_page(server: str, browser: BrowserContext)
     page.screenshot(path=str(ARTIFACTS / "web.png"))
 
 
+TIDY = [
+    "Go to the kitchen.",
+    "Tidy the kitchen.",
+    "If the fridge is closed then open the fridge.",
+    "Otherwise close the fridge.",
+    "Say 'Done.'",
+    "You are done.",
+]
+PATROL = [
+    "Patrol the office.",
+    "Repeat the following tasks two times.",
+    "Go to the copy room.",
+    "Go to the kitchen.",
+    "Repeat.",
+    "You are done.",
+]
+
+
+def test_the_goal_graph_is_drawn_with_labelled_edges(server: str, browser: BrowserContext) -> None:
+    """A branch taught through the page and a loop taught by POST /api/tell: each task's TCN
+    shows its goal graph, the edges of conditions, else and again labelled and drawn each in
+    its own way, to an end node."""
+    expect.set_options(timeout=WAIT)
+    problems: list[str] = []
+    page = browser.new_page()
+    page.on("pageerror", lambda e: problems.append(str(e)))
+    page.on("console", lambda m: problems.append(m.text) if m.type == "error" else None)
+    page.goto(server)
+    expect(page.locator("#connection")).to_have_attribute("data-state", "open")
+    for line in TIDY:
+        page.get_by_label("Instruction").fill(line)
+        page.get_by_role("button", name="Send").click()
+        expect(page.locator("#transcript .event-instructor .text").last).to_have_text(line)
+    expect(page.get_by_role("log")).to_contain_text("I am ready for a new task.")
+    tcn = page.locator("#tcn")
+    expect(page.locator("#task")).to_have_attribute("data-task", "tidy")
+    labels = tcn.locator("[data-edge-label]")
+    expect(labels).to_have_text(["else", "if closed(fridge)"])
+    expect(tcn.locator('[data-edge-label="condition"][data-from="1"][data-to="3"]')).to_have_text(
+        "if closed(fridge)"
+    )
+    expect(tcn.locator('[data-edge="else"][data-from="1"][data-to="2"]')).to_have_count(1)
+    expect(tcn.locator('[data-node="subgoal"][data-id="1"]')).to_have_attribute(
+        "data-condition", "if closed(fridge)"
+    )
+    expect(tcn.locator('[data-node="end"]')).to_have_count(1)
+
+    def style(selector: str, prop: str) -> str:
+        found = tcn.locator(selector).first
+        return str(found.evaluate(f"e => getComputedStyle(e).{prop}"))
+
+    plain = style('path[data-edge="next"][data-from="2"]', "stroke")
+    assert style('path[data-edge="condition"]', "stroke") != plain
+    assert style('path[data-edge="else"]', "stroke") != plain
+    assert style('path[data-edge="else"]', "strokeDasharray") not in ("", "none")
+
+    for line in PATROL:
+        assert httpx.post(server + "api/tell", json={"text": line}, timeout=60).status_code == 200
+    expect(page.locator("#task")).to_have_attribute("data-task", "patrol")  # new: selected
+    expect(labels).to_have_text(["2 times", "else", "again"])
+    again = tcn.locator('path[data-edge="next"][data-from="3"][data-to="1"]')
+    expect(again).to_have_attribute("data-back", "true")
+    assert style('path[data-back="true"]', "stroke") != plain
+    expect(tcn.locator('[data-node="subgoal"][data-kind="loop"]')).to_contain_text("loop")
+    expect(tcn.locator('[data-edge-label]:has-text("again")')).to_have_class(
+        re.compile(r"\bedge-label-back\b")
+    )
+
+    page.locator('#task-list [data-task="tidy"]').click()
+    expect(labels).to_have_text(["else", "if closed(fridge)"])
+    assert tcn.locator("script, foreignObject").count() == 0
+    ARTIFACTS.mkdir(exist_ok=True)
+    page.locator("#tcn").screenshot(path=str(ARTIFACTS / "web-goal-graph.png"))
+    assert problems == [], problems
+
+
 def test_a_malformed_task_in_the_address_is_ignored(server: str, browser: BrowserContext) -> None:
     """`#task=%E0%A4%A` made decodeURIComponent throw: the page died at "connecting…"."""
     expect.set_options(timeout=WAIT)
