@@ -167,7 +167,7 @@ export function drawTCN(root, graph) {
   }
   const title = graph.structured ? "goal: the goal graph" : "goal: the subgoals, in order";
   edges.appendChild(svg("text", { x: colX, y: top - 10, class: "column-title" }, title));
-  leftW = Math.max(leftW, width(title, NOTE_FONT) + 8);
+  if (graph.structured) leftW = Math.max(leftW, width(title, NOTE_FONT) + 8);
 
   // the subtasks, in the right column, each beside the first subgoal that performs it
   const subX = colX + leftW + COLUMN_GAP;
