@@ -21,7 +21,7 @@ from teachable.language.interpret import Command, Goal
 from teachable.language.parser import parse
 from teachable.memory.store import Memory
 from teachable.reasoning.library import ModelLibrary
-from teachable.world.atoms import Atom, Literal, atom
+from teachable.world.atoms import Atom, Literal, atom, parse_atom
 from teachable.world.calls import Arg, TaskCall
 from teachable.world.entities import SELF, World
 from teachable.world.worldfile import load_world, parse_world
@@ -461,3 +461,14 @@ def test_the_models_predict_what_the_world_does() -> None:
         assert add <= after, call
         assert not {d for d in delete if "_" not in d.args and d not in add} & after, call
     assert Literal(atom("empty", "mug")).holds(sim.perceive())
+
+
+def test_goals_said_with_contains_and_a_state_word_on_are_reached_by_search() -> None:
+    agent = Agent()
+    tell_all(agent, ["Go to the kitchen.", "Brew the mug."])
+    brewed = agent.tell("The goal is that the mug contains water.")
+    assert questions(brewed) == [] and "fill(mug,water)" in actions(brewed)
+    tell_all(agent, ["Light the lamp."])
+    lit = agent.tell("The goal is that the lamp is on.")
+    assert questions(lit) == [] and "switch-on(lamp)" in actions(lit)
+    assert parse_atom("switched-on(lamp)") in agent.state

@@ -36,6 +36,7 @@ class English:
     phrasal_verbs: dict[str, str]
     light_verbs: frozenset[str]
     structure: Structure
+    mind: dict[str, frozenset[str]]  # the agent's own steps: their verbs
 
 
 @functools.cache
@@ -57,6 +58,7 @@ def english() -> English:
         no=frozenset(data["no"]),
         phrasal_verbs={k.lower(): v for k, v in data["phrasal_verbs"].items()},
         light_verbs=frozenset(data["light_verbs"]),
+        mind={k: frozenset(v) for k, v in data["mind"].items()},
         structure=Structure(
             **{k: frozenset(v) for k, v in data["structure"].items() if k != "counts"},
             counts={k: int(v) for k, v in data["structure"]["counts"].items()},

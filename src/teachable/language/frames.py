@@ -26,6 +26,7 @@ class NounPhrase:
     modifiers: tuple[str, ...] = ()
     determiner: str | None = None
     where: tuple[Restriction, ...] = ()  # "the mug that is on the table", "the book on the desk"
+    part: NounPhrase | None = None  # "the storage location of the milk": "storage location"
 
     @property
     def words(self) -> tuple[str, ...]:

@@ -125,6 +125,8 @@ def clause_literal(
             return o
         obj = o
     table = reader.lexicon.robot_relations if subject == SELF else reader.lexicon.relations
+    if obj is None and clause.relation in reader.lexicon.states:
+        table = reader.lexicon.states  # "the light is on": a state, not "on" something
     pred = table.get(clause.relation) or reader.lexicon.relations.get(clause.relation)
     if pred is None:
         pred = clause.relation if clause.relation in reader.arity else None

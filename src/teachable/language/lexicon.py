@@ -46,6 +46,9 @@ class Lexicon:
     relations: Mapping[str, str]
     robot_relations: Mapping[str, str]
     complements: Mapping[str, str] = field(default_factory=lambda: _frozen({}))
+    # A state word that is also a relation word: "the light is on" (switched on), as against
+    # "the mug is on the table".
+    states: Mapping[str, str] = field(default_factory=lambda: _frozen({}))
     examples: Mapping[str, str] = field(default_factory=lambda: _frozen(EXAMPLES))
 
     def senses(self, verb_phrase: str) -> list[VerbSense]:
@@ -115,5 +118,6 @@ def load_lexicon(path: Path) -> Lexicon:
         relations=_frozen(data.get("relations", {})),
         robot_relations=_frozen(data.get("robot_relations", {})),
         complements=_frozen(data.get("complements", {})),
+        states=_frozen(data.get("states", {})),
         examples=_frozen({**EXAMPLES, **data.get("examples", {})}),
     )

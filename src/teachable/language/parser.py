@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import functools
 import re
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -126,7 +127,7 @@ class _ToFrames(Transformer[Token, object]):
         )
 
     def of_np(self, container: NounPhrase, contents: NounPhrase) -> NounPhrase:
-        return contents  # "the can of soda" names the soda
+        return replace(contents, part=container)  # "the can of soda" names the soda
 
     def bare_np(self, *words: Token) -> NounPhrase:
         *modifiers, head = (word.lower() for word in words)
@@ -150,6 +151,13 @@ class _ToFrames(Transformer[Token, object]):
         return GoalFrame(
             self.text.strip(), _flat(items), any(i is True for i in items), "turn" in items
         )
+
+    def verb_clause(self, subjects: tuple[NounPhrase, ...], *rest: Any) -> Clauses:
+        verb, obj = rest[-2], rest[-1]  # "the mug contains water": the verb is the relation
+        return _clauses(subjects, (str(verb), obj))
+
+    def relation_verb(self, word: Token) -> str:
+        return word.lower()
 
     def there_is(self, thing: NounPhrase, relation: str, place: NounPhrase) -> Clauses:
         return (Clause(thing, relation, place),)
