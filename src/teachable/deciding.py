@@ -53,6 +53,8 @@ class Decider:
             )
             return Act(call, False) if call else Impasse()
         wanted = subgoal.perform.substitute(run.binding)
+        if any(a.value.startswith("?") for a in wanted.args):
+            return Act(wanted, True)  # a value it does not know: nothing to prepare for it
         seen_before = [lit.substitute(run.binding) for lit in subgoal.expect]
         if seen_before and all(lit.holds(beliefs) for lit in seen_before):
             return Satisfied()  # what performing it brought about last time holds already

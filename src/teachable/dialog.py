@@ -47,7 +47,9 @@ from teachable.language.utterance import (
     yes_or_no,
 )
 from teachable.memory.knowledge import Kept
+from teachable.recalling import MindHearing
 from teachable.structure import Asked, Outcome, Structures
+from teachable.tasks import shaping
 from teachable.tasks.tcn import identity_of
 from teachable.telling import CHANGE, Teller
 from teachable.world.calls import TaskCall
@@ -91,6 +93,7 @@ class Dialog:
         self.phrasing = phrasing
         self.answerer = Answerer(executive, interpreter, lexicon, phrasing)
         self.structures = Structures(executive, interpreter)
+        self.mindful = MindHearing(executive, interpreter)  # mental steps and answers
         self.teller = Teller(executive, interpreter)  # facts told, and `!` lines
         self.pending: Question | None = None  # the question waiting for its answer
         self.clarifying: Clarification | None = None
@@ -164,6 +167,8 @@ class Dialog:
             return None
         if self.confirming is not None and self._confirm(stripped):
             return None
+        if self.pending == "answer" and not is_stop(stripped):  # to a question a step asked
+            return self._ask(self.mindful.answer(stripped))
         plain = plain_request(stripped)
         try:
             frame = parse(plain)
@@ -228,6 +233,8 @@ class Dialog:
     def _repeat_question(self) -> None:
         if self.clarifying is not None:
             self.emit("question", self.clarifying.question)
+        elif self.pending == "answer":
+            self.emit("question", self.executive.mind.asked or "")
         elif self.pending is not None:
             self._ask(self.pending)
 
@@ -237,7 +244,7 @@ class Dialog:
         if kind == "more":
             name = self.executive.stack[-1].tcn.name if self.executive.stack else ""
             self.emit("question", messages.say("ask_more", task=name or "this"))
-        elif kind is not None:
+        elif kind in ("goal", "next"):
             self.emit("question", messages.say("ask_goal" if kind == "goal" else "ask_next"))
 
     def _clarify(self, text: str) -> bool:
@@ -285,6 +292,7 @@ class Dialog:
 
     def _dispatch(self, frame: Frame, overrides: Overrides) -> None:
         executive = self.executive
+        overrides = {**self.mindful.remembered(frame), **overrides}  # "the starting location"
         if isinstance(frame, AgainFrame):
             self._again(frame)
         elif isinstance(frame, SynonymFrame):
@@ -313,7 +321,8 @@ class Dialog:
             if not (executive.stack and executive.stack[-1].loops):
                 self.emit("error", messages.say("no_loop"))
                 return self._repeat_question()
-            self._ask(executive.close_loop())
+            shaping.end_loop(executive.stack[-1])
+            self._ask(executive.advance())
         elif isinstance(frame, FactFrame):
             self._hear_fact(frame, overrides)
         else:
@@ -380,7 +389,8 @@ class Dialog:
         """Do one command; False if it could not be taken (the reason or a question said).
         `quiet` leaves the question that follows unasked (a step follows in the sentence)."""
         self.executive.unsee()  # an instruction is new knowledge
-        over_set = self.structures.quantified(frame, overrides)
+        over_set = self.mindful.command(frame, overrides)
+        over_set = over_set or self.structures.quantified(frame, overrides)
         if over_set is not None:
             self._structure(frame, over_set, overrides)
             return isinstance(over_set, Asked) and over_set.question != "refused"

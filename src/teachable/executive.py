@@ -22,6 +22,7 @@ from teachable.learning.variables import general_call, general_condition, propos
 from teachable.memory.knowledge import Kept, Knowledge
 from teachable.memory.store import Memory
 from teachable.memory.working import WorkingMemory
+from teachable.mind import Mind
 from teachable.reasoning.library import ModelLibrary
 from teachable.reasoning.limits import AGENT_BUDGET
 from teachable.reasoning.models import ActionModel
@@ -37,9 +38,9 @@ from teachable.world.entities import World
 from teachable.world.simulator import Simulator
 
 MAX_STEPS = 60  # steps the agent takes on its own before it stops to ask
-Result = typing.Literal["done", "refused", "pushed"]  # what became of a subtask it did
+Result = typing.Literal["done", "refused", "pushed", "asked"]  # what became of a subtask
 # "What is the goal...?", "What do I do next?", "What is the next goal or subtask of ...?"
-Question = typing.Literal["goal", "next", "more"]
+Question = typing.Literal["goal", "next", "more", "answer"]  # "answer": a question asked
 Emit = Callable[[str, str, TaskCall | None], None]  # kind, text, the primitive of an action
 
 
@@ -76,6 +77,7 @@ class Executive:
         self.stack: list[TaskRun] = []
         self.beliefs: State = frozenset()
         self.decider = Decider(knowledge, search_depth, search_budget)
+        self.mind = Mind(knowledge, phrasing.lexicon.values, phrasing.entity, emit)
         self.perceive()
 
     def perceive(self) -> State:
@@ -123,20 +125,6 @@ class Executive:
         if not self.stack:
             self.stack.append(shaping.anonymous(self.domain, self.beliefs))
         return self.stack[-1]
-
-    def otherwise(self) -> bool:
-        """ "Otherwise ...": False when the node taught last has no condition."""
-        return bool(self.stack) and shaping.otherwise(self.stack[-1])
-
-    def close_loop(self) -> Question | None:
-        """ "Repeat.": the body of the innermost loop is complete; go on with the loop."""
-        shaping.end_loop(self.stack[-1])
-        return self.advance()
-
-    def begin_loop(self, when: Condition) -> Question | None:
-        """ "Repeat the following tasks three times.": what is taught next is the body."""
-        shaping.begin_loop(self.task_at_hand(), when)
-        return self.advance()
 
     def unsee(self) -> None:
         """Forget the states each run has been in: after an instruction (new knowledge)
@@ -191,17 +179,28 @@ class Executive:
             return self.advance()
         assert run is not None
         self._note_proposal(run, command.call)
-        self._with_prerequisites(run, command.call, tag)
+        if self._with_prerequisites(run, command.call, tag) == "asked":
+            return "answer"
         done = run.current()
         if node and done is not None:
             run.go(done.goto)
         return self.advance()
 
+    def answer(self, value: str | None) -> Question | None:
+        """The answer to the question a step asked ("Where should I store it?")."""
+        run = self.stack[-1]
+        node = run.current()
+        if node is not None and node.perform is not None:
+            self.mind.answered(run, node.perform, value)
+            run.go(node.goto)
+        return self.advance()
+
     def done(self) -> Question | None:
         """ "You are done.": the task on top ends now (or the body of the loop being taught)."""
         run = self.stack[-1]
-        if run.loops:
-            return self.close_loop()
+        if run.loops:  # "You are done." with the body of a loop: the loop is complete
+            shaping.end_loop(run)
+            return self.advance()
         self.finish(run)
         return self.advance()
 
@@ -288,8 +287,8 @@ class Executive:
                 return "next"
             taken += 1
             result = self._do(run, decision.call, node.tag, decision.completes)
-            if result == "refused":
-                return "next"
+            if result in ("refused", "asked"):
+                return "next" if result == "refused" else "answer"
             if result == "done" and decision.completes:
                 run.go(node.goto)
         return None
@@ -320,7 +319,16 @@ class Executive:
         completes: bool,
         instructed: bool = False,
     ) -> Result:
-        """Execute a primitive in the world, or push a learned task."""
+        """Execute a primitive in the world (or in the agent's mind), or push a learned task."""
+        unknown = [a.value[1:].replace("-", " ") for a in call.args if a.value.startswith("?")]
+        if unknown:  # "I don't know." was the answer: a value the step needs is not known
+            self.emit("error", messages.say("unknown_value", name=unknown[0]), None)
+            return "refused"
+        if run is not None and self.mind.knows(call):
+            done = self.mind.do(run, call, self.beliefs)
+            if done != "refused":
+                run.steps.append(EpisodeStep(call, key, self.beliefs, instructed))
+            return done
         if call.signature not in self.primitive_signatures:
             if identity_of(call) not in self.knowledge.tcns:
                 reason = "I don't know how"

@@ -54,7 +54,7 @@ class Structures:
         """ "If <clauses> then <step or goal>." and "Otherwise <step or goal>."."""
         ex = self.executive
         if frame.otherwise:
-            if not ex.otherwise():
+            if not (ex.stack and shaping.otherwise(ex.stack[-1])):
                 return Problem(messages.say("otherwise_alone"))
             reading = Reading()
             when = None
@@ -122,7 +122,8 @@ class Structures:
         else:
             test = Condition(times=frame.times or 1)
         if frame.body is None:
-            return Asked(ex.begin_loop(test))
+            shaping.begin_loop(ex.task_at_hand(), test)
+            return Asked(ex.advance())
         command = self.interpreter.command(frame.body, ex.beliefs, overrides)
         if not isinstance(command, Command):
             return command

@@ -49,6 +49,9 @@ class Lexicon:
     # A state word that is also a relation word: "the light is on" (switched on), as against
     # "the mug is on the table".
     states: Mapping[str, str] = field(default_factory=lambda: _frozen({}))
+    # Values the agent computes from what it believes: "the current location" is the
+    # room it is in (`current-location = "at(self, ?x)"`), for "Remember ... as ...".
+    values: Mapping[str, str] = field(default_factory=lambda: _frozen({}))
     examples: Mapping[str, str] = field(default_factory=lambda: _frozen(EXAMPLES))
 
     def senses(self, verb_phrase: str) -> list[VerbSense]:
@@ -119,5 +122,6 @@ def load_lexicon(path: Path) -> Lexicon:
         robot_relations=_frozen(data.get("robot_relations", {})),
         complements=_frozen(data.get("complements", {})),
         states=_frozen(data.get("states", {})),
+        values=_frozen(data.get("values", {})),
         examples=_frozen({**EXAMPLES, **data.get("examples", {})}),
     )

@@ -17,6 +17,15 @@ TEMPLATES = {
     "ask_goal": "What is the goal or first subtask?",
     "ask_next": "What do I do next?",
     "ask_more": "What is the next goal or subtask of {task}?",
+    "memorize_whose": "Say whose {name} it is, as in 'Permanently remember the fridge as the "
+    "storage location of the milk.'",
+    "recall_whose": "Say whose {name} to recall, as in 'Recall the preferred drink of David.'",
+    "remembered": "I will remember {value} as the {name}.",
+    "memorized": "I will always remember {value} as the {name} of {owner}.",
+    "recalled": "The {name} of {owner} is {value}.",
+    "not_recalled": "I don't know the {name} of {owner}.",
+    "ask_about": "{person}, what is the {name}?",
+    "unknown_value": "I don't know the {name}, so I can't do that step.",
     "otherwise_alone": "'Otherwise' needs a step with 'If' just before it, as in 'If the "
     "fridge is closed then open the fridge.'",
     "no_loop": "There is no loop to end: say 'Repeat the following tasks three times.' first, "

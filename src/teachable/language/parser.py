@@ -84,6 +84,9 @@ class _ToFrames(Transformer[Token, object]):
     def verb(self, word: Token) -> str:
         return word.lower()
 
+    def as_prep(self, word: Token) -> str:
+        return word.lower()
+
     def how_often(self, value: Number) -> FrameArg:
         return FrameArg("", value)
 

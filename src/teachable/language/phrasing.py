@@ -36,6 +36,10 @@ class Phrasing:
         phrase = self.phrase(call)
         return messages.say("action", phrase=phrase) if phrase[-1:].isalnum() else f"I {phrase}"
 
+    def entity(self, entity: str) -> str:
+        """How to say a thing: "the kitchen", "David"."""
+        return self.value(entity, "entity")
+
     def value(self, value: str, kind: str, bare: bool = False) -> str:
         """One argument: a thing by its name, a text in quotes, a concept with its article
         (unless `bare`, as primitives' templates want: "turn left")."""

@@ -5,6 +5,7 @@ any new arguments."""
 from __future__ import annotations
 
 import itertools
+import re
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, replace
 
@@ -57,6 +58,7 @@ def add_goal(
     """The whole goal over slots. A goal said again replaces the one before, slots and all."""
     explicit = replace(tcn, slots=tcn.explicit_slots)
     kept = {s.var: binding[s.var] for s in tcn.explicit_slots}
+    kept |= {v: e for v, e in binding.items() if is_held(v)}  # "the starting location"
     taught, out, general = goal_over_slots(explicit, kept, goal, phrases, static, categories)
     return taught.with_goal(general, taught.implicit_slots), out
 
@@ -182,3 +184,9 @@ def _fitted(tcn: TCN, call: TaskCall, relations: Mapping[str, str]) -> TCN | Non
         (*kept, *tcn.implicit_slots),
         goal=tuple(moved(lit) for lit in goal),
     )
+
+
+def is_held(var: str) -> bool:
+    """Whether a variable of a run's binding holds a value the task remembered or was told
+    (`?starting-location`, `?answer`), not a slot (`?arg1`) or a condition's (`?c1`)."""
+    return re.fullmatch(r"\?(arg|c)\d+", var) is None

@@ -1,0 +1,135 @@
+"""The agent's mental steps: remembering a value for the task at hand, keeping one in
+semantic memory, recalling it, and asking someone (language/mental.py reads them).
+
+Values held for a run are slots of the run's binding named by their words (`?starting-
+location`, `?answer`), so the goals and steps said after them generalize over them as over
+any slot: a fetch task brings things back to wherever it started. A mental step is a
+primitive of the agent itself, with no action model: in a task it is always a step of the
+procedure, done again each time the task runs (an ask asks again: that is its purpose)."""
+
+from __future__ import annotations
+
+import typing
+from collections.abc import Callable, Mapping
+
+from teachable.language import messages
+from teachable.language.mental import KINDS
+from teachable.memory.knowledge import Knowledge
+from teachable.reasoning.match import match
+from teachable.tasks.run import TaskRun
+from teachable.world.atoms import Atom, State, parse_literal
+from teachable.world.calls import Arg, TaskCall
+
+Outcome = typing.Literal["done", "asked", "refused"]
+Emit = Callable[[str, str, TaskCall | None], None]
+ANSWER = "?answer"
+
+
+class Mind:
+    def __init__(
+        self,
+        knowledge: Knowledge,
+        values: Mapping[str, str],
+        name: Callable[[str], str],
+        emit: Emit,
+    ) -> None:
+        self.knowledge = knowledge
+        self.values = values  # the domain's computed values: current-location = at(self, ?x)
+        self.name = name  # how to say an entity ("the kitchen")
+        self.emit = emit
+        self.asked: str | None = None  # the question waiting for its answer
+
+    def knows(self, call: TaskCall) -> bool:
+        return call.name in KINDS
+
+    def do(self, run: TaskRun, call: TaskCall, beliefs: State) -> Outcome:
+        args = {a.role: a for a in call.args}
+        if call.name == "recall":
+            return self._recall(run, args, beliefs)
+        if call.name == "ask":
+            return self._ask(args)
+        value = self.value(run, args[""], beliefs)
+        if value is None:
+            self.emit("error", messages.say("unseen", what=f"the {_words(args[''])}"), None)
+            return "refused"
+        name, words = args["as"].value, _words(args["as"])
+        if call.name == "remember" or "of" not in args:
+            run.binding[f"?{name}"] = value
+            said = messages.say("remembered", value=self.name(value), name=words)
+        else:
+            owner = self.value(run, args["of"], beliefs) or args["of"].value
+            self._memorize(Atom(name, (owner, value)))
+            said = messages.say(
+                "memorized", value=self.name(value), name=words, owner=self.name(owner)
+            )
+        self.emit("message", said, None)
+        return "done"
+
+    def _recall(self, run: TaskRun, args: Mapping[str, Arg], beliefs: State) -> Outcome:
+        """ "Recall the preferred drink of David.": the value for the steps after it."""
+        name = args[""].value
+        owner = self.value(run, args["of"], beliefs) or args["of"].value
+        known = self._known(beliefs)
+        found = sorted(a.args[1] for a in known if a.pred == name and a.args[0] == owner)
+        words = {"name": _words(args[""]), "owner": self.name(owner)}
+        if found:
+            run.binding[f"?{name}"] = found[0]
+            said = messages.say("recalled", value=self.name(found[0]), **words)
+        else:
+            run.binding.pop(f"?{name}", None)  # unknown: a condition may test it
+            said = messages.say("not_recalled", **words)
+        self.emit("message", said, None)
+        return "done"
+
+    def _ask(self, args: Mapping[str, Arg]) -> Outcome:
+        """Say the question; its answer comes with the next utterance."""
+        if "about" in args:
+            person = self.name(args[""].value)
+            person = person[:1].upper() + person[1:]
+            text = messages.say("ask_about", person=person, name=_words(args["about"]))
+        else:
+            text = args[""].value
+        self.asked = text
+        self.emit("question", text, None)
+        return "asked"
+
+    def answered(self, run: TaskRun, call: TaskCall, value: str | None) -> None:
+        """The answer to the question asked by `call`; None: "I don't know"."""
+        self.asked = None
+        names = [f"?{a.value}" for a in call.args if a.role == "about"] + [ANSWER]
+        for name in names:
+            if value is None:
+                run.binding.pop(name, None)
+            else:
+                run.binding[name] = value
+
+    def value(self, run: TaskRun, arg: Arg, beliefs: State) -> str | None:
+        """What an argument stands for now: the entity, a value held in the run, or one the
+        domain computes from the beliefs."""
+        if arg.kind != "concept":
+            return arg.value
+        held = run.binding.get(f"?{arg.value}")
+        if held is not None:
+            return held
+        pattern = self.values.get(arg.value)
+        if pattern is None:
+            return None
+        lit = parse_literal(pattern)
+        found = next(match((lit,), beliefs), None)
+        var = next((a for a in lit.atom.args if a.startswith("?")), None)
+        return found[var] if found is not None and var is not None else None
+
+    def _known(self, beliefs: State) -> set[Atom]:
+        return set(beliefs) | set(self.knowledge.facts)
+
+    def _memorize(self, fact: Atom) -> None:
+        old = [a for a in self.knowledge.facts if a.pred == fact.pred and a.args[0] == fact.args[0]]
+        for a in old:
+            if a != fact:
+                self.knowledge.forget_fact(a)
+        if fact not in self.knowledge.facts:
+            self.knowledge.add_fact(fact)
+
+
+def _words(arg: Arg) -> str:
+    return arg.value.replace("-", " ")

@@ -1,0 +1,96 @@
+"""Hearing the agent's mental steps and the answers to its questions: "Remember ... as
+...", "Recall ...", 'Ask "..."' (language/mental.py reads them, mind.py does them), the next
+utterance after a question asked (a thing, a text, yes, no, "I don't know"), and the phrases
+that name a value held in the task at hand ("the starting location", "the answer")."""
+
+from __future__ import annotations
+
+from teachable.errors import ParseFailure
+from teachable.executive import Executive, Question
+from teachable.language.frames import (
+    CommandFrame,
+    ConditionFrame,
+    Frame,
+    GoalFrame,
+    LoopFrame,
+    NounPhrase,
+    StepsFrame,
+)
+from teachable.language.grounding import Grounded
+from teachable.language.interpret import Command, Interpreter, Overrides
+from teachable.language.mental import name_of, read_mental
+from teachable.language.parser import parse_noun_phrase
+from teachable.language.utterance import yes_or_no
+from teachable.structure import Asked, Outcome
+
+UNKNOWN = ("i don't know", "i do not know", "no idea", "don't know", "i'm not sure")
+
+
+class MindHearing:
+    def __init__(self, executive: Executive, interpreter: Interpreter) -> None:
+        self.executive = executive
+        self.interpreter = interpreter
+
+    def held(self) -> dict[str, str]:
+        """The values held in the task at hand, by name: starting-location -> kitchen."""
+        ex = self.executive
+        if not ex.stack:
+            return {}
+        binding = ex.stack[-1].binding
+        return {k[1:]: v for k, v in binding.items() if k[1:4] not in ("arg",) and k[1] != "c"}
+
+    def command(self, frame: CommandFrame, overrides: Overrides) -> Outcome | None:
+        """A mental step, or None if the command is none."""
+        ex = self.executive
+        names = {*self.held(), *self.interpreter.lexicon.values, "answer"}
+        command = read_mental(self.interpreter, frame, ex.beliefs, overrides, names)
+        if command is None or not isinstance(command, Command):
+            return command
+        return Asked(ex.instruct(command))
+
+    def answer(self, text: str) -> Question | None:
+        """The answer to the question asked: the thing it names, yes or no, the text said,
+        or nothing known ("I don't know")."""
+        said = text.strip().rstrip(".!").strip()
+        value: str | None = said.strip("\"'“”‘’")
+        if said.lower() in UNKNOWN:
+            value = None
+        elif yes_or_no(said) is not None:
+            value = "yes" if yes_or_no(said) else "no"
+        else:
+            try:
+                np = parse_noun_phrase(said)
+            except ParseFailure:
+                np = None
+            if np is not None:
+                g = self.interpreter.ground(np, self.executive.beliefs, {})
+                if isinstance(g, Grounded):
+                    value = g.entity
+                    self.interpreter.note_entities({g.entity: np.words})
+        return self.executive.answer(value)
+
+    def remembered(self, frame: Frame) -> dict[NounPhrase, str]:
+        """The phrases of a sentence that name values held in the task at hand."""
+        held = self.held()
+        if not held:
+            return {}
+        return {np: held[name_of(np)] for np in _phrases(frame) if np.determiner == "the"
+                and name_of(np) in held}  # fmt: skip
+
+
+def _phrases(frame: Frame) -> list[NounPhrase]:
+    """The noun phrases of a command, a goal or a structure's body."""
+    if isinstance(frame, CommandFrame):
+        return [a.value for a in frame.args if isinstance(a.value, NounPhrase)]
+    if isinstance(frame, StepsFrame):
+        return [np for step in frame.steps for np in _phrases(step)]
+    if isinstance(frame, GoalFrame):
+        out = []
+        for c in frame.clauses:
+            out += [c.subject] + ([c.object] if c.object is not None else [])
+        return out
+    if isinstance(frame, ConditionFrame):
+        return _phrases(frame.body) + _phrases(GoalFrame("", frame.clauses))
+    if isinstance(frame, LoopFrame):
+        return (_phrases(frame.body) if frame.body else []) + _phrases(GoalFrame("", frame.clauses))
+    return []

@@ -1,0 +1,97 @@
+"""The agent's mental steps: remember, permanently remember, recall and ask, taught in
+tasks and run again with no questions but the asks that are their purpose."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from conftest import actions, questions, tell_all
+
+from teachable import Agent
+from teachable.world.atoms import parse_atom
+
+FETCH = [
+    "Fetch the stapler.",
+    "Remember the current location as the starting location.",
+    "Pick up the stapler.",
+    "The goal is that the stapler is in the starting location.",
+]
+
+
+def holds(agent: Agent, atom: str) -> bool:
+    return parse_atom(atom) in agent.state
+
+
+def test_a_fetch_returns_to_where_it_started_from_two_rooms(tmp_path: Path) -> None:
+    memory = tmp_path / "memory.sqlite"
+    agent = Agent(memory=memory)
+    tell_all(agent, ["Go to the copy room.", *FETCH])
+    assert holds(agent, "in(stapler, copy-room)") and not agent.stack
+    again = Agent(memory=memory)
+    tell_all(again, ["Go to the main office."])
+    fetched = again.tell("Fetch the stapler.")
+    assert questions(fetched) == [] and holds(again, "in(stapler, main-office)")
+    tell_all(again, ["Go to the kitchen."])
+    back = again.tell("Fetch the stapler.")
+    assert questions(back) == [] and holds(again, "in(stapler, kitchen)")
+
+
+def test_an_ask_step_asks_each_time_and_uses_the_answer() -> None:
+    agent = Agent()
+    taught = tell_all(
+        agent,
+        [
+            "Go to the kitchen.",
+            "Store the milk.",
+            'Ask "Where should I store it?"',
+            "The pantry.",
+            "Remember the answer as the storage location.",
+            "The goal is that the milk is in the storage location.",
+        ],
+    )
+    assert "Where should I store it?" in questions(taught)
+    assert holds(agent, "in(milk, pantry)") and not agent.stack
+    again = agent.tell("Store the apple.")
+    assert questions(again) == ["Where should I store it?"]  # the only question: its purpose
+    stored = agent.tell("The fridge.")
+    assert questions(stored) == [] and holds(agent, "in(apple, fridge)")
+
+
+def test_permanent_values_survive_a_restart_and_are_recalled(tmp_path: Path) -> None:
+    memory = tmp_path / "memory.sqlite"
+    said = Agent(memory=memory).tell("Permanently remember soda as the preferred drink of David.")
+    assert said[-1].text == "I will always remember the soda as the preferred drink of David."
+    agent = Agent(memory=memory)
+    tell_all(
+        agent,
+        [
+            "Serve David.",
+            "Recall the preferred drink of David.",
+            "Give the preferred drink to David.",
+            "You are done.",
+        ],
+    )
+    assert holds(agent, "holding(david, soda)")
+    tell_all(agent, ["Permanently remember the milk as the preferred drink of Bethany."])
+    served = agent.tell("Serve Bethany.")
+    assert questions(served) == [] and holds(agent, "holding(bethany, milk)")
+
+
+def test_asking_someone_and_an_answer_not_known() -> None:
+    agent = Agent()
+    tell_all(agent, ["Serve David.", "Ask David the preferred drink."])
+    assert agent.transcript[-1].text == "David, what is the preferred drink?"
+    tell_all(agent, ["The soda.", "Give the preferred drink to David.", "You are done."])
+    assert holds(agent, "holding(david, soda)")
+    asked = agent.tell("Serve Bethany.")
+    assert questions(asked) == ["Bethany, what is the preferred drink?"]
+    unknown = agent.tell("I don't know.")
+    assert "I don't know the preferred drink" in unknown[1].text
+    assert actions(unknown) == [] and agent.stack  # the task goes on: what do I do next?
+
+
+def test_recalling_what_is_not_known_says_so() -> None:
+    agent = Agent()
+    tell_all(agent, ["Serve David."])
+    events = agent.tell("Recall the favorite snack of David.")
+    assert events[1].text == "I don't know the favorite snack of David."
