@@ -95,3 +95,23 @@ def test_recalling_what_is_not_known_says_so() -> None:
     tell_all(agent, ["Serve David."])
     events = agent.tell("Recall the favorite snack of David.")
     assert events[1].text == "I don't know the favorite snack of David."
+
+
+def test_a_condition_on_the_answer_branches_each_time_it_is_asked() -> None:
+    agent = Agent()
+    tell_all(
+        agent,
+        [
+            "Go to the kitchen.",
+            "Offer David the soda.",
+            'Ask "Do you want the soda?"',
+            "Yes.",
+            "If the answer is yes then give the soda to David.",
+            "Otherwise say 'Ok.'",
+            "You are done.",
+        ],
+    )
+    assert holds(agent, "holding(david, soda)")
+    tell_all(agent, ["Go to the kitchen.", "Offer David the milk."])
+    declined = agent.tell("No.")
+    assert actions(declined) == ["say(Ok.)"] and not agent.stack

@@ -20,6 +20,8 @@ from teachable.language.conditions import (
     read_condition,
 )
 from teachable.language.frames import (
+    IDENTITY,
+    Clause,
     CommandFrame,
     ConditionFrame,
     GoalFrame,
@@ -28,9 +30,12 @@ from teachable.language.frames import (
     StepsFrame,
 )
 from teachable.language.interpret import Command, Interpreter, Offer, Overrides, Problem, Which
+from teachable.language.mental import name_of
 from teachable.tasks import shaping
 from teachable.tasks.tcn import Condition
+from teachable.tasks.teaching import is_held
 from teachable.world.atoms import Atom, Literal
+from teachable.world.calls import Arg
 
 PRONOUNS = ("it", "them", "him", "her", "one")
 
@@ -58,6 +63,8 @@ class Structures:
                 return Problem(messages.say("otherwise_alone"))
             reading = Reading()
             when = None
+        elif (tested := self._held(frame.clauses, overrides)) is not None:
+            reading, when = Reading(), tested  # "If the answer is yes then ..."
         else:
             read = read_condition(self.interpreter, frame.clauses, ex.beliefs, overrides)
             if not isinstance(read, Reading):
@@ -109,6 +116,35 @@ class Structures:
             if asked == "refused" or (ex.stack and ex.stack[-1] is not run):
                 break  # a step that cannot be taken, or a task to teach first, ends it
         return Asked(asked)
+
+    def _held(self, clauses: tuple[Clause, ...], overrides: Overrides) -> Condition | None:
+        """A condition on values the task holds ("the answer is yes", "the preferred drink
+        is unknown", "the answer is the pantry"), tested by what they are; None if a clause
+        is about something else."""
+        binding = self.executive.stack[-1].binding if self.executive.stack else {}
+        equals: list[tuple[str, str]] = []
+        negated = {c.negated for c in clauses}
+        for c in clauses:
+            var = f"?{name_of(c.subject)}"
+            if c.subject.determiner != "the" or not is_held(var) or len(negated) > 1:
+                return None
+            if var not in binding and not any(a.value == var[1:] for a in self._asked()):
+                return None
+            if c.object is None:
+                equals.append((var, c.relation))
+            elif c.relation == IDENTITY:
+                g = self.interpreter.ground(c.object, self.executive.beliefs, overrides)
+                equals.append((var, getattr(g, "entity", None) or name_of(c.object)))
+            else:
+                return None
+        return Condition(equals=tuple(equals), negated=negated == {True})
+
+    def _asked(self) -> list[Arg]:
+        """The names an ask step of the task at hand gives its answer."""
+        run = self.executive.stack[-1] if self.executive.stack else None
+        nodes = run.tcn.subgoals if run else ()
+        asks = [n.perform for n in nodes if n.perform is not None and n.perform.name == "ask"]
+        return [Arg("", "answer", "concept")] if asks else []
 
     def loop(self, frame: LoopFrame, overrides: Overrides) -> Outcome:
         """ "Repeat the following tasks three times.", "Turn right four times.", "... until

@@ -41,17 +41,25 @@ def call_in(data: JSON) -> TaskCall:
 
 
 def condition_out(c: Condition) -> JSON:
-    return {
+    out: JSON = {
         "literals": literals_out(c.literals),
         "negated": c.negated,
         "times": c.times,
         "each": c.each,
     }
+    if c.equals:
+        out["equals"] = [list(pair) for pair in c.equals]
+    return out
 
 
 def condition_in(data: JSON) -> Condition:
+    equals = tuple((str(var), str(value)) for var, value in data.get("equals", []))
     return Condition(
-        literals_in(data["literals"]), bool(data["negated"]), int(data["times"]), bool(data["each"])
+        literals_in(data["literals"]),
+        bool(data["negated"]),
+        int(data["times"]),
+        bool(data["each"]),
+        equals,
     )
 
 

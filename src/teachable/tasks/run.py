@@ -10,7 +10,7 @@ from teachable.reasoning.match import match
 from teachable.tasks.episode import EpisodeStep
 from teachable.tasks.graph import position
 from teachable.tasks.rules import ProposalRule
-from teachable.tasks.tcn import NEXT, TCN, Subgoal
+from teachable.tasks.tcn import NEXT, TCN, UNKNOWN, Subgoal
 from teachable.world.atoms import State
 from teachable.world.calls import TaskCall
 
@@ -102,6 +102,9 @@ class TaskRun:
         condition = node.when
         if condition is None:
             return True
+        if condition.equals and not condition.literals:
+            held = all(self.binding.get(var, UNKNOWN) == value for var, value in condition.equals)
+            return held != condition.negated
         if condition.times:
             done = self.counters.get(node.id, 0)
             if done >= condition.times:

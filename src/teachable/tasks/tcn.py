@@ -17,6 +17,7 @@ Signature = tuple[str, tuple[tuple[str, str], ...]]
 NEXT = 0  # the node after this one in order
 END = -1  # the task is over
 OPEN = -2  # while teaching: the node taught next (the task is over if none is)
+UNKNOWN = "unknown"  # what a value not held equals ("If the preferred drink is unknown ...")
 
 
 @dataclass(frozen=True, slots=True)
@@ -29,6 +30,8 @@ class Condition:
     negated: bool = False  # holds when the literals do not ("until ...", "if not ...")
     times: int = 0  # holds for the first `times` passes ("three times")
     each: bool = False  # holds while a thing not chosen before fits ("every can")
+    # Values the task holds, tested by what they are: ("?answer", "yes"); UNKNOWN: not held.
+    equals: tuple[tuple[str, str], ...] = ()
 
     def variables(self) -> tuple[str, ...]:
         return tuple(
