@@ -115,3 +115,10 @@ def test_a_condition_on_the_answer_branches_each_time_it_is_asked() -> None:
     tell_all(agent, ["Go to the kitchen.", "Offer David the milk."])
     declined = agent.tell("No.")
     assert actions(declined) == ["say(Ok.)"] and not agent.stack
+
+
+def test_describe_says_what_a_thing_is_and_where_in_the_worlds_words() -> None:
+    agent = Agent()
+    agent.tell("Go to the kitchen.")
+    (said,) = [e.text for e in agent.tell("Describe the fridge.") if e.type == "message"]
+    assert said.startswith("The fridge: ") and "openable" in said and "in the kitchen" in said

@@ -48,6 +48,8 @@ class Mind:
             return self._recall(run, args, beliefs)
         if call.name == "ask":
             return self._ask(args)
+        if call.name == "describe":
+            return self._describe(run, args[""], beliefs)
         value = self.value(run, args[""], beliefs)
         if value is None:
             self.emit("error", messages.say("unseen", what=f"the {_words(args[''])}"), None)
@@ -78,6 +80,28 @@ class Mind:
         else:
             run.binding.pop(f"?{name}", None)  # unknown: a condition may test it
             said = messages.say("not_recalled", **words)
+        self.emit("message", said, None)
+        return "done"
+
+    def _describe(self, run: TaskRun, arg: Arg, beliefs: State) -> Outcome:
+        """ "Describe the mug.": what it is and where it is believed to be, in the world's words."""
+        thing = self.value(run, arg, beliefs)
+        if thing is None:
+            self.emit("error", messages.say("unseen", what=f"the {_words(arg)}"), None)
+            return "refused"
+        facts = self._known(beliefs)
+        kinds = sorted({a.pred for a in facts if a.args == (thing,)} - {"visible", thing})
+        places = sorted(
+            f"{a.pred} {self.name(a.args[1])}"
+            for a in facts
+            if len(a.args) == 2 and a.args[0] == thing and a.pred in ("in", "on")
+        )
+        said = messages.say(
+            "described",
+            thing=self.name(thing)[:1].upper() + self.name(thing)[1:],
+            kinds=", ".join(k.replace("-", " ") for k in kinds) or "a thing",
+            where=f", {' and '.join(places)}" if places else "",
+        )
         self.emit("message", said, None)
         return "done"
 

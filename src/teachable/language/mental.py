@@ -22,7 +22,7 @@ from teachable.language.meanings import Command, Overrides, Problem, Which
 from teachable.world.atoms import State
 from teachable.world.calls import Arg, TaskCall
 
-KINDS = ("remember", "memorize", "recall", "ask")
+KINDS = ("remember", "memorize", "recall", "ask", "describe")
 
 
 def name_of(np: NounPhrase) -> str:
@@ -82,6 +82,10 @@ def read_mental(
             return Problem(messages.say("recall_whose", name=np.text))
         args.append(Arg("", name_of(np.part), "concept"))
         problem = thing(NounPhrase(np.text, np.head, np.modifiers, np.determiner, np.where), "of")
+        if problem is not None:
+            return problem
+    elif kind == "describe" and len(objects) == 1 and isinstance(objects[0], NounPhrase):
+        problem = thing(objects[0])
         if problem is not None:
             return problem
     elif kind == "ask" and len(objects) == 1 and isinstance(objects[0], Quoted):

@@ -25,6 +25,7 @@ TEMPLATES = {
     "recalled": "The {name} of {owner} is {value}.",
     "not_recalled": "I don't know the {name} of {owner}.",
     "ask_about": "{person}, what is the {name}?",
+    "described": "{thing}: {kinds}{where}.",
     "unknown_value": "I don't know the {name}, so I can't do that step.",
     "otherwise_alone": "'Otherwise' needs a step with 'If' just before it, as in 'If the "
     "fridge is closed then open the fridge.'",
