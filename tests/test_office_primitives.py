@@ -472,3 +472,12 @@ def test_goals_said_with_contains_and_a_state_word_on_are_reached_by_search() ->
     lit = agent.tell("The goal is that the lamp is on.")
     assert questions(lit) == [] and "switch-on(lamp)" in actions(lit)
     assert parse_atom("switched-on(lamp)") in agent.state
+
+
+def test_a_goal_that_someone_heard_the_message_is_reached_by_search() -> None:
+    agent = Agent()
+    agent.tell("Remind Bethany 'The meeting starts at noon.'")
+    taught = agent.tell("The goal is that Bethany heard the message.")
+    assert questions(taught) == [] and "say(The meeting starts at noon.,bethany)" in actions(taught)
+    again = agent.tell("Remind David 'Lunch is ready.'")
+    assert questions(again) == [] and "say(Lunch is ready.,david)" in actions(again)

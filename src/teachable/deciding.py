@@ -9,10 +9,10 @@ from dataclasses import dataclass
 
 from teachable.memory.knowledge import Knowledge
 from teachable.reasoning.match import match
-from teachable.reasoning.models import ActionModel, Step
+from teachable.reasoning.models import TEXT, ActionModel, Step
 from teachable.tasks.run import Act, Decision, Impasse, Satisfied, TaskRun
 from teachable.tasks.tcn import Signature, Subgoal
-from teachable.world.atoms import Literal, State
+from teachable.world.atoms import Atom, Literal, State
 from teachable.world.calls import TaskCall
 
 
@@ -44,6 +44,8 @@ class Decider:
     ) -> Decision:
         """The next subtask for the current subgoal: by policy, then by search."""
         key = subgoal.key()
+        texts = {Atom(TEXT, (run.binding[s.var],)) for s in run.tcn.slots if s.kind == "text"}
+        beliefs = beliefs | texts  # the texts it was given are things it may say
         if subgoal.perform is None:
             if run.holds(subgoal, beliefs):
                 return Satisfied()

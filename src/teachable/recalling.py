@@ -7,6 +7,7 @@ from __future__ import annotations
 
 from teachable.errors import ParseFailure
 from teachable.executive import Executive, Question
+from teachable.language.english import english
 from teachable.language.frames import (
     CommandFrame,
     ConditionFrame,
@@ -22,6 +23,7 @@ from teachable.language.mental import name_of, read_mental
 from teachable.language.parser import parse_noun_phrase
 from teachable.language.utterance import yes_or_no
 from teachable.structure import Asked, Outcome
+from teachable.tasks.teaching import is_held
 
 UNKNOWN = ("i don't know", "i do not know", "no idea", "don't know", "i'm not sure")
 
@@ -36,8 +38,12 @@ class MindHearing:
         ex = self.executive
         if not ex.stack:
             return {}
-        binding = ex.stack[-1].binding
-        return {k[1:]: v for k, v in binding.items() if k[1:4] not in ("arg",) and k[1] != "c"}
+        run = ex.stack[-1]
+        held = {k[1:]: v for k, v in run.binding.items() if is_held(k)}
+        texts = [run.binding[s.var] for s in run.tcn.explicit_slots if s.kind == "text"]
+        if len(texts) == 1:  # "Remind Bethany 'Lunch is ready.'": "the message" is the text
+            held |= {word: texts[0] for word in english().mind["texts"]}
+        return held
 
     def command(self, frame: CommandFrame, overrides: Overrides) -> Outcome | None:
         """A mental step, or None if the command is none."""

@@ -148,6 +148,9 @@ def ground(model: ActionModel, binding: Mapping[str, str], state: State | StateI
     )
 
 
+TEXT = "text"  # texts a search may use: `text(t)` in its start state
+
+
 def type_literals(params: Sequence[Param]) -> list[Literal]:
     """Single-type parameters as literals to match; multi-type ones are checked apart."""
     return [Literal(Atom(p.types[0], (p.var,))) for p in params if len(p.types) == 1]
@@ -173,6 +176,15 @@ def bindings(
     bound_by_literals = {v for lit in literals if lit.positive for v in lit.atom.variables}
     seeds: list[dict[str, str]] = [{}]
     for p in params:
+        if p.kind == "text" and p.var not in bound_by_literals:
+            # A text is any of those the state holds as texts (`text(t)`: what the task at
+            # hand was given to say), for a search that chooses what to say.
+            seeds = [
+                {**seed, p.var: a.args[0]}
+                for seed in seeds
+                for a in index.candidates(Atom(TEXT, ("?",)))
+            ]
+            continue
         if p.var in bound_by_literals or p.kind != "entity":
             continue
         if not p.types:
