@@ -122,3 +122,12 @@ def test_describe_says_what_a_thing_is_and_where_in_the_worlds_words() -> None:
     agent.tell("Go to the kitchen.")
     (said,) = [e.text for e in agent.tell("Describe the fridge.") if e.type == "message"]
     assert said.startswith("The fridge: ") and "openable" in said and "in the kitchen" in said
+
+
+def test_asking_someone_whether_puts_the_question_to_them() -> None:
+    agent = Agent()
+    tell_all(agent, ["Offer David a drink."])
+    asked = agent.tell("Please ask David if he wants the soda.")
+    assert questions(asked) == ["David, do you want the soda?"]
+    tell_all(agent, ["Yes.", "If the answer is yes then give the soda to David.", "You are done."])
+    assert holds(agent, "holding(david, soda)")

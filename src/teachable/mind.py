@@ -107,12 +107,15 @@ class Mind:
 
     def _ask(self, args: Mapping[str, Arg]) -> Outcome:
         """Say the question; its answer comes with the next utterance."""
+        texts = [a.value for a in args.values() if a.kind == "text"]
+        people = [self.name(a.value) for a in args.values() if a.kind == "entity"]
+        person = people[0][:1].upper() + people[0][1:] if people else ""
         if "about" in args:
-            person = self.name(args[""].value)
-            person = person[:1].upper() + person[1:]
             text = messages.say("ask_about", person=person, name=_words(args["about"]))
+        elif people and texts:  # "David, do you want a soda?"
+            text = f"{person}, {texts[0][:1].lower()}{texts[0][1:]}"
         else:
-            text = args[""].value
+            text = texts[0] if texts else ""
         self.asked = text
         self.emit("question", text, None)
         return "asked"

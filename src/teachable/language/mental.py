@@ -90,6 +90,14 @@ def read_mental(
             return problem
     elif kind == "ask" and len(objects) == 1 and isinstance(objects[0], Quoted):
         args.append(Arg("", objects[0].text, "text"))
+    elif kind == "ask" and len(objects) == 2 and isinstance(objects[1], Quoted):
+        person = objects[0]
+        if not isinstance(person, NounPhrase):
+            return None
+        problem = thing(person, "to")  # 'Ask David "Do you want a soda?"'
+        if problem is not None:
+            return problem
+        args.append(Arg("", objects[1].text, "text"))
     elif kind == "ask" and len(objects) == 2 and all(isinstance(o, NounPhrase) for o in objects):
         person, about = objects
         assert isinstance(person, NounPhrase) and isinstance(about, NounPhrase)

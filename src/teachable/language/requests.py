@@ -35,7 +35,34 @@ def sentences(text: str) -> list[str]:
     return [s for s in out if s]
 
 
+_ASKED_WHETHER = re.compile(r"^(\w+)\s+(.+?)\s+(?:if|whether)\s+([^\"'“”‘’]+?)\s*[.?!]*$", re.I)
+
+
+def asked_whether(text: str) -> str:
+    """ "Ask David if he wants a soda." -> 'Ask David "Do you want a soda?"': a question
+    to put to someone, said of them in the third person, as the words to say."""
+    found = _ASKED_WHETHER.match(text.strip())
+    words = english().mind
+    if found is None or found.group(1).lower() not in words["ask"]:
+        return text
+    verb, person, said = found.groups()
+    first, *rest = said.split()
+    if first.lower() in words["third_person"] and rest:
+        head, *tail = rest
+        if head.lower() in ("is", "was"):
+            said = " ".join(["Are" if head.lower() == "is" else "Were", "you", *tail])
+        else:
+            said = " ".join(["Do", "you", base_form(head.lower()) or head, *tail])
+    return f'{verb} {person} "{said[:1].upper()}{said[1:]}?"'
+
+
 def plain_request(text: str) -> str:
+    """The sentence without what only makes it polite, a question to put to someone said
+    as the words to say (`asked_whether`)."""
+    return asked_whether(_plain(text))
+
+
+def _plain(text: str) -> str:
     """The sentence without what only makes it polite; the text itself when nothing is
     taken off. Quoted texts stay exactly as they were."""
     tokens = list(_TOKEN.finditer(text))
