@@ -232,3 +232,11 @@ def test_the_same_with_another_thing_and_the_other_one() -> None:
     table = Agent(world="tabletop")
     table.tell("Point to the red block.")
     assert actions(table.tell("Point to the other large block.")) == ["point(blue-block)"]
+
+
+def test_a_compound_noun_names_the_thing_its_words_point_to() -> None:
+    agent = Agent()
+    tell_all(agent, ["Go to the kitchen."])
+    assert "put-down(soda,garbage)" in actions(agent.tell("Put the soda in the trash can."))
+    assert actions(agent.tell("Approach the kitchen table.")) == ["approach(table)"]
+    assert actions(agent.tell("Pick up the red mug.")) == []  # a property never goes

@@ -98,6 +98,8 @@ def ground_noun_phrase(
     if not candidates and all("-" in w or w in vocabulary for w in words):
         joined = "-".join(words)
         candidates = [e for e in pool if e.id == joined or joined in e.words]
+    if not candidates and len(words) > 1:
+        candidates = _compound(words, pool)
     if len(candidates) > 1:
         exact = [e for e in candidates if " ".join(words) in (n.lower() for n in e.names)]
         seen = [e for e in candidates if e.id in visible]
@@ -115,6 +117,23 @@ def ground_noun_phrase(
         if w not in vocabulary and not is_english(w):
             return UnknownWord(w)
     return Unseen(np)
+
+
+def _compound(words: list[str], pool: Collection[Entity]) -> list[Entity]:
+    """A compound noun no thing is named by: "the kitchen table" (a room's word before the
+    thing's: the table), "the trash can" (a thing's own word before a word for what it is:
+    the trash). Properties never go: "the red mug" is no mug when no mug is red."""
+    rooms = {w for e in pool if e.kind == "location" for w in e.words}
+    rest = [w for w in words if w not in rooms]
+    if rest and len(rest) < len(words):
+        found = [e for e in pool if e.kind != "location" and _fits(e, rest)]
+        if found:
+            return found
+    *modifiers, _ = words
+    properties = {p for e in pool for p in e.properties}
+    if modifiers and modifiers[-1] not in properties:
+        return [e for e in pool if _fits(e, modifiers) and e.kind != "location"]
+    return []
 
 
 def _plural_of_known(words: list[str], pool: Collection[Entity]) -> bool:
