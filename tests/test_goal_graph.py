@@ -267,3 +267,21 @@ def test_there_is_binds_the_thing_a_step_names_and_twice_is_a_count() -> None:
     events = agent.tell("If there is a mug on the table then put it in the garbage.")
     assert "put-down(mug,garbage)" in actions(events)
     assert actions(Agent().tell("Turn right twice.")) == ["turn(right)"] * 2
+
+
+def test_a_taught_procedure_with_a_constant_place_runs_from_anywhere() -> None:
+    """The garbage a step names stays the garbage in what was learned for it."""
+    agent = Agent()
+    tell_all(agent, ["Tidy the mug.", "Put the mug in the garbage.", "You are done."])
+    tell_all(agent, ["Go to the hallway."])
+    again = agent.tell("Tidy the soda.")
+    assert questions(again) == [] and holds(agent, "in(soda, garbage)")
+    assert len(actions(again)) <= 5
+
+
+def test_a_greeting_taught_as_a_step_is_said_each_time() -> None:
+    agent = Agent()
+    tell_all(agent, ["Greet David.", "Say 'Hello David.' to David.", "You are done."])
+    again = agent.tell("Greet David.")
+    assert actions(again) == ["say(Hello David.,david)"]
+    assert actions(agent.tell("Greet David twice.")) == ["say(Hello David.,david)"] * 2

@@ -406,11 +406,8 @@ def test_goals_that_a_light_is_on_or_off_are_reached_and_repeated(tmp_path: Path
 
 
 def test_a_reminder_taught_as_a_procedure_keeps_who_heard_what(tmp_path: Path) -> None:
-    """No English goal names heard yet ("Bethany heard the message" needs the grammar to
-    read a verb in a clause, and "the message" to mean the task's text), and a text to say
-    is nothing the search can choose: a reminder is taught as its step. What that step
-    brought about, heard(person, text), is kept with it: a reminder already heard is not
-    said again, another is."""
+    """A reminder taught by its step is said each time it is asked for: that someone heard
+    it is a record of the act, which nothing undoes, not a state that makes it needless."""
     memory = Memory(tmp_path / "m.sqlite")
     teacher = Agent(memory=memory)
     events = tell_all(
@@ -429,7 +426,9 @@ def test_a_reminder_taught_as_a_procedure_keeps_who_heard_what(tmp_path: Path) -
         "say(Lunch is ready, David.,david)",
     ]
     assert Atom("heard", ("david", "Lunch is ready, David.")) in agent.state
-    assert actions(agent.tell("Remind David 'Lunch is ready, David.'")) == []
+    assert actions(agent.tell("Remind David 'Lunch is ready, David.'")) == [
+        "say(Lunch is ready, David.,david)"
+    ]
     assert actions(agent.tell("Remind David 'The soup is cold.'")) == [
         "say(The soup is cold.,david)"
     ]

@@ -287,7 +287,7 @@ def _all_calls(world: World) -> list[TaskCall]:
 def _check_models_against_world(sim: TabletopSimulator, calls: list[TaskCall]) -> None:
     """A call is possible by the models exactly when the world does it; what the models
     predict is what the arm then perceives (opening and closing the pantry aside, which
-    also show or hide what is inside)."""
+    also show or hide what is inside, blocks stacked there included)."""
     library = ModelLibrary(load_domain("tabletop").models)
     beliefs = sim.perceive()
     for c in calls:
@@ -299,7 +299,10 @@ def _check_models_against_world(sim: TabletopSimulator, calls: list[TaskCall]) -
             continue
         predicted, after = step.apply(beliefs), trial.perceive()
         if c.name in ("open", "close"):
-            assert predicted - after <= {a for a in predicted if a.pred == "in"}
+            # Closing hides what is inside, and what stands on it: all that was seen of them.
+            hidden = {a.args[0] for a in predicted - after if a.pred == "visible"}
+            gone = {a for a in predicted - after if a.pred != "in" and a.args[0] not in hidden}
+            assert gone == set(), (c, gone)
             assert {a.pred for a in after - predicted} <= {"in", "visible", "clear"}
         else:
             assert predicted == after, (c, predicted ^ after)

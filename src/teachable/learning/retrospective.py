@@ -103,7 +103,8 @@ def learn_policy(
         explained = explain_subtask(step, wanted, models, depth, budget) if explicable else None
         if explained is not None and target is not None:
             conditions, distance = explained
-            general, action = general_rule(conditions, step.subtask, at, kinds, slot_kinds)
+            named = _constants(target)
+            general, action = general_rule(conditions, step.subtask, at, kinds, slot_kinds, named)
             rules.append(
                 PolicyRule(
                     task=key,
@@ -121,18 +122,22 @@ def learn_policy(
         else:
             nodes = (new, *nodes)
         front[step.subgoal] = new
-    nodes = tuple(
-        replace(n, expect=observed(episode, performed[n.id], n.perform, binding))
-        if n.perform is not None and performed.get(n.id, -1) >= 0 and not n.expect
-        else n
-        for n in nodes
-    )
+    # A step the instructor taught is done each time the task runs (a greeting is said
+    # again, though it was heard before); only subgoals learned in front of another keep
+    # what they were seen to bring about, to be skipped when it holds.
     subtasks = list(tcn.subtasks)
     for step in episode.steps:
         g = general_call(step.subtask, dict(step.binding) or binding, slot_kinds)
         if g not in subtasks:
             subtasks.append(g)
     return Learned(replace(tcn, subgoals=nodes, subtasks=tuple(subtasks)), tuple(rules))
+
+
+def _constants(target: Subgoal) -> set[str]:
+    """The entities a subgoal names as such (not over slots)."""
+    args = [a.value for a in target.perform.args] if target.perform is not None else []
+    args += [x for lit in target.atoms for x in lit.atom.args]
+    return {x for x in args if not x.startswith("?")}
 
 
 def performs(perform: TaskCall, subtask: TaskCall) -> bool:

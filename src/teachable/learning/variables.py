@@ -9,7 +9,7 @@ block"."""
 from __future__ import annotations
 
 from collections import Counter
-from collections.abc import Iterable, Mapping
+from collections.abc import Collection, Iterable, Mapping
 from dataclasses import replace
 
 from teachable.tasks.rules import ProposalRule
@@ -59,10 +59,13 @@ def general_rule(
     binding: Mapping[str, str],
     kinds: Mapping[str, tuple[str, ...]],
     slot_kinds: Mapping[str, str] | None = None,
+    constants: Collection[str] = (),
 ) -> tuple[tuple[Literal, ...], TaskCall]:
     """A rule's conditions and action over slots and rule variables (`?x1`, ...): every
     entity that fills no slot becomes a variable, with what kind of thing it is (`kinds`:
-    entity -> its kind and categories, such as ("object", "block")) as conditions."""
+    entity -> its kind and categories, such as ("object", "block")) as conditions, but the
+    `constants` the subgoal itself names (the garbage of "put the mug in the garbage"): a
+    rule that approaches any object would not serve it."""
     conditions = tuple(conditions)
     mapping = inverse(binding)
     extra: set[Literal] = set()
@@ -71,7 +74,7 @@ def general_rule(
     ]
     count = 0
     for e in entities:
-        if e in mapping or e == SELF or e not in kinds:
+        if e in mapping or e == SELF or e not in kinds or e in constants:
             continue
         count += 1
         var = mapping[e] = f"?x{count}"

@@ -88,9 +88,14 @@ class ModelLibrary:
 
     def achieved(self, call: TaskCall, state: State) -> bool:
         """Whether what the call is for already holds: everything its model adds is true
-        now (going to the room the robot is in, finding what is in view)."""
+        now (going to the room the robot is in, finding what is in view). What no model
+        can undo (that David heard a greeting) is a record of the act, not a state it is
+        for: saying it again is no less wanted."""
         model = self.for_call(call)
         if model is None or not model.add or model.extra:
+            return False
+        undone = {a.pred for m in self.models for a in m.delete}
+        if any(a.pred not in undone for a in model.add):
             return False
         binding = model.binding_for(call)
         assert binding is not None
