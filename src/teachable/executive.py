@@ -11,7 +11,7 @@ after each action in the world. `beliefs` only reads what was perceived last."""
 from __future__ import annotations
 
 import typing
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Mapping
 from dataclasses import replace
 
 from teachable.deciding import Decider
@@ -76,7 +76,7 @@ class Executive:
         self.working_memory = WorkingMemory(world.static_state())
         self.stack: list[TaskRun] = []
         self.beliefs: State = frozenset()
-        self.decider = Decider(knowledge, search_depth, search_budget)
+        self.decider = Decider(knowledge, search_depth, search_budget, self.primitive_signatures)
         self.mind = Mind(knowledge, phrasing.lexicon.values, phrasing.entity, emit)
         self.perceive()
 
@@ -84,9 +84,6 @@ class Executive:
         """Look at the world and update working memory: the beliefs of this cycle."""
         self.beliefs = self.working_memory.update(self.simulator.perceive())
         return self.beliefs
-
-    def library(self, exclude: Sequence[Signature] = ()) -> ModelLibrary:
-        return self.knowledge.library(exclude)
 
     def _stack_signatures(self) -> list[Signature]:
         return [r.tcn.signature for r in self.stack]
@@ -229,6 +226,7 @@ class Executive:
                 self.emit("error", messages.say("no_such", what=what, phrase=phrase), None)
                 return False
             binding = bound
+        self.decider.note(command.call, self.stack, beliefs, instructed)
         self.stack.append(
             TaskRun(
                 tcn,
@@ -331,8 +329,7 @@ class Executive:
             return done
         if call.signature not in self.primitive_signatures:
             if identity_of(call) not in self.knowledge.tcns:
-                reason = "I don't know how"
-                self.emit("error", self._cannot(call, reason), None)
+                self.emit("error", self._cannot(call, "I don't know how"), None)
                 return "refused"
             if not self._push(Command(call, "learned"), key, completes, instructed):
                 return "refused"
@@ -343,6 +340,7 @@ class Executive:
             self.emit("error", self._cannot(call, outcome.reason), None)
             return "refused"
         self.perceive()
+        self.decider.note(call, self.stack, before, instructed)
         self.emit("action", self.phrasing.action(call), call)
         if run is not None:
             run.steps.append(EpisodeStep(call, key, before, instructed, tuple(run.binding.items())))
@@ -362,7 +360,7 @@ class Executive:
             required = primitives.required(call)
             if required is None or all(lit.holds(beliefs) for lit in required):
                 break
-            helper = self.decider.planned(required, primitives.planning, beliefs)
+            helper = self.decider.planned(required, primitives.planning, beliefs, call)
             if helper is None:
                 break
             if self._do(run, helper, key, False) != "done":
@@ -381,7 +379,8 @@ class Executive:
     def _note_proposal(self, run: TaskRun, call: TaskCall) -> None:
         """Keep the instructed subtask with the constraints its own model puts on it."""
         kinds = {s.var: s.kind for s in run.tcn.slots}
-        rule = proposal(run.tcn.key, self.library().required(call), call, run.binding, kinds)
+        required = self.knowledge.library().required(call)
+        rule = proposal(run.tcn.key, required, call, run.binding, kinds)
         if rule not in run.proposals:
             run.proposals.append(rule)
 

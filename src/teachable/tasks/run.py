@@ -9,6 +9,7 @@ from dataclasses import dataclass, field
 from teachable.reasoning.match import match
 from teachable.tasks.episode import EpisodeStep
 from teachable.tasks.graph import position
+from teachable.tasks.reasons import Reason
 from teachable.tasks.rules import ProposalRule
 from teachable.tasks.tcn import NEXT, TCN, UNKNOWN, Subgoal
 from teachable.world.atoms import State
@@ -27,6 +28,7 @@ class Act:
 
     call: TaskCall
     completes: bool
+    why: Reason | None = None  # the rule, plan or procedure that chose it
 
 
 @dataclass(frozen=True, slots=True)
