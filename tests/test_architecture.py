@@ -26,6 +26,7 @@ LAYERS = [
     {"deciding"},
     {"mind"},
     {"executive"},
+    {"explaining", "describing", "rehearsal"},
     {"answers", "structure", "telling"},
     {"recalling"},
     {"dialog"},

@@ -5,20 +5,23 @@ changes the world, the beliefs or what was learned."""
 
 from __future__ import annotations
 
+from teachable.describing import Describer
 from teachable.executive import Executive, Question
+from teachable.explaining import Explainer
 from teachable.language import messages
 from teachable.language.frames import Clause, GoalFrame, QuestionFrame
 from teachable.language.grounding import Grounded
 from teachable.language.interpret import Interpreter, Problem, Which
-from teachable.language.known import POSSESSIVE
 from teachable.language.lexicon import Lexicon
 from teachable.language.phrasing import Phrasing
+from teachable.language.saying import Saying, general_call
+from teachable.language.verbs import base_form
 from teachable.tasks.tcn import TCN
 from teachable.world.atoms import Atom, Literal, State
-from teachable.world.calls import Arg, TaskCall
 from teachable.world.entities import SELF, World
 
 PLACING = ("in", "on")
+UNGROUNDED = ("abilities", "doing", "holding", "task", "goal")  # kinds that name no thing
 
 
 class Answerer:
@@ -29,6 +32,9 @@ class Answerer:
         self.interpreter = interpreter
         self.lexicon = lexicon
         self.phrasing = phrasing
+        self.saying = Saying(lexicon, phrasing, lambda: interpreter.entities)
+        self.explainer = Explainer(executive, interpreter, self.saying)
+        self.describer = Describer(executive, self.saying)
 
     @property
     def world(self) -> World:
@@ -36,7 +42,9 @@ class Answerer:
 
     def answer(self, q: QuestionFrame, pending: Question | None) -> tuple[str, bool]:
         """The answer, and whether it is one (False: why the question cannot be answered)."""
-        if q.subject is not None and q.kind not in ("abilities", "doing", "holding", "task"):
+        if q.kind == "why":
+            return self.explainer.why(q.command)
+        if q.subject is not None and q.kind not in UNGROUNDED:
             grounded = self.interpreter.ground(q.subject, self.executive.beliefs, {})
             if not isinstance(grounded, Grounded):
                 problem = self.interpreter.problem_of(grounded)
@@ -55,8 +63,8 @@ class Answerer:
         if q.kind == "holding":
             held = [a.args[0] for a in beliefs if a.pred == "grabbed"]
             return f"I am holding {self._name(held[0])}." if held else "I am holding nothing."
-        if q.kind == "task" and q.task is not None:
-            return self.task(q.task)
+        if q.kind in ("task", "goal") and q.task is not None:
+            return self.task(q.task, "goal" if q.kind == "goal" else "how")
         if q.subject is None:
             return messages.say("cannot_answer")
         grounded = self.interpreter.ground(q.subject, beliefs, {})
@@ -88,7 +96,7 @@ class Answerer:
 
     def _example(self, tcn: TCN) -> str:
         episodes = self.executive.memory.episodes(tcn.domain, tcn.key)
-        call = episodes[-1].call if episodes else _general_call(tcn)
+        call = episodes[-1].call if episodes else general_call(tcn)
         return f'"{_sentence(self.phrasing.phrase(call))}"'
 
     def doing(self, pending: Question | None) -> str:
@@ -205,48 +213,21 @@ class Answerer:
 
     # -- how it does a task ----------------------------------------------------------------
 
-    def task(self, verb: str) -> str:
-        learned = [t for t in self.executive.knowledge.learned_tasks() if t.name == verb]
-        if not learned:
-            if any(v.task == verb or verb in v.words for v in self.lexicon.verbs):
-                return messages.say("primitive", verb=verb)
-            return messages.say("unknown_task", verb=verb)
-        return " ".join(self._describe(t) for t in learned)
+    def task(self, verb: str, aspect: str = "how") -> str:
+        """How a learned task is done ("how"), or only its goal ("goal"); a verb form
+        ("discarding") names the task of its base form."""
+        learned = self.executive.knowledge.learned_tasks()
+        base = base_form(verb) or verb
+        named = [t for t in learned if t.name == verb] or [t for t in learned if t.name == base]
+        if not named:
+            if any(v.task in (verb, base) or base in v.words for v in self.lexicon.verbs):
+                return messages.say("primitive", verb=base)
+            return messages.say("unknown_task", verb=base)
+        say = self.describer.goal if aspect == "goal" else self.describer.how
+        return " ".join(say(t) for t in named)
 
-    def _describe(self, tcn: TCN) -> str:
-        head = self.phrasing.phrase(_general_call(tcn))
-        names = _slot_names(tcn)
-        if tcn.goal:
-            goal = messages.alternatives([self._clause(lit, names) for lit in tcn.goal], "and")
-            steps = [sg.perform for sg in tcn.subgoals if sg.perform is not None]
-            text = f"To {head}, I make sure that {goal}"
-            if steps:
-                done = [self.phrasing.phrase(s.substitute(names)) for s in steps]
-                text += f"; first I {messages.alternatives(done, 'and')}"
-            return text + "."
-        done = [
-            self.phrasing.phrase(sg.perform.substitute(names)) for sg in tcn.subgoals if sg.perform
-        ]
-        if not done:
-            return f"I know of {head}, but I was not taught how to do it."
-        return f"To {head}, I {messages.alternatives(done, 'and then')}."
-
-    def _clause(self, lit: Literal, names: dict[str, str] | None = None) -> str:
-        a = lit.atom.substitute(names) if names else lit.atom
-        words = {v: k for k, v in reversed(list(self.lexicon.relations.items()))}
-        word = words.get(a.pred, a.pred)
-        subject = self._name(a.args[0])
-        neg = "" if lit.positive else " not"
-        verb = "am" if a.args[0] == SELF else "is"
-        if len(a.args) == 1:
-            known = self.interpreter.entities.get(a.args[0])
-            kinds = (known.kind, *known.categories) if known is not None else ()
-            if a.pred in kinds and a.pred not in words:  # "the fork is a utensil"
-                word = messages.indefinite(a.pred.split("-"))
-            return f"{subject} {verb}{neg} {word}"
-        if word == POSSESSIVE:  # "the mug is David's"
-            return f"{subject} {verb}{neg} {self._name(a.args[1])}{POSSESSIVE}"
-        return f"{subject} {verb}{neg} {word} {self._name(a.args[1])}"
+    def _clause(self, lit: Literal) -> str:
+        return self.saying.clause(lit)
 
     def _name(self, entity: str) -> str:
         if entity == SELF:
@@ -257,28 +238,6 @@ class Answerer:
 
 def _value(beliefs: State, pred: str, first: str) -> str | None:
     return next((a.args[1] for a in beliefs if a.pred == pred and a.args[0] == first), None)
-
-
-def _general_call(tcn: TCN) -> TaskCall:
-    """The task's head with its slots said in words: "discard something", "lead a tour"."""
-    args = []
-    for s in tcn.explicit_slots:
-        value = s.concept if s.kind == "concept" else ("something" if s.kind == "entity" else "...")
-        kind = "concept" if s.kind == "concept" else "word"
-        args.append(Arg(s.role, value, kind))
-    return TaskCall(tcn.name, tuple(args))
-
-
-def _slot_names(tcn: TCN) -> dict[str, str]:
-    """How the slots are spoken of in a description: the thing commanded is "it", another
-    argument is named by its preposition, an implicit slot by its description."""
-    out = {}
-    for s in tcn.slots:
-        if not s.explicit and s.description:
-            out[s.var] = "the " + " ".join(s.description).replace("-", " ")
-        elif s.kind == "entity":
-            out[s.var] = "it" if s.role == "" else f"the one you name after '{s.role}'"
-    return out
 
 
 def _capital(text: str) -> str:

@@ -24,6 +24,23 @@ class Structure:
 
 
 @dataclass(frozen=True)
+class Explaining:
+    """Words of the explanations: particles that go after a pronoun ("pick it up"), and
+    the words for any thing and for the thing just named, by the kind of entity."""
+
+    particles: frozenset[str]
+    pronouns: frozenset[str]
+    anything: dict[str, str]
+    pronoun: dict[str, str]
+
+    def any_of(self, kind: str) -> str:
+        return self.anything.get(kind, self.anything["default"])
+
+    def pronoun_of(self, kind: str) -> str:
+        return self.pronoun.get(kind, self.pronoun["default"])
+
+
+@dataclass(frozen=True)
 class English:
     openers: tuple[tuple[str, ...], ...]  # longest first
     closers: tuple[tuple[str, ...], ...]
@@ -37,6 +54,7 @@ class English:
     light_verbs: frozenset[str]
     structure: Structure
     mind: dict[str, frozenset[str]]  # the agent's own steps: their verbs
+    explaining: Explaining
 
 
 @functools.cache
@@ -62,5 +80,11 @@ def english() -> English:
         structure=Structure(
             **{k: frozenset(v) for k, v in data["structure"].items() if k != "counts"},
             counts={k: int(v) for k, v in data["structure"]["counts"].items()},
+        ),
+        explaining=Explaining(
+            particles=frozenset(data["explaining"]["particles"]),
+            pronouns=frozenset(data["explaining"]["pronouns"]),
+            anything=dict(data["explaining"]["anything"]),
+            pronoun=dict(data["explaining"]["pronoun"]),
         ),
     )

@@ -157,9 +157,11 @@ class StepsFrame:
 class QuestionFrame:
     """A question to the robot, answered from what it believes and knows; never a task.
 
-    `kind` is abilities, doing, where, contents, who, task or whether; `subject` the thing
-    asked about; `relation` the preposition ("in") or state, and `object` what follows it;
-    `task` the verb asked about."""
+    `kind` is abilities, doing, where, contents, who, task (how a task is done), goal (its
+    goal), whether, why (a subtask done: `command`, or the last one), why_not (a subtask
+    not done) or would (what it would do for `command`); `subject` the thing asked about;
+    `relation` the preposition ("in") or state, and `object` what follows it; `task` the
+    verb asked about."""
 
     text: str
     kind: str
@@ -168,6 +170,7 @@ class QuestionFrame:
     object: NounPhrase | None = None
     task: str | None = None
     negated: bool = False
+    command: CommandFrame | None = None
 
 
 @dataclass(frozen=True, slots=True)

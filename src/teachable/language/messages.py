@@ -134,6 +134,58 @@ TEMPLATES = {
         "Nothing changed: a '!' line says where things are and what state they are in. To "
         "tell me that {clause}, say it without '!'."
     ),
+    # explanations (explaining.py): why a subtask was done
+    "why_nothing": "I have not done anything yet.",
+    "why_told": "You told me to.",
+    "why_procedure": "Because you told me to when you taught me to {task}.",
+    "why_step": "To {step}: {basis}, and {need}.",
+    "why_goal": "Because {basis}.",
+    "why_toward": "Because {basis}, and it was a step on the way there.",
+    "why_enables": "To make it possible to {step}, as you told me to.",
+    "why_enables_told": "To {step}, as you told me to: {need}.",
+    "why_enables_taught": "To {step}, as you told me to when you taught me to {task}: {need}.",
+    "why_rule": "The rule I learned for {task} says to do that when {conditions}.",
+    "why_rule_always": "The rule I learned for {task} says to do that.",
+    "why_plan": "My plan, found with my models, was to {steps}.",
+    "goal_basis": "the goal of {task} is that {goal}",
+    "goal_basis_since": "the goal of {task}, since {condition}, is that {goal}",
+    "goal_basis_one": "one goal of {task} is that {goal}",
+    "did_not": "As far as I remember, I did not {phrase}.",
+    # descriptions of learned tasks (describing.py)
+    "describe_goal": "To {head}, I make sure that {goal}",
+    "describe_first": "; first I {steps}",
+    "describe_untaught": "I know of {head}, but I was not taught how to do it.",
+    "describe_steps": "To {head}, I {steps}.",
+    "describe_graph": "To {head}: {parts}.",
+    "describe_found": "I find {things} myself: you do not name it when you tell me to {head}.",
+    "describe_found_all": (
+        "I find {things} myself: you do not name them when you tell me to {head}."
+    ),
+    "describe_pre": "I can start only when {conditions}.",
+    "describe_pre_unknown": (
+        "I don't know all it needs before I start: my models can't explain every step of it."
+    ),
+    "describe_rules": "I learned when to take each step: {rules}.",
+    "describe_rules_for": "I learned when to take each step.",
+    "describe_rules_of": "{node}: {rules}.",
+    "describe_for": "for the goal that {goal}",
+    "describe_to": "to {step}",
+    "describe_rule": "I {step} when {conditions}",
+    "describe_rule_always": "I {step}",
+    "describe_procedure": "It has no goal: these are the steps you taught me, in order.",
+    "describe_loop": "{loop}, {body}",
+    "describe_if": "{condition}, ",
+    "describe_when": "if {condition}",
+    "describe_unless": "unless {condition}",
+    "describe_otherwise": "; otherwise {then}",
+    "describe_nothing": "I do nothing",
+    "describe_only": "the only goal is that {goal}",
+    "describe_make": "I make sure that {goal}",
+    "describe_times": "{times} times",
+    "describe_every": "for everything that is {condition}",
+    "describe_each": "for each thing such that {condition}",
+    "describe_until": "until {condition}",
+    "describe_while": "while {condition}",
     "bad_text": (
         "Your message holds a character that is not valid text (shown as \ufffd), so I "
         "ignored it. Please type it again."

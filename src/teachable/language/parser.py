@@ -15,7 +15,7 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
-from lark import Lark, Token, Transformer, v_args
+from lark import Lark, Token, v_args
 from lark.exceptions import LarkError, UnexpectedCharacters, UnexpectedToken, VisitError
 
 from teachable.errors import ParseFailure
@@ -44,6 +44,7 @@ from teachable.language.frames import (
     StopFrame,
     SynonymFrame,
 )
+from teachable.language.questions import QuestionForms
 from teachable.language.structures import structured
 
 MAX_LENGTH = 1000
@@ -65,7 +66,7 @@ def _lark() -> Lark:
 
 
 @v_args(inline=True)
-class _ToFrames(Transformer[Token, object]):
+class _ToFrames(QuestionForms):
     """One method per grammar rule; `text` is the original sentence, for exact substrings."""
 
     def __init__(self, text: str) -> None:
@@ -226,31 +227,7 @@ class _ToFrames(Transformer[Token, object]):
     def syn_verb(self, *words: Token) -> str:
         return " ".join(w.lower() for w in words)
 
-    # questions
-    def ask_abilities(self, *words: Token) -> QuestionFrame:
-        return QuestionFrame(self.text.strip(), "abilities")
-
-    def ask_doing(self, *words: Token) -> QuestionFrame:
-        return QuestionFrame(self.text.strip(), "doing")
-
-    def ask_holding(self, *words: Token) -> QuestionFrame:
-        return QuestionFrame(self.text.strip(), "holding")
-
-    def ask_where(self, subject: NounPhrase) -> QuestionFrame:
-        return QuestionFrame(self.text.strip(), "where", subject)
-
-    def ask_contents(self, relation: str, place: NounPhrase) -> QuestionFrame:
-        return QuestionFrame(self.text.strip(), "contents", place, relation)
-
-    def ask_who(self, relation: str, place: NounPhrase) -> QuestionFrame:
-        return QuestionFrame(self.text.strip(), "who", place, relation)
-
-    def ask_task(self, name: str, *rest: Any) -> QuestionFrame:
-        return QuestionFrame(self.text.strip(), "task", task=name)
-
-    def task_name(self, word: Token) -> str:
-        return word.lower()
-
+    # questions: the rest are in questions.py
     def ask_whether(
         self, subject: NounPhrase, negated: bool, predicate: tuple[str, NounPhrase | None]
     ) -> QuestionFrame:
