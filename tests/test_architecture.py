@@ -26,7 +26,7 @@ LAYERS = [
     {"deciding"},
     {"mind"},
     {"executive"},
-    {"explaining", "describing", "rehearsal"},
+    {"explaining"},
     {"answers", "structure", "telling"},
     {"recalling"},
     {"dialog"},

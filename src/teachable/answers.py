@@ -5,9 +5,11 @@ changes the world, the beliefs or what was learned."""
 
 from __future__ import annotations
 
-from teachable.describing import Describer
 from teachable.executive import Executive, Question
-from teachable.explaining import Explainer
+from teachable.explaining.describing import Describer
+from teachable.explaining.rehearsal import Rehearsal
+from teachable.explaining.why import Explainer
+from teachable.explaining.why_not import WhyNot
 from teachable.language import messages
 from teachable.language.frames import Clause, GoalFrame, QuestionFrame
 from teachable.language.grounding import Grounded
@@ -35,6 +37,8 @@ class Answerer:
         self.saying = Saying(lexicon, phrasing, lambda: interpreter.entities)
         self.explainer = Explainer(executive, interpreter, self.saying)
         self.describer = Describer(executive, self.saying)
+        self.why_not = WhyNot(self.explainer)
+        self.rehearsal = Rehearsal(self.explainer)
 
     @property
     def world(self) -> World:
@@ -44,6 +48,10 @@ class Answerer:
         """The answer, and whether it is one (False: why the question cannot be answered)."""
         if q.kind == "why":
             return self.explainer.why(q.command)
+        if q.kind == "why_not" and q.command is not None:
+            return self.why_not.answer(q.command)
+        if q.kind == "would" and q.command is not None:
+            return self.rehearsal.answer(q.command)
         if q.subject is not None and q.kind not in UNGROUNDED:
             grounded = self.interpreter.ground(q.subject, self.executive.beliefs, {})
             if not isinstance(grounded, Grounded):

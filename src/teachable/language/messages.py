@@ -151,6 +151,34 @@ TEMPLATES = {
     "goal_basis_since": "the goal of {task}, since {condition}, is that {goal}",
     "goal_basis_one": "one goal of {task} is that {goal}",
     "did_not": "As far as I remember, I did not {phrase}.",
+    # why a subtask was not done (why_not.py)
+    "why_not_did": "But I did {phrase}.",
+    "why_not_already": "Because {state}.",
+    "why_not_already_now": "{state}.",
+    "why_not_cannot": "Because I can't: {need} to {step}, and {fact}.",
+    "why_not_condition": (
+        "Because you taught me to {phrase} only if {condition}, and it was not so."
+    ),
+    "why_not_stopped": "Because I did not get to that step of {task}.",
+    "why_not_procedure": "Because you did not tell me to when you taught me to {task}.",
+    "why_not_untold": "Because you have not told me to.",
+    "why_not_needed": "Because I did not need to: {basis}, and {doing} does nothing for that.",
+    "why_not_other": "Because I did not need to: {basis}, and I got there by {steps}.",
+    "why_not_asked": "You have not asked me to {phrase}.",
+    # what the agent would do (rehearsal.py)
+    "would": "To {phrase}, I would {steps}.",
+    "would_by_policy": ", by the rules I learned for {task}",
+    "would_by_search": ", by a plan I would find with my models",
+    "would_by_procedure": ", as you taught me",
+    "would_by_told": "",
+    "would_nothing": "I would do nothing: the goal of {task} holds already.",
+    "would_untaught": (
+        "You have not taught me what to do to {phrase} in this case: I would ask you."
+    ),
+    "would_ask": "I would not know how to {phrase} from here: I would ask you what to do.",
+    "would_then_stuck": "Then I would not know what to do next, so I would ask you.",
+    "would_then_untaught": "Then I would meet a case you have not taught me, so I would ask you.",
+    "would_then_failed": "But my models say I could not do that last step, so I would ask you.",
     # descriptions of learned tasks (describing.py)
     "describe_goal": "To {head}, I make sure that {goal}",
     "describe_first": "; first I {steps}",

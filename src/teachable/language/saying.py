@@ -16,6 +16,7 @@ from teachable.language.english import english
 from teachable.language.known import POSSESSIVE
 from teachable.language.lexicon import Lexicon
 from teachable.language.phrasing import Phrasing
+from teachable.language.verbs import participle
 from teachable.tasks.tcn import TCN, Condition
 from teachable.world.atoms import Literal
 from teachable.world.calls import Arg, TaskCall
@@ -152,8 +153,8 @@ class Saying:
     def gerund(self, phrase: str) -> str:
         """ "opening the fridge" for "open the fridge"."""
         verb, _, rest = phrase.partition(" ")
-        participle = messages.english().present_participle(verb)
-        return f"{participle} {rest}".strip()
+        ing = participle(verb) or messages.english().present_participle(verb)
+        return f"{ing} {rest}".strip()
 
     def task(self, tcn: TCN) -> str:
         """A learned task in general words: "discard something", "lead a tour"."""

@@ -68,3 +68,19 @@ def is_verb(word: str) -> bool:
         return False
     verbs = _verbs()
     return low in verbs or low.split("-")[0] in verbs
+
+
+@functools.cache
+def _participles() -> dict[str, str]:
+    """The base form of each verb -> its "-ing" form ("open" -> "opening")."""
+    out: dict[str, str] = {}
+    for word, base in sorted(_table().items()):
+        if word.endswith("ing") and word != base:
+            out.setdefault(base, word)
+    return out
+
+
+def participle(verb: str) -> str | None:
+    """The "-ing" form of a verb ("open" -> "opening", "put" -> "putting"), or None if
+    the lexicon has none."""
+    return _participles().get(verb.lower())

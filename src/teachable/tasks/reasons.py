@@ -83,6 +83,12 @@ class Run(typing.Protocol):
     def current(self) -> Subgoal | None: ...
 
 
+def frame_of(run: Run) -> Frame:
+    """The frame of a task run as it is now."""
+    binding = tuple(run.binding.items())
+    return Frame(run.call, run.tcn, binding, run.current(), run.anonymous, run.open)
+
+
 class Journal:
     """The subtasks done in this session, oldest first (the last KEPT of them)."""
 
@@ -100,10 +106,7 @@ class Journal:
     ) -> None:
         """A subtask done in the tasks of `stack` (a primitive executed, or a learned task
         started); `why` is the decider's reason, unless the instructor named it."""
-        within = tuple(
-            Frame(r.call, r.tcn, tuple(r.binding.items()), r.current(), r.anonymous, r.open)
-            for r in stack
-        )
+        within = tuple(frame_of(r) for r in stack)
         reason = TOLD if instructed or why is None else why
         task = call.signature not in self.primitives
         self.entries.append(Entry(call, reason, before, within, task))
