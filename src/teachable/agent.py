@@ -170,6 +170,11 @@ class Agent:
         """The TCN and rules of every learned task with this name, or None."""
         return self.knowledge.show(name)
 
+    def reason(self) -> str | None:
+        """Why the agent did its last action, as "Why?" is answered (None before any): from
+        the rule, plan or instruction that chose it. Changes nothing."""
+        return self.dialog.answerer.explainer.latest()
+
     def tell(self, text: str) -> list[Event]:
         """Hear one utterance; act, learn and answer. Returns what happened, in order."""
         return self.dialog.tell(text)

@@ -61,6 +61,11 @@ class Explainer:
             return messages.say("did_not", phrase=self.saying.call(call)), True
         return self.reason(entry), True
 
+    def latest(self) -> str | None:
+        """Why the last action was done (what "Why?" answers), or None before any."""
+        entry = self.executive.decider.journal.latest()
+        return self.reason(entry) if entry is not None else None
+
     # -- the reason of one subtask --------------------------------------------------------------
 
     def reason(self, entry: Entry) -> str:

@@ -33,7 +33,8 @@ EdgeKind = Literal["next", "condition", "else"]
 
 class EventOut(BaseModel):
     """One line of the transcript, as `Event.to_json()` gives it; `name` and `args` are set
-    only for `action` events (the primitive executed)."""
+    only for `action` events (the primitive executed), and so is `reason` (why it was done)
+    in the transcript the pages get."""
 
     type: str = Field(
         description="instructor, question, message, action, world (a `!` line's change) or error"
@@ -41,6 +42,7 @@ class EventOut(BaseModel):
     text: str
     name: str | None = None
     args: list[str] | None = None
+    reason: str | None = Field(None, description="why an action was done (on the websocket)")
 
 
 class RoomOut(BaseModel):

@@ -131,7 +131,9 @@ class Session:
 
             def on_event(event: Event) -> None:  # in the worker thread, inside Agent.tell
                 state = Snapshot.of(self.agent) if event.type == "action" else None
-                loop.call_soon_threadsafe(self._publish_event, event.to_json(), state)
+                loop.call_soon_threadsafe(
+                    self._publish_event, with_reason(self.agent, event), state
+                )
 
             self.agent.listeners.append(on_event)
             try:
@@ -154,3 +156,12 @@ class Session:
         even when the awaiting task is cancelled, at shutdown)."""
         with self._agent_lock:
             return work(arg)
+
+
+def with_reason(agent: Agent, event: Event) -> dict[str, Any]:
+    """An event as the pages get it: an action with its reason, as "Why?" answers it right
+    after the action (the page shows it on a click)."""
+    data = event.to_json()
+    if event.type == "action":
+        data["reason"] = agent.reason()
+    return data

@@ -5,6 +5,7 @@
 import { clear, html } from "./dom.js";
 import { drawMap } from "./map.js";
 import { drawTCN } from "./tcn.js";
+import { addReason } from "./why.js";
 
 const $ = (id) => document.getElementById(id);
 
@@ -43,6 +44,7 @@ function addEvent(event, index) {
   });
   line.appendChild(html("span", { class: "who" }, WHO[event.type] || event.type));
   line.appendChild(html("span", { class: "text" }, event.text));
+  addReason(line, event);
   const stick = log.scrollHeight - log.scrollTop - log.clientHeight < 40;
   log.appendChild(line);
   if (stick) log.scrollTop = log.scrollHeight;
