@@ -41,8 +41,9 @@ class Describer:
             return messages.say("describe_untaught", head=head)
         if not is_structured(nodes) and all(n.perform for n in nodes):
             done = [self.saying.call(n.perform, names) for n in nodes if n.perform]
-            return messages.say("describe_steps", head=head, steps=_then(done))
-        return messages.say("describe_graph", head=head, parts="; ".join(self._graph(nodes, names)))
+            return _ended(messages.say("describe_steps", head=head, steps=_then(done)))
+        parts = "; ".join(self._graph(nodes, names))
+        return _ended(messages.say("describe_graph", head=head, parts=parts))
 
     def how(self, tcn: TCN) -> str:
         """The goal, then the rest of what was learned, in plain sentences."""
@@ -60,7 +61,7 @@ class Describer:
         elif tcn.preconditions is None and tcn.goal:
             said.append(messages.say("describe_pre_unknown"))
         groups = self._rules(tcn, names)
-        if len(groups) == 1:
+        if len(groups) == 1 and not groups[0][0].startswith(messages.say("describe_to", step="")):
             said.append(messages.say("describe_rules", rules="; ".join(groups[0][1])))
         elif groups:
             said.append(messages.say("describe_rules_for"))
@@ -182,10 +183,15 @@ class Describer:
         return out
 
     def _rule(self, rule: PolicyRule, names: Mapping[str, str]) -> str:
-        said = {**_anything(rule.conditions), **names}
-        step = self.saying.call(rule.action, said)
+        """ "I approach something when it is closed and openable": a rule's own variable is
+        "something" in its step, and "it" in its conditions when it is the only one."""
+        own = set(_variables(rule.conditions)) | set(_variables(rule.action.args))
+        own -= set(names)
+        step = self.saying.call(rule.action, {**dict.fromkeys(own, "something"), **names})
         if not rule.conditions:
             return messages.say("describe_rule_always", step=step)
+        word = "it" if len(own) == 1 and set(_variables(rule.action.args)) & own else "something"
+        said = {**dict.fromkeys(own, word), **names}
         conditions = self.saying.clauses(rule.conditions, said)
         return messages.say("describe_rule", step=step, conditions=conditions)
 
@@ -209,6 +215,11 @@ def _variables(items: Sequence[Literal] | Sequence[Arg]) -> list[str]:
 
 def _capital(text: str) -> str:
     return text[:1].upper() + text[1:]
+
+
+def _ended(text: str) -> str:
+    """No period after a quoted sentence that ends with its own: "I say 'Done.'"."""
+    return text[:-1] if text.endswith((".'.", "!'.", "?'.")) else text
 
 
 def _then(steps: Sequence[str]) -> str:

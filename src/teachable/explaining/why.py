@@ -19,7 +19,9 @@ from teachable.language.saying import Saying
 from teachable.reasoning.library import ModelLibrary
 from teachable.reasoning.match import match
 from teachable.reasoning.models import Step
+from teachable.tasks.graph import owner
 from teachable.tasks.reasons import Entry, Frame
+from teachable.tasks.tcn import NEXT, Condition
 from teachable.world.atoms import Literal, State
 from teachable.world.calls import TaskCall
 
@@ -76,7 +78,7 @@ class Explainer:
             return messages.say("why_told")
         if why.how == "procedure":
             assert frame is not None
-            return messages.say("why_procedure", task=self.saying.task(frame.tcn))
+            return self._taught(entry.call, frame)
         library = self._library(entry)
         link = self._link(entry, library)
         if why.enables is not None:
@@ -91,7 +93,44 @@ class Explainer:
             else:
                 step = self.saying.call(link[0])
                 text = messages.say("why_step", step=step, basis=basis, need=self._need(link))
-        return f"{text} {self._how(entry, frame)}".strip()
+        return " ".join(t for t in (text, self._how(entry, frame), self._within(entry)) if t)
+
+    def _within(self, entry: Entry) -> str:
+        """ "I was discarding the mug to tidy the mug.": the subtask the step was part of."""
+        if len(entry.within) < 2 or entry.within[-2].anonymous:
+            return ""
+        inner, outer = entry.within[-1].call, entry.within[-2].call
+        doing = self.saying.gerund(self.saying.call(inner))
+        return messages.say("why_within", doing=doing, task=self.saying.call(outer))
+
+    def _taught(self, call: TaskCall, frame: Frame) -> str:
+        """A procedural subgoal: taught, in the branch whose condition held."""
+        binding = dict(frame.binding)
+        task, step = self.saying.task(frame.tcn, binding), self.saying.call(call)
+        nodes = frame.tcn.current_subgoals()
+        if frame.node is None or frame.node not in nodes:
+            return messages.say("why_procedure", task=task)
+        at, ruling = owner(nodes, frame.node)
+        before = nodes[at - 1] if at > 0 else None
+        if _tests(ruling.when):
+            assert ruling.when is not None
+            held = [lit.substitute(binding) for lit in ruling.when.literals]
+            if ruling.when.negated:
+                held = [Literal(lit.atom, not lit.positive) for lit in held]
+            condition = self.saying.clauses(held, mood="was")
+            return messages.say("why_procedure_if", condition=condition, task=task, step=step)
+        if before is not None and _tests(before.when) and before.goto not in (NEXT, ruling.id):
+            assert before.when is not None
+            failed = [lit.substitute(binding) for lit in before.when.literals]
+            if before.when.negated:
+                condition = self.saying.clauses(failed, mood="was")
+            elif len(failed) == 1:
+                negated = Literal(failed[0].atom, not failed[0].positive)
+                condition = self.saying.clause(negated, mood="was")
+            else:
+                condition = messages.say("not_so", clauses=self.saying.clauses(failed))
+            return messages.say("why_procedure_else", condition=condition, task=task, step=step)
+        return messages.say("why_procedure", task=task)
 
     def _enabling(self, entry: Entry, frame: Frame | None, link: Link | None) -> str:
         """A step that makes a subtask possible: one the instructor named, or a procedural
@@ -114,7 +153,7 @@ class Explainer:
         need = self._need(link)
         if taught:
             assert frame is not None
-            task = self.saying.task(frame.tcn)
+            task = self.saying.task(frame.tcn, dict(frame.binding))
             return messages.say("why_enables_taught", step=step, task=task, need=need)
         return messages.say("why_enables_told", step=step, need=need)
 
@@ -199,6 +238,11 @@ class Explainer:
                 if _brought(lit, before, after):
                     return s.call, lit
         return next(((None, lit) for lit in entry.why.target if _brought(lit, before, after)), None)
+
+
+def _tests(when: Condition | None) -> bool:
+    """Whether a node's condition tests the state (not a count, nor a set gone through)."""
+    return when is not None and bool(when.literals) and not (when.times or when.each)
 
 
 def _brought(lit: Literal, before: State, after: State) -> bool:

@@ -86,12 +86,16 @@ class WhyNot:
             already = self._already(call, start, library, expected)
             if already is not None:
                 return already
-            return messages.say("why_not_stopped", task=self.saying.task(task.tcn))
+            return messages.say(
+                "why_not_stopped", task=self.saying.task(task.tcn, dict(task.binding))
+            )
         goals = [n for n in nodes if n.atoms]
         if not goals:
             if task.open:
                 return messages.say("why_not_untold")
-            return messages.say("why_not_procedure", task=self.saying.task(task.tcn))
+            return messages.say(
+                "why_not_procedure", task=self.saying.task(task.tcn, dict(task.binding))
+            )
         already = self._already(call, start, library)
         if already is not None:
             return already

@@ -138,6 +138,13 @@ TEMPLATES = {
     "why_nothing": "I have not done anything yet.",
     "why_told": "You told me to.",
     "why_procedure": "Because you told me to when you taught me to {task}.",
+    "why_procedure_if": (
+        "Because {condition}, and when you taught me to {task}, you told me to {step} then."
+    ),
+    "why_procedure_else": (
+        "Because {condition}, and when you taught me to {task}, you told me to {step} otherwise."
+    ),
+    "not_so": "it was not so that {clauses}",
     "why_step": "To {step}: {basis}, and {need}.",
     "why_goal": "Because {basis}.",
     "why_toward": "Because {basis}, and it was a step on the way there.",
@@ -147,6 +154,7 @@ TEMPLATES = {
     "why_rule": "The rule I learned for {task} says to do that when {conditions}.",
     "why_rule_always": "The rule I learned for {task} says to do that.",
     "why_plan": "My plan, found with my models, was to {steps}.",
+    "why_within": "I was {doing} to {task}.",
     "goal_basis": "the goal of {task} is that {goal}",
     "goal_basis_since": "the goal of {task}, since {condition}, is that {goal}",
     "goal_basis_one": "one goal of {task} is that {goal}",

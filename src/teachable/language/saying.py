@@ -9,6 +9,7 @@ from __future__ import annotations
 import re
 import typing
 from collections.abc import Callable, Collection, Mapping, Sequence
+from dataclasses import replace
 from functools import cached_property
 
 from teachable.language import messages
@@ -135,8 +136,8 @@ class Saying:
         return _pronoun_first(self.phrasing.phrase(call.substitute(names or {})))
 
     def general(self, call: TaskCall, keep: Collection[str] = ()) -> str:
-        """The call in general words: a thing in `keep` by its pronoun (a person by name),
-        any other by the word for any thing of its kind: "put something in it"."""
+        """The call in general words: a thing in `keep` by its pronoun, any other by the
+        word for any thing of its kind: "put something in it", "give something to them"."""
         words = english().explaining
         names = {}
         for a in call.args:
@@ -144,8 +145,7 @@ class Saying:
             if a.kind != "entity" or known is None or a.value == SELF:
                 continue
             if a.value in keep:
-                if known.kind != "person":
-                    names[a.value] = words.pronoun_of(known.kind)
+                names[a.value] = words.pronoun_of(known.kind)
             else:
                 names[a.value] = words.any_of(known.kind)
         return self.call(call, names)
@@ -156,9 +156,22 @@ class Saying:
         ing = participle(verb) or messages.english().present_participle(verb)
         return f"{ing} {rest}".strip()
 
-    def task(self, tcn: TCN) -> str:
-        """A learned task in general words: "discard something", "lead a tour"."""
-        return self.phrasing.phrase(general_call(tcn))
+    def task(self, tcn: TCN, binding: Mapping[str, str] | None = None) -> str:
+        """A learned task in general words: "discard something", "lead a tour"; with the
+        things its slots are bound to, each by the word for its kind ("deliver something
+        to someone")."""
+        call = general_call(tcn)
+        if binding:
+            words = english().explaining
+            kinds = {s.var: self.entities().get(binding.get(s.var, "")) for s in tcn.explicit_slots}
+            args = [
+                replace(a, value=words.any_of(known.kind))
+                if a.value == "something" and known
+                else a
+                for a, known in zip(call.args, kinds.values(), strict=True)
+            ]
+            call = replace(call, args=tuple(args))
+        return self.phrasing.phrase(call)
 
 
 def _pronoun_first(phrase: str) -> str:
