@@ -74,7 +74,8 @@ TEMPLATES = {
     ),
     "cannot_answer": (
         "I can't answer that yet. I can answer questions such as 'What can you do?', "
-        "'What are you doing?', 'Where is ...?', 'What is in ...?' and 'How do you ...?'"
+        "'What are you doing?', 'Where is ...?', 'What is in ...?', 'How do you ...?' and "
+        "'Why did you ...?'"
     ),
     "no_idea": "I don't know what {what} is.",
     "can_do": "I can do these from the start: {examples}.",
