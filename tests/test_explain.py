@@ -19,7 +19,10 @@ from teachable import Agent
 from teachable.language.frames import QuestionFrame
 from teachable.language.parser import parse
 from teachable.memory.schema import SCHEMA_VERSION
+from teachable.tasks.reasons import Journal
 from teachable.web.server import create_app
+from teachable.world.atoms import atom
+from teachable.world.calls import TaskCall
 
 WAIT = test_web_browser.WAIT
 browser = test_web_browser.browser  # the fixtures of the browser tests: Chromium, a server
@@ -219,6 +222,19 @@ def test_why_a_step_of_a_learned_subtask_says_what_it_was_part_of() -> None:
     assert answer(agent, "Why did you discard the package?").startswith(
         "Because the goal of tidy is that the package is in the garbage."
     )
+
+
+def test_the_journal_keeps_the_last_subtasks_within_its_bounds() -> None:
+    journal = Journal(frozenset(), kept=3, atoms=10)
+    state = frozenset(atom("visible", f"thing{i}") for i in range(4))
+    for i in range(5):
+        journal.note(TaskCall(f"step{i}"), [], state, instructed=True, why=None)
+    assert [e.call.name for e in journal] == ["step3", "step4"]  # 8 atoms: a third is 12
+    assert journal.latest(actions_only=False) is not None
+    journal = Journal(frozenset(), kept=3)
+    for i in range(5):
+        journal.note(TaskCall(f"step{i}"), [], state, instructed=True, why=None)
+    assert [e.call.name for e in journal] == ["step2", "step3", "step4"]
 
 
 # -- why not -------------------------------------------------------------------------------------

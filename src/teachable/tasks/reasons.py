@@ -21,7 +21,8 @@ from teachable.world.calls import TaskCall
 # policy: a learned rule chose it; search: the first step of a plan found with the models;
 # procedure: a procedural subgoal of the task; told: the instructor named it.
 How = typing.Literal["policy", "search", "procedure", "told"]
-KEPT = 500  # subtasks the journal remembers
+KEPT = 500  # subtasks the journal remembers at most
+ATOMS = 1_000_000  # atoms of the beliefs it keeps at most (about 30 MB), in a large world
 
 
 @dataclass(frozen=True, slots=True)
@@ -90,11 +91,16 @@ def frame_of(run: Run) -> Frame:
 
 
 class Journal:
-    """The subtasks done in this session, oldest first (the last KEPT of them)."""
+    """The subtasks done in this session, oldest first: the last `kept` of them, fewer when
+    their beliefs would hold more than `atoms` atoms (a world of 10,000 things has about
+    30,000 in each)."""
 
-    def __init__(self, primitives: typing.Container[object], kept: int = KEPT) -> None:
+    def __init__(
+        self, primitives: typing.Container[object], kept: int = KEPT, atoms: int = ATOMS
+    ) -> None:
         self.primitives = primitives  # the signatures of the primitive tasks
-        self.entries: deque[Entry] = deque(maxlen=kept)
+        self.entries: deque[Entry] = deque()
+        self.kept, self.atoms, self._held = kept, atoms, 0
 
     def note(
         self,
@@ -110,6 +116,9 @@ class Journal:
         reason = TOLD if instructed or why is None else why
         task = call.signature not in self.primitives
         self.entries.append(Entry(call, reason, before, within, task))
+        self._held += len(before)
+        while len(self.entries) > 1 and (len(self.entries) > self.kept or self._held > self.atoms):
+            self._held -= len(self.entries.popleft().before)
 
     def __iter__(self) -> Iterator[Entry]:
         return iter(self.entries)
