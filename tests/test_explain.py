@@ -429,3 +429,30 @@ def test_the_page_shows_an_actions_reason_on_a_click(server: str, browser: Brows
     again.get_by_role("button", name="Why?").click()
     expect(again.locator(".reason")).to_contain_text("Because the goal of discard is that")
     assert problems == [], problems
+
+
+def test_a_task_that_asks_is_described_by_its_values_and_its_dry_run_stops_at_the_question() -> (
+    None
+):
+    agent = Agent()
+    tell_all(
+        agent,
+        [
+            "Go to the kitchen.",
+            "Pick up the milk.",
+            "Store the milk.",
+            'Ask "Where should I store it?"',
+            "The garbage.",
+            "Remember the answer as the storage location.",
+            "The goal is that the milk is in the storage location.",
+            "Pick up the apple.",
+        ],
+    )
+    said = answer(agent, "How do you store something?")
+    assert said.startswith("To store something, I make sure that it is in the answer; first I")
+    assert "?answer" not in said
+    assert answer(agent, "What would you do to store the apple?") == (
+        "To store the apple, I would ask 'Where should I store it?', as you taught me. What I "
+        "would do next depends on the answer."
+    )
+    assert not agent.stack and agent.pending is None  # nothing was asked

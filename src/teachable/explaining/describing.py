@@ -10,7 +10,7 @@ from collections.abc import Mapping, Sequence
 
 from teachable.executive import Executive
 from teachable.language import messages
-from teachable.language.saying import Saying
+from teachable.language.saying import NUMBERED, Saying
 from teachable.tasks.graph import is_structured
 from teachable.tasks.rules import PolicyRule
 from teachable.tasks.tcn import END, NEXT, TCN, Condition, Subgoal
@@ -190,7 +190,10 @@ class Describer:
         step = self.saying.call(rule.action, {**dict.fromkeys(own, "something"), **names})
         if not rule.conditions:
             return messages.say("describe_rule_always", step=step)
-        word = "it" if len(own) == 1 and set(_variables(rule.action.args)) & own else "something"
+        terms = {t for lit in rule.conditions for t in lit.atom.args}
+        terms |= {a.value for a in rule.action.args}
+        alone = len(own) == 1 and all(names.get(t) != "it" for t in terms)
+        word = "it" if alone and set(_variables(rule.action.args)) & own else "something"
         said = {**dict.fromkeys(own, word), **names}
         conditions = self.saying.clauses(rule.conditions, said)
         return messages.say("describe_rule", step=step, conditions=conditions)
@@ -210,7 +213,7 @@ def _it(items: Sequence[Literal]) -> dict[str, str]:
 def _variables(items: Sequence[Literal] | Sequence[Arg]) -> list[str]:
     values = [a.value for a in items if isinstance(a, Arg)]
     values += [x for lit in items if isinstance(lit, Literal) for x in lit.atom.args]
-    return [v for v in values if v.startswith("?")]
+    return [v for v in values if NUMBERED.match(v)]  # a value held (?answer) says its name
 
 
 def _capital(text: str) -> str:

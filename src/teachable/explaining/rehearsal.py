@@ -118,6 +118,12 @@ class Rehearsal:
                 break
             after = _after(decision.call, state, library)
             how: How = decision.why.how if decision.why is not None else "search"
+            if self.executive.mind.knows(decision.call):  # a step of its own mind
+                steps.append((decision.call, how))
+                if not self._think(run, decision.call, state):
+                    return Rehearsed(tuple(steps), "asking")
+                run.go(node.goto)
+                continue
             if after is None:
                 return Rehearsed((*steps, (decision.call, how)), "failed")
             state = after
@@ -128,6 +134,18 @@ class Rehearsal:
                 if node.goto == END:
                     break
         return Rehearsed(tuple(steps), "stuck")
+
+    def _think(self, run: TaskRun, call: TaskCall, state: State) -> bool:
+        """A mental step in the dry run: a value remembered for the run is held (nothing is
+        kept in memory); False for a question, whose answer is not known before it is given."""
+        if call.name == "ask":
+            return False
+        args = {a.role: a for a in call.args}
+        if call.name == "remember" and "" in args and "as" in args:
+            value = self.executive.mind.value(run, args[""], state)
+            if value is not None:
+                run.binding[f"?{args['as'].value}"] = value
+        return True
 
     # -- saying it ----------------------------------------------------------------------------
 

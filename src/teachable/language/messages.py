@@ -187,6 +187,7 @@ TEMPLATES = {
     "would_ask": "I would not know how to {phrase} from here: I would ask you what to do.",
     "would_then_stuck": "Then I would not know what to do next, so I would ask you.",
     "would_then_untaught": "Then I would meet a case you have not taught me, so I would ask you.",
+    "would_then_asking": "What I would do next depends on the answer.",
     "would_then_failed": "But my models say I could not do that last step, so I would ask you.",
     # descriptions of learned tasks (describing.py)
     "describe_goal": "To {head}, I make sure that {goal}",

@@ -43,6 +43,9 @@ def _first_words(words: Mapping[str, str]) -> dict[str, str]:
     return out
 
 
+NUMBERED = re.compile(r"\?(arg|x|c)\d+$")  # slots and rule variables, said by the caller
+
+
 def general_call(tcn: TCN) -> TaskCall:
     """The task's head with its slots said in words: "discard something", "lead a tour"."""
     args = []
@@ -77,7 +80,11 @@ class Saying:
         if entity == SELF:
             return "I"
         known = self.entities().get(entity)
-        return known.describe() if known is not None else entity
+        if known is not None:
+            return known.describe()
+        if _held(entity):  # a value held for the run: ?answer is "the answer"
+            return "the " + entity[1:].replace("-", " ")
+        return entity
 
     def _kind_words(self) -> set[str]:
         return {k for e in self.entities().values() for k in (e.kind, *e.categories)}
@@ -133,7 +140,8 @@ class Saying:
 
     def call(self, call: TaskCall, names: Mapping[str, str] | None = None) -> str:
         """ "put the soda in the garbage"; with `names`, its arguments in other words."""
-        return _pronoun_first(self.phrasing.phrase(call.substitute(names or {})))
+        said = {a.value: self.name(a.value) for a in call.args if _held(a.value)}
+        return _pronoun_first(self.phrasing.phrase(call.substitute({**said, **(names or {})})))
 
     def general(self, call: TaskCall, keep: Collection[str] = ()) -> str:
         """The call in general words: a thing in `keep` by its pronoun, any other by the
@@ -172,6 +180,11 @@ class Saying:
             ]
             call = replace(call, args=tuple(args))
         return self.phrasing.phrase(call)
+
+
+def _held(term: str) -> bool:
+    """Whether a term is a value held for a run (?answer), not a slot or a rule's variable."""
+    return term.startswith("?") and not NUMBERED.match(term)
 
 
 def _pronoun_first(phrase: str) -> str:
