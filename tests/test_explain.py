@@ -431,9 +431,7 @@ def test_the_page_shows_an_actions_reason_on_a_click(server: str, browser: Brows
     assert problems == [], problems
 
 
-def test_a_task_that_asks_is_described_by_its_values_and_its_dry_run_stops_at_the_question() -> (
-    None
-):
+def test_a_task_that_asks_says_its_values_and_a_dry_run_stops_at_the_question() -> None:
     agent = Agent()
     tell_all(
         agent,
