@@ -26,6 +26,7 @@ LAYERS = [
     {"deciding"},
     {"mind"},
     {"executive"},
+    {"explaining"},
     {"answers", "structure", "telling"},
     {"recalling"},
     {"dialog"},
