@@ -28,7 +28,7 @@ LAYERS = [
     {"executive"},
     {"explaining"},
     {"answers", "structure", "telling"},
-    {"recalling"},
+    {"recalling", "questioning"},
     {"dialog"},
     {"domains"},
     {"agent", "pddl"},

@@ -8,7 +8,7 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable
 from pathlib import Path
 
-from teachable.dialog import Clarification, Dialog
+from teachable.dialog import Dialog
 from teachable.domains import load_domain
 from teachable.domains.worlds import DEFAULT_WORLD, find_world
 from teachable.errors import DomainError, WorldFileError
@@ -20,6 +20,7 @@ from teachable.learning.variables import rule_kinds
 from teachable.memory.knowledge import Knowledge
 from teachable.memory.store import IN_MEMORY, Memory
 from teachable.memory.working import WorkingMemory
+from teachable.questioning import Clarification
 from teachable.reasoning.library import ModelLibrary
 from teachable.reasoning.limits import AGENT_BUDGET, DEFAULT_DEPTH
 from teachable.tasks.rules import PolicyRule, ProposalRule

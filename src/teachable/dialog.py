@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import logging
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, replace
+from dataclasses import replace
 
 from teachable.answers import Answerer
 from teachable.errors import ParseFailure
@@ -24,7 +24,6 @@ from teachable.language.frames import (
     Frame,
     GoalFrame,
     LoopFrame,
-    NounPhrase,
     QuestionFrame,
     RepeatFrame,
     StepsFrame,
@@ -47,6 +46,7 @@ from teachable.language.utterance import (
     yes_or_no,
 )
 from teachable.memory.knowledge import Kept
+from teachable.questioning import Clarification, Confirmation, teaches
 from teachable.recalling import MindHearing
 from teachable.structure import Asked, Outcome, Structures
 from teachable.tasks import shaping
@@ -55,26 +55,6 @@ from teachable.telling import CHANGE, Teller
 from teachable.world.calls import TaskCall
 
 log = logging.getLogger(__name__)
-
-
-@dataclass
-class Clarification:
-    """An open "Which one do you mean?" question and the sentence it holds up."""
-
-    frame: Frame
-    phrase: NounPhrase
-    candidates: tuple[str, ...]
-    question: str
-    overrides: dict[NounPhrase, str]
-    rest: tuple[CommandFrame, ...] = ()  # the steps of the sentence after this one
-
-
-@dataclass
-class Confirmation:
-    """An open "Do you mean discard?" question, and the steps of the sentence after it."""
-
-    offer: Offer
-    rest: tuple[CommandFrame, ...] = ()
 
 
 class Dialog:
@@ -198,6 +178,8 @@ class Dialog:
         assert c is not None
         self.confirming = None
         answer = yes_or_no(text)
+        if answer is None and teaches(text):  # a goal or a step of the new task: not that one
+            self._run(c.offer.new, quiet=True)
         if answer is None:
             return False
         if answer:
