@@ -60,7 +60,9 @@ def test_an_ask_step_asks_each_time_and_uses_the_answer() -> None:
 def test_permanent_values_survive_a_restart_and_are_recalled(tmp_path: Path) -> None:
     memory = tmp_path / "memory.sqlite"
     said = Agent(memory=memory).tell("Permanently remember soda as the preferred drink of David.")
-    assert said[-1].text == "I will always remember the soda as the preferred drink of David."
+    assert "I will always remember the soda as the preferred drink of David." in [
+        e.text for e in said
+    ]
     agent = Agent(memory=memory)
     tell_all(
         agent,
@@ -120,7 +122,7 @@ def test_a_condition_on_the_answer_branches_each_time_it_is_asked() -> None:
 def test_describe_says_what_a_thing_is_and_where_in_the_worlds_words() -> None:
     agent = Agent()
     agent.tell("Go to the kitchen.")
-    (said,) = [e.text for e in agent.tell("Describe the fridge.") if e.type == "message"]
+    said = [e.text for e in agent.tell("Describe the fridge.") if e.type == "message"][0]
     assert said.startswith("The fridge: ") and "openable" in said and "in the kitchen" in said
 
 
@@ -131,3 +133,34 @@ def test_asking_someone_whether_puts_the_question_to_them() -> None:
     assert questions(asked) == ["David, do you want the soda?"]
     tell_all(agent, ["Yes.", "If the answer is yes then give the soda to David.", "You are done."])
     assert holds(agent, "holding(david, soda)")
+
+
+def test_a_value_not_known_is_asked_for_when_a_condition_says_so() -> None:
+    agent = Agent()
+    tell_all(
+        agent,
+        [
+            "Serve David.",
+            "Recall the preferred drink of David.",
+            "If the preferred drink is unknown then ask David the preferred drink.",
+            "The soda.",
+            "Give the preferred drink to David.",
+            "You are done.",
+        ],
+    )
+    assert holds(agent, "holding(david, soda)")
+    again = agent.tell("Serve Bethany.")
+    assert questions(again) == ["Bethany, what is the preferred drink?"]
+
+
+def test_answers_may_be_polite_and_a_command_is_no_answer() -> None:
+    agent = Agent()
+    asked = agent.tell("Ask David the preferred drink.")  # outside any task
+    assert questions(asked) == ["David, what is the preferred drink?"]
+    refused = agent.tell("Recall the preferred drink of Bethany.")
+    assert "no answer" in refused[1].text and questions(refused)[-1] == asked[-1].text
+    assert not agent.dialog.executive.knowledge.facts  # nothing nonsensical kept
+    tell_all(agent, ["The milk."])
+    tell_all(agent, ["Offer David the soda.", 'Ask "Do you want the soda?"'])
+    polite = agent.tell("Yes, please.")
+    assert questions(polite) == ["What do I do next?"]

@@ -69,6 +69,9 @@ class Decider:
             if run.holds(subgoal, beliefs):
                 return Satisfied()
             target = tuple(lit.substitute(run.binding) for lit in subgoal.atoms)
+            unknown = [x for lit in target for x in lit.atom.args if x.startswith("?")]
+            if unknown:  # "in the storage location" when none is known: nothing to search
+                return Impasse(unknown[0][1:].replace("-", " "))
             return self._toward(run, key, target, beliefs, stack, None) or Impasse()
         wanted = subgoal.perform.substitute(run.binding)
         if any(a.value.startswith("?") for a in wanted.args):

@@ -143,7 +143,7 @@ class Executive:
         step ("... three times", "... until ...", "every can"); `witness` says which thing
         the command was said of for each variable of a condition."""
         run = self.stack[-1] if self.stack else None
-        if run is None and when is None and repeat is None:
+        if run is None and when is None and repeat is None and not self.mind.knows(command.call):
             if command.kind == "primitive":
                 self._top_level_primitive(command.call)
                 return None
@@ -282,6 +282,8 @@ class Executive:
                 run.go(node.goto)
                 continue
             if isinstance(decision, Impasse):
+                if decision.unknown:
+                    self.emit("error", messages.say("unknown_goal", name=decision.unknown), None)
                 return "next"
             taken += 1
             result = self._do(run, decision.call, node.tag, decision.completes)

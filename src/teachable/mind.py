@@ -10,13 +10,14 @@ procedure, done again each time the task runs (an ask asks again: that is its pu
 from __future__ import annotations
 
 import typing
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Collection, Mapping
 
 from teachable.language import messages
 from teachable.language.mental import KINDS
 from teachable.memory.knowledge import Knowledge
 from teachable.reasoning.match import match
 from teachable.tasks.run import TaskRun
+from teachable.tasks.teaching import is_held
 from teachable.world.atoms import Atom, State, parse_literal
 from teachable.world.calls import Arg, TaskCall
 
@@ -160,3 +161,15 @@ class Mind:
 
 def _words(arg: Arg) -> str:
     return arg.value.replace("-", " ")
+
+
+def held_values(run: TaskRun | None, texts: Collection[str] = ()) -> dict[str, str]:
+    """The values a run holds, by name ("starting-location" -> kitchen); with `texts`, the
+    words that name its one text argument ("the message" of "Remind Bethany '...'")."""
+    if run is None:
+        return {}
+    held = {k[1:]: v for k, v in run.binding.items() if is_held(k)}
+    given = [run.binding[s.var] for s in run.tcn.explicit_slots if s.kind == "text"]
+    if len(given) == 1:
+        held |= {word: given[0] for word in texts}
+    return held

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 from teachable.errors import ParseFailure
 from teachable.executive import Executive, Question
+from teachable.language import messages
 from teachable.language.english import english
 from teachable.language.frames import (
     CommandFrame,
@@ -21,9 +22,11 @@ from teachable.language.grounding import Grounded
 from teachable.language.interpret import Command, Interpreter, Overrides
 from teachable.language.mental import name_of, read_mental
 from teachable.language.parser import parse_noun_phrase
+from teachable.language.requests import plain_request
 from teachable.language.utterance import yes_or_no
+from teachable.language.verbs import is_verb
+from teachable.mind import held_values
 from teachable.structure import Asked, Outcome
-from teachable.tasks.teaching import is_held
 
 UNKNOWN = ("i don't know", "i do not know", "no idea", "don't know", "i'm not sure")
 
@@ -36,14 +39,7 @@ class MindHearing:
     def held(self) -> dict[str, str]:
         """The values held in the task at hand, by name: starting-location -> kitchen."""
         ex = self.executive
-        if not ex.stack:
-            return {}
-        run = ex.stack[-1]
-        held = {k[1:]: v for k, v in run.binding.items() if is_held(k)}
-        texts = [run.binding[s.var] for s in run.tcn.explicit_slots if s.kind == "text"]
-        if len(texts) == 1:  # "Remind Bethany 'Lunch is ready.'": "the message" is the text
-            held |= {word: texts[0] for word in english().mind["texts"]}
-        return held
+        return held_values(ex.stack[-1] if ex.stack else None, english().mind["texts"])
 
     def command(self, frame: CommandFrame, overrides: Overrides) -> Outcome | None:
         """A mental step, or None if the command is none."""
@@ -56,23 +52,28 @@ class MindHearing:
 
     def answer(self, text: str) -> Question | None:
         """The answer to the question asked: the thing it names, yes or no, the text said,
-        or nothing known ("I don't know")."""
-        said = text.strip().rstrip(".!").strip()
+        or nothing known ("I don't know"); anything else is no answer, and it asks again."""
+        said = plain_request(text.strip()).rstrip(".!").strip()  # "Yes, please." is yes
+        quoted = said[:1] in "\"'“‘" and len(said) > 1
         value: str | None = said.strip("\"'“”‘’")
         if said.lower() in UNKNOWN:
             value = None
         elif yes_or_no(said) is not None:
             value = "yes" if yes_or_no(said) else "no"
-        else:
+        elif not quoted:
             try:
                 np = parse_noun_phrase(said)
             except ParseFailure:
                 np = None
-            if np is not None:
-                g = self.interpreter.ground(np, self.executive.beliefs, {})
-                if isinstance(g, Grounded):
-                    value = g.entity
-                    self.interpreter.note_entities({g.entity: np.words})
+            g = self.interpreter.ground(np, self.executive.beliefs, {}) if np else None
+            if isinstance(g, Grounded) and np is not None:
+                value = g.entity
+                self.interpreter.note_entities({g.entity: np.words})
+            elif np is None or (len(said.split()) > 1 and is_verb(said.split()[0].lower())):
+                question = self.executive.mind.asked or ""
+                self.executive.emit("error", messages.say("no_answer", question=question), None)
+                self.executive.emit("question", question, None)
+                return "answer"
         return self.executive.answer(value)
 
     def remembered(self, frame: Frame) -> dict[NounPhrase, str]:

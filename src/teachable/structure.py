@@ -30,7 +30,8 @@ from teachable.language.frames import (
     StepsFrame,
 )
 from teachable.language.interpret import Command, Interpreter, Offer, Overrides, Problem, Which
-from teachable.language.mental import name_of
+from teachable.language.mental import name_of, read_mental
+from teachable.mind import held_values
 from teachable.tasks import shaping
 from teachable.tasks.tcn import Condition
 from teachable.tasks.teaching import is_held
@@ -80,11 +81,19 @@ class Structures:
             return Asked(ex.set_goal(goal, whole=whole, when=when, witness=reading.witness))
         if isinstance(frame.body, StepsFrame):
             return self._block(frame.body, when, reading, told)
-        command = self.interpreter.command(frame.body, ex.beliefs, told)
+        command = self._command(frame.body, told)
         if not isinstance(command, Command):
             return command
         self.interpreter.note(command.call)
         return Asked(ex.instruct(command, when=when, witness=reading.witness))
+
+    def _command(self, frame: CommandFrame, told: Overrides) -> Command | Problem | Which | Offer:
+        """A step said after a condition: one of the agent's own, or a command."""
+        ex = self.executive
+        names = {*held_values(ex.stack[-1] if ex.stack else None), "answer"}
+        names |= {a.value for a in self._asked()} | set(self.interpreter.lexicon.values)
+        mental = read_mental(self.interpreter, frame, ex.beliefs, told, names)
+        return mental if mental is not None else self.interpreter.command(frame, ex.beliefs, told)
 
     def _block(
         self, steps: StepsFrame, when: Condition | None, reading: Reading, told: Overrides
@@ -140,11 +149,19 @@ class Structures:
         return Condition(equals=tuple(equals), negated=negated == {True})
 
     def _asked(self) -> list[Arg]:
-        """The names an ask step of the task at hand gives its answer."""
+        """The names the mental steps of the task at hand give values (known or not): the
+        answer of an ask, the value recalled or remembered."""
         run = self.executive.stack[-1] if self.executive.stack else None
         nodes = run.tcn.subgoals if run else ()
-        asks = [n.perform for n in nodes if n.perform is not None and n.perform.name == "ask"]
-        return [Arg("", "answer", "concept")] if asks else []
+        out: list[Arg] = []
+        for call in (n.perform for n in nodes if n.perform is not None):
+            if call.name == "ask":
+                out += [Arg("", "answer", "concept")] + [a for a in call.args if a.role == "about"]
+            elif call.name == "recall":
+                out += [a for a in call.args if a.role == ""]
+            elif call.name in ("remember", "memorize"):
+                out += [a for a in call.args if a.role == "as"]
+        return out
 
     def loop(self, frame: LoopFrame, overrides: Overrides) -> Outcome:
         """ "Repeat the following tasks three times.", "Turn right four times.", "... until

@@ -27,6 +27,9 @@ TEMPLATES = {
     "ask_about": "{person}, what is the {name}?",
     "described": "{thing}: {kinds}{where}.",
     "unknown_value": "I don't know the {name}, so I can't do that step.",
+    "unknown_goal": "I don't know the {name}, so I can't reach the goal.",
+    "no_answer": "That is no answer to '{question}' Say a thing, a text in quotes, yes or no, "
+    "or 'I don't know.'",
     "otherwise_alone": "'Otherwise' needs a step with 'If' just before it, as in 'If the "
     "fridge is closed then open the fridge.'",
     "no_loop": "There is no loop to end: say 'Repeat the following tasks three times.' first, "

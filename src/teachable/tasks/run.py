@@ -33,7 +33,10 @@ class Act:
 
 @dataclass(frozen=True, slots=True)
 class Impasse:
-    """Neither the policy nor search knows what to do: the instructor must say."""
+    """Neither the policy nor search knows what to do: the instructor must say (`unknown`:
+    a value the goal names is not known, as when "I don't know." was the answer)."""
+
+    unknown: str = ""
 
 
 Decision = Satisfied | Act | Impasse
