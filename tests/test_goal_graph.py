@@ -285,3 +285,41 @@ def test_a_greeting_taught_as_a_step_is_said_each_time() -> None:
     again = agent.tell("Greet David.")
     assert actions(again) == ["say(Hello David.,david)"]
     assert actions(agent.tell("Greet David twice.")) == ["say(Hello David.,david)"] * 2
+
+
+def test_a_goal_said_with_first_or_then_is_a_goal_in_turn() -> None:
+    agent = Agent()
+    tell_all(agent, ["Go to the kitchen.", "Restock the apple."])
+    first = agent.tell("First, the goal is that the pantry is open.")
+    assert questions(first) == ["What is the next goal or subtask of restock?"]
+    tell_all(agent, ["Then the goal is that the milk is in the pantry.", "You are done."])
+    assert holds(agent, "in(milk, pantry)")
+
+
+def test_then_the_goal_is_right_after_a_task_ended_teaches_it_further() -> None:
+    agent = Agent()
+    tell_all(
+        agent, ["Go to the kitchen.", "Restock the milk.", "The goal is that the pantry is open."]
+    )
+    assert not agent.stack
+    more = agent.tell("Then the goal is that the milk is in the pantry.")
+    assert questions(more) == ["What is the next goal or subtask of restock?"]
+    tell_all(agent, ["You are done.", "Close the pantry.", "Put the milk in the fridge."])
+    again = agent.tell("Restock the milk.")
+    assert questions(again) == [] and holds(agent, "in(milk, pantry)")
+
+
+def test_otherwise_after_a_branch_that_ended_the_task_adds_the_other_branch() -> None:
+    agent = Agent()
+    tell_all(
+        agent,
+        [
+            "The soda is a drink.",
+            "Keep the soda.",
+            "If the soda is a drink then the only goal is that the soda is in the fridge.",
+        ],
+    )
+    other = agent.tell("Otherwise the only goal is that the soda is in the pantry.")
+    assert questions(other) == [] and not agent.stack
+    kept = agent.tell("Keep the milk.")  # no drink: the other branch
+    assert questions(kept) == [] and holds(agent, "in(milk, pantry)")

@@ -330,6 +330,9 @@ class Dialog:
         self.emit("message", messages.say("stopped", phrase=self.phrasing.phrase(top.call)))
 
     def _hear_goal(self, frame: GoalFrame, overrides: Overrides) -> None:
+        finished = self.executive.finished
+        if not self.executive.stack and frame.turn and finished is not None:
+            self.executive.stack.append(shaping.reopened(finished))  # its next goal
         if not self.executive.stack:
             self.emit("error", messages.say("goal_no_task"))
             return

@@ -75,6 +75,7 @@ class Executive:
         self.emit = emit
         self.working_memory = WorkingMemory(world.static_state())
         self.stack: list[TaskRun] = []
+        self.finished: TaskRun | None = None  # the task that just ended: "The next goal is"
         self.beliefs: State = frozenset()
         self.decider = Decider(knowledge, search_depth, search_budget, self.primitive_signatures)
         self.mind = Mind(knowledge, phrasing.lexicon.values, phrasing.entity, emit)
@@ -124,8 +125,7 @@ class Executive:
         return self.stack[-1]
 
     def unsee(self) -> None:
-        """Forget the states each run has been in: after an instruction (new knowledge)
-        they may be revisited without going in circles."""
+        """Forget the states each run has been in: after an instruction they may be revisited."""
         for r in self.stack:
             r.seen.clear()
 
@@ -203,7 +203,7 @@ class Executive:
 
     def stop(self) -> TaskRun:
         """Give up every task at hand, learning nothing from them; the outermost is returned."""
-        top = self.stack[0]
+        top, self.finished = self.stack[0], None
         self.stack.clear()
         return top
 
@@ -391,6 +391,7 @@ class Executive:
         self.stack.remove(run)
         run.tcn = replace(run.tcn, subgoals=sealed(run.tcn.subgoals))
         learned = False if run.anonymous else self._learn(run)
+        self.finished = None if self.stack or run.anonymous else run
         if self.stack:
             shaping.subtask_over(self.stack[-1], run, learned)
         else:

@@ -59,7 +59,10 @@ class Structures:
     def condition(self, frame: ConditionFrame, overrides: Overrides) -> Outcome:
         """ "If <clauses> then <step or goal>." and "Otherwise <step or goal>."."""
         ex = self.executive
+        reopened = frame.otherwise and not ex.stack and ex.finished is not None
         if frame.otherwise:
+            if reopened and ex.finished is not None:  # after a branch that ended the task
+                ex.stack.append(shaping.reopened(ex.finished, branch=True))
             if not (ex.stack and shaping.otherwise(ex.stack[-1])):
                 return Problem(messages.say("otherwise_alone"))
             reading = Reading()
@@ -78,7 +81,11 @@ class Structures:
                 return goal
             self.interpreter.note_entities(goal.phrases)
             whole = frame.body.only
-            return Asked(ex.set_goal(goal, whole=whole, when=when, witness=reading.witness))
+            asked = ex.set_goal(goal, whole=whole, when=when, witness=reading.witness)
+            if reopened and whole and ex.stack:  # both branches end the task: it is taught
+                ex.finish(ex.stack[-1])
+                asked = None
+            return Asked(asked)
         if isinstance(frame.body, StepsFrame):
             return self._block(frame.body, when, reading, told)
         command = self._command(frame.body, told)

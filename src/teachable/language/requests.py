@@ -59,7 +59,19 @@ def asked_whether(text: str) -> str:
 def plain_request(text: str) -> str:
     """The sentence without what only makes it polite, a question to put to someone said
     as the words to say (`asked_whether`)."""
-    return asked_whether(_plain(text))
+    return asked_whether(_in_turn(text, _plain(text)))
+
+
+_TURN = re.compile(r"^\W*(first|then|next|after that|and then|afterwards|second|secondly)\b", re.I)
+_GOAL = re.compile(r"^(the|your)\s+goal\s+is\b", re.I)
+
+
+def _in_turn(said: str, plain: str) -> str:
+    """ "First, the goal is ...", "Then the goal is ...": a goal in turn, which the opener
+    said and taking it off would lose ("the next goal is ...")."""
+    if _TURN.match(said) and _GOAL.match(plain):
+        return _GOAL.sub(lambda m: f"{m.group(1)} next goal is", plain, count=1)
+    return plain
 
 
 def _plain(text: str) -> str:

@@ -11,7 +11,7 @@ from dataclasses import replace
 from teachable.tasks.episode import EpisodeStep
 from teachable.tasks.graph import append, close_loop, owner
 from teachable.tasks.run import TaskRun
-from teachable.tasks.tcn import NEXT, OPEN, TCN, Condition, Subgoal
+from teachable.tasks.tcn import END, NEXT, OPEN, TCN, Condition, Subgoal
 from teachable.tasks.teaching import add_goal, goal_over_slots
 from teachable.world.atoms import Literal, State
 from teachable.world.calls import TaskCall
@@ -160,3 +160,16 @@ def joined(run: TaskRun, first: Subgoal, last_of_block: bool) -> None:
     if last_of_block:
         nodes = [replace(n, otherwise=OPEN) if n.id == first.id else n for n in nodes]
     run.tcn = replace(run.tcn, subgoals=tuple(nodes))
+
+
+def reopened(run: TaskRun, branch: bool = False) -> TaskRun:
+    """A task that ended with its goal, taught further: "The next goal is ..." said right
+    after (its goal is no longer the whole of it: what is said next follows it), or
+    "Otherwise ..." after a branch that was its whole goal (`branch`: the other branch)."""
+    nodes = run.tcn.current_subgoals()
+    last = nodes[-1] if nodes else None
+    if last is not None and last.goto == END and not branch:
+        nodes = (*nodes[:-1], replace(last, goto=NEXT))
+    run.tcn = replace(run.tcn, subgoals=nodes)
+    run.open, run.index, run.entered = True, len(nodes), None
+    return run
