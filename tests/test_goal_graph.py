@@ -323,3 +323,44 @@ def test_otherwise_after_a_branch_that_ended_the_task_adds_the_other_branch() ->
     assert questions(other) == [] and not agent.stack
     kept = agent.tell("Keep the milk.")  # no drink: the other branch
     assert questions(kept) == [] and holds(agent, "in(milk, pantry)")
+
+
+def test_a_set_said_with_a_place_the_task_does_not_take() -> None:
+    agent = Agent()
+    tell_all(
+        agent,
+        [
+            "Go to the kitchen.",
+            "Discard the soda.",
+            "The goal is that the soda is in the garbage.",
+            "Put the apple on the table.",
+            "Put the mug on the table.",
+        ],
+    )
+    events = agent.tell("Discard each thing on the table.")
+    assert questions(events) == [] and not agent.stack
+    assert holds(agent, "in(apple, garbage)") and holds(agent, "in(mug, garbage)")
+
+
+def test_a_variant_keeps_the_branches_of_the_graph_and_an_argument_may_be_left_out() -> None:
+    agent = Agent()
+    tell_all(
+        agent,
+        [
+            "Go to the kitchen.",
+            "Move the mug into the fridge.",
+            "If the fridge is closed then the goal is that the fridge is open.",
+            "The goal is that the mug is in the fridge.",
+        ],
+    )
+    onto = agent.tell("Move the mug onto the table.")
+    assert questions(onto) == [] and holds(agent, "on(mug, table)")
+    tell_all(
+        agent,
+        [
+            "Bring the book from the main office to the kitchen.",
+            "The goal is that the book is in the kitchen.",
+        ],
+    )
+    brought = agent.tell("Bring the stapler to the conference room.")
+    assert questions(brought) == [] and holds(agent, "in(stapler, conference-room)")

@@ -8,7 +8,7 @@ says what comes of it."""
 from __future__ import annotations
 
 import typing
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from teachable.executive import Executive, Question
 from teachable.language import messages
@@ -24,9 +24,11 @@ from teachable.language.frames import (
     Clause,
     CommandFrame,
     ConditionFrame,
+    FrameArg,
     GoalFrame,
     LoopFrame,
     NounPhrase,
+    Restriction,
     StepsFrame,
 )
 from teachable.language.interpret import Command, Interpreter, Offer, Overrides, Problem, Which
@@ -204,6 +206,8 @@ class Structures:
             if not every and not (in_loop and is_indefinite(np) and np.determiner):
                 continue
             var = f"?c{sum(1 for r in ex.stack for v in r.binding if v.startswith('?c')) + 1}"
+            if every:  # "every can in the kitchen", when the task takes no "in"
+                frame, np = self._where_members(frame, np, var, overrides)
             read = members(self.interpreter, np, var, ex.beliefs, overrides)
             if not isinstance(read, Reading):
                 return read
@@ -219,6 +223,34 @@ class Structures:
                 return Asked(ex.instruct(command, repeat=each, witness=read.witness))
             return Asked(ex.instruct(command, when=each, witness=read.witness))
         return None
+
+    def _where_members(
+        self, frame: CommandFrame, np: NounPhrase, var: str, overrides: Overrides
+    ) -> tuple[CommandFrame, NounPhrase]:
+        """ "Discard every can in the kitchen.": a place phrase the command cannot take
+        (discard has no "in") says where the members of the set are."""
+        places = [a for a in frame.args if a.role and isinstance(a.value, NounPhrase)]
+        places = [a for a in places if a.role in self.interpreter.lexicon.relations]
+        if not places:
+            return frame, np
+        ex = self.executive
+        where = tuple(
+            Restriction(a.role, a.value) for a in places if isinstance(a.value, NounPhrase)
+        )
+        kept = replace(np, where=np.where + where)
+        one = members(self.interpreter, kept, var, ex.beliefs, overrides)
+        if not isinstance(one, Reading):
+            return frame, np
+        told = {**overrides, np: one.witness[var]}  # any member, to read the command with
+        bare = replace(frame, args=tuple(a for a in frame.args if a not in places))
+        whole = self.interpreter.command(frame, ex.beliefs, told)
+        without = self.interpreter.command(bare, ex.beliefs, told)
+        if isinstance(whole, Command) and whole.kind != "new":
+            return frame, np
+        if not isinstance(without, Command) or without.kind == "new":
+            return frame, np
+        args = tuple(FrameArg(a.role, kept) if a.value is np else a for a in bare.args)
+        return replace(bare, args=args), kept
 
     def _from(
         self, frame: CommandFrame, thing: str, var: str, overrides: Overrides

@@ -91,9 +91,9 @@ def describe(reader: Reader, np: NounPhrase, var: str) -> tuple[Literal, ...] | 
         return ()
     if np.head in words.things:  # "every grabbable thing": what its modifiers say
         said = [Literal(Atom(m, (var,))) for m in np.modifiers if reader.arity.get(m) == 1]
-        if len(said) != len(np.modifiers) or not said:
+        if len(said) != len(np.modifiers) or (not said and not np.where):
             return Problem(messages.say("unknown_word", word=" ".join(np.words)))
-        return tuple(said)
+        return tuple(said)  # "each thing on the table": where it is says it
     singular = inflection().singular_noun(np.head)
     head = singular if isinstance(singular, str) and singular else np.head
     kind = NounPhrase(np.text, head, np.modifiers, np.determiner)
@@ -112,6 +112,8 @@ def members(
     if isinstance(kind, Problem):
         return kind
     literals = list(kind)
+    if not literals and not np.where:
+        return Problem(messages.say("unknown_word", word=" ".join(np.words)))
     for restriction in np.where:
         place = reader.ground(restriction.place, beliefs, overrides)
         entity = getattr(place, "entity", None)

@@ -10,7 +10,7 @@ from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, replace
 
 from teachable.reasoning.match import match
-from teachable.tasks.tcn import TCN, Slot
+from teachable.tasks.tcn import TCN, Slot, Subgoal
 from teachable.world.atoms import Atom, Literal, State
 from teachable.world.calls import TaskCall
 from teachable.world.entities import SELF
@@ -142,7 +142,7 @@ def variant(tcns: Iterable[TCN], call: TaskCall, relations: Mapping[str, str]) -
     room.": an optional slot). The task for this call, its goal reused and its way of
     reaching it left to search and learning; None when no learned task fits."""
     for tcn in tcns:
-        if tcn.name == call.name and tcn.goal:
+        if tcn.name == call.name and (tcn.goal or any(n.atoms for n in tcn.subgoals)):
             derived = _fitted(tcn, call, relations)
             if derived is not None:
                 return derived
@@ -150,26 +150,25 @@ def variant(tcns: Iterable[TCN], call: TaskCall, relations: Mapping[str, str]) -
 
 
 def _fitted(tcn: TCN, call: TaskCall, relations: Mapping[str, str]) -> TCN | None:
-    slots = list(tcn.explicit_slots)
+    free = list(tcn.explicit_slots)
     kept: list[Slot] = []
     renamed: dict[tuple[str, str], str] = {}  # (relation, slot) -> the relation it becomes
-    i = 0
-    for arg in call.args:
-        while i < len(slots) and slots[i].kind != arg.kind:
-            i += 1
-        if i == len(slots):
+    for arg in call.args:  # a slot of the same role first, else the next of the same kind
+        same = [s for s in free if s.kind == arg.kind and s.role == arg.role]
+        kind = [s for s in free if s.kind == arg.kind and relations.get(s.role)]
+        if not (same or kind):
             return None
-        slot = slots[i]
+        slot = (same or kind)[0]
+        free = free[free.index(slot) + 1 :] if not same else [s for s in free if s != slot]
         if slot.role != arg.role:
             old, new = relations.get(slot.role), relations.get(arg.role)
             if old is None or new is None or (slot.kind == "concept" and slot.concept != arg.value):
                 return None
             renamed[(old, slot.var)] = new
         kept.append(replace(slot, role=arg.role))
-        i += 1
-    dropped = {s.var for s in slots} - {s.var for s in kept}
-    goal = tcn.goal or ()
-    if (not renamed and not dropped) or any(v in dropped for lit in goal for v in lit.atom.args):
+    dropped = {s.var for s in tcn.explicit_slots} - {s.var for s in kept}
+    goals = [lit for n in tcn.current_subgoals() for lit in n.atoms]
+    if (not renamed and not dropped) or any(v in dropped for lit in goals for v in lit.atom.args):
         return None
 
     def moved(lit: Literal) -> Literal:
@@ -178,11 +177,19 @@ def _fitted(tcn: TCN, call: TaskCall, relations: Mapping[str, str]) -> TCN | Non
                 return Literal(Atom(new, lit.atom.args), lit.positive)
         return lit
 
+    def node(n: Subgoal) -> Subgoal:
+        when = n.when and replace(n.when, literals=tuple(moved(x) for x in n.when.literals))
+        return replace(n, atoms=tuple(moved(x) for x in n.atoms), when=when)
+
+    # The goals are kept (over the new relation); the steps of a procedure that served them
+    # are left to search and learning, but for the nodes of the graph itself.
+    nodes = tuple(node(n) for n in tcn.subgoals if not n.serves and (n.atoms or n.when))
     return TCN(
         tcn.name,
         tcn.domain,
         (*kept, *tcn.implicit_slots),
-        goal=tuple(moved(lit) for lit in goal),
+        goal=tuple(moved(lit) for lit in tcn.goal) if tcn.goal else None,
+        subgoals=() if tcn.goal and len(nodes) <= 1 and not any(n.when for n in nodes) else nodes,
     )
 
 
