@@ -53,6 +53,8 @@ def _the_following(frame: CommandFrame) -> bool:
         return False
     if frame.verb in words.repeat and value.determiner is None and value.head in ("this", "that"):
         return True
+    if value.head in words.following and not value.modifiers:  # "Do the following twice."
+        return True
     return value.head in words.steps and any(m in words.following for m in value.modifiers)
 
 
