@@ -122,7 +122,7 @@ def test_a_condition_on_the_answer_branches_each_time_it_is_asked() -> None:
 def test_describe_says_what_a_thing_is_and_where_in_the_worlds_words() -> None:
     agent = Agent()
     agent.tell("Go to the kitchen.")
-    said = [e.text for e in agent.tell("Describe the fridge.") if e.type == "message"][0]
+    said = next(e.text for e in agent.tell("Describe the fridge.") if e.type == "message")
     assert said.startswith("The fridge: ") and "openable" in said and "in the kitchen" in said
 
 
