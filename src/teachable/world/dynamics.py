@@ -105,8 +105,9 @@ class FactSimulator:
     def _change(self, *, delete: Iterable[Atom] = (), add: Iterable[Atom] = ()) -> None:
         """state = (state - delete) | add; a delete may use the wildcard (near(self, _))."""
         patterns = list(delete)
-        kept = frozenset(a for a in self._state if not any(p.matches(a) for p in patterns))
-        self._state = kept | frozenset(add)
+        preds = {p.pred for p in patterns}  # only those atoms are matched: states are large
+        gone = [a for a in self._state if a.pred in preds and any(p.matches(a) for p in patterns)]
+        self._state = self._state.difference(gone) | frozenset(add)
 
     def _leave(self, o: str, relation: str, d: str) -> Outcome:
         """Let go of o, leaving it `relation` (in, on) d."""

@@ -5,11 +5,14 @@ the office simulator (dynamics.py), which adds the primitives and perception."""
 from __future__ import annotations
 
 from collections import deque
+from collections.abc import Iterable
 
-from teachable.world.atoms import WILDCARD, State, atom
+from teachable.world.atoms import WILDCARD, Atom, State, atom
 from teachable.world.dynamics import FactSimulator
 from teachable.world.entities import SELF, World
 from teachable.world.simulator import Pose
+
+_PLACED = frozenset({"in", "on", "holding", "grabbed"})  # the facts _links reads
 
 
 class Building(FactSimulator):
@@ -25,6 +28,7 @@ class Building(FactSimulator):
             self._neighbours.setdefault(b, []).append(a)
         self._links_cache: dict[str, str] = {}
         self._links_for: State | None = None
+        self._below: dict[str, list[str]] = {}  # _links the other way round
         self._visible_cache: frozenset[str] = frozenset()
         self._visible_for: State | None = None
         self.trail: list[str] = [self.room]
@@ -75,10 +79,7 @@ class Building(FactSimulator):
         them, found from the room down (what is in or on it, what those hold, ...) rather
         than by following every entity of the world up to its room."""
         entities = self.world.entities
-        below: dict[str, list[str]] = {}
-        for x, up in self._links().items():
-            if x != SELF:
-                below.setdefault(up, []).append(x)
+        below = self._links_below()
         here = self.room
         seen: set[str] = set()
         edge = [SELF, *below.get(here, ())]  # the robot is where it is, whatever links say
@@ -131,6 +132,7 @@ class Building(FactSimulator):
         """_up for every entity at once, indexed once per state: perception asks for each
         entity, and scanning the whole state each time grows with the square of the world."""
         if self._links_for is not self._state:
+            self._below = {}
             links: dict[str, str] = {}
             for a in self._state:
                 if a.pred == "holding":
@@ -143,6 +145,24 @@ class Building(FactSimulator):
                     links[a.args[0]] = SELF
             self._links_cache, self._links_for = links, self._state
         return self._links_cache
+
+    def _links_below(self) -> dict[str, list[str]]:
+        """What is directly in or on each thing, or held by it: _links the other way."""
+        links = self._links()
+        if not self._below:
+            for x, up in links.items():
+                if x != SELF:
+                    self._below.setdefault(up, []).append(x)
+        return self._below
+
+    def _change(self, *, delete: Iterable[Atom] = (), add: Iterable[Atom] = ()) -> None:
+        """As FactSimulator's; the index of what is in or on what is kept when nothing
+        placed changes (the robot only moves: it walks a building of many rooms)."""
+        delete, add = list(delete), list(add)
+        kept = self._links_for is self._state and all(a.pred not in _PLACED for a in delete + add)
+        super()._change(delete=delete, add=add)
+        if kept:
+            self._links_for = self._state
 
     def _first(self, pred: str, subject: str) -> str:
         return next(a.args[1] for a in self._state if a.pred == pred and a.args[0] == subject)
