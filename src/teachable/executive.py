@@ -19,7 +19,7 @@ from teachable.language import messages
 from teachable.language.interpret import Command, Goal
 from teachable.language.phrasing import Phrasing
 from teachable.learning.variables import general_call, general_condition, proposal
-from teachable.memory.knowledge import Kept, Knowledge
+from teachable.memory.knowledge import Knowledge
 from teachable.memory.store import Memory
 from teachable.memory.working import WorkingMemory
 from teachable.mind import Mind
@@ -31,7 +31,7 @@ from teachable.tasks.episode import Episode, EpisodeStep
 from teachable.tasks.graph import sealed
 from teachable.tasks.run import Impasse, Satisfied, TaskRun
 from teachable.tasks.tcn import END, NEXT, TCN, Condition, Signature, Subgoal, identity_of
-from teachable.tasks.teaching import Unbound, elaborate, new_tcn, variant
+from teachable.tasks.teaching import Unbound
 from teachable.world.atoms import State
 from teachable.world.calls import TaskCall
 from teachable.world.entities import World
@@ -74,6 +74,7 @@ class Executive:
         self.search_budget = search_budget  # states one search may expand
         self.emit = emit
         self.working_memory = WorkingMemory(world.static_state())
+        self.categories = {e.id: e.categories for e in world.entities.values()}
         self.stack: list[TaskRun] = []
         self.finished: TaskRun | None = None  # the task that just ended: "The next goal is"
         self.beliefs: State = frozenset()
@@ -106,7 +107,7 @@ class Executive:
         which thing the goal was said of for each variable of the condition."""
         run = self.task_at_hand()
         when = general_condition(when, run.binding)
-        static, kinds = self.world.static_state() | self.working_memory.known, self._categories()
+        static, kinds = self.world.static_state() | self.working_memory.known, self.categories
         if whole and when is None and not run.loops and all(n.perform for n in run.tcn.subgoals):
             shaping.whole_goal(run, goal.literals, goal.phrases, static, kinds)
         else:
@@ -114,9 +115,6 @@ class Executive:
             node = replace(node, when=when, goto=END if whole else NEXT)
             shaping.teach(run, node, shaping.entered_now(run, when, self.beliefs))
         return self.advance()
-
-    def _categories(self) -> dict[str, tuple[str, ...]]:
-        return {e.id: e.categories for e in self.world.entities.values()}
 
     def task_at_hand(self) -> TaskRun:
         """The run on top of the stack (a task of its own, not learned, if there is none)."""
@@ -213,32 +211,16 @@ class Executive:
         self, command: Command, parent_key: str | None, advances: bool, instructed: bool
     ) -> bool:
         """Start a task run; False (with the reason said) if a slot cannot be filled here."""
-        beliefs, tcns = self.beliefs, self.knowledge.tcns
-        derived = variant(tcns.values(), command.call, self.phrasing.lexicon.relations)
-        if command.kind == "new" and derived is None:
-            tcn, binding = new_tcn(command.call, self.domain)
-        else:  # a learned task, or one in another form (its goal's relation from "into")
-            tcn = derived if command.kind == "new" and derived else tcns[identity_of(command.call)]
-            bound = elaborate(tcn, command.call, beliefs)
-            if isinstance(bound, Unbound):
-                what = " ".join(bound.slot.description)
-                phrase = self.phrasing.phrase(command.call)
-                self.emit("error", messages.say("no_such", what=what, phrase=phrase), None)
-                return False
-            binding = bound
-        self.decider.note(command.call, self.stack, beliefs, instructed)
-        self.stack.append(
-            TaskRun(
-                tcn,
-                command.call,
-                binding,
-                beliefs,
-                parent_subgoal=parent_key,
-                advances_parent=advances,
-                instructed=instructed,
-                open=command.kind == "new" and derived is None,
-            )
-        )
+        call, new = command.call, command.kind == "new"
+        relations = self.phrasing.lexicon.relations
+        run = shaping.started(call, new, self.knowledge.tcns, self.beliefs, relations, self.domain)
+        if isinstance(run, Unbound):
+            what, phrase = " ".join(run.slot.description), self.phrasing.phrase(call)
+            self.emit("error", messages.say("no_such", what=what, phrase=phrase), None)
+            return False
+        run.parent_subgoal, run.advances_parent, run.instructed = parent_key, advances, instructed
+        self.decider.note(call, self.stack, self.beliefs, instructed)
+        self.stack.append(run)
         return True
 
     def advance(self) -> Question | None:
@@ -408,13 +390,8 @@ class Executive:
             run.tcn, episode, run.binding, exclude, self.search_depth, self.kinds,
             run.proposals, self.search_budget,
         )  # fmt: skip
-        self._say_kept(kept, run.call)
-        return True
-
-    def _say_kept(self, kept: Kept, call: TaskCall) -> None:
-        """Tell the instructor when a lesson is not (yet) in the memory file."""
-        said = messages.kept(
-            kept, self.phrasing.phrase(call), self.memory.read_only, self.knowledge.write_error
-        )
+        phrase, error = self.phrasing.phrase(run.call), self.knowledge.write_error
+        said = messages.kept(kept, phrase, self.memory.read_only, error)  # when not (yet) kept
         if said is not None:
             self.emit(*said, None)
+        return True

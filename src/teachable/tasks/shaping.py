@@ -11,8 +11,8 @@ from dataclasses import replace
 from teachable.tasks.episode import EpisodeStep
 from teachable.tasks.graph import append, close_loop, owner
 from teachable.tasks.run import TaskRun
-from teachable.tasks.tcn import END, NEXT, OPEN, TCN, Condition, Subgoal
-from teachable.tasks.teaching import add_goal, goal_over_slots
+from teachable.tasks.tcn import END, NEXT, OPEN, TCN, Condition, Signature, Subgoal, identity_of
+from teachable.tasks.teaching import Unbound, add_goal, elaborate, goal_over_slots, new_tcn, variant
 from teachable.world.atoms import Literal, State
 from teachable.world.calls import TaskCall
 
@@ -142,6 +142,26 @@ def subtask_over(parent: TaskRun, run: TaskRun, learned: bool) -> None:
     elif run.advances_parent:
         node = parent.current()
         parent.go(node.goto if node is not None else NEXT)
+
+
+def started(
+    call: TaskCall,
+    new: bool,
+    tcns: Mapping[Signature, TCN],
+    beliefs: State,
+    relations: Mapping[str, str],
+    domain: str,
+) -> TaskRun | Unbound:
+    """The run a command starts: a new task, open while it is taught, when no learned one
+    fits; else a learned task, or one in another form (its goal's relation from "into"),
+    its slots bound in the beliefs (Unbound: a slot finds nothing here)."""
+    derived = variant(tcns.values(), call, relations)
+    if new and derived is None:
+        tcn, binding = new_tcn(call, domain)
+        return TaskRun(tcn, call, binding, beliefs, open=True)
+    tcn = derived if new and derived else tcns[identity_of(call)]
+    bound = elaborate(tcn, call, beliefs)
+    return bound if isinstance(bound, Unbound) else TaskRun(tcn, call, bound, beliefs)
 
 
 def anonymous(domain: str, beliefs: State) -> TaskRun:
