@@ -24,7 +24,7 @@ LAYERS = [
     {"memory"},
     {"language"},
     {"deciding"},
-    {"mind"},
+    {"mind", "finding"},
     {"executive"},
     {"explaining"},
     {"answers", "structure", "telling"},

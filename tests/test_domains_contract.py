@@ -23,6 +23,7 @@ import pytest
 from teachable import Agent
 from teachable.domains import Domain, available, load_domain, load_models, make_domain
 from teachable.domains.worlds import DEFAULT_WORLD, find_world
+from teachable.finding import Finder
 from teachable.language.frames import CommandFrame, NounPhrase
 from teachable.language.interpret import Command, Interpreter
 from teachable.language.lexicon import EXAMPLES, load_lexicon
@@ -189,15 +190,17 @@ def _try(domain: Domain, world: World, ex: Exercise) -> tuple[Simulator, State, 
     simulator, the beliefs before the call, and the call's outcome."""
     sim = domain.make_simulator(world)
     library = ModelLibrary(domain.models)
+    # A find the world says is missing where the robot is: the agent's search is part of it.
+    finder = Finder(sim, domain.models, sim.perceive)
     for call in ex.plan:
         before = sim.perceive()
         step = library.step(call, before)
         assert step is not None, f"{call} was planned but the models say it is not possible"
-        outcome = sim.execute(call)
+        outcome = finder.execute(call, before)
         assert outcome.ok, f"{call} was planned with the models, but the world says: {outcome}"
         _predicted_changes_happen(step, before, sim.perceive())
     before = sim.perceive()
-    return sim, before, sim.execute(ex.call)
+    return sim, before, finder.execute(ex.call, before)
 
 
 def sentence(domain: Domain, world: World, call: TaskCall) -> str:

@@ -167,6 +167,7 @@ def test_why_in_a_goal_graph_names_the_branch_taken() -> None:
         [
             "Deliver the apple to Bethany.",
             "If Bethany is a person then the only goal is that Bethany is holding the apple.",
+            "The apple is in the pantry.",  # "I can't find the apple, can you help?"
             "Deliver the book to the copy room.",
             "If the copy room is a room then the goal is that the book is in the copy room.",
             "You are done.",
@@ -314,6 +315,7 @@ def test_the_tour_the_blend_and_the_goal_graph_described() -> None:
         [
             "Deliver the apple to Bethany.",
             "If Bethany is a person then the only goal is that Bethany is holding the apple.",
+            "The apple is in the pantry.",  # "I can't find the apple, can you help?"
             "Deliver the book to the copy room.",
             "If the copy room is a room then the goal is that the book is in the copy room.",
             "You are done.",
@@ -437,12 +439,14 @@ def test_a_task_that_asks_says_its_values_and_a_dry_run_stops_at_the_question() 
         agent,
         [
             "Go to the kitchen.",
+            "The milk is in the fridge.",  # it has not seen the milk, nor the apple
             "Pick up the milk.",
             "Store the milk.",
             'Ask "Where should I store it?"',
             "The garbage.",
             "Remember the answer as the storage location.",
             "The goal is that the milk is in the storage location.",
+            "The apple is in the pantry.",
             "Pick up the apple.",
         ],
     )

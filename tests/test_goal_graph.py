@@ -24,10 +24,14 @@ def test_a_goal_for_each_case_branches_on_the_arguments(tmp_path: Path) -> None:
         [
             "Deliver the apple to Bethany.",
             "If Bethany is a person then the only goal is that Bethany is holding the apple.",
+            "The apple is in the pantry.",  # the closed pantry: it looked, and asked for help
         ],
     )
     assert holds(agent, "holding(bethany, apple)") and not agent.stack
-    assert questions(taught) == ["What is the goal or first subtask?"]
+    assert questions(taught) == [
+        "What is the goal or first subtask?",
+        "I can't find the apple, can you help?",
+    ]
     # A case it was not taught: it asks for the goal of this one.
     other = agent.tell("Deliver the book to the copy room.")
     assert questions(other) == ["What is the next goal or subtask of deliver?"]
@@ -71,7 +75,7 @@ def test_a_condition_over_something_binds_what_the_step_names() -> None:
     tell_all(agent, ["Go to the kitchen.", "Pick up the soda.", "Rest."])
     events = agent.tell("If you are holding something then put it down.")
     assert actions(events) == ["put-down(soda)"]
-    tell_all(agent, ["You are done.", "Pick up the milk."])
+    tell_all(agent, ["You are done.", "The milk is in the fridge.", "Pick up the milk."])
     assert holds(agent, "grabbed(milk)")
     again = agent.tell("Rest.")
     assert questions(again) == [] and actions(again) == ["put-down(milk)"]
@@ -135,7 +139,7 @@ def test_several_goals_in_turn_ask_for_the_next_one() -> None:
 
 def test_a_set_is_gone_through_one_member_at_a_time() -> None:
     agent = Agent()
-    tell_all(agent, ["Go to the kitchen."])
+    tell_all(agent, ["Go to the kitchen.", "Open the pantry.", "Open the fridge."])
     events = agent.tell("Discard every grabbable thing in the kitchen.")
     assert questions(events) == ["What is the goal or first subtask?"]
     rest = agent.tell("The goal is that it is in the garbage.")
@@ -174,7 +178,7 @@ def test_a_task_said_with_another_preposition_is_the_same_task(tmp_path: Path) -
     into = agent.tell("Move the mug into the pantry.")
     assert questions(into) == [] and holds(agent, "in(mug, pantry)")
     again = Agent(memory=memory)
-    tell_all(again, ["Go to the kitchen."])
+    tell_all(again, ["Go to the kitchen.", "The apple is in the pantry."])
     onto = again.tell("Move the apple onto the table.")
     assert questions(onto) == [] and holds(again, "on(apple, table)")
     garbage = again.tell("Move the soda into the garbage.")
@@ -289,7 +293,7 @@ def test_a_greeting_taught_as_a_step_is_said_each_time() -> None:
 
 def test_a_goal_said_with_first_or_then_is_a_goal_in_turn() -> None:
     agent = Agent()
-    tell_all(agent, ["Go to the kitchen.", "Restock the apple."])
+    tell_all(agent, ["Go to the kitchen.", "The milk is in the fridge.", "Restock the apple."])
     first = agent.tell("First, the goal is that the pantry is open.")
     assert questions(first) == ["What is the next goal or subtask of restock?"]
     tell_all(agent, ["Then the goal is that the milk is in the pantry.", "You are done."])
@@ -299,7 +303,13 @@ def test_a_goal_said_with_first_or_then_is_a_goal_in_turn() -> None:
 def test_then_the_goal_is_right_after_a_task_ended_teaches_it_further() -> None:
     agent = Agent()
     tell_all(
-        agent, ["Go to the kitchen.", "Restock the milk.", "The goal is that the pantry is open."]
+        agent,
+        [
+            "Go to the kitchen.",
+            "The milk is in the fridge.",  # never seen: told, it needs no help to find it
+            "Restock the milk.",
+            "The goal is that the pantry is open.",
+        ],
     )
     assert not agent.stack
     more = agent.tell("Then the goal is that the milk is in the pantry.")
@@ -333,6 +343,7 @@ def test_a_set_said_with_a_place_the_task_does_not_take() -> None:
             "Go to the kitchen.",
             "Discard the soda.",
             "The goal is that the soda is in the garbage.",
+            "The apple is in the pantry.",
             "Put the apple on the table.",
             "Put the mug on the table.",
         ],

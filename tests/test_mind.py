@@ -42,6 +42,7 @@ def test_an_ask_step_asks_each_time_and_uses_the_answer() -> None:
         agent,
         [
             "Go to the kitchen.",
+            "The milk is in the fridge.",
             "Store the milk.",
             'Ask "Where should I store it?"',
             "The pantry.",
@@ -74,7 +75,13 @@ def test_permanent_values_survive_a_restart_and_are_recalled(tmp_path: Path) -> 
         ],
     )
     assert holds(agent, "holding(david, soda)")
-    tell_all(agent, ["Permanently remember the milk as the preferred drink of Bethany."])
+    tell_all(
+        agent,
+        [
+            "Permanently remember the milk as the preferred drink of Bethany.",
+            "The milk is in the fridge.",
+        ],
+    )
     served = agent.tell("Serve Bethany.")
     assert questions(served) == [] and holds(agent, "holding(bethany, milk)")
 

@@ -208,10 +208,12 @@ def test_switching_a_light_on_and_off() -> None:
 
 def test_pour_moves_the_liquid() -> None:
     agent = Agent()
+    agent.tell("The milk is in the fridge.")  # it has not seen it, and find opens nothing
     done = actions(agent.tell("Pour the carton into the mug."))
-    # it finds the milk in the fridge, takes it and goes near the mug, in either order
-    assert done[0] == "find(milk)" and done[-1] == "pour(milk,mug)"
-    assert sorted(done[1:3]) == ["approach(mug)", "pick-up(milk)"]
+    # it opens the fridge it believes the milk is in, takes the milk and goes near the mug,
+    # in either order
+    assert done[:2] == ["approach(fridge)", "open(fridge)"] and done[-1] == "pour(milk,mug)"
+    assert sorted(done[2:4]) == ["approach(mug)", "pick-up(milk)"]
     assert holds(agent, "contains(mug, milk)", "grabbed(milk)")
     tell_all(agent, ["Put the milk on the table.", "Pick up the mug."])
     assert said(agent, "Pour the mug into the sink.") == [
@@ -368,7 +370,12 @@ def test_without_the_model_of_fill_the_search_uses_the_cooler_button(tmp_path: P
 
 def test_a_goal_that_a_vessel_contains_milk_is_reached_by_pouring() -> None:
     agent = Agent()
-    events = tell_all(agent, ["Whiten the mug.", "The goal is that the mug is full of milk."])
+    told = [
+        "The milk is in the fridge.",
+        "Whiten the mug.",
+        "The goal is that the mug is full of milk.",
+    ]
+    events = tell_all(agent, told)
     assert actions(events)[-1] == "pour(milk,mug)" and events[-1].text == (
         "I am ready for a new task."
     )

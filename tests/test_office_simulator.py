@@ -127,7 +127,10 @@ def test_nothing_is_perceived_of_unseen_things(sim: OfficeSimulator) -> None:
 
 def _moved(sim: OfficeSimulator) -> OfficeSimulator:
     steps(
-        sim, call("pick-up", "package"), call("find", "david"), call("give", "package", to="david")
+        sim,
+        call("pick-up", "package"),
+        call("go-to", "main-office"),
+        call("give", "package", to="david"),
     )
     return sim
 
@@ -283,7 +286,7 @@ def test_put_down_what_is_not_held(sim: OfficeSimulator) -> None:
 
 
 def test_put_a_container_in_itself(sim: OfficeSimulator) -> None:
-    steps(sim, call("find", "box"), call("pick-up", "box"), call("approach", "box"))
+    steps(sim, call("go-to", "conference-room"), call("pick-up", "box"), call("approach", "box"))
     assert do(sim, "put-down", "box", in_="box") == refused("I can't put the box in itself")
 
 
@@ -332,30 +335,25 @@ def test_go_to_refuses_what_is_not_a_location(sim: OfficeSimulator) -> None:
 # --- find --------------------------------------------------------------------------------------
 
 
-def test_find_david_from_the_kitchen(sim: OfficeSimulator) -> None:
-    outcome = do(sim, "find", "david")
-    assert outcome == Outcome(ok=True, path=("hallway", "main-office"))
-    assert atom("at", SELF, "main-office") in sim.true_state()
-    assert atom("visible", "david") in sim.perceive()
-    assert atom("in", "david", "main-office") in sim.perceive()
-    assert sim.trail == ["kitchen", "hallway", "main-office"]
+def test_find_looks_only_where_the_robot_is(sim: OfficeSimulator) -> None:
+    """The world's find does not know where to go: it says what is missing here, changing
+    nothing, and the agent looks for it (teachable/finding.py, tests/test_find.py)."""
+    before = sim.true_state()
+    assert do(sim, "find", "david") == Outcome(
+        ok=False, reason="I don't see David here", missing="david"
+    )
+    assert sim.true_state() == before and sim.trail == ["kitchen"]
+    steps(sim, call("go-to", "main-office"))
+    assert do(sim, "find", "david") == OK
 
 
-def test_find_the_milk_opens_the_fridge(sim: OfficeSimulator) -> None:
-    assert do(sim, "find", "milk") == OK
-    beliefs = sim.perceive()
-    assert atom("open", "fridge") in beliefs
-    assert atom("near", SELF, "fridge") in beliefs
-    assert atom("visible", "milk") in beliefs
-    assert do(sim, "pick-up", "milk") == OK
-
-
-def test_find_the_apple_from_elsewhere(sim: OfficeSimulator) -> None:
-    steps(sim, call("go-to", "copy-room"))
-    assert do(sim, "find", "apple") == Outcome(ok=True, path=("hallway", "kitchen"))
-    assert atom("visible", "apple") in sim.perceive()
-    assert atom("open", "pantry") in sim.true_state()
+def test_find_opens_nothing(sim: OfficeSimulator) -> None:
+    """The milk in the closed fridge is not in view, and find does not open the fridge."""
+    assert do(sim, "find", "milk").missing == "milk"
     assert atom("closed", "fridge") in sim.true_state()
+    steps(sim, call("approach", "fridge"), call("open", "fridge"))
+    assert do(sim, "find", "milk") == OK
+    assert do(sim, "pick-up", "milk") == OK
 
 
 def test_find_what_is_visible_changes_nothing(sim: OfficeSimulator) -> None:
@@ -365,17 +363,12 @@ def test_find_what_is_visible_changes_nothing(sim: OfficeSimulator) -> None:
     assert sim.true_state() == before
 
 
-def test_find_clears_near_when_it_moves(sim: OfficeSimulator) -> None:
-    steps(sim, call("approach", "garbage"))
-    assert do(sim, "find", "stapler") == Outcome(ok=True, path=("hallway", "copy-room"))
-    assert not any(a.pred == "near" for a in sim.true_state())
-    assert atom("visible", "stapler") in sim.perceive()
-
-
 def test_find_what_a_person_holds(sim: OfficeSimulator) -> None:
     _moved(sim)
     steps(sim, call("go-to", "kitchen"))
-    assert do(sim, "find", "package") == Outcome(ok=True, path=("hallway", "main-office"))
+    assert do(sim, "find", "package").missing == "package"
+    steps(sim, call("go-to", "main-office"))
+    assert do(sim, "find", "package") == OK
     assert atom("holding", "david", "package") in sim.perceive()
 
 
@@ -394,7 +387,7 @@ def test_find_myself(sim: OfficeSimulator) -> None:
 
 
 def test_give_the_package_to_david(sim: OfficeSimulator) -> None:
-    steps(sim, call("pick-up", "package"), call("find", "david"))
+    steps(sim, call("pick-up", "package"), call("go-to", "main-office"))
     assert do(sim, "give", "package", to="david") == OK
     state = sim.true_state()
     assert atom("holding", "david", "package") in state

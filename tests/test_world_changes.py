@@ -196,7 +196,12 @@ def test_a_change_in_the_middle_of_a_task_leaves_the_question_waiting() -> None:
     assert [e.type for e in events] == ["instructor", "world"]  # no word to the robot
     assert agent.pending == "goal"
     done = agent.tell("The goal is that the soda is in the garbage.")
-    assert "open(pantry)" in actions(done) or "find(soda)" in actions(done)
+    # it saw the soda go, and does not open the pantry to look: it looks around, and asks
+    assert [e.text for e in done if e.type == "question"] == [
+        "I can't find the soda, can you help?"
+    ]
+    found = agent.tell("The soda is in the pantry.")
+    assert "find(soda)" in actions(found)
     assert atom("in", "soda", "garbage") in agent.state
 
 

@@ -109,14 +109,17 @@ class Answerer:
 
     def doing(self, pending: Question | None) -> str:
         stack = self.executive.stack
+        lost = self.executive.finder.waiting if pending == "help" else None
+        waiting = messages.say("waiting_help", what=self._name(lost)) if lost else ""
         if not stack:
-            return messages.say("doing_nothing")
+            return waiting or messages.say("doing_nothing")
         tasks = [self.phrasing.phrase(run.call) for run in stack]
         text = messages.say("doing", task=tasks[0])
         if len(tasks) > 1:
             text += " " + messages.say("doing_within", tasks=", then ".join(tasks[1:]))
         if pending is not None:
-            text += " " + messages.say("waiting_goal" if pending == "goal" else "waiting_next")
+            key = "waiting_goal" if pending == "goal" else "waiting_next"
+            text += " " + (waiting or messages.say(key))
         return text
 
     # -- where things are -------------------------------------------------------------------

@@ -85,8 +85,9 @@ class Dialog:
 
     @property
     def waiting(self) -> bool:
-        """Whether the agent is in the middle of a task, waiting for an answer."""
-        return bool(self.executive.stack) or self.clarifying is not None or bool(self.confirming)
+        """Whether the agent is in the middle of a task (or of a find), waiting for an answer."""
+        busy = bool(self.executive.stack) or self.pending == "help"
+        return busy or self.clarifying is not None or bool(self.confirming)
 
     def tell(self, text: str) -> list[Event]:
         """Hear one utterance; act, learn and answer. Returns what happened, in order."""
@@ -147,8 +148,11 @@ class Dialog:
             return None
         if self.confirming is not None and self._confirm(stripped):
             return None
-        if self.pending == "answer" and not is_stop(stripped):  # to a question a step asked
-            return self._ask(self.mindful.answer(stripped))
+        if self.pending in ("answer", "help") and not is_stop(stripped):  # its own question
+            reply = self.mindful.reply(stripped, self.pending == "help")
+            if isinstance(reply, Asked):
+                return self._ask(None if reply.question == "refused" else reply.question)
+            stripped = reply  # where the thing it could not find is: a fact, heard as one
         plain = plain_request(stripped)
         try:
             frame = parse(plain)
@@ -169,6 +173,9 @@ class Dialog:
             self.emit("error", messages.say("cannot_answer"))  # "What is the meaning of ...?"
             return self._repeat_question()
         self.clarifying = None
+        if self.pending == "help" and not isinstance(frame, FactFrame | QuestionFrame | StopFrame):
+            self.emit("error", self.mindful.help_hint())  # where is it, or "I don't know"?
+            return self._repeat_question()
         self._dispatch(frame, {})
         return None
 
@@ -215,7 +222,7 @@ class Dialog:
     def _repeat_question(self) -> None:
         if self.clarifying is not None:
             self.emit("question", self.clarifying.question)
-        elif self.pending == "answer":
+        elif self.pending in ("answer", "help"):
             self.emit("question", self.executive.mind.asked or "")
         elif self.pending is not None:
             self._ask(self.pending)
@@ -322,12 +329,12 @@ class Dialog:
         return self._problem(outcome, frame, overrides)
 
     def _stop(self) -> None:
-        if not self.executive.stack:
-            self.emit("message", messages.say("no_task", **self.lexicon.examples))
-            return
-        top = self.executive.stop()
-        self.pending = None
-        self.emit("message", messages.say("stopped", phrase=self.phrasing.phrase(top.call)))
+        top = self.executive.stop()  # with no task, a command may be looking for something
+        looking = self.last.call if self.pending == "help" and self.last is not None else None
+        call, self.pending = top.call if top is not None else looking, None
+        if call is None:
+            return self.emit("message", messages.say("no_task", **self.lexicon.examples))
+        self.emit("message", messages.say("stopped", phrase=self.phrasing.phrase(call)))
 
     def _hear_goal(self, frame: GoalFrame, overrides: Overrides) -> None:
         finished = self.executive.finished
@@ -349,6 +356,8 @@ class Dialog:
         if isinstance(heard, Problem | Which):
             return self._problem(heard, frame, overrides)
         self.emit(*heard.said)
+        if heard.taken and self.pending == "help":  # told where the thing it looks for is
+            return self._ask(self.executive.helped(True))
         if self.executive.stack and heard.taken:
             return self._ask(self.executive.advance())
         return self._repeat_question()

@@ -15,6 +15,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import replace
 
 from teachable.deciding import Decider
+from teachable.finding import Finder
 from teachable.language import messages
 from teachable.language.interpret import Command, Goal
 from teachable.language.phrasing import Phrasing
@@ -38,9 +39,10 @@ from teachable.world.entities import World
 from teachable.world.simulator import Simulator
 
 MAX_STEPS = 60  # steps the agent takes on its own before it stops to ask
-Result = typing.Literal["done", "refused", "pushed", "asked"]  # what became of a subtask
+Result = typing.Literal["done", "refused", "pushed", "asked", "help"]  # what became of a subtask
 # "What is the goal...?", "What do I do next?", "What is the next goal or subtask of ...?"
-Question = typing.Literal["goal", "next", "more", "answer"]  # "answer": a question asked
+Question = typing.Literal["goal", "next", "more", "answer", "help"]  # a step's; "can you help?"
+Asking = Question | typing.Literal["refused"] | None  # what an instruction comes to
 Emit = Callable[[str, str, TaskCall | None], None]  # kind, text, the primitive of an action
 
 
@@ -80,6 +82,8 @@ class Executive:
         self.beliefs: State = frozenset()
         self.decider = Decider(knowledge, search_depth, search_budget, self.primitive_signatures)
         self.mind = Mind(knowledge, phrasing.lexicon.values, phrasing.entity, emit)
+        self.finder = Finder(simulator, primitive_models, self.perceive)
+        self.resume: Callable[[], Asking] | None = None  # what "can you help?" paused
         self.perceive()
 
     def perceive(self) -> State:
@@ -126,6 +130,7 @@ class Executive:
         """Forget the states each run has been in: after an instruction they may be revisited."""
         for r in self.stack:
             r.seen.clear()
+        self.finder.forget_lost()
 
     def instruct(
         self,
@@ -133,7 +138,7 @@ class Executive:
         when: Condition | None = None,
         repeat: Condition | None = None,
         witness: Mapping[str, str] | None = None,
-    ) -> Question | typing.Literal["refused"] | None:
+    ) -> Asking:
         """Do a command: a primitive now (in the task at hand, if any), or start a task.
         "refused" when a learned task cannot start here (the reason is said). In a task, the
         command is a step of it: a node of its graph, entered now if `when` holds now (and
@@ -143,8 +148,7 @@ class Executive:
         run = self.stack[-1] if self.stack else None
         if run is None and when is None and repeat is None and not self.mind.knows(command.call):
             if command.kind == "primitive":
-                self._top_level_primitive(command.call)
-                return None
+                return self._top_level_primitive(command.call)
             return self._step(None, command, None, False)
         at_hand = run.current() if run is not None else None
         if run is not None and at_hand is not None and when is None and repeat is None:
@@ -163,9 +167,7 @@ class Executive:
             return self.advance()
         return self._step(run, command, taught.tag, True)
 
-    def _step(
-        self, run: TaskRun | None, command: Command, tag: str | None, node: bool
-    ) -> Question | typing.Literal["refused"] | None:
+    def _step(self, run: TaskRun | None, command: Command, tag: str | None, node: bool) -> Asking:
         """Do an instructed subtask in the run (marking its steps with `tag`); `node` says
         it is a node of the run's graph, done once the subtask is."""
         if command.kind != "primitive":
@@ -174,8 +176,9 @@ class Executive:
             return self.advance()
         assert run is not None
         self._note_proposal(run, command.call)
-        if self._with_prerequisites(run, command.call, tag) == "asked":
-            return "answer"
+        result = self._with_prerequisites(run, command.call, tag)
+        if result in ("asked", "help"):
+            return self._paused(result, lambda: self._step(run, command, tag, node))
         done = run.current()
         if node and done is not None:
             run.go(done.goto)
@@ -190,6 +193,18 @@ class Executive:
             run.go(node.goto)
         return self.advance()
 
+    def helped(self, known: bool) -> Question | None:
+        """ "I can't find the apple, can you help?" answered: told where it is (believed
+        already), or "I don't know" (a find of it is refused). The paused work goes on."""
+        self.finder.answered(known)
+        self.mind.asked, resume, self.resume = None, self.resume or self.advance, None
+        return None if (question := resume()) == "refused" else question
+
+    def _paused(self, result: Result, resume: Callable[[], Asking]) -> Question:
+        """The question a step asked: "answer" (an ask step), or "help" (and what it paused)."""
+        self.resume = resume if result == "help" else self.resume
+        return "help" if result == "help" else "answer"
+
     def done(self) -> Question | None:
         """ "You are done.": the task on top ends now (or the body of the loop being taught)."""
         run = self.stack[-1]
@@ -199,10 +214,11 @@ class Executive:
         self.finish(run)
         return self.advance()
 
-    def stop(self) -> TaskRun:
+    def stop(self) -> TaskRun | None:
         """Give up every task at hand, learning nothing from them; the outermost is returned."""
-        top, self.finished = self.stack[0], None
+        top, self.finished = (self.stack[0] if self.stack else None), None
         self.stack.clear()
+        self.finder.waiting, self.resume = None, None
         return top
 
     # -- running tasks -----------------------------------------------------------------------
@@ -269,8 +285,10 @@ class Executive:
                 return "next"
             taken += 1
             result = self._do(run, decision.call, node.tag, decision.completes)
-            if result in ("refused", "asked"):
-                return "next" if result == "refused" else "answer"
+            if result == "refused":
+                return "next"
+            if result in ("asked", "help"):
+                return self._paused(result, self.advance)
             if result == "done" and decision.completes:
                 run.go(node.goto)
         return None
@@ -319,9 +337,13 @@ class Executive:
                 return "refused"
             return "pushed"
         before = self.beliefs
-        outcome = self.simulator.execute(call)
+        outcome = self.finder.execute(call, before)  # a find looks for its thing
+        if outcome.missing:  # nowhere to be seen: "I can't find the apple, can you help?"
+            self.mind.put(messages.say("find_help", what=self.phrasing.entity(outcome.missing)))
+            return "help"
         if not outcome.ok:
-            self.emit("error", self._cannot(call, outcome.reason), None)
+            if outcome.reason:
+                self.emit("error", self._cannot(call, outcome.reason), None)
             return "refused"
         self.perceive()
         self.decider.note(call, self.stack, before, instructed)
@@ -347,18 +369,19 @@ class Executive:
             helper = self.decider.planned(required, primitives.planning, beliefs, call)
             if helper is None:
                 break
-            if self._do(run, helper, key, False) != "done":
-                return "refused"
+            if (result := self._do(run, helper, key, False)) != "done":
+                return "help" if result == "help" else "refused"
         return self._do(run, call, key, False, instructed=True)
 
-    def _top_level_primitive(self, call: TaskCall) -> None:
+    def _top_level_primitive(self, call: TaskCall) -> Question | None:
         """A primitive commanded outside any task is done, after what its preconditions
         need (approach the pantry before opening it), or refused with the reason."""
         start = self.beliefs
         scratch = TaskRun(TCN(call.name, self.domain, ()), call, {}, start)
-        self._with_prerequisites(scratch, call, None)
-        episode = Episode(call.name, call, start, tuple(scratch.steps), self.beliefs)
-        self.knowledge.record(episode)
+        if self._with_prerequisites(scratch, call, None) == "help":
+            return self._paused("help", lambda: self._top_level_primitive(call))
+        self.knowledge.record(Episode(call.name, call, start, tuple(scratch.steps), self.beliefs))
+        return None
 
     def _note_proposal(self, run: TaskRun, call: TaskCall) -> None:
         """Keep the instructed subtask with the constraints its own model puts on it."""

@@ -117,9 +117,14 @@ class Mind:
             text = f"{person}, {texts[0][:1].lower()}{texts[0][1:]}"
         else:
             text = texts[0] if texts else ""
-        self.asked = text
-        self.emit("question", text, None)
+        self.put(text)
         return "asked"
+
+    def put(self, question: str) -> None:
+        """Ask a question (a step's, or "I can't find the apple, can you help?"): its answer
+        comes with the next utterance."""
+        self.asked = question
+        self.emit("question", question, None)
 
     def answered(self, run: TaskRun, call: TaskCall, value: str | None) -> None:
         """The answer to the question asked by `call`; None: "I don't know"."""

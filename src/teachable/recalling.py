@@ -21,12 +21,13 @@ from teachable.language.frames import (
 from teachable.language.grounding import Grounded
 from teachable.language.interpret import Command, Interpreter, Overrides
 from teachable.language.mental import name_of, read_mental
-from teachable.language.parser import parse_noun_phrase
+from teachable.language.parser import parse, parse_noun_phrase
 from teachable.language.requests import plain_request
 from teachable.language.utterance import yes_or_no
 from teachable.language.verbs import is_verb
 from teachable.mind import held_values
 from teachable.structure import Asked, Outcome
+from teachable.world.entities import SELF
 
 UNKNOWN = ("i don't know", "i do not know", "no idea", "don't know", "i'm not sure")
 
@@ -75,6 +76,47 @@ class MindHearing:
                 self.executive.emit("question", question, None)
                 return "answer"
         return self.executive.answer(value)
+
+    def reply(self, text: str, help: bool) -> Asked | str:
+        """The next utterance after a question the agent asked: the answer to a step's
+        question, or to "I can't find the apple, can you help?" (`help`): "I don't know", or
+        where the apple is, a sentence to hear as a fact (`where`)."""
+        if not help:
+            return Asked(self.answer(text))
+        told = self.where(text)
+        return Asked(self.executive.helped(False)) if told is None else told
+
+    def where(self, text: str) -> str | None:
+        """Where the thing it could not find is, as a sentence to hear: a fact ("The apple
+        is in the pantry.", "It's in the pantry.": "it" is the apple; "In the pantry." and
+        "The pantry." are said of the apple), or None for "I don't know"."""
+        said = plain_request(text.strip()).rstrip(".!").strip()
+        thing = self.executive.finder.waiting
+        if said.lower() in UNKNOWN or thing is None:
+            return None
+        self.interpreter.referents.note(thing)
+        try:
+            frame: Frame | None = parse(said)
+        except ParseFailure:
+            frame = None
+        if frame is not None and not isinstance(frame, CommandFrame):
+            return text  # a fact, or a question asked meanwhile
+        first = said.split()[0].lower() if said.split() else ""
+        if self.interpreter.lexicon.relations.get(first) in ("in", "on"):
+            return f"{self.executive.phrasing.entity(thing)} is {said}."
+        try:  # "The pantry.": it is in the pantry
+            parse_noun_phrase(said)
+        except ParseFailure:
+            return text
+        return f"{self.executive.phrasing.entity(thing)} is in {said}."
+
+    def help_hint(self) -> str:
+        """How to answer "I can't find the apple, can you help?"."""
+        ex = self.executive
+        what = ex.phrasing.entity(ex.finder.waiting or "")
+        room = next((a.args[1] for a in ex.beliefs if a.pred == "at" and a.args[0] == SELF), "")
+        example = f"{what[:1].upper()}{what[1:]} is in {ex.phrasing.entity(room)}."
+        return messages.say("help_answer", what=what, example=example)
 
     def remembered(self, frame: Frame) -> dict[NounPhrase, str]:
         """The phrases of a sentence that name values held in the task at hand."""

@@ -30,6 +30,8 @@ TEMPLATES = {
     "unknown_goal": "I don't know the {name}, so I can't reach the goal.",
     "no_answer": "That is no answer to '{question}' Say a thing, a text in quotes, yes or no, "
     "or 'I don't know.'",
+    "find_help": "I can't find {what}, can you help?",
+    "help_answer": "Tell me where {what} is, as in '{example}', or say 'I don't know.'",
     "otherwise_alone": "'Otherwise' needs a step with 'If' just before it, as in 'If the "
     "fridge is closed then open the fridge.'",
     "no_loop": "There is no loop to end: say 'Repeat the following tasks three times.' first, "
@@ -89,6 +91,7 @@ TEMPLATES = {
     "doing_within": "To do that, I am trying to {tasks}.",
     "waiting_goal": "I am waiting for you to tell me its goal or first subtask.",
     "waiting_next": "I am waiting for you to tell me what to do next.",
+    "waiting_help": "I am looking for {what}, and waiting for you to tell me where it is.",
     "not_seen": "I don't know where {what} is: I have not seen it.",
     "closed_inside": "I can't see inside {place}: it is closed.",
     "cannot_see": "I don't know what is there: I can't see {place} from here.",

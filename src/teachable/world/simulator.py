@@ -15,11 +15,13 @@ from teachable.world.entities import World
 @dataclass(frozen=True, slots=True)
 class Outcome:
     """What happened when a primitive ran: done, or refused with the reason in words
-    ("I am holding the stapler"); `path` lists rooms passed through, for the map."""
+    ("I am holding the stapler"); `path` lists rooms passed through, for the map. `missing`
+    names what a find did not see where the robot is: the agent looks for it (finding.py)."""
 
     ok: bool
     reason: str = ""
     path: tuple[str, ...] = ()
+    missing: str = ""
 
 
 @dataclass(frozen=True, slots=True)

@@ -138,6 +138,9 @@ class OfficeSimulator(Appliances):
         return Outcome(ok=True, path=tuple(path))
 
     def _find(self, call: TaskCall) -> Outcome:
+        """Looking for x where the robot is: found when it is in view (a room is gone to).
+        The search is the agent's, with what it believes (teachable/finding.py): the world
+        only says that x is not in view here (`missing`), and the agent walks and looks."""
         x = call.args[0].value
         kind = self.world.entities[x].kind
         if kind == "location":
@@ -146,17 +149,7 @@ class OfficeSimulator(Appliances):
             return refuse("I can't find myself")
         if x in self.visible():
             return OK
-        room, closed = self.place(x)
-        path = self.route(self.room, room)
-        if path is None:
-            return refuse(f"I can't get to {self._describe(x)}")
-        self._move_along(path)
-        for container in reversed(closed):  # the outermost first
-            self._change(
-                delete=[atom("near", SELF, WILDCARD), atom("closed", container)],
-                add=[atom("near", SELF, container), atom("open", container)],
-            )
-        return Outcome(ok=True, path=tuple(path))
+        return Outcome(ok=False, reason=f"I don't see {self._describe(x)} here", missing=x)
 
     def _give(self, call: TaskCall) -> Outcome:
         o, p = call.args[0].value, call.args[1].value
