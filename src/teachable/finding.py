@@ -5,10 +5,10 @@ outcome names it `missing`. The agent then looks for it with what it believes, i
 
 1. where it believes the thing is (working memory: where it last saw it, or was told it is):
    it goes to that room, and opens the closed containers it believes the thing is in;
-2. the room it stands in, then the rooms it knows, nearest first (each once), looking at
-   what is in view in each: what is on a surface or in an open container is, what is in a
-   closed one is not. It opens no container it has no reason to believe the thing is in:
-   it asks instead;
+2. the room it stands in (perception shows all of it, as a scan does), then the rooms it
+   knows, nearest first (each once), looking at what is in view in each: what is on a
+   surface or in an open container is, what is in a closed one is not. It opens no
+   container it has no reason to believe the thing is in: it asks instead;
 3. when all fail it asks "I can't find the apple, can you help?" (the executive says it):
    told where the thing is ("The apple is in the pantry.", a fact believed as any other),
    the find goes on there; told "I don't know", the thing is `lost` and a find of it is
