@@ -375,3 +375,11 @@ def test_a_variant_keeps_the_branches_of_the_graph_and_an_argument_may_be_left_o
     )
     brought = agent.tell("Bring the stapler to the conference room.")
     assert questions(brought) == [] and holds(agent, "in(stapler, conference-room)")
+
+
+def test_a_goal_that_can_never_hold_is_refused_with_the_reason() -> None:
+    agent = Agent()
+    agent.tell("Stash the package.")
+    events = agent.tell("The goal is that the package is in the table.")
+    assert events[1].text == "That can't be: the table is not a container."
+    assert questions(events) == ["What is the goal or first subtask?"] and agent.stack

@@ -346,6 +346,9 @@ class Dialog:
         goal = self.interpreter.goal(frame, self.executive.beliefs, overrides)
         if isinstance(goal, Problem | Which):
             return self._problem(goal, frame, overrides)
+        why = self.teller.impossible(goal.literals)  # "the package is in the table"
+        if why is not None:
+            return self._problem(Problem(why), frame, overrides)
         self.interpreter.note_entities(goal.phrases)
         self._ask(self.executive.set_goal(goal, whole=not frame.turn))
         return None

@@ -60,6 +60,19 @@ class Teller:
         self.dynamic = frozenset(changing | seen | {a.pred for a in world.initial} | {"visible"})
         self._words = {v: k for k, v in reversed(list(self.lexicon.relations.items()))}
 
+    # -- goals that cannot be -----------------------------------------------------------------
+
+    def impossible(self, literals: Sequence[Literal]) -> str | None:
+        """Why a goal can never hold, by the rules the world's changes follow ("the table is
+        not a container"), or None."""
+        ex = self.executive
+        static = ex.working_memory.static
+        for lit in literals:  # against what never changes only: the rest a plan may change
+            why = impossible(frozenset(), static, ex.world.entities, lit)
+            if why is not None:
+                return messages.say("cannot_be", reason=why)
+        return None
+
     # -- words told --------------------------------------------------------------------------
 
     def synonym(self, word: str, task: str) -> Said:
