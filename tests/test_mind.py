@@ -171,3 +171,27 @@ def test_answers_may_be_polite_and_a_command_is_no_answer() -> None:
     tell_all(agent, ["Offer David the soda.", 'Ask "Do you want the soda?"'])
     polite = agent.tell("Yes, please.")
     assert questions(polite) == ["What do I do next?"]
+
+
+def test_a_goal_may_name_a_value_the_steps_taught_next_will_find(tmp_path: Path) -> None:
+    """Rosie's order: the goal first, then the ask that says where."""
+    memory = tmp_path / "memory.sqlite"
+    agent = Agent(memory=memory)
+    tell_all(agent, ["Go to the kitchen.", "Store the mug."])
+    goal = agent.tell("The only goal is that the mug is in the storage location.")
+    assert "I don't know the storage location" in goal[1].text
+    tell_all(
+        agent,
+        [
+            'Ask "Where should I store it?"',
+            "The pantry.",
+            "Remember the answer as the storage location.",
+        ],
+    )
+    assert holds(agent, "in(mug, pantry)") and not agent.stack
+    again = Agent(memory=memory)
+    tell_all(again, ["Go to the kitchen."])
+    asked = again.tell("Store the soda.")
+    assert questions(asked) == ["Where should I store it?"]
+    stored = again.tell("The garbage.")
+    assert questions(stored) == [] and holds(again, "in(soda, garbage)")

@@ -186,10 +186,10 @@ class Executive:
 
     def answer(self, value: str | None) -> Question | None:
         """The answer to the question a step asked ("Where should I store it?")."""
-        run = self.stack[-1]
-        node = run.current()
-        if node is not None and node.perform is not None:
-            self.mind.answered(run, node.perform, value)
+        run, node, asking = self.stack[-1], self.stack[-1].current(), self.mind.asking
+        if asking is not None:  # the ask step: a node of its own, or a step towards one
+            self.mind.answered(run, asking, value)
+        if node is not None and node.perform is not None and node.perform.name == "ask":
             run.go(node.goto)
         return self.advance()
 

@@ -39,6 +39,7 @@ class Mind:
         self.name = name  # how to say an entity ("the kitchen")
         self.emit = emit
         self.asked: str | None = None  # the question waiting for its answer
+        self.asking: TaskCall | None = None  # the ask step that put it
 
     def knows(self, call: TaskCall) -> bool:
         return call.name in KINDS
@@ -48,6 +49,7 @@ class Mind:
         if call.name == "recall":
             return self._recall(run, args, beliefs)
         if call.name == "ask":
+            self.asking = call
             return self._ask(args)
         if call.name == "describe":
             return self._describe(run, args[""], beliefs)

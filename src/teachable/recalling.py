@@ -119,12 +119,21 @@ class MindHearing:
         return messages.say("help_answer", what=what, example=example)
 
     def remembered(self, frame: Frame) -> dict[NounPhrase, str]:
-        """The phrases of a sentence that name values held in the task at hand."""
+        """The phrases of a sentence that name values held in the task at hand; in a goal
+        of a task being taught, a value not known yet ("the storage location", before the
+        step that asks for it) is the variable the steps taught next will give a value."""
         held = self.held()
-        if not held:
-            return {}
-        return {np: held[name_of(np)] for np in _phrases(frame) if np.determiner == "the"
-                and name_of(np) in held}  # fmt: skip
+        out = {np: held[name_of(np)] for np in _phrases(frame) if np.determiner == "the"
+               and name_of(np) in held}  # fmt: skip
+        ex = self.executive
+        if isinstance(frame, GoalFrame) and ex.stack and ex.stack[-1].open:
+            heads = english().mind["values"]
+            for np in _phrases(frame):
+                if np in out or np.determiner != "the" or np.head not in heads:
+                    continue
+                if not isinstance(self.interpreter.ground(np, ex.beliefs, {}), Grounded):
+                    out[np] = f"?{name_of(np)}"  # said when it is needed: "I don't know ..."
+        return out
 
 
 def _phrases(frame: Frame) -> list[NounPhrase]:

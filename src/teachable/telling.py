@@ -68,6 +68,8 @@ class Teller:
         ex = self.executive
         static = ex.working_memory.static
         for lit in literals:  # against what never changes only: the rest a plan may change
+            if any(x.startswith("?") for x in lit.atom.args):
+                continue  # a value not known yet
             why = impossible(frozenset(), static, ex.world.entities, lit)
             if why is not None:
                 return messages.say("cannot_be", reason=why)
