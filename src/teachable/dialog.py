@@ -21,6 +21,7 @@ from teachable.language.frames import (
     ConditionFrame,
     DoneFrame,
     FactFrame,
+    ForgetFrame,
     Frame,
     GoalFrame,
     LoopFrame,
@@ -148,6 +149,8 @@ class Dialog:
             return None
         if self.confirming is not None and self._confirm(stripped):
             return None
+        if self.teller.forgetting and (sure := self.teller.sure(stripped)) is not None:
+            return self.emit(*sure)  # "Are you sure?" answered
         if self.pending in ("answer", "help") and not is_stop(stripped):  # its own question
             reply = self.mindful.reply(stripped, self.pending == "help")
             if isinstance(reply, Asked):
@@ -295,13 +298,14 @@ class Dialog:
             self._hear_steps(frame.steps, overrides)
         elif isinstance(frame, StopFrame):
             self._stop()
+        elif isinstance(frame, DoneFrame) and not executive.stack:
+            self.emit("message", messages.say("no_task", **self.lexicon.examples))
         elif isinstance(frame, DoneFrame):
-            if not executive.stack:
-                self.emit("message", messages.say("no_task", **self.lexicon.examples))
-                return
             self._ask(executive.done())
         elif isinstance(frame, GoalFrame):
             self._hear_goal(frame, overrides)
+        elif isinstance(frame, ForgetFrame):
+            self.emit(*self.teller.forget(frame.task))
         elif isinstance(frame, ConditionFrame):
             self._structure(frame, self.structures.condition(frame, overrides), overrides)
         elif isinstance(frame, LoopFrame):

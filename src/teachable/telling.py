@@ -28,6 +28,7 @@ from teachable.language.interpret import Interpreter, Overrides, Problem, Which
 from teachable.language.known import POSSESSIVE
 from teachable.language.parser import parse
 from teachable.language.requests import plain_request, sentences
+from teachable.language.utterance import yes_or_no
 from teachable.memory.knowledge import Kept
 from teachable.memory.told import HELD, PLACING, Verdict, about, judge
 from teachable.world.atoms import WILDCARD, Atom, Literal, State, atom
@@ -59,6 +60,7 @@ class Teller:
         # What changes: beliefs. The rest (kinds, properties, owners) lasts.
         self.dynamic = frozenset(changing | seen | {a.pred for a in world.initial} | {"visible"})
         self._words = {v: k for k, v in reversed(list(self.lexicon.relations.items()))}
+        self.forgetting: str | None = None  # the task "Are you sure?" asks about
 
     # -- goals that cannot be -----------------------------------------------------------------
 
@@ -74,6 +76,33 @@ class Teller:
             if why is not None:
                 return messages.say("cannot_be", reason=why)
         return None
+
+    # -- forgetting --------------------------------------------------------------------------
+
+    def forget(self, words: str) -> Said:
+        """ "Forget how to discard.": "Are you sure?" first."""
+        name = words.replace(" ", "-")
+        known = [t for t in self.executive.knowledge.tcns.values() if t.name == name]
+        if not known:
+            return "error", messages.say("forget_unknown", task=words)
+        rules = sum(len(self.executive.knowledge.policy_of(t.key)) for t in known)
+        self.forgetting = name
+        return "question", messages.say("forget_sure", task=words, rules=rules)
+
+    def sure(self, text: str) -> Said | None:
+        """The answer to "Are you sure?"; None (and nothing forgotten) if it is not yes/no."""
+        name, self.forgetting = self.forgetting, None
+        answer = yes_or_no(text)
+        if name is None or answer is None:
+            return None
+        words = name.replace("-", " ")
+        if not answer:
+            return "message", messages.say("forget_kept", task=words)
+        if self.executive.stack and any(r.tcn.name == name for r in self.executive.stack):
+            return "error", messages.say("forget_busy", task=words)
+        kept = self.executive.knowledge.forget(name)
+        key = "forgotten" if kept is Kept.SAVED else "forget_failed"
+        return ("message" if kept is Kept.SAVED else "error"), messages.say(key, task=words)
 
     # -- words told --------------------------------------------------------------------------
 

@@ -197,6 +197,14 @@ class SynonymFrame:
 
 
 @dataclass(frozen=True, slots=True)
+class ForgetFrame:
+    """ "Forget how to discard.": the learned task `task` (a verb phrase) leaves memory."""
+
+    text: str
+    task: str
+
+
+@dataclass(frozen=True, slots=True)
 class AgainFrame:
     """ "Do the same with the mug.": the last command, with `thing` for its first thing."""
 
@@ -237,7 +245,8 @@ class RepeatFrame:
 
 
 Frame = (
-    ConditionFrame
+    ForgetFrame
+    | ConditionFrame
     | LoopFrame
     | RepeatFrame
     | AgainFrame

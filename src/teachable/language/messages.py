@@ -27,6 +27,13 @@ TEMPLATES = {
     "ask_about": "{person}, what is the {name}?",
     "described": "{thing}: {kinds}{where}.",
     "unknown_value": "I don't know the {name}, so I can't do that step.",
+    "forget_unknown": "I don't know how to {task}, so there is nothing to forget.",
+    "forget_sure": "Are you sure? I will forget how to {task}, and the {rules} rules I learned "
+    "for it.",
+    "forget_kept": "Ok, I still know how to {task}.",
+    "forget_busy": "I am doing that task now: say 'Stop.' first, then ask me to forget it.",
+    "forgotten": "I have forgotten how to {task}.",
+    "forget_failed": "I could not forget how to {task}: my memory file cannot be written.",
     "unknown_goal": "I don't know the {name}, so I can't reach the goal.",
     "no_answer": "That is no answer to '{question}' Say a thing, a text in quotes, yes or no, "
     "or 'I don't know.'",

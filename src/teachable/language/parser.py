@@ -31,6 +31,7 @@ from teachable.language.frames import (
     ConditionFrame,
     DoneFrame,
     FactFrame,
+    ForgetFrame,
     Frame,
     FrameArg,
     GoalFrame,
@@ -223,6 +224,9 @@ class _ToFrames(QuestionForms):
 
     def synonym(self, word: str, task: str) -> SynonymFrame:
         return SynonymFrame(self.text.strip(), word, task)
+
+    def forget(self, task: str) -> ForgetFrame:
+        return ForgetFrame(self.text.strip(), task)
 
     def syn_verb(self, *words: Token) -> str:
         return " ".join(w.lower() for w in words)

@@ -119,6 +119,18 @@ class Knowledge:
         )
         return self.keep(lesson)
 
+    def forget(self, name: str) -> Kept:
+        """Forget the learned task (every form of it) and its rules."""
+        keys = [t.key for t in self.tcns.values() if t.name == name]
+        if self.memory.read_only:
+            return Kept.UNSAVED
+        try:
+            self.memory.forget(self.domain, name, keys)
+        except MemoryFileError:
+            return Kept.UNSAVED
+        self.reload()
+        return Kept.SAVED
+
     def keep(self, lesson: Lesson) -> Kept:
         """Know what a task taught, and write it to memory (one transaction) if it can."""
         self.tcns[lesson.tcn.identity] = lesson.tcn

@@ -164,6 +164,15 @@ class Memory:
         rows = self._rows("SELECT word, task FROM synonym WHERE domain=? ORDER BY word", (domain,))
         return {str(word): str(task) for word, task in rows}
 
+    def forget(self, domain: str, name: str, keys: Sequence[str]) -> None:
+        """A learned task leaves memory, in one transaction: its TCNs (every form of it),
+        their rules, and the words taught for it; its episodes stay, as what happened."""
+        with self.transaction():
+            for key in keys:
+                self.db.execute("DELETE FROM tcn WHERE domain=? AND key=?", (domain, key))
+                self.db.execute("DELETE FROM rule WHERE domain=? AND task=?", (domain, key))
+            self.db.execute("DELETE FROM synonym WHERE domain=? AND task=?", (domain, name))
+
     def add_synonym(self, domain: str, word: str, task: str) -> None:
         with self.transaction():
             self.db.execute("INSERT OR REPLACE INTO synonym VALUES (?, ?, ?)", (domain, word, task))
