@@ -212,3 +212,10 @@ def test_inflect_is_imported_only_when_an_article_or_plural_is_needed() -> None:
         [sys.executable, "-c", code], capture_output=True, text=True, timeout=300, check=True
     )
     assert done.stdout.split() == ["False", "True"]
+
+
+def test_one_of_a_unit_is_said_in_the_singular() -> None:
+    from teachable import Agent
+
+    events = Agent().tell("Drive forward 1 meter.")
+    assert [e.text for e in events if e.type == "action"] == ["I drive forward 1 meter."]

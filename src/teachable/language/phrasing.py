@@ -4,12 +4,22 @@ tasks are said as they were commanded: the verb, then each argument after its ro
 
 from __future__ import annotations
 
+import re
 from collections.abc import Collection
 
 from teachable.language import messages
 from teachable.language.lexicon import Lexicon
 from teachable.world.calls import TaskCall
 from teachable.world.entities import World
+
+_ONE = re.compile(r"\b(1|one) ([a-z]+s)\b")
+
+
+def _one(found: re.Match[str]) -> str:
+    singular = messages.english().singular_noun(found.group(2))
+    return (
+        f"{found.group(1)} {singular}" if isinstance(singular, str) and singular else found.group(0)
+    )
 
 
 class Phrasing:
@@ -22,7 +32,8 @@ class Phrasing:
         template = self.lexicon.phrase(call.name, tuple(a.role for a in call.args))
         if template is not None and call.signature in self.primitives:
             try:
-                return template.format(*(self.value(a.value, a.kind, bare=True) for a in call.args))
+                said = template.format(*(self.value(a.value, a.kind, bare=True) for a in call.args))
+                return _ONE.sub(_one, said)  # "drive forward 1 meter", not "1 meters"
             except (IndexError, KeyError):
                 pass  # a template that does not fit its task: say it the general way
         words = [call.name.replace("-", " ")]
