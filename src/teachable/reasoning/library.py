@@ -24,6 +24,11 @@ class ModelLibrary:
         return out
 
     @cached_property
+    def _undone(self) -> frozenset[str]:
+        """The predicates some model deletes: the states an act can be for."""
+        return frozenset(a.pred for m in self.models for a in m.delete)
+
+    @cached_property
     def planning(self) -> tuple[ActionModel, ...]:
         """The models to search with: those that change something, and of models that differ
         only in their names (learned tasks that do the same thing, from the same
@@ -94,8 +99,7 @@ class ModelLibrary:
         model = self.for_call(call)
         if model is None or not model.add or model.extra:
             return False
-        undone = {a.pred for m in self.models for a in m.delete}
-        if any(a.pred not in undone for a in model.add):
+        if any(a.pred not in self._undone for a in model.add):
             return False
         binding = model.binding_for(call)
         assert binding is not None
