@@ -8,12 +8,13 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable
 from pathlib import Path
 
+from teachable.acting import Question
 from teachable.dialog import Dialog
 from teachable.domains import load_domain
 from teachable.domains.worlds import DEFAULT_WORLD, find_world
 from teachable.errors import DomainError, WorldFileError
 from teachable.events import Event
-from teachable.executive import Executive, Question
+from teachable.executive import Executive
 from teachable.language.interpret import Interpreter
 from teachable.language.phrasing import Phrasing
 from teachable.learning.variables import rule_kinds

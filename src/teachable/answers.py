@@ -5,7 +5,8 @@ changes the world, the beliefs or what was learned."""
 
 from __future__ import annotations
 
-from teachable.executive import Executive, Question
+from teachable.acting import Question
+from teachable.executive import Executive
 from teachable.explaining.describing import Describer
 from teachable.explaining.rehearsal import Rehearsal
 from teachable.explaining.why import Explainer

@@ -7,13 +7,13 @@ executive; the executive says what it needs to know next, and the dialog asks it
 from __future__ import annotations
 
 import logging
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from dataclasses import replace
 
 from teachable.answers import Answerer
+from teachable.conversation import Conversation
 from teachable.errors import ParseFailure
-from teachable.events import Event
-from teachable.executive import Executive, Question
+from teachable.executive import Executive
 from teachable.language import messages
 from teachable.language.frames import (
     AgainFrame,
@@ -43,22 +43,20 @@ from teachable.language.utterance import (
     is_stop,
     offer_words,
     said,
-    valid_text,
     yes_or_no,
 )
 from teachable.memory.knowledge import Kept
-from teachable.questioning import Clarification, Confirmation, teaches
+from teachable.questioning import Confirmation, teaches
 from teachable.recalling import MindHearing
 from teachable.structure import Asked, Outcome, Structures
 from teachable.tasks import shaping
 from teachable.tasks.tcn import identity_of
 from teachable.telling import CHANGE, Teller
-from teachable.world.calls import TaskCall
 
 log = logging.getLogger(__name__)
 
 
-class Dialog:
+class Dialog(Conversation):
     """One conversation with the instructor, over one executive."""
 
     def __init__(
@@ -68,74 +66,23 @@ class Dialog:
         lexicon: Lexicon,
         phrasing: Phrasing,
     ) -> None:
-        self.executive = executive
+        super().__init__(executive, lexicon)
         self.interpreter = interpreter
-        self.lexicon = lexicon
         self.phrasing = phrasing
         self.answerer = Answerer(executive, interpreter, lexicon, phrasing)
         self.structures = Structures(executive, interpreter)
         self.mindful = MindHearing(executive, interpreter)  # mental steps and answers
         self.teller = Teller(executive, interpreter)  # facts told, and `!` lines
-        self.pending: Question | None = None  # the question waiting for its answer
-        self.clarifying: Clarification | None = None
-        self.confirming: Confirmation | None = None
         self.last: Command | None = None  # the last command that was done, for "the same"
-        self.transcript: list[Event] = []
-        self.listeners: list[Callable[[Event], None]] = []  # told of each event as it happens
-        self._events: list[Event] = []
-
-    @property
-    def waiting(self) -> bool:
-        """Whether the agent is in the middle of a task (or of a find), waiting for an answer."""
-        busy = bool(self.executive.stack) or self.pending == "help"
-        return busy or self.clarifying is not None or bool(self.confirming)
-
-    def tell(self, text: str) -> list[Event]:
-        """Hear one utterance; act, learn and answer. Returns what happened, in order."""
-        self._events = []
-        clean = valid_text(text)
-        self.emit("instructor", clean)
-        try:
-            self._flush_memory()
-            if clean != text:  # never let text that cannot be stored reach memory
-                self.emit("error", messages.say("bad_text"))
-                self._repeat_question()
-            else:
-                self.executive.perceive()  # the world may have changed since the last utterance
-                if text.lstrip().startswith(CHANGE):  # "! The soda is in the pantry."
-                    self.emit(*self.teller.change(text))  # the world changes: no word to me
-                else:
-                    for sentence in sentences(text) or [text]:
-                        self._hear(sentence)  # each as if said alone
-        except Exception:  # the last guard: a bug must not end the session
-            log.exception("internal error on %r", text)
-            self.executive.stack.clear()
-            self.pending = None
-            self.clarifying = None
-            self.emit(
-                "error",
-                "Something went wrong inside me while I handled that; I have stopped the task. "
-                "What I learned before is safe. Please give me a new task.",
-            )
-        self.transcript.extend(self._events)
-        return self._events
-
-    def _flush_memory(self) -> None:
-        """Write lessons that had to wait for a locked memory file, and say so once done."""
-        knowledge = self.executive.knowledge
-        if knowledge.waiting and knowledge.flush() is Kept.SAVED:
-            self.emit("message", messages.say("memory_saved"))
-
-    def emit(self, kind: str, text: str, call: TaskCall | None = None) -> None:
-        if call is None:
-            event = Event(kind, text)
-        else:
-            event = Event(kind, text, call.name, tuple(a.value for a in call.args))
-        self._events.append(event)
-        for listener in self.listeners:
-            listener(event)
 
     # -- hearing ------------------------------------------------------------------------------
+
+    def _utterance(self, text: str) -> None:
+        if text.lstrip().startswith(CHANGE):  # "! The soda is in the pantry."
+            self.emit(*self.teller.change(text))  # the world changes: no word to me
+            return
+        for sentence in sentences(text) or [text]:
+            self._hear(sentence)  # each as if said alone
 
     def _hear(self, text: str) -> None:
         stripped = text.strip()
@@ -222,23 +169,6 @@ class Dialog:
             kind = "learned"  # taught since: "Discard the soda." ... "Do the same with the mug."
         self._run(Command(call, kind), quiet=False)
 
-    def _repeat_question(self) -> None:
-        if self.clarifying is not None:
-            self.emit("question", self.clarifying.question)
-        elif self.pending in ("answer", "help"):
-            self.emit("question", self.executive.mind.asked or "")
-        elif self.pending is not None:
-            self._ask(self.pending)
-
-    def _ask(self, kind: Question | None) -> None:
-        """Ask what the executive needs to know, or wait for a new task when it needs nothing."""
-        self.pending = kind
-        if kind == "more":
-            name = self.executive.stack[-1].tcn.name if self.executive.stack else ""
-            self.emit("question", messages.say("ask_more", task=name or "this"))
-        elif kind in ("goal", "next"):
-            self.emit("question", messages.say("ask_goal" if kind == "goal" else "ask_next"))
-
     def _clarify(self, text: str) -> bool:
         """Take the answer to "Which one do you mean?"; False if it is not an answer."""
         c = self.clarifying
@@ -263,22 +193,6 @@ class Dialog:
         else:
             self._dispatch(c.frame, overrides)
         return True
-
-    def _problem(
-        self,
-        outcome: Problem | Which,
-        frame: Frame,
-        overrides: Overrides,
-        rest: tuple[CommandFrame, ...] = (),
-    ) -> None:
-        if isinstance(outcome, Which):
-            self.clarifying = Clarification(
-                frame, outcome.phrase, outcome.candidates, outcome.question, dict(overrides), rest
-            )
-            self.emit("question", outcome.question)
-        else:
-            self.emit("error", outcome.text)
-            self._repeat_question()
 
     # -- what the sentence means ------------------------------------------------------------
 

@@ -10,43 +10,36 @@ after each action in the world. `beliefs` only reads what was perceived last."""
 
 from __future__ import annotations
 
-import typing
 from collections.abc import Callable, Mapping
 from dataclasses import replace
 
+from teachable.acting import Acting, Asking, Emit, Question, Result
 from teachable.deciding import Decider
 from teachable.finding import Finder
 from teachable.language import messages
 from teachable.language.interpret import Command, Goal
 from teachable.language.phrasing import Phrasing
-from teachable.learning.variables import general_call, general_condition, proposal
+from teachable.learning.variables import general_call, general_condition
 from teachable.memory.knowledge import Knowledge
 from teachable.memory.store import Memory
 from teachable.memory.working import WorkingMemory
 from teachable.mind import Mind
-from teachable.reasoning.library import ModelLibrary
 from teachable.reasoning.limits import AGENT_BUDGET
 from teachable.reasoning.models import ActionModel
 from teachable.tasks import shaping
-from teachable.tasks.episode import Episode, EpisodeStep
+from teachable.tasks.episode import Episode
 from teachable.tasks.graph import sealed
 from teachable.tasks.run import Impasse, Satisfied, TaskRun
-from teachable.tasks.tcn import END, NEXT, TCN, Condition, Signature, Subgoal, identity_of
+from teachable.tasks.tcn import END, NEXT, Condition, Signature, Subgoal
 from teachable.tasks.teaching import Unbound
 from teachable.world.atoms import State
-from teachable.world.calls import TaskCall
 from teachable.world.entities import World
 from teachable.world.simulator import Simulator
 
 MAX_STEPS = 60  # steps the agent takes on its own before it stops to ask
-Result = typing.Literal["done", "refused", "pushed", "asked", "help"]  # what became of a subtask
-# "What is the goal...?", "What do I do next?", "What is the next goal or subtask of ...?"
-Question = typing.Literal["goal", "next", "more", "answer", "help"]  # a step's; "can you help?"
-Asking = Question | typing.Literal["refused"] | None  # what an instruction comes to
-Emit = Callable[[str, str, TaskCall | None], None]  # kind, text, the primitive of an action
 
 
-class Executive:
+class Executive(Acting):
     """The task stack and the decision cycle over it, in one world, with one memory."""
 
     def __init__(
@@ -310,86 +303,6 @@ class Executive:
             return "more"
         self.finish(run)
         return None
-
-    def _do(
-        self,
-        run: TaskRun | None,
-        call: TaskCall,
-        key: str | None,
-        completes: bool,
-        instructed: bool = False,
-    ) -> Result:
-        """Execute a primitive in the world (or in the agent's mind), or push a learned task."""
-        unknown = [a.value[1:].replace("-", " ") for a in call.args if a.value.startswith("?")]
-        if unknown:  # "I don't know." was the answer: a value the step needs is not known
-            self.emit("error", messages.say("unknown_value", name=unknown[0]), None)
-            return "refused"
-        if run is not None and self.mind.knows(call):
-            done = self.mind.do(run, call, self.beliefs)
-            if done != "refused":
-                run.steps.append(EpisodeStep(call, key, self.beliefs, instructed))
-            return done
-        if call.signature not in self.primitive_signatures:
-            if identity_of(call) not in self.knowledge.tcns:
-                self.emit("error", self._cannot(call, "I don't know how"), None)
-                return "refused"
-            if not self._push(Command(call, "learned"), key, completes, instructed):
-                return "refused"
-            return "pushed"
-        before = self.beliefs
-        outcome = self.finder.execute(call, before)  # a find looks for its thing
-        if outcome.missing:  # nowhere to be seen: "I can't find the apple, can you help?"
-            self.mind.put(messages.say("find_help", what=self.phrasing.entity(outcome.missing)))
-            return "help"
-        if not outcome.ok:
-            if outcome.reason:
-                self.emit("error", self._cannot(call, outcome.reason), None)
-            return "refused"
-        self.perceive()
-        self.decider.note(call, self.stack, before, instructed)
-        self.emit("action", self.phrasing.action(call), call)
-        if run is not None:
-            run.steps.append(EpisodeStep(call, key, before, instructed, tuple(run.binding.items())))
-        return "done"
-
-    def _cannot(self, call: TaskCall, why: str) -> str:
-        return messages.say("cannot", phrase=self.phrasing.phrase(call), reason=why)
-
-    def _with_prerequisites(self, run: TaskRun | None, call: TaskCall, key: str | None) -> Result:
-        """Do an instructed primitive; first, if its preconditions do not hold yet, what
-        makes them hold (approach the fridge before opening it), found by search."""
-        primitives = ModelLibrary(self.primitive_models)
-        if primitives.achieved(call, self.beliefs):  # "Close the fridge." when it is closed
-            return self._do(run, call, key, False, instructed=True)
-        for _ in range(self.search_depth + 1):
-            beliefs = self.beliefs
-            required = primitives.required(call)
-            if required is None or all(lit.holds(beliefs) for lit in required):
-                break
-            helper = self.decider.planned(required, primitives.planning, beliefs, call)
-            if helper is None:
-                break
-            if (result := self._do(run, helper, key, False)) != "done":
-                return "help" if result == "help" else "refused"
-        return self._do(run, call, key, False, instructed=True)
-
-    def _top_level_primitive(self, call: TaskCall) -> Question | None:
-        """A primitive commanded outside any task is done, after what its preconditions
-        need (approach the pantry before opening it), or refused with the reason."""
-        start = self.beliefs
-        scratch = TaskRun(TCN(call.name, self.domain, ()), call, {}, start)
-        if self._with_prerequisites(scratch, call, None) == "help":
-            return self._paused("help", lambda: self._top_level_primitive(call))
-        self.knowledge.record(Episode(call.name, call, start, tuple(scratch.steps), self.beliefs))
-        return None
-
-    def _note_proposal(self, run: TaskRun, call: TaskCall) -> None:
-        """Keep the instructed subtask with the constraints its own model puts on it."""
-        kinds = {s.var: s.kind for s in run.tcn.slots}
-        required = self.knowledge.library().required(call)
-        rule = proposal(run.tcn.key, required, call, run.binding, kinds)
-        if rule not in run.proposals:
-            run.proposals.append(rule)
 
     def finish(self, run: TaskRun) -> None:
         """The task is over: learn from it, and return to the task that called it."""

@@ -5,8 +5,9 @@ that name a value held in the task at hand ("the starting location", "the answer
 
 from __future__ import annotations
 
+from teachable.acting import Question
 from teachable.errors import ParseFailure
-from teachable.executive import Executive, Question
+from teachable.executive import Executive
 from teachable.language import messages
 from teachable.language.english import english
 from teachable.language.frames import (

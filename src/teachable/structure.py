@@ -10,7 +10,8 @@ from __future__ import annotations
 import typing
 from dataclasses import dataclass, replace
 
-from teachable.executive import Executive, Question
+from teachable.acting import Question
+from teachable.executive import Executive
 from teachable.language import messages
 from teachable.language.conditions import (
     QUANTIFIED,

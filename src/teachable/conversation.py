@@ -1,0 +1,123 @@
+"""The conversation's bookkeeping: the utterance in, its events out (and to listeners), the
+last guard against a bug, the question waiting for its answer, and asking it again.
+
+`Conversation` is the half of the `Dialog` (dialog.py) that keeps the turns; the other half
+hears what each sentence means."""
+
+from __future__ import annotations
+
+import abc
+import logging
+from collections.abc import Callable
+
+from teachable.acting import Question
+from teachable.events import Event
+from teachable.executive import Executive
+from teachable.language import messages
+from teachable.language.frames import CommandFrame, Frame
+from teachable.language.interpret import Overrides, Problem, Which
+from teachable.language.lexicon import Lexicon
+from teachable.language.utterance import valid_text
+from teachable.memory.knowledge import Kept
+from teachable.questioning import Clarification, Confirmation
+from teachable.world.calls import TaskCall
+
+log = logging.getLogger("teachable.dialog")
+
+
+class Conversation(abc.ABC):
+    """The turns of one conversation with the instructor, over one executive."""
+
+    def __init__(self, executive: Executive, lexicon: Lexicon) -> None:
+        self.executive = executive
+        self.lexicon = lexicon
+        self.pending: Question | None = None  # the question waiting for its answer
+        self.clarifying: Clarification | None = None
+        self.confirming: Confirmation | None = None
+        self.transcript: list[Event] = []
+        self.listeners: list[Callable[[Event], None]] = []  # told of each event as it happens
+        self._events: list[Event] = []
+
+    @abc.abstractmethod
+    def _utterance(self, text: str) -> None:
+        """Hear a line that is valid text: a `!` change of the world, or sentences."""
+
+    @property
+    def waiting(self) -> bool:
+        """Whether the agent is in the middle of a task (or of a find), waiting for an answer."""
+        busy = bool(self.executive.stack) or self.pending == "help"
+        return busy or self.clarifying is not None or bool(self.confirming)
+
+    def tell(self, text: str) -> list[Event]:
+        """Hear one utterance; act, learn and answer. Returns what happened, in order."""
+        self._events = []
+        clean = valid_text(text)
+        self.emit("instructor", clean)
+        try:
+            self._flush_memory()
+            if clean != text:  # never let text that cannot be stored reach memory
+                self.emit("error", messages.say("bad_text"))
+                self._repeat_question()
+            else:
+                self.executive.perceive()  # the world may have changed since the last utterance
+                self._utterance(text)
+        except Exception:  # the last guard: a bug must not end the session
+            log.exception("internal error on %r", text)
+            self.executive.stack.clear()
+            self.pending = None
+            self.clarifying = None
+            self.emit(
+                "error",
+                "Something went wrong inside me while I handled that; I have stopped the task. "
+                "What I learned before is safe. Please give me a new task.",
+            )
+        self.transcript.extend(self._events)
+        return self._events
+
+    def _flush_memory(self) -> None:
+        """Write lessons that had to wait for a locked memory file, and say so once done."""
+        knowledge = self.executive.knowledge
+        if knowledge.waiting and knowledge.flush() is Kept.SAVED:
+            self.emit("message", messages.say("memory_saved"))
+
+    def emit(self, kind: str, text: str, call: TaskCall | None = None) -> None:
+        if call is None:
+            event = Event(kind, text)
+        else:
+            event = Event(kind, text, call.name, tuple(a.value for a in call.args))
+        self._events.append(event)
+        for listener in self.listeners:
+            listener(event)
+
+    def _repeat_question(self) -> None:
+        if self.clarifying is not None:
+            self.emit("question", self.clarifying.question)
+        elif self.pending in ("answer", "help"):
+            self.emit("question", self.executive.mind.asked or "")
+        elif self.pending is not None:
+            self._ask(self.pending)
+
+    def _ask(self, kind: Question | None) -> None:
+        """Ask what the executive needs to know, or wait for a new task when it needs nothing."""
+        self.pending = kind
+        if kind == "more":
+            name = self.executive.stack[-1].tcn.name if self.executive.stack else ""
+            self.emit("question", messages.say("ask_more", task=name or "this"))
+        elif kind in ("goal", "next"):
+            self.emit("question", messages.say("ask_goal" if kind == "goal" else "ask_next"))
+
+    def _problem(
+        self,
+        outcome: Problem | Which,
+        frame: Frame,
+        overrides: Overrides,
+        rest: tuple[CommandFrame, ...] = (),
+    ) -> None:
+        if isinstance(outcome, Which):
+            self.clarifying = Clarification(
+                frame, outcome.phrase, outcome.candidates, outcome.question, dict(overrides), rest
+            )
+            self.emit("question", outcome.question)
+        else:
+            self.emit("error", outcome.text)
+            self._repeat_question()
