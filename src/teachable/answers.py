@@ -19,12 +19,14 @@ from teachable.language.lexicon import Lexicon
 from teachable.language.phrasing import Phrasing
 from teachable.language.saying import Saying, general_call
 from teachable.language.verbs import base_form
+from teachable.tasks.run import TaskRun
 from teachable.tasks.tcn import TCN
 from teachable.world.atoms import Atom, Literal, State
+from teachable.world.clock import time_text
 from teachable.world.entities import SELF, World
 
 PLACING = ("in", "on")
-UNGROUNDED = ("abilities", "doing", "holding", "task", "goal")  # kinds that name no thing
+UNGROUNDED = ("abilities", "doing", "holding", "task", "goal", "time")  # kinds that name no thing
 
 
 class Answerer:
@@ -69,6 +71,8 @@ class Answerer:
             return self.abilities()
         if q.kind == "doing":
             return self.doing(pending)
+        if q.kind == "time":
+            return messages.say("clock_is", time=time_text(self.executive.now))
         if q.kind == "holding":
             held = [a.args[0] for a in beliefs if a.pred == "grabbed"]
             return f"I am holding {self._name(held[0])}." if held else "I am holding nothing."
@@ -112,16 +116,36 @@ class Answerer:
         stack = self.executive.stack
         lost = self.executive.finder.waiting if pending == "help" else None
         waiting = messages.say("waiting_help", what=self._name(lost)) if lost else ""
+        aside = self._aside()
         if not stack:
-            return waiting or messages.say("doing_nothing")
-        tasks = [self.phrasing.phrase(run.call) for run in stack]
+            return " ".join(t for t in (waiting, aside) if t) or messages.say("doing_nothing")
+        tasks = [self.task_words(run) for run in stack]
         text = messages.say("doing", task=tasks[0])
         if len(tasks) > 1:
             text += " " + messages.say("doing_within", tasks=", then ".join(tasks[1:]))
         if pending is not None:
             key = "waiting_goal" if pending == "goal" else "waiting_next"
             text += " " + (waiting or messages.say(key))
-        return text
+        return f"{text} {aside}" if aside else text
+
+    def task_words(self, run: TaskRun) -> str:
+        """A run in words: its command; a task of its own by what it keeps or does."""
+        if not run.anonymous:
+            return self.phrasing.phrase(run.call)
+        kept = [lit.substitute(run.binding) for n in run.subgoals() if n.keep for lit in n.atoms]
+        if kept:
+            return messages.say("keep_that", goal=self.saying.clauses(kept))
+        steps = [self.phrasing.phrase(n.perform) for n in run.subgoals() if n.perform]
+        return messages.alternatives(steps, "and") if steps else messages.say("doing_steps")
+
+    def _aside(self) -> str:
+        """What is parked and watched for: kept goals, waits, interrupted tasks, triggers."""
+        ex = self.executive
+        parts = []
+        for parked in ex.parked:
+            parts.append(messages.say(f"aside_{parked.reason}", task=self.task_words(parked.task)))
+        parts += [messages.say("aside_trigger", rule=t.text.rstrip(".!")) for t in ex.triggers]
+        return " ".join(parts)
 
     # -- where things are -------------------------------------------------------------------
 

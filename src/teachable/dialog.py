@@ -17,6 +17,7 @@ from teachable.executive import Executive
 from teachable.language import messages
 from teachable.language.frames import (
     AgainFrame,
+    ClockFrame,
     CommandFrame,
     ConditionFrame,
     DoneFrame,
@@ -30,6 +31,9 @@ from teachable.language.frames import (
     StepsFrame,
     StopFrame,
     SynonymFrame,
+    TimedFrame,
+    TriggerFrame,
+    UnwatchFrame,
 )
 from teachable.language.grounding import Grounded, distinguishing
 from teachable.language.interpret import Command, Interpreter, Offer, Overrides, Problem, Which
@@ -45,6 +49,7 @@ from teachable.language.utterance import (
     said,
     yes_or_no,
 )
+from teachable.lasting import Lasting
 from teachable.memory.knowledge import Kept
 from teachable.questioning import Confirmation, teaches
 from teachable.recalling import MindHearing
@@ -73,16 +78,22 @@ class Dialog(Conversation):
         self.structures = Structures(executive, interpreter)
         self.mindful = MindHearing(executive, interpreter)  # mental steps and answers
         self.teller = Teller(executive, interpreter)  # facts told, and `!` lines
+        self.lasting = Lasting(executive, interpreter, self.structures)  # time, triggers
         self.last: Command | None = None  # the last command that was done, for "the same"
 
     # -- hearing ------------------------------------------------------------------------------
 
     def _utterance(self, text: str) -> None:
         if text.lstrip().startswith(CHANGE):  # "! The soda is in the pantry."
-            self.emit(*self.teller.change(text))  # the world changes: no word to me
-            return
-        for sentence in sentences(text) or [text]:
-            self._hear(sentence)  # each as if said alone
+            said = self.lasting.clock_line(text) or self.teller.change(text)
+            self.emit(*said)  # the world changes: no word to me
+        else:
+            for sentence in sentences(text) or [text]:
+                self._hear(sentence)  # each as if said alone
+        if not (self.clarifying or self.confirming or self.pending in ("answer", "help")):
+            woken = self.executive.wake()  # kept goals broken, triggers, waits
+            if woken is not None:
+                self._ask(woken)
 
     def _hear(self, text: str) -> None:
         stripped = text.strip()
@@ -213,7 +224,24 @@ class Dialog(Conversation):
         elif isinstance(frame, StopFrame):
             self._stop()
         elif isinstance(frame, DoneFrame) and not executive.stack:
+            if (parked := executive.unpark("keep")) is not None:  # the kept goal, or a wait
+                executive.stack.extend(parked.runs)
+                return self._ask(executive.done())
             self.emit("message", messages.say("no_task", **self.lexicon.examples))
+        elif isinstance(frame, TimedFrame):
+            self._structure(frame, self.lasting.timed(frame, overrides), overrides)
+        elif isinstance(frame, TriggerFrame):
+            out = self.lasting.trigger(frame, overrides)
+            if isinstance(out, str):
+                self.emit("message", out)
+                return self._repeat_question()
+            self._structure(frame, out, overrides)
+        elif isinstance(frame, UnwatchFrame):
+            self.emit("message", self.lasting.unwatch(frame, overrides))
+        elif isinstance(frame, ClockFrame):
+            self.emit(*self.lasting.clock(frame, change=False))
+        elif isinstance(frame, LoopFrame) and frame.clock >= 0:
+            self._structure(frame, self.lasting.until_time(frame, overrides), overrides)
         elif isinstance(frame, DoneFrame):
             self._ask(executive.done())
         elif isinstance(frame, GoalFrame):
@@ -247,17 +275,21 @@ class Dialog(Conversation):
         return self._problem(outcome, frame, overrides)
 
     def _stop(self) -> None:
+        if not self.executive.stack and (parked := self.executive.unpark("keep")) is not None:
+            self.executive.stack.extend(parked.runs)  # "Stop." ends a kept goal, or a wait
         top = self.executive.stop()  # with no task, a command may be looking for something
         looking = self.last.call if self.pending == "help" and self.last is not None else None
         call, self.pending = top.call if top is not None else looking, None
         if call is None:
             return self.emit("message", messages.say("no_task", **self.lexicon.examples))
-        self.emit("message", messages.say("stopped", phrase=self.phrasing.phrase(call)))
+        phrase = self.answerer.task_words(top) if top is not None else self.phrasing.phrase(call)
+        self.emit("message", messages.say("stopped", phrase=phrase))
 
     def _hear_goal(self, frame: GoalFrame, overrides: Overrides) -> None:
         finished = self.executive.finished
         if not self.executive.stack and frame.turn and finished is not None:
             self.executive.stack.append(shaping.reopened(finished))  # its next goal
+        self.lasting.kept_outside(frame)  # "Never leave the fridge open.": a task of its own
         if not self.executive.stack:
             self.emit("error", messages.say("goal_no_task"))
             return
@@ -268,7 +300,7 @@ class Dialog(Conversation):
         if why is not None:
             return self._problem(Problem(why), frame, overrides)
         self.interpreter.note_entities(goal.phrases)
-        self._ask(self.executive.set_goal(goal, whole=not frame.turn))
+        self._ask(self.executive.set_goal(goal, whole=not frame.turn, keep=frame.keep))
         return None
 
     def _hear_fact(self, frame: FactFrame, overrides: Overrides) -> None:
@@ -304,7 +336,14 @@ class Dialog(Conversation):
         """Do one command; False if it could not be taken (the reason or a question said).
         `quiet` leaves the question that follows unasked (a step follows in the sentence)."""
         self.executive.unsee()  # an instruction is new knowledge
+        control = self.lasting.control(frame)  # "Interrupt the tour.", "Continue the tour."
+        if control is not None:
+            kind, said, parked = control
+            self.emit(kind, said)
+            self._ask(self.executive.resume(parked) if parked else None)
+            return kind != "error"
         over_set = self.mindful.command(frame, overrides)
+        over_set = over_set or self.lasting.lasting_for(frame, overrides)
         over_set = over_set or self.structures.quantified(frame, overrides)
         if over_set is not None:
             self._structure(frame, over_set, overrides)

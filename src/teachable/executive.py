@@ -19,6 +19,7 @@ from teachable.finding import Finder
 from teachable.language import messages
 from teachable.language.interpret import Command, Goal
 from teachable.language.phrasing import Phrasing
+from teachable.language.saying import Saying
 from teachable.learning.variables import general_call, general_condition
 from teachable.memory.knowledge import Knowledge
 from teachable.memory.store import Memory
@@ -32,6 +33,7 @@ from teachable.tasks.graph import sealed
 from teachable.tasks.run import Impasse, Satisfied, TaskRun
 from teachable.tasks.tcn import END, NEXT, Condition, Signature, Subgoal
 from teachable.tasks.teaching import Unbound
+from teachable.watching import Parked, Trigger, Watching
 from teachable.world.atoms import State
 from teachable.world.entities import World
 from teachable.world.simulator import Simulator
@@ -39,7 +41,7 @@ from teachable.world.simulator import Simulator
 MAX_STEPS = 60  # steps the agent takes on its own before it stops to ask
 
 
-class Executive(Acting):
+class Executive(Acting, Watching):
     """The task stack and the decision cycle over it, in one world, with one memory."""
 
     def __init__(
@@ -76,7 +78,11 @@ class Executive(Acting):
         self.decider = Decider(knowledge, search_depth, search_budget, self.primitive_signatures)
         self.mind = Mind(knowledge, phrasing.lexicon.values, phrasing.entity, emit)
         self.finder = Finder(simulator, primitive_models, self.perceive)
-        self.resume: Callable[[], Asking] | None = None  # what "can you help?" paused
+        self.paused: Callable[[], Asking] | None = None  # what "can you help?" paused
+        self.parked: list[Parked] = []  # kept goals, waits for the world, interrupted tasks
+        self.triggers: list[Trigger] = []  # "Whenever you see ..., ...", for the session
+        self.floor = 0
+        self.saying = Saying(phrasing.lexicon, phrasing, lambda: world.entities)
         self.perceive()
 
     def perceive(self) -> State:
@@ -95,21 +101,24 @@ class Executive(Acting):
         whole: bool = True,
         when: Condition | None = None,
         witness: Mapping[str, str] | None = None,
+        keep: bool = False,
     ) -> Question | None:
-        """A goal of the task on top of the stack. The paper's "The goal is ..." said of a task
-        with no structure yet is its whole goal: it replaces one said before, and what was
-        done before it served it all along. Otherwise the goal is the next node of the
-        task's graph: a goal in turn ("The next goal is ..."), or a branch ("If ... then the
-        only goal is ..."); `whole` says the task is over once it holds. `witness` says
-        which thing the goal was said of for each variable of the condition."""
+        """A goal of the task on top of the stack (`keep`: a goal kept, not reached once).
+        The paper's "The goal is ..." said of a task with no structure yet is its whole
+        goal: it replaces one said before, and what was done before it served it all
+        along. Otherwise the goal is the next node of the task's graph: a goal in turn
+        ("The next goal is ..."), or a branch ("If ... then the only goal is ...");
+        `whole` says the task is over once it holds. `witness` says which thing the goal
+        was said of for each variable of the condition."""
         run = self.task_at_hand()
         when = general_condition(when, run.binding)
         static, kinds = self.world.static_state() | self.working_memory.known, self.categories
-        if whole and when is None and not run.loops and all(n.perform for n in run.tcn.subgoals):
+        simple = whole and when is None and not run.loops and not keep
+        if simple and all(n.perform for n in run.tcn.subgoals):
             shaping.whole_goal(run, goal.literals, goal.phrases, static, kinds)
         else:
             node = shaping.goal_node(run, goal.literals, goal.phrases, static, kinds, witness)
-            node = replace(node, when=when, goto=END if whole else NEXT)
+            node = replace(node, when=when, goto=END if whole else NEXT, keep=keep)
             shaping.teach(run, node, shaping.entered_now(run, when, self.beliefs))
         return self.advance()
 
@@ -151,7 +160,9 @@ class Executive(Acting):
         when, repeat = general_condition(when, run.binding), general_condition(repeat, run.binding)
         if repeat is not None:
             shaping.begin_loop(run, repeat, witness)
-        now = shaping.entered_now(run, when, self.beliefs)
+        if when is not None and when.wait and when.timed:  # "At 8:15, ...": wait for it
+            self.wait_until(run.due(Subgoal(when=when), self.now))
+        now = shaping.entered_now(run, when, self.beliefs, self.now)
         general = general_call(command.call, {**(witness or {}), **run.binding})
         taught = shaping.teach(run, Subgoal(perform=general, when=when), now)
         if repeat is not None:
@@ -190,12 +201,12 @@ class Executive(Acting):
         """ "I can't find the apple, can you help?" answered: told where it is (believed
         already), or "I don't know" (a find of it is refused). The paused work goes on."""
         self.finder.answered(known)
-        self.mind.asked, resume, self.resume = None, self.resume or self.advance, None
+        self.mind.asked, resume, self.paused = None, self.paused or self.advance, None
         return None if (question := resume()) == "refused" else question
 
     def _paused(self, result: Result, resume: Callable[[], Asking]) -> Question:
         """The question a step asked: "answer" (an ask step), or "help" (and what it paused)."""
-        self.resume = resume if result == "help" else self.resume
+        self.paused = resume if result == "help" else self.paused
         return "help" if result == "help" else "answer"
 
     def done(self) -> Question | None:
@@ -211,7 +222,7 @@ class Executive(Acting):
         """Give up every task at hand, learning nothing from them; the outermost is returned."""
         top, self.finished = (self.stack[0] if self.stack else None), None
         self.stack.clear()
-        self.finder.waiting, self.resume = None, None
+        self.finder.waiting, self.paused = None, None
         return top
 
     # -- running tasks -----------------------------------------------------------------------
@@ -232,12 +243,15 @@ class Executive(Acting):
         self.stack.append(run)
         return True
 
-    def advance(self) -> Question | None:
+    def advance(self, floor: int = 0) -> Question | None:
         """Work on the task on top of the stack until it needs the instructor: the question
-        to ask, or None when every task is over. The task goes from node to node of its
-        goal graph; a node's condition is tested once, when the node is reached."""
-        taken = 0
-        while self.stack:
+        to ask, or None when every task above `floor` is over (or waits: a kept goal that
+        holds, a loop waiting for the world). The task goes from node to node of its goal
+        graph; a node's condition is tested once, when the node is reached."""
+        taken, self.floor = 0, floor
+        while len(self.stack) > floor:
+            if self.triggers and self._fire():
+                continue
             run = self.stack[-1]
             subgoals = run.subgoals()
             if run.index >= len(subgoals):
@@ -252,7 +266,11 @@ class Executive(Acting):
             beliefs = self.beliefs
             at, owner = shaping.owner(subgoals, node)
             if run.entered != owner.id:
-                if not run.passes(owner, beliefs):
+                if node.empty and self._idle(run, node, beliefs):
+                    return None  # a pass changed nothing: it waits for the world
+                self._waits(run, owner)
+                if not run.passes(owner, self.beliefs, self.now):
+                    run.heads.pop(owner.id, None)
                     run.index = at
                     run.go(owner.otherwise)
                     continue
@@ -268,6 +286,9 @@ class Executive(Acting):
                 run.seen.add((run.index, beliefs))
             decision = self.decider.decide(run, node, beliefs, self._stack_signatures())
             if isinstance(decision, Satisfied):
+                if node.keep:  # a kept goal holds: watch it
+                    self.keeping(run, node)
+                    continue
                 if node.goto == END:
                     run.open = False  # "the only goal" holds: the task is over
                 run.go(node.goto)

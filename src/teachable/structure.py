@@ -90,7 +90,7 @@ class Structures:
                 asked = None
             return Asked(asked)
         if isinstance(frame.body, StepsFrame):
-            return self._block(frame.body, when, reading, told)
+            return self.block(frame.body, when, reading, told)
         command = self._command(frame.body, told)
         if not isinstance(command, Command):
             return command
@@ -105,7 +105,7 @@ class Structures:
         mental = read_mental(self.interpreter, frame, ex.beliefs, told, names)
         return mental if mental is not None else self.interpreter.command(frame, ex.beliefs, told)
 
-    def _block(
+    def block(
         self, steps: StepsFrame, when: Condition | None, reading: Reading, told: Overrides
     ) -> Outcome:
         """Several steps under one condition: the first carries it, the others are entered

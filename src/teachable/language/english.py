@@ -55,6 +55,8 @@ class English:
     structure: Structure
     mind: dict[str, frozenset[str]]  # the agent's own steps: their verbs
     explaining: Explaining
+    durations: dict[str, int]  # a unit of time -> its seconds
+    lasting: dict[str, frozenset[str]]  # "interrupt", "resume": their verbs
 
 
 @functools.cache
@@ -77,6 +79,8 @@ def english() -> English:
         phrasal_verbs={k.lower(): v for k, v in data["phrasal_verbs"].items()},
         light_verbs=frozenset(data["light_verbs"]),
         mind={k: frozenset(v) for k, v in data["mind"].items()},
+        durations={k.lower(): int(v) for k, v in data["durations"].items()},
+        lasting={k: frozenset(v) for k, v in data["lasting"].items()},
         structure=Structure(
             **{k: frozenset(v) for k, v in data["structure"].items() if k != "counts"},
             counts={k: int(v) for k, v in data["structure"]["counts"].items()},
@@ -88,3 +92,9 @@ def english() -> English:
             pronoun=dict(data["explaining"]["pronoun"]),
         ),
     )
+
+
+def seconds_of(value: float, unit: str | None) -> int | None:
+    """How many seconds "two minutes" is; None when the unit is no unit of time."""
+    factor = english().durations.get(unit or "")
+    return None if factor is None else round(value * factor)

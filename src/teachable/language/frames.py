@@ -109,6 +109,7 @@ NUMBER_WORDS = {
 }  # the number words of the grammar
 
 CATEGORY = "is-a"  # the relation of a clause "X is a Y": Y names a kind or category of X
+CLOCK = "o'clock"  # "it is 9:00": the object's head is the time, in seconds since midnight
 IDENTITY = "is-the"  # "David's office is the main office": the object is the same thing
 
 
@@ -122,6 +123,17 @@ class Clause:
     relation: str
     object: NounPhrase | None = None
     negated: bool = False
+    lasting: str = ""  # "always" or "never" (negated already): a goal that is kept
+
+
+def state_of(np: NounPhrase) -> Clause | None:
+    """ "the fridge closed", read as one noun phrase ("I want the fridge closed"): the
+    clause that the thing is in the state its last word names; None for a single word."""
+    if not np.modifiers:
+        return None
+    *modifiers, head = np.modifiers
+    subject = NounPhrase(np.text.rsplit(" ", 1)[0], head, tuple(modifiers), np.determiner)
+    return Clause(subject, np.head)
 
 
 @dataclass(frozen=True, slots=True)
@@ -133,6 +145,11 @@ class GoalFrame:
     clauses: tuple[Clause, ...]
     only: bool = False
     turn: bool = False  # "The next goal is ...": one goal in turn, more may follow
+
+    @property
+    def keep(self) -> bool:
+        """ "... is always in the fridge", "Never leave the fridge open.": a kept goal."""
+        return any(c.lasting for c in self.clauses)
 
 
 @dataclass(frozen=True, slots=True)
@@ -235,6 +252,7 @@ class LoopFrame:
     times: int = 0
     clauses: tuple[Clause, ...] = ()
     until: bool = False
+    clock: int = -1  # "until 9:00": seconds since midnight
 
 
 @dataclass(frozen=True, slots=True)
@@ -244,8 +262,49 @@ class RepeatFrame:
     text: str
 
 
+@dataclass(frozen=True, slots=True)
+class TimedFrame:
+    """ "At 8:15, move the mug onto the table." (`at`: seconds since midnight), "After five
+    minutes, close the fridge." (`after`: how long)."""
+
+    text: str
+    body: CommandFrame | StepsFrame
+    at: int = -1
+    after: Number | None = None
+
+
+@dataclass(frozen=True, slots=True)
+class TriggerFrame:
+    """ "Whenever you see the soda, pick it up.": a standing rule for the session."""
+
+    text: str
+    clauses: tuple[Clause, ...]
+    body: CommandFrame | StepsFrame
+
+
+@dataclass(frozen=True, slots=True)
+class UnwatchFrame:
+    """ "Stop watching for David.": the standing rules about it end."""
+
+    text: str
+    thing: NounPhrase
+
+
+@dataclass(frozen=True, slots=True)
+class ClockFrame:
+    """A `!` line about time: "! It is 9:00." (`at`), "! Ten minutes pass." (`passes`)."""
+
+    text: str
+    at: int = -1
+    passes: Number | None = None
+
+
 Frame = (
-    ForgetFrame
+    TimedFrame
+    | TriggerFrame
+    | UnwatchFrame
+    | ClockFrame
+    | ForgetFrame
     | ConditionFrame
     | LoopFrame
     | RepeatFrame

@@ -11,6 +11,7 @@ from collections.abc import Callable, Collection, Mapping, Sequence
 from dataclasses import replace
 
 from teachable.language import messages
+from teachable.language.english import seconds_of
 from teachable.language.frames import (
     CommandFrame,
     FrameArg,
@@ -345,7 +346,7 @@ class Interpreter:
         if isinstance(value, Quoted):
             return Arg(role, value.text, "text")
         if isinstance(value, Number):
-            return Arg(role, f"{value.value:g}", "number")
+            return Arg(role, f"{seconds_of(value.value, value.unit) or value.value:g}", "number")
         g = self.ground(value, beliefs, overrides)
         if isinstance(g, Grounded):
             return Arg(role, g.entity, "entity")

@@ -14,6 +14,35 @@ if TYPE_CHECKING:
     import inflect
 
 TEMPLATES = {
+    # goals that last, triggers and the clock (watching.py, lasting.py)
+    "waiting": "I wait until {time}.",
+    "waiting_for": "Nothing I do changes whether {condition}: I will wait, and go on when "
+    "something changes. Say 'You are done.' to end it.",
+    "keeping": "Now {goal}. I will keep it so: each time it is not, I will make it so again. "
+    "Say 'You are done.' when I can stop.",
+    "fired": "As you told me: '{rule}'.",
+    "watching": "Ok: I will watch for that ('{rule}') from now on. Say 'Stop watching for "
+    "...' to end it.",
+    "trigger_steps": "Say one command after the condition, as in 'Whenever you see the soda, "
+    "pick it up.'",
+    "trigger_new": "I don't know how to {verb} yet: teach me that task first, then tell me "
+    "when to do it.",
+    "not_watching": "I am not watching for {what}.",
+    "unwatched": "Ok, I no longer watch for {what}.",
+    "clock_is": "My clock says {time}.",
+    "clock_moved": "The clock moves on{passed}: it is {time} now.",
+    "not_doing": "I am not doing {what} now, so there is nothing to interrupt.",
+    "interrupted": "I have stopped to {task} for now; say 'Continue.' to go on with it.",
+    "nothing_parked": "I have not set aside {what} that I could continue.",
+    "resumed": "I go on: {task}.",
+    "keep_that": "keep it so that {goal}",
+    "doing_steps": "do what you told me",
+    "aside_keep": "I am keeping watch: {task}.",
+    "aside_world": "I am waiting for something to change, to go on: {task}.",
+    "aside_interrupted": "I have set aside, until you say 'Continue.': {task}.",
+    "aside_trigger": "I watch for: '{rule}'.",
+    "no_duration": "'{what}' is no length of time: say seconds, minutes or hours, as in "
+    "'for ten minutes'.",
     "ask_goal": "What is the goal or first subtask?",
     "ask_next": "What do I do next?",
     "ask_more": "What is the next goal or subtask of {task}?",

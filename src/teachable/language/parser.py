@@ -27,6 +27,7 @@ from teachable.language.frames import (
     AgainFrame,
     ArgValue,
     Clause,
+    ClockFrame,
     CommandFrame,
     ConditionFrame,
     DoneFrame,
@@ -44,9 +45,11 @@ from teachable.language.frames import (
     StepsFrame,
     StopFrame,
     SynonymFrame,
+    state_of,
 )
 from teachable.language.questions import QuestionForms
 from teachable.language.structures import structured
+from teachable.language.timing import TimingForms
 
 MAX_LENGTH = 1000
 """Characters in one utterance: longer texts are rejected without parsing (the dialog says
@@ -67,7 +70,7 @@ def _lark() -> Lark:
 
 
 @v_args(inline=True)
-class _ToFrames(QuestionForms):
+class _ToFrames(QuestionForms, TimingForms):
     """One method per grammar rule; `text` is the original sentence, for exact substrings."""
 
     def __init__(self, text: str) -> None:
@@ -198,19 +201,20 @@ class _ToFrames(QuestionForms):
     def small_clause(self, subjects: tuple[NounPhrase, ...], predicate: Predicate) -> Clauses:
         return _clauses(subjects, predicate)
 
-    def wish_is(self, subjects: tuple[NounPhrase, ...], predicate: Predicate) -> Clauses:
-        return _clauses(subjects, predicate)
+    def wish_is(self, subjects: tuple[NounPhrase, ...], *rest: Any) -> Clauses:
+        """ "The soda should (always) be in the fridge.": the predicate comes last."""
+        lasting = rest[0] if len(rest) == 2 and isinstance(rest[0], str) else None
+        return _clauses(subjects, rest[-1], lasting=lasting)
 
     def wish_is_not(self, subjects: tuple[NounPhrase, ...], predicate: Predicate) -> Clauses:
         return _clauses(subjects, predicate, negated=True)
 
     def wish_np(self, np: NounPhrase) -> Clauses:
         """ "I want the fridge closed": the noun phrase took the state word along."""
-        if not np.modifiers:
+        clause = state_of(np)
+        if clause is None:
             raise _NoParse(np.text)
-        *modifiers, head = np.modifiers
-        subject = NounPhrase(np.text.rsplit(" ", 1)[0], head, tuple(modifiers), np.determiner)
-        return (Clause(subject, np.head),)
+        return (clause,)
 
     def wish_clause(self, clauses: Clauses) -> Clauses:
         return clauses  # "Make sure that <clause>"
@@ -247,11 +251,17 @@ class _ToFrames(QuestionForms):
         return bool(words)
 
     def clause(
-        self, subjects: tuple[NounPhrase, ...], negated: bool, predicate: Predicate
+        self,
+        subjects: tuple[NounPhrase, ...],
+        negated: bool,
+        lasting: str | None,
+        predicate: Predicate,
     ) -> Clauses:
-        return _clauses(subjects, predicate, negated)
+        return _clauses(subjects, predicate, negated, lasting)
 
-    def copula_clause(
+    copula_clause = clause
+
+    def fact_is(
         self, subjects: tuple[NounPhrase, ...], negated: bool, predicate: Predicate
     ) -> Clauses:
         return _clauses(subjects, predicate, negated)
@@ -275,8 +285,11 @@ class _ToFrames(QuestionForms):
         return CATEGORY, NounPhrase(text, head, tuple(modifiers), "a")
 
     # facts told
-    def facts(self, *items: Clauses | NounPhrase) -> FactFrame:
-        return FactFrame(self.text.strip(), _flat(items))
+    def facts(self, *items: Clauses | NounPhrase | ClockFrame) -> FactFrame | ClockFrame:
+        passing = next((i for i in items if isinstance(i, ClockFrame)), None)
+        if passing is not None:
+            return passing  # "Ten minutes pass."
+        return self.clock_fact(FactFrame(self.text.strip(), _flat(items)))
 
     def identity(self, subjects: tuple[NounPhrase, ...], negated: bool, the: NounPhrase) -> Clauses:
         return _clauses(subjects, (IDENTITY, the), negated)
@@ -301,10 +314,15 @@ class _NoParse(Exception):
 
 
 def _clauses(
-    subjects: tuple[NounPhrase, ...], predicate: Predicate, negated: bool = False
+    subjects: tuple[NounPhrase, ...],
+    predicate: Predicate,
+    negated: bool = False,
+    lasting: str | None = None,
 ) -> Clauses:
+    """One clause per subject; "never" is "always not"."""
     relation, obj = predicate
-    return tuple(Clause(subject, relation, obj, negated) for subject in subjects)
+    negated = negated != (lasting == "never")
+    return tuple(Clause(s, relation, obj, negated, lasting or "") for s in subjects)
 
 
 def _flat(items: tuple[object, ...]) -> Clauses:
@@ -316,7 +334,7 @@ def _flat(items: tuple[object, ...]) -> Clauses:
             out.extend(c for c in item if isinstance(c, Clause))
         elif isinstance(item, NounPhrase) and out:
             last = out[-1]
-            out.append(Clause(item, last.relation, last.object, last.negated))
+            out.append(replace(last, subject=item))
     return tuple(out)
 
 
@@ -341,7 +359,7 @@ def _parse(text: str, start: str) -> object:
         tree = lark.parse(_CURLY_APOSTROPHE.sub("'", text), start=start)
         return _ToFrames(text).transform(tree)
     except VisitError as error:
-        if isinstance(error.orig_exc, _NoParse):
+        if isinstance(error.orig_exc, _NoParse | ParseFailure):
             raise ParseFailure(text) from None
         raise
     except LarkError as error:

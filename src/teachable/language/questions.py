@@ -23,6 +23,9 @@ class QuestionForms(Transformer[Token, object]):
     def ask_doing(self, *words: Token) -> QuestionFrame:
         return QuestionFrame(self.text.strip(), "doing")
 
+    def ask_time(self, *words: Token) -> QuestionFrame:
+        return QuestionFrame(self.text.strip(), "time")
+
     def ask_holding(self, *words: Token) -> QuestionFrame:
         return QuestionFrame(self.text.strip(), "holding")
 

@@ -49,6 +49,12 @@ def condition_out(c: Condition) -> JSON:
     }
     if c.equals:
         out["equals"] = [list(pair) for pair in c.equals]
+    if c.clock >= 0:
+        out["clock"] = c.clock
+    if c.after:
+        out["after"] = c.after
+    if c.wait:
+        out["wait"] = True
     return out
 
 
@@ -60,6 +66,9 @@ def condition_in(data: JSON) -> Condition:
         int(data["times"]),
         bool(data["each"]),
         equals,
+        int(data.get("clock", -1)),
+        int(data.get("after", 0)),
+        bool(data.get("wait", False)),
     )
 
 
@@ -79,6 +88,8 @@ def subgoal_out(sg: Subgoal) -> JSON:
         out["goto"] = sg.goto
     if sg.serves:
         out["serves"] = sg.serves
+    if sg.keep:
+        out["keep"] = True
     return out
 
 
@@ -89,6 +100,7 @@ def subgoal_in(data: JSON) -> Subgoal:
         otherwise=int(data.get("otherwise", NEXT)),
         goto=int(data.get("goto", NEXT)),
         serves=int(data.get("serves", 0)),
+        keep=bool(data.get("keep", False)),
     )
     if "perform" in data:
         return replace(node, perform=call_in(data["perform"]), expect=literals_in(data["expect"]))

@@ -14,6 +14,7 @@ from teachable.tasks.rules import ProposalRule
 from teachable.tasks.tcn import NEXT, TCN, UNKNOWN, Subgoal
 from teachable.world.atoms import State
 from teachable.world.calls import TaskCall
+from teachable.world.clock import DAY
 
 
 @dataclass(frozen=True, slots=True)
@@ -71,6 +72,9 @@ class TaskRun:
     entered_any: bool = False  # whether any node with content was entered in this run
     counters: dict[int, int] = field(default_factory=dict)  # passes of counted conditions
     chosen: dict[int, set[tuple[str, ...]]] = field(default_factory=dict)  # "every"/"a new"
+    reached: dict[int, int] = field(default_factory=dict)  # when a timed node was first reached
+    heads: dict[int, State] = field(default_factory=dict)  # the beliefs at each loop head
+    keeping: bool = False  # a kept goal of it has held: the agent watches it
 
     def subgoals(self) -> tuple[Subgoal, ...]:
         return self.tcn.current_subgoals()
@@ -102,11 +106,25 @@ class TaskRun:
         ):
             self.entered = None
 
-    def passes(self, node: Subgoal, beliefs: State) -> bool:
-        """Test the node's condition on reaching it; bind its variables when it holds."""
+    def due(self, node: Subgoal, now: int) -> int:
+        """When a timed condition of the node comes to hold (seconds on the world's clock)."""
+        condition = node.when
+        assert condition is not None and condition.timed
+        if condition.clock >= 0:
+            return condition.clock + (now - now % DAY)  # a time of day: today
+        return self.reached.setdefault(node.id, now) + condition.after
+
+    def passes(self, node: Subgoal, beliefs: State, now: int = 0) -> bool:
+        """Test the node's condition on reaching it; bind its variables when it holds.
+        `now` is the world's clock, for a timed condition."""
         condition = node.when
         if condition is None:
             return True
+        if condition.timed:
+            held = now >= self.due(node, now)
+            if held:
+                self.reached.pop(node.id, None)  # "for ten minutes" is over, or waited for
+            return held != condition.negated
         if condition.equals and not condition.literals:
             held = all(self.binding.get(var, UNKNOWN) == value for var, value in condition.equals)
             return held != condition.negated

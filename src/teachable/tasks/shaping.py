@@ -54,7 +54,7 @@ def goal_node(
     return Subgoal(atoms=literals)
 
 
-def entered_now(run: TaskRun, when: Condition | None, beliefs: State) -> bool:
+def entered_now(run: TaskRun, when: Condition | None, beliefs: State, now: int = 0) -> bool:
     """Whether a node taught now is entered now: its condition holds (binding its
     variables), and it is not the other branch of one that was entered."""
     branch, run.branch_taken = run.branch_taken, None
@@ -63,8 +63,9 @@ def entered_now(run: TaskRun, when: Condition | None, beliefs: State) -> bool:
     if when is None:
         return True
     probe = Subgoal(when=when, id=0)
-    entered = run.passes(probe, beliefs)
+    entered = run.passes(probe, beliefs, now)
     run.counters.pop(0, None)
+    run.reached.pop(0, None)
     run.chosen.pop(0, None)
     return entered
 

@@ -32,6 +32,16 @@ class Condition:
     each: bool = False  # holds while a thing not chosen before fits ("every can")
     # Values the task holds, tested by what they are: ("?answer", "yes"); UNKNOWN: not held.
     equals: tuple[tuple[str, str], ...] = ()
+    # The clock (world/clock.py): holds once the time of day `clock` has come ("until 9:00",
+    # "At 8:15, ..."), or `after` seconds since the node was first reached ("for ten
+    # minutes", "After five minutes, ..."); `wait`: the agent waits for it to hold.
+    clock: int = -1
+    after: int = 0
+    wait: bool = False
+
+    @property
+    def timed(self) -> bool:
+        return self.clock >= 0 or self.after > 0
 
     def variables(self) -> tuple[str, ...]:
         return tuple(
@@ -67,6 +77,9 @@ class Subgoal:
     otherwise: int = NEXT  # where to go when `when` fails
     goto: int = NEXT  # where to go once the node is done
     serves: int = 0  # a procedural subgoal learned in front of this node: its condition holds
+    # A goal that is kept, not reached once ("The only goal is that the soda is always in the
+    # fridge."): once it holds the agent watches, and restores it each time it is broken.
+    keep: bool = False
 
     @property
     def tag(self) -> str:

@@ -13,6 +13,7 @@ from typing import Generic, TypeVar
 from teachable.world.atoms import Atom, Literal, State, atom
 from teachable.world.calls import TaskCall
 from teachable.world.changes import changed
+from teachable.world.clock import Clock
 from teachable.world.entities import SELF, World
 from teachable.world.simulator import Outcome
 
@@ -36,17 +37,24 @@ class Primitive(Generic[S]):
 
 
 def dispatch(
-    simulator: S, primitives: Mapping[str, Primitive[S]], world: World, call: TaskCall
+    simulator: S,
+    primitives: Mapping[str, Primitive[S]],
+    world: World,
+    call: TaskCall,
+    clock: Clock | None = None,
 ) -> Outcome:
     """Run a call with the primitive it names, or refuse it: an unknown task or form, or
-    an entity the world does not have."""
+    an entity the world does not have. Once done, the time it took passes on `clock`."""
     primitive = primitives.get(call.name)
     if primitive is None or call.signature[1] not in primitive.forms:
         return refuse(f"I don't know how to do {call}")
     unknown = [e for e in call.entities() if e not in world.entities]
     if unknown:
         return refuse(f"I don't know what '{unknown[0]}' is")
-    return primitive.run(simulator, call)
+    outcome = primitive.run(simulator, call)
+    if outcome.ok and clock is not None:
+        clock.tick(call)
+    return outcome
 
 
 class FactSimulator:
@@ -64,6 +72,7 @@ class FactSimulator:
         self._static = world.static_state()
         self._state: State = frozenset(a for a in world.initial if a.pred not in derived)
         self.trail: list[str] = self._rooms()
+        self.clock = Clock(world.clock)
 
     def _rooms(self) -> list[str]:
         return [a.args[1] for a in self._state if a.pred == "at" and a.args[0] == SELF]

@@ -7,6 +7,7 @@ from dataclasses import dataclass, field
 from functools import cached_property
 
 from teachable.world.atoms import Atom, State
+from teachable.world.clock import ClockSpec
 
 KINDS = ("object", "person", "location", "robot")
 SELF = "self"
@@ -64,6 +65,7 @@ class World:
     initial: State
     positions: Mapping[str, tuple[float, float]] = field(default_factory=dict)
     description: str = ""
+    clock: ClockSpec = field(default_factory=ClockSpec)  # the start time, what actions take
 
     def static_state(self) -> State:
         """Facts that never change: kinds, categories, properties, connected(a, b)."""

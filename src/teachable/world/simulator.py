@@ -9,6 +9,7 @@ from typing import Protocol
 
 from teachable.world.atoms import Literal, State
 from teachable.world.calls import TaskCall
+from teachable.world.clock import Clock
 from teachable.world.entities import World
 
 
@@ -36,6 +37,7 @@ class Simulator(Protocol):
 
     world: World
     trail: list[str]  # the locations the robot has been in, in order: its path on a map
+    clock: Clock  # the simulated time: each primitive done takes its time (world/clock.py)
 
     def true_state(self) -> State:
         """The world's full truth: static facts and dynamic ones."""

@@ -69,7 +69,7 @@ class OfficeSimulator(Appliances):
         return self._static | frozenset(beliefs)
 
     def execute(self, call: TaskCall) -> Outcome:
-        return dispatch(self, PRIMITIVES, self.world, call)
+        return dispatch(self, PRIMITIVES, self.world, call, self.clock)
 
     # -- the primitives: one function each --------------------------------------------------
 
@@ -255,7 +255,9 @@ class OfficeSimulator(Appliances):
         return Outcome(ok=True, path=tuple(path))
 
     def _wait(self, call: TaskCall) -> Outcome:
-        return OK
+        if call.args and (_finite(call.args[0].value) or -1) < 0:
+            return refuse(f"'{call.args[0].value}' is not a length of time")
+        return OK  # the clock moves on by what the wait takes (world/clock.py)
 
 
 def _finite(amount: str) -> float | None:
@@ -292,5 +294,5 @@ PRIMITIVES: Mapping[str, Primitive[OfficeSimulator]] = {
     "switch-off": Primitive((THING,), OfficeSimulator._switch_off),
     "pour": Primitive(((*THING, ("in", "entity")),), OfficeSimulator._pour),
     "fill": Primitive(((*THING, ("with", "entity")),), OfficeSimulator._fill),
-    "wait": Primitive(((),), OfficeSimulator._wait),
+    "wait": Primitive(((), (("for", "number"),)), OfficeSimulator._wait),
 }

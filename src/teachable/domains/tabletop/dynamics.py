@@ -59,7 +59,7 @@ class TabletopSimulator(FactSimulator):
         return self._static | frozenset(beliefs) | self._derived(seen)
 
     def execute(self, call: TaskCall) -> Outcome:
-        return dispatch(self, PRIMITIVES, self.world, call)
+        return dispatch(self, PRIMITIVES, self.world, call, self.clock)
 
     def copy(self) -> TabletopSimulator:
         """A simulator in the same state, to try calls on without changing this one."""

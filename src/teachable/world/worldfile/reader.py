@@ -8,6 +8,7 @@ from pathlib import Path
 from types import MappingProxyType
 
 from teachable.world.atoms import Atom
+from teachable.world.clock import ClockSpec, parse_time
 from teachable.world.entities import SELF, Entity, World
 from teachable.world.worldfile.entries import Entry, EntryReader
 from teachable.world.worldfile.layout import default_layout
@@ -21,6 +22,8 @@ from teachable.world.worldfile.syntax import (
     TOP_LEVEL_KEYS,
 )
 from teachable.world.worldfile.wording import a_value, an, suggest
+
+DEFAULT_CLOCK = ClockSpec()
 
 
 class Reader(EntryReader):
@@ -73,7 +76,36 @@ class Reader(EntryReader):
             initial=frozenset(self.initial(start)),
             positions=self.positions(start),
             description=description or "",
+            clock=self.clock(doc.get("clock", {})),
         )
+
+    def clock(self, table: object) -> ClockSpec:
+        """`[clock]`: `start = "8:00"`, `step = 10` (seconds a primitive takes), and
+        `[clock.takes]`, seconds by primitive (`go-to = 60`)."""
+        if not isinstance(table, Mapping):
+            raise self.fail("clock", f"must be a table such as [clock], not {a_value(table)}")
+        for key in table:
+            if key not in ("start", "step", "takes"):
+                raise self.fail("clock", f"unknown key '{key}'; the keys are start, step and takes")
+        start_text = self.string(table, "start", "clock")
+        start = DEFAULT_CLOCK.start if start_text is None else parse_time(start_text)
+        if start is None:
+            raise self.fail("clock", f"'start' must be a time such as \"8:00\", not {start_text!r}")
+        step = self._seconds(table.get("step", DEFAULT_CLOCK.step), "step")
+        takes = table.get("takes", {})
+        if not isinstance(takes, Mapping):
+            raise self.fail(
+                "clock", f"'takes' must be a table such as [clock.takes], not {a_value(takes)}"
+            )
+        seconds = {str(k): self._seconds(v, f"takes.{k}") for k, v in takes.items()}
+        return ClockSpec(start, step, MappingProxyType(seconds))
+
+    def _seconds(self, value: object, key: str) -> int:
+        if isinstance(value, bool) or not isinstance(value, int) or value < 0:
+            raise self.fail(
+                "clock", f"'{key}' must be a whole number of seconds, not {a_value(value)}"
+            )
+        return value
 
     def tables(self, doc: Mapping[str, object], kind: str) -> list[Mapping[str, object]]:
         value = doc.get(kind, [])

@@ -11,7 +11,7 @@ ROBOT_NAMES = ("you", "robot", "yourself")
 ID_RULE = 'ids are lower-case words joined by hyphens, such as "main-office"'
 ID = re.compile(r"[a-z][a-z0-9]*(?:-[a-z0-9]+)*")
 
-TOP_LEVEL_KEYS = ("name", "domain", "description", "robot", "location", "object", "person")
+TOP_LEVEL_KEYS = ("name", "domain", "description", "clock", "robot", "location", "object", "person")
 ENTRY_KINDS = ("location", "object", "person")
 _COMMON = ("id", "names", "categories", "properties", "proper")
 FIELDS: Mapping[str, tuple[str, ...]] = {

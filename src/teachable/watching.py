@@ -1,0 +1,243 @@
+"""Goals that last: what the executive keeps an eye on between the instructor's lines.
+
+- A kept goal ("the soda is always in the fridge"), once it holds, parks its task: the
+  agent watches, and each time the world breaks the goal the task runs again and restores
+  it, until "You are done." or its until-clause.
+- A loop whose pass changed nothing ("Monitor the door until the meeting is finished.")
+  waits for the world; one on the clock ("for ten minutes", "until 9:00") waits it out.
+- A trigger ("Whenever you see the soda, pick it up.") fires once for each thing that comes
+  to fit it, interrupting the task at hand, which then goes on.
+- "Interrupt the tour." parks a task until "Continue the tour.".
+
+`Watching` is the half of the `Executive` (executive.py) that does this; the simulated clock
+is the world's (world/clock.py)."""
+
+from __future__ import annotations
+
+import abc
+import typing
+from dataclasses import dataclass, field
+
+from teachable.acting import Emit, Question
+from teachable.language import messages
+from teachable.language.saying import Saying
+from teachable.reasoning.match import match
+from teachable.tasks import shaping
+from teachable.tasks.run import TaskRun
+from teachable.tasks.tcn import Condition, Subgoal
+from teachable.world.atoms import State
+from teachable.world.calls import TaskCall
+from teachable.world.clock import time_text
+from teachable.world.simulator import Simulator
+
+Reason = typing.Literal["keep", "world", "interrupted"]
+
+
+@dataclass
+class Parked:
+    """Runs of the task stack set aside: a kept goal that holds, a loop waiting for the
+    world, or a task the instructor interrupted. `beliefs` and `now` are when it parked."""
+
+    runs: list[TaskRun]
+    reason: Reason
+    beliefs: State
+    now: int
+
+    @property
+    def task(self) -> TaskRun:
+        """The outermost task of the runs: what the instructor names it by."""
+        named = [r for r in self.runs if not r.anonymous]
+        return named[0] if named else self.runs[0]
+
+
+@dataclass
+class Trigger:
+    """ "Whenever <condition>, <command>.": the call is over the condition's variables."""
+
+    condition: Condition
+    call: TaskCall
+    text: str
+    things: frozenset[str]  # what it watches for, by name ("Stop watching for David.")
+    fired: set[tuple[str, ...]] = field(default_factory=set)  # those that fit now
+
+
+class Watching(abc.ABC):
+    """Parked runs, triggers and the clock; the executive's state it works on is declared."""
+
+    domain: str
+    simulator: Simulator
+    saying: Saying
+    emit: Emit
+    beliefs: State
+    stack: list[TaskRun]
+    parked: list[Parked]
+    triggers: list[Trigger]
+    floor: int  # runs below it are not the advance's own: a woken run parks only its own
+
+    @abc.abstractmethod
+    def perceive(self) -> State:
+        """Look at the world."""
+
+    @abc.abstractmethod
+    def advance(self, floor: int = 0) -> Question | None:
+        """Work on the stack above `floor` until it needs the instructor."""
+
+    @property
+    def now(self) -> int:
+        return self.simulator.clock.now
+
+    # -- the clock ----------------------------------------------------------------------------
+
+    def wait_until(self, due: int) -> None:
+        """Wait for the time to come ("At 8:15, ..."): the simulated clock moves on."""
+        if due > self.now:
+            self.emit("message", messages.say("waiting", time=time_text(due)), None)
+            self.simulator.clock.wait(due - self.now)
+            self.perceive()
+
+    def _waits(self, run: TaskRun, node: Subgoal) -> None:
+        """A node the agent waits for, reached: wait until its time has come."""
+        if node.when is not None and node.when.wait and node.when.timed:
+            self.wait_until(run.due(node, self.now))
+
+    def _idle(self, run: TaskRun, head: Subgoal, beliefs: State) -> bool:
+        """A loop's head reached again after a pass that changed nothing the agent believes:
+        on the clock it waits until the loop's time is up (False: test it now); else the
+        task waits for the world to change (True: parked)."""
+        when = head.when
+        if when is None or when.times or when.each or when.equals:
+            return False
+        before = run.heads.get(head.id)
+        run.heads[head.id] = beliefs
+        if before != beliefs:
+            return False
+        if when.timed:
+            self.wait_until(run.due(head, self.now))
+            return False
+        said = self.saying.condition(when) if when.literals else ""
+        self.emit("message", messages.say("waiting_for", condition=said), None)
+        self.park("world")
+        return True
+
+    # -- parking ------------------------------------------------------------------------------
+
+    def park(self, reason: Reason) -> None:
+        """Set aside the runs of this advance (all of the stack above the floor)."""
+        runs = self.stack[self.floor :]
+        del self.stack[self.floor :]
+        if runs:
+            self.parked.append(Parked(runs, reason, self.beliefs, self.now))
+
+    def keeping(self, run: TaskRun, node: Subgoal) -> None:
+        """A kept goal holds: watch it. Said once, when it first holds."""
+        if not run.keeping:
+            goal = self.saying.clauses([lit.substitute(run.binding) for lit in node.atoms])
+            self.emit("message", messages.say("keeping", goal=goal), None)
+        run.keeping = True
+        self.park("keep")
+
+    def wake(self) -> Question | None:
+        """After each line the instructor says: fire the triggers that now fit, and go on
+        with each parked run the world (or the clock) has changed for."""
+        if not self.triggers and not any(p.reason != "interrupted" for p in self.parked):
+            return None
+        self.perceive()
+        self.floor = len(self.stack)
+        question: Question | None = None
+        if self._fire():
+            question = self.advance(self.floor)
+        for parked in list(self.parked):
+            if question is not None:
+                break
+            if parked.reason == "interrupted" or (
+                parked.beliefs == self.beliefs and parked.now == self.now
+            ):
+                continue
+            self.parked.remove(parked)
+            self._resume(parked)
+            question = self.advance(self.floor)
+        self.floor = 0
+        return question
+
+    def _resume(self, parked: Parked) -> None:
+        top = parked.runs[-1]
+        top.entered = None  # its condition is tested again: "until the meeting is finished"
+        top.seen.clear()
+        self.stack.extend(parked.runs)
+
+    def unpark(self, reason: Reason | None = None, name: str = "") -> Parked | None:
+        """The parked runs the instructor means: the last parked (for `reason`), or the one
+        whose task is called `name` ("Continue the tour.")."""
+        for parked in reversed(self.parked):
+            if reason is not None and (parked.reason == "interrupted") != (reason == "interrupted"):
+                continue
+            if name and name not in _names(parked.task):
+                continue
+            self.parked.remove(parked)
+            return parked
+        return None
+
+    def resume(self, parked: Parked) -> Question | None:
+        self._resume(parked)
+        return self.advance()
+
+    def interrupt(self, name: str) -> TaskRun | None:
+        """ "Interrupt the tour.": the tour (running, waiting or kept) is parked until it is
+        continued; None if no such task is at hand."""
+        at = next((i for i, r in enumerate(self.stack) if name in _names(r)), None)
+        if not name and self.stack:
+            at = 0
+        if at is not None:
+            runs = self.stack[at:]
+            del self.stack[at:]
+            self.parked.append(Parked(runs, "interrupted", self.beliefs, self.now))
+            return runs[0]
+        parked = self.unpark(None, name)
+        if parked is None:
+            return None
+        parked.reason = "interrupted"
+        self.parked.append(parked)
+        return parked.task
+
+    # -- triggers -----------------------------------------------------------------------------
+
+    def watch(self, trigger: Trigger) -> None:
+        """A new standing rule; what fits it now has been seen already, and fires only
+        when it comes to fit again."""
+        trigger.fired = self._fitting(trigger)
+        self.triggers.append(trigger)
+
+    def unwatch(self, thing: str) -> int:
+        """ "Stop watching for David.": how many rules about it end."""
+        before = len(self.triggers)
+        self.triggers = [t for t in self.triggers if thing not in t.things]
+        return before - len(self.triggers)
+
+    def _fitting(self, trigger: Trigger) -> set[tuple[str, ...]]:
+        variables = trigger.condition.variables()
+        found = match(trigger.condition.literals, self.beliefs, {})
+        return {tuple(f[v] for v in variables) for f in found}
+
+    def _fire(self) -> bool:
+        """Start the response of each trigger for each thing that newly fits it (once per
+        occurrence: a thing that stops fitting may fire again later)."""
+        fired = False
+        for trigger in self.triggers:
+            now = self._fitting(trigger)
+            new, trigger.fired = sorted(now - trigger.fired), now
+            for values in new:
+                binding = dict(zip(trigger.condition.variables(), values, strict=True))
+                run = shaping.anonymous(self.domain, self.beliefs)
+                shaping.teach(run, Subgoal(perform=trigger.call.substitute(binding)), True)
+                run.open = False
+                self.emit("message", messages.say("fired", rule=trigger.text.rstrip(".!")), None)
+                self.stack.append(run)
+                fired = True
+        return fired
+
+
+def _names(run: TaskRun) -> set[str]:
+    """What a task run may be called by: its name, and the word of a concept it takes
+    ("the tour" of "lead a tour")."""
+    words = {run.tcn.name, *(a.value for a in run.call.args if a.kind == "concept")}
+    return {w for w in words if w}
