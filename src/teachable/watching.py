@@ -16,13 +16,14 @@ from __future__ import annotations
 
 import abc
 import typing
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from teachable.acting import Emit, Question
 from teachable.language import messages
 from teachable.language.saying import Saying
 from teachable.reasoning.match import match
 from teachable.tasks import shaping
+from teachable.tasks.graph import loops_around
 from teachable.tasks.run import TaskRun
 from teachable.tasks.tcn import Condition, Subgoal
 from teachable.world.atoms import State
@@ -154,10 +155,26 @@ class Watching(abc.ABC):
             ):
                 continue
             self.parked.remove(parked)
-            self._resume(parked)
+            self._resume(self._loop_over(parked))
             question = self.advance(self.floor)
         self.floor = 0
         return question
+
+    def _loop_over(self, parked: Parked) -> Parked:
+        """A loop around the parked work whose condition now ends it ("Keep the mug in the
+        fridge until David arrives."): the work inside it is given up, and the task that
+        has the loop goes on after it."""
+        for depth, run in enumerate(parked.runs[:-1]):
+            nodes = run.subgoals()
+            taught = [i for i, n in enumerate(nodes) if n.id in run.loops]  # not closed yet
+            for at in loops_around(nodes, run.index) + taught[::-1]:
+                if not run.passes(nodes[at], self.beliefs, self.now):
+                    if nodes[at].id in run.loops:
+                        shaping.end_loop(run)  # its body is the step said with it
+                    run.index, run.entered = at, None
+                    run.go(run.subgoals()[at].otherwise)
+                    return replace(parked, runs=parked.runs[: depth + 1])
+        return parked
 
     def _resume(self, parked: Parked) -> None:
         top = parked.runs[-1]

@@ -32,7 +32,7 @@ TEMPLATES = {
     "clock_is": "My clock says {time}.",
     "clock_moved": "The clock moves on{passed}: it is {time} now.",
     "not_doing": "I am not doing {what} now, so there is nothing to interrupt.",
-    "interrupted": "I have stopped to {task} for now; say 'Continue.' to go on with it.",
+    "interrupted": "Ok, I set aside '{task}' for now; say 'Continue.' to go on with it.",
     "nothing_parked": "I have not set aside {what} that I could continue.",
     "resumed": "I go on: {task}.",
     "keep_that": "keep it so that {goal}",

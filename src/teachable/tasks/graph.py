@@ -132,6 +132,19 @@ def close_loop(nodes: Sequence[Subgoal], head: int) -> tuple[Subgoal, ...]:
     return tuple(out)
 
 
+def loops_around(nodes: Sequence[Subgoal], index: int) -> list[int]:
+    """The places of the heads of the loops whose body holds the node at `index`,
+    innermost first: a head before it that a node at or after it goes back to."""
+    heads = []
+    for at in range(index - 1, -1, -1):
+        head = nodes[at]
+        if head.empty and head.when is not None:
+            back = any(n.goto == head.id or n.otherwise == head.id for n in nodes[index:])
+            if back:
+                heads.append(at)
+    return heads
+
+
 def sealed(nodes: Sequence[Subgoal]) -> tuple[Subgoal, ...]:
     """The graph as it is kept: edges left open for what was never taught end the task."""
     return tuple(
