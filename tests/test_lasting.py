@@ -96,7 +96,7 @@ def test_a_kept_goal_said_as_a_wish_in_a_task() -> None:
 def test_a_trigger_fires_once_per_occurrence_until_told_to_stop() -> None:
     agent = Agent()
     said = agent.tell("When David arrives, say 'Welcome.'")
-    assert messages(said)[0].startswith("Ok: I will watch for that")
+    assert messages(said)[0].startswith('Ok, from now on: "When David arrives')
     arrives = agent.tell("! David is in the kitchen.")
     assert actions(arrives) == ["say(Welcome.)"]
     assert actions(agent.tell("! The pantry is open.")) == []  # he is still here: once only

@@ -359,3 +359,34 @@ def test_the_page_keeps_the_token_of_the_printed_address(
         assert refused is not None and refused.status == 403
         assert "token" in refused.json()["error"]
         assert httpx.get(url + "api/state", timeout=10).status_code == 403
+
+
+def test_the_page_shows_the_clock_kept_goals_triggers_and_tasks_set_aside(
+    server: str, browser: BrowserContext
+) -> None:
+    expect.set_options(timeout=WAIT)
+    page = browser.new_page()
+    page.goto(server)
+    expect(page.locator("#connection")).to_have_attribute("data-state", "open")
+    status = page.locator("#robot")
+    expect(status.locator('[data-field="clock"]')).to_have_text("8:00")
+    instruction = page.get_by_label("Instruction")
+    for line in (
+        "Never leave the fridge open.",
+        "When David arrives, say 'Welcome.'",
+        "Lead a tour.",
+        "Go to the hallway.",
+        "Interrupt the tour.",
+        "Wait for two minutes.",
+    ):
+        instruction.fill(line)
+        instruction.press("Enter")
+        expect(page.get_by_role("log")).to_contain_text(line)
+    expect(status.locator('[data-field="keeping"]')).to_have_text(
+        "keep it so that the fridge is closed"
+    )
+    expect(status.locator('[data-field="watching for"]')).to_have_text(
+        "When David arrives, say 'Welcome.'"
+    )
+    expect(status.locator('[data-field="set aside"]')).to_have_text("lead a tour")
+    expect(status.locator('[data-field="clock"]')).to_have_text("8:03")

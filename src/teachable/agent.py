@@ -27,6 +27,7 @@ from teachable.reasoning.limits import AGENT_BUDGET, DEFAULT_DEPTH
 from teachable.tasks.rules import PolicyRule, ProposalRule
 from teachable.tasks.run import TaskRun
 from teachable.tasks.tcn import TCN, Signature
+from teachable.watching import Standing
 from teachable.world.atoms import State
 from teachable.world.entities import World
 from teachable.world.worldfile import load_world
@@ -171,6 +172,15 @@ class Agent:
     def show(self, name: str) -> str | None:
         """The TCN and rules of every learned task with this name, or None."""
         return self.knowledge.show(name)
+
+    def standing(self) -> list[tuple[Standing, str]]:
+        """Kept goals, waits for the world, tasks set aside and triggers, in words."""
+        return self.dialog.answerer.standing()
+
+    @property
+    def clock(self) -> int:
+        """The world's simulated time: seconds since midnight of the first day."""
+        return self.simulator.clock.now
 
     def reason(self) -> str | None:
         """Why the agent did its last action, as "Why?" is answered (None before any): from

@@ -21,6 +21,7 @@ from teachable.language.saying import Saying, general_call
 from teachable.language.verbs import base_form
 from teachable.tasks.run import TaskRun
 from teachable.tasks.tcn import TCN
+from teachable.watching import Standing
 from teachable.world.atoms import Atom, Literal, State
 from teachable.world.clock import time_text
 from teachable.world.entities import SELF, World
@@ -138,14 +139,20 @@ class Answerer:
         steps = [self.phrasing.phrase(n.perform) for n in run.subgoals() if n.perform]
         return messages.alternatives(steps, "and") if steps else messages.say("doing_steps")
 
+    def standing(self) -> list[tuple[Standing, str]]:
+        """What lasts beyond the task at hand, as (kind, words): "keep", "world" (a wait
+        for the world), "interrupted" (set aside), "trigger"."""
+        ex = self.executive
+        out: list[tuple[Standing, str]] = [(p.reason, self.task_words(p.task)) for p in ex.parked]
+        return out + [("trigger", t.text) for t in ex.triggers]
+
     def _aside(self) -> str:
         """What is parked and watched for: kept goals, waits, interrupted tasks, triggers."""
-        ex = self.executive
-        parts = []
-        for parked in ex.parked:
-            parts.append(messages.say(f"aside_{parked.reason}", task=self.task_words(parked.task)))
-        parts += [messages.say("aside_trigger", rule=t.text.rstrip(".!")) for t in ex.triggers]
-        return " ".join(parts)
+        keys = {"trigger": "aside_trigger"}
+        return " ".join(
+            messages.say(keys.get(kind, f"aside_{kind}"), task=text, rule=text)
+            for kind, text in self.standing()
+        )
 
     # -- where things are -------------------------------------------------------------------
 

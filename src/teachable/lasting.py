@@ -116,7 +116,7 @@ class Lasting:
         things = {a for lit in read.literals for a in lit.atom.args if not a.startswith("?")}
         words = {np.head for c in frame.clauses for np in (c.subject, c.object) if np}
         ex.watch(Trigger(Condition(read.literals), call, frame.text, frozenset(things | words)))
-        return messages.say("watching", rule=frame.text.rstrip(".!"))
+        return messages.say("watching", rule=frame.text)
 
     def _pronouns(self, body: CommandFrame, read: Reading) -> dict[NounPhrase, str]:
         """ "it" in the response: what the condition is about (a thing it names, or what

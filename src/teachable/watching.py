@@ -31,7 +31,8 @@ from teachable.world.calls import TaskCall
 from teachable.world.clock import time_text
 from teachable.world.simulator import Simulator
 
-Reason = typing.Literal["keep", "world", "interrupted"]
+Reason = typing.Literal["keep", "world", "interrupted"]  # why runs are parked
+Standing = Reason | typing.Literal["trigger"]  # what lasts beyond the task at hand
 
 
 @dataclass
@@ -247,7 +248,7 @@ class Watching(abc.ABC):
                 run = shaping.anonymous(self.domain, self.beliefs)
                 shaping.teach(run, Subgoal(perform=trigger.call.substitute(binding)), True)
                 run.open = False
-                self.emit("message", messages.say("fired", rule=trigger.text.rstrip(".!")), None)
+                self.emit("message", messages.say("fired", rule=trigger.text), None)
                 self.stack.append(run)
                 fired = True
         return fired

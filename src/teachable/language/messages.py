@@ -20,9 +20,8 @@ TEMPLATES = {
     "something changes. Say 'You are done.' to end it.",
     "keeping": "Now {goal}. I will keep it so: each time it is not, I will make it so again. "
     "Say 'You are done.' when I can stop.",
-    "fired": "As you told me: '{rule}'.",
-    "watching": "Ok: I will watch for that ('{rule}') from now on. Say 'Stop watching for "
-    "...' to end it.",
+    "fired": 'As you told me: "{rule}"',
+    "watching": "Ok, from now on: \"{rule}\" Say 'Stop watching for ...' to end it.",
     "trigger_steps": "Say one command after the condition, as in 'Whenever you see the soda, "
     "pick it up.'",
     "trigger_new": "I don't know how to {verb} yet: teach me that task first, then tell me "
@@ -40,7 +39,7 @@ TEMPLATES = {
     "aside_keep": "I am keeping watch: {task}.",
     "aside_world": "I am waiting for something to change, to go on: {task}.",
     "aside_interrupted": "I have set aside, until you say 'Continue.': {task}.",
-    "aside_trigger": "I watch for: '{rule}'.",
+    "aside_trigger": 'I watch for: "{rule}"',
     "no_duration": "'{what}' is no length of time: say seconds, minutes or hours, as in "
     "'for ten minutes'.",
     "ask_goal": "What is the goal or first subtask?",

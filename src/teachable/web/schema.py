@@ -97,6 +97,16 @@ class PoseOut(BaseModel):
     heading: float = Field(description="degrees, 0 = facing +x, counter-clockwise")
 
 
+class StandingOut(BaseModel):
+    """Something that lasts beyond the task at hand."""
+
+    kind: Literal["keep", "world", "interrupted", "trigger"] = Field(
+        description="keep: a kept goal it watches; world: a task waiting for the world to "
+        "change; interrupted: a task set aside until 'Continue.'; trigger: a standing rule"
+    )
+    text: str
+
+
 class StateView(BaseModel):
     """The world now: the truth and the beliefs, the robot and the map's layout."""
 
@@ -106,6 +116,10 @@ class StateView(BaseModel):
     trail: list[str] = Field(description="the rooms the robot has been in, in order")
     pose: PoseOut
     waiting: bool = Field(description="whether the agent is in a task and waits for an answer")
+    clock: str = Field(description="the world's simulated time, as 8:15")
+    standing: list[StandingOut] = Field(
+        description="kept goals, waits for the world, tasks set aside, and triggers"
+    )
     examples: list[str] = Field(description="sentences to try, in this domain's words")
     rooms: list[RoomOut]
     connections: list[tuple[str, str]]

@@ -32,6 +32,7 @@ from teachable.web.schema import (
     RoomOut,
     RuleTexts,
     Scene,
+    StandingOut,
     StateView,
     TaskDetail,
     TaskDetails,
@@ -41,6 +42,7 @@ from teachable.web.schema import (
 )
 from teachable.world.atoms import Literal, State, format_state
 from teachable.world.calls import TaskCall
+from teachable.world.clock import time_text
 from teachable.world.entities import SELF, World
 
 # -- the world -------------------------------------------------------------------------------
@@ -143,6 +145,8 @@ def state_view(agent: Agent) -> StateView:
         trail=_trail(agent),
         pose=PoseOut(x=pose.x, y=pose.y, heading=pose.heading),
         waiting=agent.waiting,
+        clock=time_text(agent.clock),
+        standing=[StandingOut(kind=k, text=t) for k, t in agent.standing()],
         examples=_examples(agent),
         rooms=[
             RoomOut(

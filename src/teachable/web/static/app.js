@@ -135,7 +135,10 @@ function showState() {
     ["Near", scene.near === null ? "nothing in particular" : label(scene.near)],
     ["Pose", `x ${s.pose.x.toFixed(1)}, y ${s.pose.y.toFixed(1)}, heading ${s.pose.heading.toFixed(0)}°`],
     ["Path", s.trail.map(label).join(" → ")],
+    ["Clock", s.clock],
   ];
+  const standing = { keep: "Keeping", world: "Waiting for", interrupted: "Set aside", trigger: "Watching for" };
+  for (const item of s.standing) rows.push([standing[item.kind], item.text]);
   for (const [k, v] of rows) {
     dl.appendChild(html("dt", {}, k));
     dl.appendChild(html("dd", { "data-field": k.toLowerCase() }, v));
