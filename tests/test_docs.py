@@ -82,3 +82,4 @@ def test_python_example_in_worlds_doc(tmp_path: Path, monkeypatch: pytest.Monkey
     for body in blocks(path, "python"):
         exec(compile(body, str(path), "exec"), namespace)
     assert getattr(namespace["world"], "name", None) == "lab"
+    assert getattr(namespace["world"], "clock").takes["go-to"] == 120
