@@ -11,6 +11,7 @@ import pytest
 
 from teachable import Agent
 from teachable.cli import render
+from teachable.world.entities import World
 
 DOCS = Path(__file__).resolve().parent.parent / "docs"
 README = DOCS.parent / "README.md"
@@ -82,4 +83,5 @@ def test_python_example_in_worlds_doc(tmp_path: Path, monkeypatch: pytest.Monkey
     for body in blocks(path, "python"):
         exec(compile(body, str(path), "exec"), namespace)
     assert getattr(namespace["world"], "name", None) == "lab"
-    assert getattr(namespace["world"], "clock").takes["go-to"] == 120
+    world = namespace["world"]
+    assert isinstance(world, World) and world.clock.takes["go-to"] == 120
