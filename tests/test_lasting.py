@@ -281,3 +281,32 @@ def test_a_kept_task_with_an_until_clause_ends_when_it_holds(tmp_path: Path) -> 
     assert "I am ready for a new task." in messages(arrives)
     assert actions(agent.tell("! The mug is on the table.")) == []
     assert holds(agent, "on(mug, table)")
+
+
+def test_an_event_ends_a_wait_when_a_line_or_the_instructor_says_it_is_over() -> None:
+    agent = Agent()
+    taught = tell_all(
+        agent,
+        ["Guard the kitchen until the meeting is finished.", "Go to the kitchen.", "You are done."],
+    )
+    assert any(m.startswith("Nothing I do changes whether the meeting") for m in messages(taught))
+    assert messages(agent.tell("Is the meeting finished?")) == ["No, as far as I know."]
+    over = agent.tell("! The meeting is finished.")  # heard of from anywhere
+    assert "I am ready for a new task." in messages(over) and not agent.standing()
+    assert messages(agent.tell("Is the meeting finished?")) == ["Yes: the meeting is finished."]
+    agent.tell("! The meeting is not finished.")
+    tell_all(agent, ["Guard the kitchen until the meeting is over."])
+    assert agent.standing() and agent.standing()[0][0] == "world"
+    told = agent.tell("The meeting is over.")  # the instructor says so: believed
+    assert "I am ready for a new task." in messages(told) and not agent.standing()
+
+
+def test_lines_switch_things_and_end_events_only_where_they_can() -> None:
+    agent = Agent()
+    assert agent.tell("! The light is on.")[-1].text == "Now the light is switched on."
+    assert errors(agent.tell("! The soda is finished.")) == [
+        "Nothing changed: the soda is no event, so it is not finished or under way."
+    ]
+    assert errors(agent.tell("! The soda is on.")) == [
+        "Nothing changed: the soda can't be switched on or off."
+    ]

@@ -250,9 +250,10 @@ class Answerer:
         if lit.holds(beliefs):
             return f"Yes: {self._clause(lit)}."
         known = Atom("visible", (subject,)) in beliefs or self._placement(subject, beliefs)
-        if not known and subject != SELF:
+        heard = Atom("event", (subject,)) in beliefs  # an event is heard of, not seen
+        if not known and not heard and subject != SELF:
             return messages.say("not_seen", what=self._name(subject))
-        return "No, as far as I can see."
+        return "No, as far as I know." if heard else "No, as far as I can see."
 
     # -- how it does a task ----------------------------------------------------------------
 

@@ -32,7 +32,7 @@ from teachable.language.utterance import yes_or_no
 from teachable.memory.knowledge import Kept
 from teachable.memory.told import HELD, PLACING, Verdict, about, judge
 from teachable.world.atoms import WILDCARD, Atom, Literal, State, atom
-from teachable.world.changes import impossible
+from teachable.world.changes import STATES, impossible
 from teachable.world.entities import KINDS, SELF
 
 CHANGE = "!"  # a line that starts with it changes the world
@@ -58,7 +58,8 @@ class Teller:
         changing = {a.pred for m in executive.primitive_models for a in (*m.add, *m.delete)}
         seen = {a.pred for a in executive.simulator.perceive() - static}
         # What changes: beliefs. The rest (kinds, properties, owners) lasts.
-        self.dynamic = frozenset(changing | seen | {a.pred for a in world.initial} | {"visible"})
+        initial = {a.pred for a in world.initial}
+        self.dynamic = frozenset(changing | seen | initial | {"visible"} | set(STATES))
         self._words = {v: k for k, v in reversed(list(self.lexicon.relations.items()))}
         self.forgetting: str | None = None  # the task "Are you sure?" asks about
 

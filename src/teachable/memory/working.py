@@ -7,7 +7,8 @@ no longer there. The words of perception that every domain shares are used here:
 and the placing relations in and on, holding, and closed.
 
 What the instructor tells of things out of view ("The milk is in the fridge.") is believed
-the same way, until perception says otherwise (`tell`); what it tells that lasts ("The fork
+the same way, until perception says otherwise (`tell`); events (the meeting) are heard of
+wherever the agent is; what it tells that lasts ("The fork
 is a utensil.", semantic memory) is part of every belief (`know`)."""
 
 from __future__ import annotations
@@ -29,6 +30,9 @@ class WorkingMemory:
         self.told: frozenset[Atom] = frozenset()  # the memories told, not seen
         # what of the static facts the looks below read (none, in the shipped worlds)
         self._looked = frozenset(a for a in static if a.pred in ("visible", "at", "closed"))
+        # events are heard of wherever the agent is: perception says what holds of them, and
+        # what the instructor told of one stands
+        self.events = frozenset(a.args[0] for a in static if a.pred == "event")
 
     def update(self, perceived: State) -> State:
         """The beliefs now: the perception, plus the memories it does not contradict."""
@@ -40,6 +44,8 @@ class WorkingMemory:
         closed = {a.args[0] for a in dynamic if a.pred == "closed"}
 
         def still_believed(a: Atom) -> bool:
+            if a.args[0] in self.events:
+                return a in self.told
             if a.args[0] in visible or (a.pred == HELD and a.args[1] in visible):
                 return False  # perception says what holds of it now
             if a.pred in PLACING and len(a.args) == 2:

@@ -3,8 +3,9 @@ literals to make hold, with what they move along, or the reason the world cannot
 
 A change may say what a world file says of the start (docs/worlds.md), with the same rules:
 where an object is (in a location or a receptacle, on a surface, held by a person or by the
-robot), where a person is (in a location), where the robot is, and what is open or closed
-(only what is openable). A thing has one place: put somewhere, it leaves where it was, and
+robot), where a person is (in a location), where the robot is, what is open or closed (only
+what is openable), switched on or off (only what is switchable), and which events are
+finished. A thing has one place: put somewhere, it leaves where it was, and
 what is in or on it, or held by it, goes along; the robot is no longer near a thing that
 moved, nor near anything once it moved itself. Visibility is never stored: what a change
 hides (a thing put in a closed pantry) is hidden because the simulator derives it so.
@@ -21,7 +22,19 @@ from teachable.world.atoms import WILDCARD, Atom, Literal, State, atom
 from teachable.world.entities import SELF, Entity
 
 PLACES = frozenset({"in", "on", "holding", "grabbed"})  # where a thing is: one of them
-STATES = frozenset({"open", "closed"})  # of openable things only
+# A state -> what a thing must be to be in it; the states of one such are exclusive.
+STATES: Mapping[str, str] = {
+    "open": "openable",
+    "closed": "openable",
+    "switched-on": "switchable",
+    "switched-off": "switchable",
+    "finished": "event",
+}
+_CANNOT = {
+    "openable": "can't be opened or closed",
+    "switchable": "can't be switched on or off",
+    "event": "is no event, so it is not finished or under way",
+}
 Refusal = Callable[[str, str, str, State], str | None]  # thing, relation, place, state
 
 
@@ -79,6 +92,8 @@ class _Rules:
         if unknown:
             return f"there is nothing called '{unknown[0]}' in this world"
         if not lit.positive:
+            if a.pred in STATES and not self.has(a.args[0], STATES[a.pred]):
+                return f"{self.name(a.args[0])} {_CANNOT[STATES[a.pred]]}"
             if a.pred in STATES or a not in state:
                 return _without(state, [a])  # "not closed(fridge)" goes with "open(fridge)"
             return f"say where {self.name(a.args[0])} is instead of where it is not"
@@ -87,13 +102,14 @@ class _Rules:
         if a.pred in PLACES:
             return self.place(state, a)
         if a.pred in STATES and len(a.args) == 1:
-            x = a.args[0]
-            if not self.has(x, "openable"):
-                return f"{self.name(x)} can't be opened or closed"
-            return _without(state, [atom(s, x) for s in STATES]) | {a}
+            x, needs = a.args[0], STATES[a.pred]
+            if not self.has(x, needs):
+                return f"{self.name(x)} {_CANNOT[needs]}"
+            return _without(state, [atom(s, x) for s, n in STATES.items() if n == needs]) | {a}
         return (
             f"'{a.pred}' is not something a '!' line can make true: it can say where things "
-            "and persons are, who holds what, and what is open or closed"
+            "and persons are, who holds what, what is open or closed or switched on or off, "
+            "and which events are finished"
         )
 
     def robot_at(self, state: State, a: Atom) -> State | str:

@@ -74,6 +74,11 @@ class FactSimulator:
         self.trail: list[str] = self._rooms()
         self.clock = Clock(world.clock)
 
+    def heard_of(self) -> frozenset[Atom]:
+        """What the robot knows wherever it is: which events are finished (the meeting is
+        announced over, not seen)."""
+        return frozenset(a for a in self._state if a.pred == "finished")
+
     def _rooms(self) -> list[str]:
         return [a.args[1] for a in self._state if a.pred == "at" and a.args[0] == SELF]
 

@@ -66,7 +66,7 @@ class OfficeSimulator(Appliances):
         # where each visible thing is, whether it is open, and what visible persons hold
         beliefs |= {a for a in self._state if a.pred in _SEEN_FACTS and a.args[0] in seen}
         beliefs |= {atom("visible", x) for x in seen} | self._empty(seen)
-        return self._static | frozenset(beliefs)
+        return self._static | frozenset(beliefs) | self.heard_of()
 
     def execute(self, call: TaskCall) -> Outcome:
         return dispatch(self, PRIMITIVES, self.world, call, self.clock)

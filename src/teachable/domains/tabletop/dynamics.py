@@ -56,7 +56,7 @@ class TabletopSimulator(FactSimulator):
         seen = self.visible()
         beliefs = {a for a in self._state if a.pred in ("at", "grabbed")}
         beliefs |= {a for a in self._state if a.pred in _SEEN_FACTS and a.args[0] in seen}
-        return self._static | frozenset(beliefs) | self._derived(seen)
+        return self._static | frozenset(beliefs) | self._derived(seen) | self.heard_of()
 
     def execute(self, call: TaskCall) -> Outcome:
         return dispatch(self, PRIMITIVES, self.world, call, self.clock)

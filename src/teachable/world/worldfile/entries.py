@@ -26,6 +26,7 @@ class Entry:
     lists: dict[str, tuple[str, ...]] = field(default_factory=dict)  # connects, holding
     position: tuple[float, float] | None = None
     closed: bool | None = None
+    finished: bool = False  # an event that is over at the start
 
 
 class EntryReader(FieldReader):
@@ -78,6 +79,7 @@ class EntryReader(FieldReader):
         if "position" in table:
             entry.position = self.position(table["position"], label)
         entry.closed = self.openness(entry)
+        entry.finished = bool(self.boolean(table, "finished", label))
         return entry
 
     def check_fields(self, label: str, kind: str, table: Mapping[str, object]) -> None:

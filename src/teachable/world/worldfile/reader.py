@@ -171,6 +171,8 @@ class Reader(EntryReader):
                 yield Atom("closed" if closed else "open", (e.id,))
             for obj in e.lists.get("holding", ()):
                 yield Atom("holding", (e.id, obj))
+            if e.finished:
+                yield Atom("finished", (e.id,))
 
     def positions(self, start: str) -> dict[str, tuple[float, float]]:
         """Room positions as given, or a layout by distance from the start if none is given."""

@@ -138,6 +138,8 @@ class References:
         """Following in/on (and who holds what) from any object must end in a location."""
         holders = self.holders()
         for e in self.entries.values():
+            if e.kind == "event":
+                continue  # an event is nowhere
             chain = [e.id]
             current = e
             while current.kind != "location":

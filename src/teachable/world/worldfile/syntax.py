@@ -11,13 +11,24 @@ ROBOT_NAMES = ("you", "robot", "yourself")
 ID_RULE = 'ids are lower-case words joined by hyphens, such as "main-office"'
 ID = re.compile(r"[a-z][a-z0-9]*(?:-[a-z0-9]+)*")
 
-TOP_LEVEL_KEYS = ("name", "domain", "description", "clock", "robot", "location", "object", "person")
-ENTRY_KINDS = ("location", "object", "person")
+TOP_LEVEL_KEYS = (
+    "name",
+    "domain",
+    "description",
+    "clock",
+    "robot",
+    "location",
+    "object",
+    "person",
+    "event",
+)
+ENTRY_KINDS = ("location", "object", "person", "event")
 _COMMON = ("id", "names", "categories", "properties", "proper")
 FIELDS: Mapping[str, tuple[str, ...]] = {
     "location": (*_COMMON, "connects", "position"),
     "object": (*_COMMON, "in", "on", "closed", "open"),
     "person": (*_COMMON, "in", "holding"),
+    "event": (*_COMMON, "finished"),  # "the meeting": finished or not, heard of anywhere
     "robot": ("start", "names"),
 }
 # Predicates the loader or the dynamics set: they cannot be written as categories/properties.
@@ -36,6 +47,8 @@ RESERVED = frozenset(
         "holding",
         "arm-free",
         "connected",
+        "event",
+        "finished",
     }
 )
 
