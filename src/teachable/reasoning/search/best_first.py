@@ -5,8 +5,13 @@ node limit), stops at the depth limit, and generates its successors. A strategy 
 differs between searches: the order of the frontier (its priority function), when a state
 is evaluated, which duplicates are pruned. Two strategies exist:
 
-- `AStar` (what the agent uses): eager evaluation, ordered by (cost + estimate, estimate),
-  a state is opened again only when reached more cheaply.
+- `AStar` (what the agent uses): ordered by (cost + estimate, estimate), a state is opened
+  again only when reached more cheaply. It expands the nodes eager evaluation would, in the
+  same order, but evaluates a successor only when it reaches the front of the queue: it is
+  queued under the least key it can have (its estimate is at least 1 when it is not a goal),
+  and queued again under its true key when that is larger. The first node taken whose true
+  key is its key is the one an eager search would take, so the siblings of the step that
+  reaches the goal are never evaluated.
 - `LazyGreedy` (for long plans, where A* with an inadmissible heuristic drowns in plateaus):
   Fast Downward's lazy_greedy([ff()], preferred=[ff()]); a successor is queued with its
   parent's estimate and evaluated when taken, successors by helpful actions also go to a
@@ -65,6 +70,7 @@ class Node:
     plan: tuple[int, ...]
     g: int
     h: int
+    exact: bool = True  # False: h is only a bound from below, the state not evaluated yet
 
 
 class Queue:
@@ -81,6 +87,10 @@ class Queue:
 
     def pop(self) -> Node:
         return heapq.heappop(self.heap)[2]
+
+    def pop_entry(self) -> tuple[int, Node]:
+        _, count, node = heapq.heappop(self.heap)
+        return count, node
 
 
 class Strategy(ABC):
@@ -124,20 +134,28 @@ class Strategy(ABC):
 
 
 class AStar(Strategy):
-    """Eager A*: successors are evaluated when generated and ordered by f = g + h, then h."""
+    """A*: ordered by f = g + h, then h, each successor evaluated when it first reaches the
+    front of the queue (see the module text); the estimate of a state is computed once."""
 
     def __init__(self, problem: Problem, ff: FF) -> None:
         super().__init__(problem, ff)
         self.frontier = Queue()
         self.best_g: dict[State, int] = {}
+        self.estimates: dict[State, Estimate | None] = {}
 
     @staticmethod
     def priority(g: int, h: int) -> tuple[int, ...]:
         return g + h, h
 
+    def _estimate(self, state: State) -> Estimate | None:
+        if state in self.estimates:
+            return self.estimates[state]
+        found = self.estimates[state] = self.ff(state)
+        return found
+
     def begin(self) -> Outcome | None:
         start = self.problem.start
-        first = self.ff(start)
+        first = self._estimate(start)
         if first is None:
             return Outcome(Status.NO_PLAN)
         self.frontier.push(
@@ -150,14 +168,25 @@ class AStar(Strategy):
         return bool(self.frontier)
 
     def take(self) -> Node | None:
-        node = self.frontier.pop()
-        return None if self.best_g.get(node.state, node.g) < node.g else node
+        count, node = self.frontier.pop_entry()
+        if self.best_g.get(node.state, node.g) < node.g:
+            return None
+        if node.exact:
+            return node
+        e = self._estimate(node.state)
+        if e is None:
+            return None  # a dead end: eager evaluation would never have queued it
+        node = Node(node.state, node.plan, node.g, e.h)
+        if e.h == 1:
+            return node  # its key was its true key: no node left can come before it
+        self.frontier.push(self.priority(node.g, e.h), count, node)
+        return None
 
     def is_goal(self, node: Node) -> bool:
         return node.h == 0 and self.problem.holds(node.state)
 
     def evaluate(self, node: Node) -> Estimate | None:
-        return Estimate(node.h, frozenset())  # evaluated when it was generated
+        return Estimate(node.h, frozenset())  # evaluated when it was taken
 
     def generate(
         self, parent: Node, estimate: Estimate, step: int, state: State, cost: int
@@ -165,16 +194,12 @@ class AStar(Strategy):
         g = parent.g + cost
         if self.best_g.get(state, g + 1) <= g:
             return
-        if self.problem.holds(state):
-            h = 0
-        else:
-            e = self.ff(state)
-            if e is None:
-                return
-            h = e.h
         self.best_g[state] = g
-        node = Node(state, (*parent.plan, step), g, h)
-        self.frontier.push(self.priority(g, h), next(self.counter), node)
+        if self.problem.holds(state):
+            node = Node(state, (*parent.plan, step), g, 0)
+        else:  # not a goal: its estimate is at least 1, computed when it is taken
+            node = Node(state, (*parent.plan, step), g, 1, exact=False)
+        self.frontier.push(self.priority(g, node.h), next(self.counter), node)
 
 
 class LazyGreedy(Strategy):

@@ -208,6 +208,7 @@ class Grounding:
     ) -> None:
         self.fluent, self.static, self.start = fluent, static, start
         self.grounded, self.steps = grounded, steps
+        self.within: Fluents | None = None  # the fluents its states lie within, when known
         self.by_atom: dict[Atom, list[int]] = defaultdict(list)
         self.unconditioned: list[int] = []
         for i, st in enumerate(self.steps):
@@ -215,6 +216,39 @@ class Grounding:
                 self.by_atom[min(st.pre_pos)].append(i)
             else:
                 self.unconditioned.append(i)
+
+
+class Fluents:
+    """Every fluent some state of a universe can hold, by predicate: a wildcard pattern
+    (`near(self, _)`) stands for the atoms of it that match, so that testing and applying a
+    step with one are set operations over states that lie within."""
+
+    def __init__(self, atoms: State) -> None:
+        self.by_pred: dict[str, list[Atom]] = defaultdict(list)
+        for a in atoms:
+            self.by_pred[a.pred].append(a)
+
+    def matching(self, patterns: Iterable[Atom]) -> frozenset[Atom]:
+        return frozenset(a for p in patterns for a in self.by_pred.get(p.pred, ()) if p.matches(a))
+
+    def expand(self, c: Compiled) -> Compiled:
+        """The step with its patterns replaced by the atoms they match."""
+        if not c.patterns and not c.neg_patterns and not any(e.patterns for e in c.effects):
+            return c
+        effects = tuple(
+            replace(e, delete=e.delete | self.matching(e.patterns), patterns=())
+            if e.patterns
+            else e
+            for e in c.effects
+        )
+        return replace(
+            c,
+            pre_neg=c.pre_neg | self.matching(c.neg_patterns),
+            neg_patterns=(),
+            delete=c.delete | self.matching(c.patterns),
+            patterns=(),
+            effects=effects,
+        )
 
 
 def _compiled(
@@ -252,6 +286,8 @@ class Universe:
             self.relaxed.append((pre - static, step.add, effects))
             reached |= step.add
         self.fluents = frozenset(a for a in reached if a.pred in self.fluent)
+        self.within = Fluents(self.fluents)
+        self.compiled = [None if c is None else self.within.expand(c) for c in self.compiled]
 
     def ground(self, start: State) -> Grounding:
         """The grounding of the state with these static facts whose fluents are `start`."""
@@ -287,10 +323,13 @@ class Universe:
                 )
                 g = (g[0], g[1], replace(g[2], conditional=kept))
                 c = compile_step(g[2], self.fluent, self.static)
+                c = None if c is None else self.within.expand(c)
             if c is not None:
                 grounded.append(g)
                 steps.append(c)
-        return Grounding(self.fluent, self.static, frozenset(start), grounded, steps)
+        found = Grounding(self.fluent, self.static, frozenset(start), grounded, steps)
+        found.within = self.within
+        return found
 
 
 GROUNDINGS = 16  # the universes kept, the most recently used
@@ -356,19 +395,24 @@ class Problem:
         parts = split(goal, g.fluent, self.static)
         self.possible = parts is not None
         self.goal_pos, self.goal_neg, self.goal_patterns = parts or (frozenset(), frozenset(), ())
+        # each negative pattern as the atoms it matches, where the states' fluents are known
+        self.matched = (
+            tuple(g.within.matching((p,)) for p in self.goal_patterns)
+            if g.within is not None
+            else None
+        )
+
+    def _violated(self, s: State) -> Iterator[bool]:
+        if self.matched is not None:
+            return (not m.isdisjoint(s) for m in self.matched)
+        return (any(p.matches(a) for a in s) for p in self.goal_patterns)
 
     def holds(self, s: State) -> bool:
-        return (
-            self.goal_pos <= s
-            and self.goal_neg.isdisjoint(s)
-            and not any(p.matches(a) for p in self.goal_patterns for a in s)
-        )
+        return self.goal_pos <= s and self.goal_neg.isdisjoint(s) and not any(self._violated(s))
 
     def negative_unmet(self, s: State) -> int:
         """How many negative goal literals `s` violates (a relaxed plan cannot fix those)."""
-        return len(self.goal_neg & s) + sum(
-            1 for p in self.goal_patterns if any(p.matches(a) for a in s)
-        )
+        return len(self.goal_neg & s) + sum(1 for v in self._violated(s) if v)
 
     def applicable(self, s: State) -> Iterator[int]:
         """Steps whose preconditions hold: only those indexed under an atom of `s` can."""
