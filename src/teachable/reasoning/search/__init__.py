@@ -10,8 +10,9 @@ The package is laid out as pyperplan lays out its search:
   model changes); `replay`, a plan grounded again over a state.
 - `heuristic`: the FF heuristic over integer-indexed relaxed actions.
 - `best_first`: the one best-first loop and its two strategies, A* and lazy greedy.
-- `relevance`: the entities that matter, so that a problem over thousands of entities is
-  solved over a few of them first.
+- `relevance`: the models that can contribute to the goal (the others are not grounded),
+  and the entities that matter, so that a problem over thousands of entities is solved over
+  a few of them first.
 
 `strategy="greedy"` runs a lazy greedy best-first search with preferred operators (helpful
 actions) instead of A*, for long plans where A* with an inadmissible heuristic drowns in
@@ -30,7 +31,7 @@ from teachable.reasoning.search.grounding import (
     ground_reachable,
     replay,
 )
-from teachable.reasoning.search.relevance import entities, focused
+from teachable.reasoning.search.relevance import entities, focused, relevant_models
 from teachable.world.atoms import Literal, State
 
 __all__ = [
@@ -70,7 +71,7 @@ def search(
         raise ValueError(f"unknown search strategy {strategy!r}; use 'astar' or 'greedy'")
     if goal_holds(goal, state):
         return SearchResult(Status.FOUND)
-    usable = [m for m in models if m.has_effects]
+    usable = relevant_models(goal, [m for m in models if m.has_effects])
     everyone = entities(state)
     if len(everyone) > SMALL_PROBLEM:
         result = focused(state, goal, usable, everyone, max_depth, node_limit, strategy)

@@ -44,7 +44,7 @@ def ground_all(models: Iterable[ActionModel], state: State) -> list[Grounded]:
         index = StateIndex(frozenset(reachable))
         added: set[Atom] = set()
         for rank, model in enumerate(usable):
-            if grew is not None and grew.isdisjoint(_read(model)):
+            if grew is not None and grew.isdisjoint(read_predicates(model)):
                 continue  # nothing it matches changed: every binding and effect is known
             for binding in bindings(model, index, relaxed=True):
                 values = tuple(sorted(binding.items()))
@@ -66,7 +66,7 @@ def ground_all(models: Iterable[ActionModel], state: State) -> list[Grounded]:
     return [steps[key] for key in sorted(steps, key=order.__getitem__)]
 
 
-def _read(model: ActionModel) -> set[str]:
+def read_predicates(model: ActionModel) -> set[str]:
     """The predicates grounding the model matches against the state: its types, its
     preconditions and the conditions of its conditional effects."""
     preds = {t for p in (*model.params, *model.extra) for t in p.types}

@@ -15,12 +15,34 @@ from collections.abc import Iterator, Mapping, Sequence
 
 from teachable.reasoning.models import ActionModel
 from teachable.reasoning.search.best_first import SearchResult, Status, solve
-from teachable.reasoning.search.grounding import fluent_predicates, replay
+from teachable.reasoning.search.grounding import fluent_predicates, read_predicates, replay
 from teachable.world.atoms import WILDCARD, Atom, Literal, State, is_variable
 from teachable.world.entities import SELF
 
 RELEVANT_BUDGET = 120  # entities a relevance set may hold before rings are used instead
 RING_BUDGET = 400  # the largest ring of entities searched before the whole problem
+
+
+def relevant_models(
+    goal: Sequence[Literal], models: Sequence[ActionModel]
+) -> list[ActionModel]:
+    """The models that can contribute to the goal, in their order: those that add or delete
+    a predicate the goal reads, or one that a relevant model reads (its types, its
+    preconditions, the conditions of its effects). The others change only predicates that
+    neither the goal nor any relevant model reads: a step of one, taken out of any plan,
+    leaves a plan that still reaches the goal, at a lower cost, and leaves the estimate of
+    every state as it was; so they are not grounded at all."""
+    needed = {lit.atom.pred for lit in goal}
+    chosen = [False] * len(models)
+    changes = [fluent_predicates((m,)) for m in models]
+    grew = True
+    while grew:
+        grew = False
+        for i, m in enumerate(models):
+            if not chosen[i] and not needed.isdisjoint(changes[i]):
+                chosen[i] = grew = True
+                needed |= read_predicates(m)
+    return [m for m, c in zip(models, chosen, strict=True) if c]
 
 
 def entities(state: State) -> set[str]:
