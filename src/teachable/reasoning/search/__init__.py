@@ -8,6 +8,8 @@ The package is laid out as pyperplan lays out its search:
 
 - `grounding`: ground steps from the models, compiled to sets over fluents (the atoms some
   model changes); `replay`, a plan grounded again over a state.
+- `problem`: groundings shared by the states of a world with the same static facts, and one
+  search problem over them.
 - `heuristic`: the FF heuristic over integer-indexed relaxed actions.
 - `best_first`: the one best-first loop and its two strategies, A* and lazy greedy.
 - `relevance`: the models that can contribute to the goal (the others are not grounded),
@@ -26,11 +28,12 @@ from teachable.reasoning.limits import AGENT_BUDGET, DEFAULT_DEPTH, NODE_LIMIT
 from teachable.reasoning.models import ActionModel
 from teachable.reasoning.search.best_first import STRATEGIES, SearchResult, Status, solve
 from teachable.reasoning.search.grounding import (
-    forget_groundings,
+    fluent_predicates,
     goal_holds,
     ground_reachable,
     replay,
 )
+from teachable.reasoning.search.problem import forget_groundings
 from teachable.reasoning.search.relevance import entities, focused, relevant_models
 from teachable.world.atoms import Literal, State
 
@@ -71,13 +74,17 @@ def search(
         raise ValueError(f"unknown search strategy {strategy!r}; use 'astar' or 'greedy'")
     if goal_holds(goal, state):
         return SearchResult(Status.FOUND)
-    usable = relevant_models(goal, [m for m in models if m.has_effects])
+    changing = [m for m in models if m.has_effects]
+    usable = relevant_models(goal, changing)
+    # What the other models change is still no static fact: the state is split as it is for
+    # every goal, so that searches to different goals share the universe of the same facts.
+    fluent = fluent_predicates(changing)
     everyone = entities(state)
     if len(everyone) > SMALL_PROBLEM:
-        result = focused(state, goal, usable, everyone, max_depth, node_limit, strategy)
+        result = focused(state, goal, usable, everyone, max_depth, node_limit, strategy, fluent)
         if result is not None:
             return result
-    outcome = solve(state, goal, usable, max_depth, node_limit, strategy)
+    outcome = solve(state, goal, usable, max_depth, node_limit, strategy, fluent)
     return SearchResult(
         outcome.status, tuple(step for _, _, step in outcome.plan), outcome.expanded
     )

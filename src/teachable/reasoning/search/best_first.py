@@ -29,8 +29,9 @@ from dataclasses import dataclass
 from enum import Enum
 
 from teachable.reasoning.models import ActionModel, Step
-from teachable.reasoning.search.grounding import Grounded, Problem
+from teachable.reasoning.search.grounding import Grounded
 from teachable.reasoning.search.heuristic import FF, Estimate
+from teachable.reasoning.search.problem import Problem
 from teachable.world.atoms import Literal, State
 
 
@@ -135,27 +136,20 @@ class Strategy(ABC):
 
 class AStar(Strategy):
     """A*: ordered by f = g + h, then h, each successor evaluated when it first reaches the
-    front of the queue (see the module text); the estimate of a state is computed once."""
+    front of the queue (see the module text)."""
 
     def __init__(self, problem: Problem, ff: FF) -> None:
         super().__init__(problem, ff)
         self.frontier = Queue()
         self.best_g: dict[State, int] = {}
-        self.estimates: dict[State, Estimate | None] = {}
 
     @staticmethod
     def priority(g: int, h: int) -> tuple[int, ...]:
         return g + h, h
 
-    def _estimate(self, state: State) -> Estimate | None:
-        if state in self.estimates:
-            return self.estimates[state]
-        found = self.estimates[state] = self.ff(state)
-        return found
-
     def begin(self) -> Outcome | None:
         start = self.problem.start
-        first = self._estimate(start)
+        first = self.ff(start)
         if first is None:
             return Outcome(Status.NO_PLAN)
         self.frontier.push(
@@ -173,7 +167,7 @@ class AStar(Strategy):
             return None
         if node.exact:
             return node
-        e = self._estimate(node.state)
+        e = self.ff(node.state)
         if e is None:
             return None  # a dead end: eager evaluation would never have queued it
         node = Node(node.state, node.plan, node.g, e.h)
@@ -292,9 +286,11 @@ def solve(
     max_depth: int,
     node_limit: int,
     strategy: str,
+    fluent: frozenset[str] | None = None,
 ) -> Outcome:
-    """The whole problem searched with the named strategy ("astar" or "greedy")."""
-    p = Problem(state, goal, models)
+    """The whole problem searched with the named strategy ("astar" or "greedy"); `fluent`
+    names the predicates that are not static facts (by default those the models change)."""
+    p = Problem(state, goal, models, fluent)
     if not p.possible:
         return Outcome(Status.NO_PLAN)
     return best_first(p, STRATEGIES[strategy](p, FF(p)), max_depth, node_limit)

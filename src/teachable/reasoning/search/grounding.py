@@ -11,9 +11,8 @@ found over a subset of the entities, and `teachable.pddl` for an external planne
 
 from __future__ import annotations
 
-import threading
-from collections import OrderedDict, defaultdict
-from collections.abc import Iterable, Iterator, Mapping, Sequence
+from collections import defaultdict
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, replace
 
 from teachable.reasoning.match import StateIndex
@@ -193,31 +192,6 @@ def compile_step(step: Step, fluent: frozenset[str], static: State) -> Compiled 
     )
 
 
-class Grounding:
-    """The ground steps of some models over a state, compiled to fluent sets and indexed by
-    a precondition atom: what every search from that state with those models shares,
-    whatever its goal."""
-
-    def __init__(
-        self,
-        fluent: frozenset[str],
-        static: State,
-        start: State,
-        grounded: list[Grounded],
-        steps: list[Compiled],
-    ) -> None:
-        self.fluent, self.static, self.start = fluent, static, start
-        self.grounded, self.steps = grounded, steps
-        self.within: Fluents | None = None  # the fluents its states lie within, when known
-        self.by_atom: dict[Atom, list[int]] = defaultdict(list)
-        self.unconditioned: list[int] = []
-        for i, st in enumerate(self.steps):
-            if st.pre_pos:
-                self.by_atom[min(st.pre_pos)].append(i)
-            else:
-                self.unconditioned.append(i)
-
-
 class Fluents:
     """Every fluent some state of a universe can hold, by predicate: a wildcard pattern
     (`near(self, _)`) stands for the atoms of it that match, so that testing and applying a
@@ -251,180 +225,29 @@ class Fluents:
         )
 
 
-def _compiled(
-    found: Iterable[Grounded], fluent: frozenset[str], static: State
-) -> tuple[list[Grounded], list[Compiled | None]]:
-    grounded = list(found)
-    return grounded, [compile_step(g[2], fluent, static) for g in grounded]
-
-
-_Relaxed = tuple[frozenset[Atom], frozenset[Atom]]  # a conditional effect: fluent conditions, adds
-
-
-class Universe:
-    """Every step the models can reach from any state with these static facts whose fluents
-    lie in `fluents`, a set closed under the relaxed steps: the grounding of one such state
-    is the part of it reachable from that state's fluents (deletes and negative
-    preconditions ignored, as `ground_all` grounds), so states that differ only in fluents
-    (each decision of a task run, each step retrospective learning explains) share one
-    grounding. Conditional effects are kept where their conditions are reachable."""
-
-    def __init__(self, models: Sequence[ActionModel], static: State, fluents: State) -> None:
-        self.fluent = fluent_predicates(models)
-        self.static = static
-        self.grounded, self.compiled = _compiled(
-            ground_all(models, static | fluents), self.fluent, static
-        )
-        reached = set(fluents)
-        self.relaxed: list[tuple[frozenset[Atom], frozenset[Atom], list[_Relaxed]]] = []
-        for _, _, step in self.grounded:
-            pre = frozenset(lit.atom for lit in step.pre if lit.positive)
-            effects = []
-            for when, c_add, _ in step.conditional:
-                effects.append((frozenset(lit.atom for lit in when) - static, c_add))
-                reached |= c_add
-            self.relaxed.append((pre - static, step.add, effects))
-            reached |= step.add
-        self.fluents = frozenset(a for a in reached if a.pred in self.fluent)
-        self.within = Fluents(self.fluents)
-        self.compiled = [None if c is None else self.within.expand(c) for c in self.compiled]
-
-    def ground(self, start: State) -> Grounding:
-        """The grounding of the state with these static facts whose fluents are `start`."""
-        reach = set(start)
-        fired = [False] * len(self.relaxed)
-        changed = True
-        while changed:
-            changed = False
-            for i, (pre, add, effects) in enumerate(self.relaxed):
-                if not fired[i]:
-                    if not pre <= reach:
-                        continue
-                    fired[i] = True
-                    if not add <= reach:
-                        reach |= add
-                        changed = True
-                for when, c_add in effects:
-                    if when <= reach and not c_add <= reach:
-                        reach |= c_add
-                        changed = True
-        grounded: list[Grounded] = []
-        steps: list[Compiled] = []
-        for i, g in enumerate(self.grounded):
-            if not fired[i]:
-                continue
-            c = self.compiled[i]
-            effects = self.relaxed[i][2]
-            if any(not when <= reach for when, _ in effects):
-                kept = tuple(
-                    e
-                    for e, (when, _) in zip(g[2].conditional, effects, strict=True)
-                    if when <= reach
-                )
-                g = (g[0], g[1], replace(g[2], conditional=kept))
-                c = compile_step(g[2], self.fluent, self.static)
-                c = None if c is None else self.within.expand(c)
-            if c is not None:
-                grounded.append(g)
-                steps.append(c)
-        found = Grounding(self.fluent, self.static, frozenset(start), grounded, steps)
-        found.within = self.within
-        return found
-
-
-GROUNDINGS = 16  # the universes kept, the most recently used
-_universes: OrderedDict[tuple[tuple[ActionModel, ...], State], Universe] = OrderedDict()
-_lock = threading.Lock()
-
-
-def forget_groundings() -> None:
-    """Drop every kept grounding (a benchmark times a search with its grounding)."""
-    with _lock:
-        _universes.clear()
-
-
-def _shareable(models: Sequence[ActionModel]) -> bool:
-    """Whether the models' groundings can be shared: a negative condition of a conditional
-    effect would hold over a small reachable set and not over a larger one, and a wildcard
-    in a positive condition matches no one atom."""
-    conditions = [
-        lit for m in models for lit in (*m.pre, *(c for e in m.conditional for c in e.when))
-    ]
-    negative_when = any(not c.positive for m in models for e in m.conditional for c in e.when)
-    return not negative_when and not any(
-        lit.positive and WILDCARD in lit.atom.args for lit in conditions
-    )
-
-
-def grounding(state: State, models: Sequence[ActionModel]) -> Grounding:
-    """The grounding of the models over the state, from the universe of its static facts
-    (made once, grown when a state has fluents it never reached)."""
-    usable = tuple(models)
-    fluent = fluent_predicates(usable)
-    static = frozenset(a for a in state if a.pred not in fluent)
-    start = state - static
-    if not _shareable(usable):
-        grounded, compiled = _compiled(ground_all(usable, state), fluent, static)
-        pairs = [(g, c) for g, c in zip(grounded, compiled, strict=True) if c is not None]
-        return Grounding(fluent, static, start, [g for g, _ in pairs], [c for _, c in pairs])
-    key = (usable, static)
-    with _lock:
-        universe = _universes.get(key)
-    if universe is None or not start <= universe.fluents:
-        fluents = start | universe.fluents if universe is not None else start
-        universe = Universe(usable, static, fluents)
-    with _lock:  # agents of the web server may search in several threads
-        _universes[key] = universe
-        _universes.move_to_end(key)
-        while len(_universes) > GROUNDINGS:
-            _universes.popitem(last=False)
-    return universe.ground(start)
-
-
-class Problem:
-    """A state, a goal and the ground steps over it, compiled to fluent sets. `possible` is
-    False when a static goal literal is false: no plan can change it."""
+class Grounding:
+    """The ground steps of some models over a state, compiled to fluent sets and indexed by
+    a precondition atom: what every search from that state with those models shares,
+    whatever its goal (and every search from a state that reaches the same steps)."""
 
     def __init__(
-        self, state: State, goal: Sequence[Literal], models: Sequence[ActionModel]
+        self,
+        fluent: frozenset[str],
+        static: State,
+        grounded: list[Grounded],
+        steps: list[Compiled],
+        within: Fluents | None = None,
     ) -> None:
-        g = grounding(state, models)
-        self.static, self.start = g.static, g.start
-        self.grounded, self.steps = g.grounded, g.steps
-        self.by_atom, self.unconditioned = g.by_atom, g.unconditioned
-        parts = split(goal, g.fluent, self.static)
-        self.possible = parts is not None
-        self.goal_pos, self.goal_neg, self.goal_patterns = parts or (frozenset(), frozenset(), ())
-        # each negative pattern as the atoms it matches, where the states' fluents are known
-        self.matched = (
-            tuple(g.within.matching((p,)) for p in self.goal_patterns)
-            if g.within is not None
-            else None
-        )
-
-    def _violated(self, s: State) -> Iterator[bool]:
-        if self.matched is not None:
-            return (not m.isdisjoint(s) for m in self.matched)
-        return (any(p.matches(a) for a in s) for p in self.goal_patterns)
-
-    def holds(self, s: State) -> bool:
-        return self.goal_pos <= s and self.goal_neg.isdisjoint(s) and not any(self._violated(s))
-
-    def negative_unmet(self, s: State) -> int:
-        """How many negative goal literals `s` violates (a relaxed plan cannot fix those)."""
-        return len(self.goal_neg & s) + sum(1 for v in self._violated(s) if v)
-
-    def applicable(self, s: State) -> Iterator[int]:
-        """Steps whose preconditions hold: only those indexed under an atom of `s` can."""
-        candidates = list(self.unconditioned)
-        for a in s:
-            candidates.extend(self.by_atom.get(a, ()))
-        for i in sorted(candidates):
-            if self.steps[i].applicable(s):
-                yield i
-
-    def plan(self, indices: Iterable[int]) -> tuple[Grounded, ...]:
-        return tuple(self.grounded[i] for i in indices)
+        self.fluent, self.static = fluent, static
+        self.grounded, self.steps = grounded, steps
+        self.within = within  # the fluents its states lie within, when known
+        self.by_atom: dict[Atom, list[int]] = defaultdict(list)
+        self.unconditioned: list[int] = []
+        for i, st in enumerate(self.steps):
+            if st.pre_pos:
+                self.by_atom[min(st.pre_pos)].append(i)
+            else:
+                self.unconditioned.append(i)
 
 
 # -- a plan grounded again over a state -------------------------------------------------------

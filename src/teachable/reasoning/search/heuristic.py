@@ -8,11 +8,14 @@ runs once for every state the search evaluates."""
 from __future__ import annotations
 
 import heapq
+import threading
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
+from weakref import WeakKeyDictionary
 
-from teachable.reasoning.search.grounding import Compiled, Problem
-from teachable.world.atoms import Atom, State
+from teachable.reasoning.search.grounding import Compiled, Grounding
+from teachable.reasoning.search.problem import Problem
+from teachable.world.atoms import Atom, Literal, State
 
 
 @dataclass(frozen=True, slots=True)
@@ -48,6 +51,7 @@ class Relaxation:
                 self.needs[x].append(i)
         self.unsat0 = [len(p) for p in self.pre]
         self.free = [i for i, n in enumerate(self.unsat0) if n == 0]
+        self.known: dict[State, Estimate | None] = {}  # the estimates made, by state
 
     def _id(self, a: Atom) -> int:
         found = self.ids.get(a)
@@ -131,14 +135,32 @@ class Relaxation:
         return Estimate(len(chosen) + negative_unmet, helpful)
 
 
+KNOWN = 20_000  # estimates kept per relaxation before they are dropped
+_relaxations: WeakKeyDictionary[Grounding, dict[tuple[Literal, ...], Relaxation]]
+_relaxations = WeakKeyDictionary()
+_lock = threading.Lock()
+
+
 class FF:
     """The FF heuristic of one problem: `ff(state)` is the state's Estimate, or None when
-    the goal cannot be reached from it even with deletes ignored."""
+    the goal cannot be reached from it even with deletes ignored. The relaxation of a goal
+    over a grounding is made once, for every search that shares both."""
 
     def __init__(self, problem: Problem) -> None:
         self.problem = problem
-        self.relaxed = Relaxation(problem.steps, problem.goal_pos)
+        with _lock:
+            kept = _relaxations.setdefault(problem.grounding, {})
+            relaxed = kept.get(problem.goal)
+            if relaxed is None:
+                relaxed = kept[problem.goal] = Relaxation(problem.steps, problem.goal_pos)
+        self.relaxed = relaxed
 
     def __call__(self, s: State) -> Estimate | None:
+        known = self.relaxed.known  # estimates are kept: searches to one goal meet states again
+        if s in known:
+            return known[s]
         p = self.problem
-        return self.relaxed.estimate(s, p.goal_pos, p.negative_unmet(s))
+        found = known[s] = self.relaxed.estimate(s, p.goal_pos, p.negative_unmet(s))
+        if len(known) > KNOWN:
+            known.clear()
+        return found

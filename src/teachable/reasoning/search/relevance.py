@@ -23,9 +23,7 @@ RELEVANT_BUDGET = 120  # entities a relevance set may hold before rings are used
 RING_BUDGET = 400  # the largest ring of entities searched before the whole problem
 
 
-def relevant_models(
-    goal: Sequence[Literal], models: Sequence[ActionModel]
-) -> list[ActionModel]:
+def relevant_models(goal: Sequence[Literal], models: Sequence[ActionModel]) -> list[ActionModel]:
     """The models that can contribute to the goal, in their order: those that add or delete
     a predicate the goal reads, or one that a relevant model reads (its types, its
     preconditions, the conditions of its effects). The others change only predicates that
@@ -221,6 +219,7 @@ def focused(
     max_depth: int,
     node_limit: int,
     strategy: str,
+    fluent: frozenset[str] | None = None,
 ) -> SearchResult | None:
     """The answer over the entities that matter, or None when only the whole problem can
     give it. Exact answers (failures included) come from a complete relevance set; a plan
@@ -238,7 +237,9 @@ def focused(
         if keep in tried or len(keep) >= len(everyone):
             continue
         tried.add(keep)
-        outcome = solve(restrict(state, keep), goal, models, max_depth, node_limit, strategy)
+        outcome = solve(
+            restrict(state, keep), goal, models, max_depth, node_limit, strategy, fluent
+        )
         expanded += outcome.expanded
         if outcome.status is Status.FOUND:
             plan = replay(state, goal, ((model, binding) for model, binding, _ in outcome.plan))

@@ -1,0 +1,265 @@
+"""One search problem over shared groundings: the universe of a world's static facts, the
+grounding of each state in it, and a state, a goal and those steps as a `Problem`.
+
+States of one world with the same static facts share one `Universe` (the models grounded
+over the static facts and every fluent reached so far); the grounding of a state is the part
+of the universe reachable from its fluents, and states that reach the same part share one
+`Grounding` (each decision of a task run, each step retrospective learning explains), with
+what is worked out from it once: its index, its relaxations for the FF estimate."""
+
+from __future__ import annotations
+
+import threading
+from collections import OrderedDict
+from collections.abc import Iterable, Iterator, Sequence
+from dataclasses import replace
+
+from teachable.reasoning.models import ActionModel
+from teachable.reasoning.search.grounding import (
+    Compiled,
+    Fluents,
+    Grounded,
+    Grounding,
+    compile_step,
+    fluent_predicates,
+    ground_all,
+    split,
+)
+from teachable.world.atoms import WILDCARD, Atom, Literal, State
+
+GROUNDINGS = 16  # the universes kept, the most recently used
+PER_UNIVERSE = 64  # the groundings of states each universe keeps, the most recently used
+
+
+def _compiled(
+    found: Iterable[Grounded], fluent: frozenset[str], static: State
+) -> tuple[list[Grounded], list[Compiled | None]]:
+    grounded = list(found)
+    return grounded, [compile_step(g[2], fluent, static) for g in grounded]
+
+
+class Universe:
+    """Every step the models can reach from any state with these static facts whose fluents
+    lie in `fluents`, a set closed under the relaxed steps: the grounding of one such state
+    is the part of it reachable from that state's fluents (deletes and negative
+    preconditions ignored, as `ground_all` grounds), so states that differ only in fluents
+    share one grounding. Conditional effects are kept where their conditions are reachable."""
+
+    def __init__(
+        self,
+        models: Sequence[ActionModel],
+        static: State,
+        fluents: State,
+        fluent: frozenset[str] | None = None,
+    ) -> None:
+        self.fluent = fluent_predicates(models) if fluent is None else fluent
+        self.static = static
+        self.grounded, compiled = _compiled(
+            ground_all(models, static | fluents), self.fluent, static
+        )
+        reached = set(fluents)
+        # The relaxed steps over numbered fluents: an entry is a step (effect -1) or one of
+        # its conditional effects (its conditions and the step's preconditions).
+        self.ids: dict[Atom, int] = {}
+        self.entries: list[tuple[int, int]] = []
+        self.unsat0: list[int] = []
+        self.adds: list[tuple[int, ...]] = []
+        self.effects: list[list[int]] = []  # per step, its entries of conditional effects
+        needs: list[list[int]] = []
+        for i, (_, _, step) in enumerate(self.grounded):
+            pre = {lit.atom for lit in step.pre if lit.positive} - static
+            self._entry(i, -1, pre, step.add, needs)
+            reached |= step.add
+            mine = []
+            for j, (when, c_add, _) in enumerate(step.conditional):
+                mine.append(len(self.entries))
+                self._entry(i, j, pre | ({lit.atom for lit in when} - static), c_add, needs)
+                reached |= c_add
+            self.effects.append(mine)
+        self.needs = needs
+        self.fluents = frozenset(a for a in reached if a.pred in self.fluent)
+        self.within = Fluents(self.fluents)
+        self.compiled = [None if c is None else self.within.expand(c) for c in compiled]
+        self.groundings: OrderedDict[bytes, Grounding] = OrderedDict()
+
+    def _id(self, a: Atom, needs: list[list[int]]) -> int:
+        found = self.ids.get(a)
+        if found is None:
+            found = self.ids[a] = len(self.ids)
+            needs.append([])
+        return found
+
+    def _entry(
+        self, step: int, effect: int, pre: set[Atom], add: Iterable[Atom], needs: list[list[int]]
+    ) -> None:
+        e = len(self.entries)
+        self.entries.append((step, effect))
+        ids = {self._id(a, needs) for a in pre}
+        for x in ids:
+            needs[x].append(e)
+        self.unsat0.append(len(ids))
+        self.adds.append(tuple(self._id(a, needs) for a in add))
+
+    def _reached(self, start: State) -> bytearray:
+        """Which entries fire from `start` in the relaxed closure: a step fires when its
+        fluent preconditions are reachable, a conditional effect when its conditions are
+        too (counters of unmet preconditions, each atom taken once)."""
+        ids, needs, adds = self.ids, self.needs, self.adds
+        unsat = self.unsat0[:]
+        fired = bytearray(len(self.entries))
+        done = bytearray(len(ids))
+        agenda = [e for e, n in enumerate(unsat) if n == 0]
+        for a in start:
+            x = ids.get(a)
+            if x is not None and not done[x]:
+                done[x] = 1
+                for e in needs[x]:
+                    unsat[e] -= 1
+                    if unsat[e] == 0:
+                        agenda.append(e)
+        while agenda:
+            e = agenda.pop()
+            if fired[e]:
+                continue
+            fired[e] = 1
+            for x in adds[e]:
+                if not done[x]:
+                    done[x] = 1
+                    for f in needs[x]:
+                        unsat[f] -= 1
+                        if unsat[f] == 0:
+                            agenda.append(f)
+        return fired
+
+    def ground(self, start: State) -> Grounding:
+        """The grounding of the state with these static facts whose fluents are `start`."""
+        fired = bytes(self._reached(start))
+        found = self.groundings.get(fired)
+        if found is not None:
+            self.groundings.move_to_end(fired)
+            return found
+        grounded: list[Grounded] = []
+        steps: list[Compiled] = []
+        step_entry = 0
+        for i, g in enumerate(self.grounded):
+            mine = self.effects[i]
+            if not fired[step_entry]:
+                step_entry += 1 + len(mine)
+                continue
+            step_entry += 1 + len(mine)
+            c = self.compiled[i]
+            if not all(fired[e] for e in mine):
+                kept = tuple(e for e, k in zip(g[2].conditional, mine, strict=True) if fired[k])
+                g = (g[0], g[1], replace(g[2], conditional=kept))
+                c = compile_step(g[2], self.fluent, self.static)
+                c = None if c is None else self.within.expand(c)
+            if c is not None:
+                grounded.append(g)
+                steps.append(c)
+        found = Grounding(self.fluent, self.static, grounded, steps, self.within)
+        self.groundings[fired] = found
+        while len(self.groundings) > PER_UNIVERSE:
+            self.groundings.popitem(last=False)
+        return found
+
+
+_universes: OrderedDict[tuple[tuple[ActionModel, ...], State], Universe] = OrderedDict()
+_lock = threading.Lock()
+
+
+def forget_groundings() -> None:
+    """Drop every kept grounding (a benchmark times a search with its grounding)."""
+    with _lock:
+        _universes.clear()
+
+
+def _shareable(models: Sequence[ActionModel]) -> bool:
+    """Whether the models' groundings can be shared: a negative condition of a conditional
+    effect would hold over a small reachable set and not over a larger one, and a wildcard
+    in a positive condition matches no one atom."""
+    conditions = [
+        lit for m in models for lit in (*m.pre, *(c for e in m.conditional for c in e.when))
+    ]
+    negative_when = any(not c.positive for m in models for e in m.conditional for c in e.when)
+    return not negative_when and not any(
+        lit.positive and WILDCARD in lit.atom.args for lit in conditions
+    )
+
+
+def grounding(
+    state: State, models: Sequence[ActionModel], fluent: frozenset[str] | None = None
+) -> Grounding:
+    """The grounding of the models over the state, from the universe of its static facts
+    (made once, grown when a state has fluents it never reached). `fluent` names the
+    predicates that are not static (by default, those the models change)."""
+    usable = tuple(models)
+    fluent = fluent_predicates(usable) if fluent is None else fluent
+    static = frozenset(a for a in state if a.pred not in fluent)
+    start = state - static
+    if not _shareable(usable):
+        grounded, compiled = _compiled(ground_all(usable, state), fluent, static)
+        pairs = [(g, c) for g, c in zip(grounded, compiled, strict=True) if c is not None]
+        return Grounding(fluent, static, [g for g, _ in pairs], [c for _, c in pairs])
+    key = (usable, static)
+    with _lock:  # agents of the web server may search in several threads
+        universe = _universes.get(key)
+        if universe is None or not start <= universe.fluents:
+            fluents = start | universe.fluents if universe is not None else start
+            universe = Universe(usable, static, fluents, fluent)
+        _universes[key] = universe
+        _universes.move_to_end(key)
+        while len(_universes) > GROUNDINGS:
+            _universes.popitem(last=False)
+        return universe.ground(start)
+
+
+class Problem:
+    """A state, a goal and the ground steps over it, compiled to fluent sets. `possible` is
+    False when a static goal literal is false: no plan can change it."""
+
+    def __init__(
+        self,
+        state: State,
+        goal: Sequence[Literal],
+        models: Sequence[ActionModel],
+        fluent: frozenset[str] | None = None,
+    ) -> None:
+        g = self.grounding = grounding(state, models, fluent)
+        self.goal = tuple(goal)
+        self.static = g.static
+        self.start = state - g.static
+        self.grounded, self.steps = g.grounded, g.steps
+        self.by_atom, self.unconditioned = g.by_atom, g.unconditioned
+        parts = split(goal, g.fluent, self.static)
+        self.possible = parts is not None
+        self.goal_pos, self.goal_neg, self.goal_patterns = parts or (frozenset(), frozenset(), ())
+        # each negative pattern as the atoms it matches, where the states' fluents are known
+        self.matched = (
+            tuple(g.within.matching((p,)) for p in self.goal_patterns)
+            if g.within is not None
+            else None
+        )
+
+    def _violated(self, s: State) -> Iterator[bool]:
+        if self.matched is not None:
+            return (not m.isdisjoint(s) for m in self.matched)
+        return (any(p.matches(a) for a in s) for p in self.goal_patterns)
+
+    def holds(self, s: State) -> bool:
+        return self.goal_pos <= s and self.goal_neg.isdisjoint(s) and not any(self._violated(s))
+
+    def negative_unmet(self, s: State) -> int:
+        """How many negative goal literals `s` violates (a relaxed plan cannot fix those)."""
+        return len(self.goal_neg & s) + sum(1 for v in self._violated(s) if v)
+
+    def applicable(self, s: State) -> Iterator[int]:
+        """Steps whose preconditions hold: only those indexed under an atom of `s` can."""
+        candidates = list(self.unconditioned)
+        for a in s:
+            candidates.extend(self.by_atom.get(a, ()))
+        for i in sorted(candidates):
+            if self.steps[i].applicable(s):
+                yield i
+
+    def plan(self, indices: Iterable[int]) -> tuple[Grounded, ...]:
+        return tuple(self.grounded[i] for i in indices)
