@@ -4,14 +4,17 @@ action models they give, read from the memory at start and kept in step with it.
 A lesson is known at once; writing it to the memory file may have to wait (another process
 holds the file locked): such lessons are kept in order and written at the next chance, and
 the caller is told which happened. With a read-only memory, lessons are known only while the
-agent runs."""
+agent runs.
+
+The rules are read when first needed, those of one task when that task is: a memory of
+thousands of tasks starts without decoding them. What is read is what the file held when it
+was loaded (the rules numbered up to the last one then), with the lessons kept since."""
 
 from __future__ import annotations
 
 import enum
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from contextlib import suppress
-from typing import TypeVar
 
 from teachable.errors import MemoryBusy, MemoryFileError
 from teachable.learning.hierarchy import task_model
@@ -42,8 +45,11 @@ class Knowledge:
         self.world = world  # the world whose things the facts told are about
         self.primitives = primitives  # the primitives' models, as this agent knows them
         self.tcns: dict[Signature, TCN] = {}
-        self.policy: list[PolicyRule] = []
-        self.proposals: list[ProposalRule] = []
+        self._policy: list[PolicyRule] | None = None  # all of them, once asked for
+        self._proposals: list[ProposalRule] | None = None
+        self._kept_policy: list[PolicyRule] = []  # the rules of the lessons kept since loading
+        self._kept_proposals: list[ProposalRule] = []
+        self._upto = 0  # the last rule the file held when it was loaded
         self.waiting: list[Lesson] = []  # known, not yet written: the file was locked
         self.write_error: str | None = None  # why the last write failed for good
         self._library: ModelLibrary | None = None
@@ -53,16 +59,31 @@ class Knowledge:
     def reload(self) -> None:
         """Read the learned tasks and rules of the domain from memory."""
         self.tcns = {t.identity: t for t in self.memory.tcns(self.domain)}
-        self.policy = self.memory.policy(self.domain)
-        self.proposals = self.memory.proposals(self.domain)
+        self._upto = self.memory.last_rule()
+        self._policy, self._proposals = None, None
+        self._kept_policy, self._kept_proposals = [], []
         self.synonyms: dict[str, str] = self.memory.synonyms(self.domain)
         self.facts: set[Atom] = set(self.memory.facts(self.domain, self.world))
         self._forget_indexes()
 
     def _forget_indexes(self) -> None:
         self._library = None
-        self._policy_by_task: dict[str, list[PolicyRule]] | None = None
-        self._proposals_by_task: dict[str, list[ProposalRule]] | None = None
+        self._policy_by_task: dict[str, list[PolicyRule]] = {}
+        self._proposals_by_task: dict[str, list[ProposalRule]] = {}
+
+    @property
+    def policy(self) -> list[PolicyRule]:
+        """Every policy rule of the domain, in the order they were learned."""
+        if self._policy is None:
+            self._policy = self.memory.policy(self.domain, upto=self._upto) + self._kept_policy
+        return self._policy
+
+    @property
+    def proposals(self) -> list[ProposalRule]:
+        if self._proposals is None:
+            found = self.memory.proposals(self.domain, upto=self._upto)
+            self._proposals = found + self._kept_proposals
+        return self._proposals
 
     def library(self, exclude: Iterable[Signature] = ()) -> ModelLibrary:
         """The models to plan with: the primitives', and those of the learned tasks (but
@@ -81,14 +102,26 @@ class Knowledge:
 
     def policy_of(self, task: str) -> list[PolicyRule]:
         """The policy rules of one task, in the order they were learned."""
-        if self._policy_by_task is None:
-            self._policy_by_task = _by_task(self.policy)
-        return self._policy_by_task.get(task, [])
+        found = self._policy_by_task.get(task)
+        if found is None:
+            if self._policy is not None:
+                found = [r for r in self._policy if r.task == task]
+            else:
+                found = self.memory.policy(self.domain, task, self._upto)
+                found += [r for r in self._kept_policy if r.task == task]
+            self._policy_by_task[task] = found
+        return found
 
     def proposals_of(self, task: str) -> list[ProposalRule]:
-        if self._proposals_by_task is None:
-            self._proposals_by_task = _by_task(self.proposals)
-        return self._proposals_by_task.get(task, [])
+        found = self._proposals_by_task.get(task)
+        if found is None:
+            if self._proposals is not None:
+                found = [r for r in self._proposals if r.task == task]
+            else:
+                found = self.memory.proposals(self.domain, task, self._upto)
+                found += [r for r in self._kept_proposals if r.task == task]
+            self._proposals_by_task[task] = found
+        return found
 
     def learn(
         self,
@@ -134,8 +167,12 @@ class Knowledge:
     def keep(self, lesson: Lesson) -> Kept:
         """Know what a task taught, and write it to memory (one transaction) if it can."""
         self.tcns[lesson.tcn.identity] = lesson.tcn
-        self.policy.extend(lesson.policy)
-        self.proposals.extend(lesson.proposals)
+        self._kept_policy.extend(lesson.policy)
+        self._kept_proposals.extend(lesson.proposals)
+        if self._policy is not None:
+            self._policy.extend(lesson.policy)
+        if self._proposals is not None:
+            self._proposals.extend(lesson.proposals)
         self._forget_indexes()
         if self.memory.read_only:
             return Kept.UNSAVED
@@ -202,13 +239,3 @@ class Knowledge:
         if not found:
             return None
         return "\n\n".join(describe(t, self.policy, self.proposals, t.key) for t in found)
-
-
-Rule = TypeVar("Rule", PolicyRule, ProposalRule)
-
-
-def _by_task(rules: Iterable[Rule]) -> dict[str, list[Rule]]:
-    out: dict[str, list[Rule]] = {}
-    for r in rules:
-        out.setdefault(r.task, []).append(r)
-    return out

@@ -105,36 +105,61 @@ class Memory:
             out.append(tcn)
         return out
 
-    def policy(self, domain: str) -> list[PolicyRule]:
-        return self._decoded(domain, "policy", codec.policy_in)
+    def policy(
+        self, domain: str, task: str | None = None, upto: int | None = None
+    ) -> list[PolicyRule]:
+        """The policy rules of the domain (of one task, and numbered at most `upto`)."""
+        return self._decoded(domain, "policy", codec.policy_in, task, upto)
 
-    def proposals(self, domain: str) -> list[ProposalRule]:
-        return self._decoded(domain, "proposal", codec.proposal_in)
+    def proposals(
+        self, domain: str, task: str | None = None, upto: int | None = None
+    ) -> list[ProposalRule]:
+        return self._decoded(domain, "proposal", codec.proposal_in, task, upto)
 
-    def _decoded(self, domain: str, kind: str, decode: Callable[[codec.JSON], R]) -> list[R]:
+    def last_rule(self) -> int:
+        """The number of the last rule written (0 when there is none)."""
+        rows = self._rows("SELECT max(id) FROM rule", ())
+        return int(rows[0][0] or 0) if rows else 0
+
+    def _decoded(
+        self,
+        domain: str,
+        kind: str,
+        decode: Callable[[codec.JSON], R],
+        task: str | None = None,
+        upto: int | None = None,
+    ) -> list[R]:
         out = []
-        for body in self._rules(domain, kind):
+        for body in self._rules(domain, kind, task, upto):
             try:
                 out.append(decode(body))
             except (ValueError, TypeError, KeyError, AttributeError, TeachableError) as e:
                 self._damaged(f"a {kind} rule is damaged ({_fault(e)})")
         return out
 
-    def _rules(self, domain: str, kind: str) -> list[codec.JSON]:
-        rows = self._rows(
-            "SELECT id, task, body FROM rule WHERE domain=? AND kind=? ORDER BY id", (domain, kind)
-        )
+    def _rules(
+        self, domain: str, kind: str, task: str | None = None, upto: int | None = None
+    ) -> list[codec.JSON]:
+        query = "SELECT id, task, body FROM rule WHERE domain=? AND kind=?"
+        params: list[object] = [domain, kind]
+        if task is not None:
+            query += " AND task=?"
+            params.append(task)
+        if upto is not None:
+            query += " AND id<=?"
+            params.append(upto)
+        rows = self._rows(query + " ORDER BY id", params)
         out = []
-        for rid, task, body in rows:
+        for rid, name, body in rows:
             try:
                 data = json.loads(body)
             except ValueError as e:
-                self._damaged(f"a {kind} rule of {task} (number {rid}) is damaged ({_fault(e)})")
+                self._damaged(f"a {kind} rule of {name} (number {rid}) is damaged ({_fault(e)})")
                 continue
             out.append(data)
         return out
 
-    def _rows(self, query: str, params: Sequence[str]) -> list[tuple[Any, ...]]:
+    def _rows(self, query: str, params: Sequence[object]) -> list[tuple[Any, ...]]:
         try:
             return self.db.execute(query, params).fetchall()
         except sqlite3.DatabaseError as e:
