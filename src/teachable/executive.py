@@ -119,6 +119,8 @@ class Executive(Acting, Watching):
         else:
             node = shaping.goal_node(run, goal.literals, goal.phrases, static, kinds, witness)
             node = replace(node, when=when, goto=END if whole else NEXT, keep=keep)
+            if keep and whole and when is None and run.tcn.goal is None:  # its postcondition
+                run.tcn = replace(run.tcn, goal=node.atoms)
             shaping.teach(run, node, shaping.entered_now(run, when, self.beliefs))
         return self.advance()
 

@@ -32,7 +32,8 @@ class Describer:
         nodes = tcn.current_subgoals()
         if tcn.goal and not is_structured(nodes):
             goal = self.saying.clauses(tcn.goal, names)
-            text = messages.say("describe_goal", head=head, goal=goal)
+            kept = any(n.keep for n in nodes)
+            text = messages.say("describe_keep" if kept else "describe_goal", head=head, goal=goal)
             first = [self.saying.call(n.perform, names) for n in nodes if n.perform]
             if first:
                 text += messages.say("describe_first", steps=messages.alternatives(first, "and"))

@@ -232,6 +232,8 @@ TEMPLATES = {
     "would_then_failed": "But my models say I could not do that last step, so I would ask you.",
     # descriptions of learned tasks (describing.py)
     "describe_goal": "To {head}, I make sure that {goal}",
+    "describe_keep": "To {head}, I keep it so that {goal}, and make it so again each time it "
+    "is not",
     "describe_first": "; first I {steps}",
     "describe_untaught": "I know of {head}, but I was not taught how to do it.",
     "describe_steps": "To {head}, I {steps}.",
