@@ -29,7 +29,7 @@ LAYERS = [
     {"watching"},
     {"executive"},
     {"explaining"},
-    {"answers", "structure", "telling"},
+    {"answers", "structure", "telling", "correcting"},
     {"recalling", "questioning", "lasting"},
     {"conversation"},
     {"dialog"},

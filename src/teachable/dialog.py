@@ -12,6 +12,7 @@ from dataclasses import replace
 
 from teachable.answers import Answerer
 from teachable.conversation import Conversation
+from teachable.correcting import Corrector
 from teachable.errors import ParseFailure
 from teachable.executive import Executive
 from teachable.language import messages
@@ -20,6 +21,7 @@ from teachable.language.frames import (
     ClockFrame,
     CommandFrame,
     ConditionFrame,
+    CorrectionFrame,
     DoneFrame,
     FactFrame,
     ForgetFrame,
@@ -80,6 +82,9 @@ class Dialog(Conversation):
         self.teller = Teller(executive, interpreter)  # facts told, and `!` lines
         self.lasting = Lasting(executive, interpreter, self.structures)  # time, triggers
         self.last: Command | None = None  # the last command that was done, for "the same"
+        self.corrector = Corrector(
+            executive, self.answerer.saying, interpreter.referents
+        )  # "No.", "Undo that."
 
     # -- hearing ------------------------------------------------------------------------------
 
@@ -137,6 +142,7 @@ class Dialog(Conversation):
         if self.pending == "help" and not isinstance(frame, FactFrame | QuestionFrame | StopFrame):
             self.emit("error", self.mindful.help_hint())  # where is it, or "I don't know"?
             return self._repeat_question()
+        self.corrector.heard(frame, self.pending)
         self._dispatch(frame, {})
         return None
 
@@ -246,6 +252,8 @@ class Dialog(Conversation):
             self._ask(executive.done())
         elif isinstance(frame, GoalFrame):
             self._hear_goal(frame, overrides)
+        elif isinstance(frame, CorrectionFrame):
+            self._correct(frame)
         elif isinstance(frame, ForgetFrame):
             self.emit(*self.teller.forget(frame.task))
         elif isinstance(frame, ConditionFrame):
@@ -273,6 +281,17 @@ class Dialog(Conversation):
         if isinstance(outcome, Offer):  # a new word in a structure: taken as a new task
             return self._structure(frame, Asked(self.executive.instruct(outcome.new)), overrides)
         return self._problem(outcome, frame, overrides)
+
+    def _correct(self, frame: CorrectionFrame) -> None:
+        """ "No, put it on the table.": the last step taken back, and the one said instead."""
+        undone = self.corrector.undo()
+        for kind, text in undone.said:
+            self.emit(kind, text)
+        self.pending = undone.pending if undone.ok else self.pending
+        if not (undone.ok and frame.steps):
+            return self._repeat_question()
+        self.corrector.heard(StepsFrame(frame.text, frame.steps), self.pending)
+        return self._hear_steps(frame.steps, {})
 
     def _stop(self) -> None:
         if not self.executive.stack and (parked := self.executive.unpark("keep")) is not None:

@@ -299,12 +299,53 @@ class ClockFrame:
     passes: Number | None = None
 
 
+@dataclass(frozen=True, slots=True)
+class CorrectionFrame:
+    """ "No, put it on the table.", "Undo that.": the last step taken back, and `steps`
+    said instead (none: only taken back)."""
+
+    text: str
+    steps: tuple[CommandFrame, ...] = ()
+
+
+@dataclass(frozen=True, slots=True)
+class EditFrame:
+    """An edit of a learned task's steps, said of the task `task` ("the tour"): a step
+    added (`step`, at `place`: "first", "last", or "after"/"before" the step of `anchor`),
+    or dropped (`step`, or by its `place`: "last", "first", "second", ...)."""
+
+    text: str
+    task: NounPhrase
+    add: bool
+    step: CommandFrame | None = None
+    place: str = ""
+    anchor: ArgValue | None = None
+
+
+@dataclass(frozen=True, slots=True)
+class ReteachFrame:
+    """ "Let me teach you again how to discard.": `command` (its arguments may be left
+    out) is taught anew, and replaces what was learned once the new lesson is over."""
+
+    text: str
+    command: CommandFrame
+
+
+@dataclass(frozen=True, slots=True)
+class UndoChangeFrame:
+    """ "Undo the last change to the tour.": the last edit of the task `task` taken back."""
+
+    text: str
+    task: NounPhrase
+
+
 Frame = (
     TimedFrame
     | TriggerFrame
     | UnwatchFrame
     | ClockFrame
     | ForgetFrame
+    | CorrectionFrame
     | ConditionFrame
     | LoopFrame
     | RepeatFrame

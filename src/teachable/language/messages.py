@@ -265,6 +265,16 @@ TEMPLATES = {
     "describe_each": "for each thing such that {condition}",
     "describe_until": "until {condition}",
     "describe_while": "while {condition}",
+    # -- corrections and edits (correcting.py, editing.py) ----------------------------------
+    "undone": 'Ok, I have taken back "{said}".',
+    "undone_world": 'Ok, I have taken back "{said}" and put things back as they were.',
+    "undo_cannot": 'I have taken back "{said}", but I can\'t put things back as they were: '
+    "nothing I can do makes it so again that {what}.",
+    "undo_nothing": "There is nothing to take back: I have done no step since you began "
+    "teaching me. Say a step, or 'Stop.' to give up the task.",
+    "undo_over": "That was part of a task I have finished and learned ({task}), so there is "
+    "no step to take back. To change it, say for example 'Forget the last step of {name}.' or "
+    "'Let me teach you again how to {verb}.'",
     "bad_text": (
         "Your message holds a character that is not valid text (shown as \ufffd), so I "
         "ignored it. Please type it again."

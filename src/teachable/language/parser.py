@@ -20,6 +20,7 @@ from lark.exceptions import LarkError, UnexpectedCharacters, UnexpectedToken, Vi
 
 from teachable.errors import ParseFailure
 from teachable.language.compiled import lalr_parser
+from teachable.language.corrections import CorrectionForms
 from teachable.language.frames import (
     CATEGORY,
     IDENTITY,
@@ -70,7 +71,7 @@ def _lark() -> Lark:
 
 
 @v_args(inline=True)
-class _ToFrames(QuestionForms, TimingForms):
+class _ToFrames(QuestionForms, TimingForms, CorrectionForms):
     """One method per grammar rule; `text` is the original sentence, for exact substrings."""
 
     def __init__(self, text: str) -> None:

@@ -1,0 +1,66 @@
+"""The transformer methods of corrections and edits (grammar.lark's `_correcting` rules):
+"No, put it on the table.", "Forget the last step of the tour.", "In the tour, say
+'Welcome.' first.", "Let me teach you again how to discard.", "Undo the last change to the
+tour.". parser.py's transformer takes them over."""
+
+from __future__ import annotations
+
+from lark import Token, Transformer, v_args
+
+from teachable.language.frames import (
+    ArgValue,
+    CommandFrame,
+    CorrectionFrame,
+    EditFrame,
+    NounPhrase,
+    ReteachFrame,
+    StepsFrame,
+    UndoChangeFrame,
+)
+
+Placement = tuple[str, ArgValue | None]
+
+
+@v_args(inline=True)
+class CorrectionForms(Transformer[Token, object]):
+    """`text` is the original sentence (set by the parser's transformer)."""
+
+    text: str
+
+    def correction(self, *items: object) -> CorrectionFrame:
+        steps: tuple[CommandFrame, ...] = ()
+        for item in items:
+            if isinstance(item, CommandFrame):
+                steps = (item,)
+            elif isinstance(item, StepsFrame):
+                steps = item.steps
+        return CorrectionFrame(self.text.strip(), steps)
+
+    def forget_step(self, ordinal: str, task: NounPhrase) -> EditFrame:
+        return EditFrame(self.text.strip(), task, add=False, place=ordinal)
+
+    def ordinal(self, word: Token) -> str:
+        return word.lower()
+
+    def edit(self, task: NounPhrase, *items: CommandFrame | Placement) -> EditFrame:
+        step = next(i for i in items if isinstance(i, CommandFrame))
+        place, anchor = next(i for i in items if isinstance(i, tuple))
+        return EditFrame(self.text.strip(), task, True, step, place, anchor)
+
+    def edit_drop(self, task: NounPhrase, *items: object) -> EditFrame:
+        step = next(i for i in items if isinstance(i, CommandFrame))
+        return EditFrame(self.text.strip(), task, False, step)
+
+    def placement(self, *items: object) -> Placement:
+        words = [i.lower() for i in items if isinstance(i, Token)]
+        values = [i for i in items if not isinstance(i, Token)]
+        anchor = values[0] if values and isinstance(values[0], ArgValue) else None
+        return (words[0] if words else "", anchor)
+
+    def reteach(self, *items: object) -> ReteachFrame:
+        command = next(i for i in items if isinstance(i, CommandFrame))
+        return ReteachFrame(self.text.strip(), command)
+
+    def undo_change(self, *items: object) -> UndoChangeFrame:
+        task = next(i for i in items if isinstance(i, NounPhrase))
+        return UndoChangeFrame(self.text.strip(), task)
