@@ -29,7 +29,7 @@ LAYERS = [
     {"watching"},
     {"executive"},
     {"explaining"},
-    {"answers", "structure", "telling", "correcting"},
+    {"answers", "structure", "telling", "correcting", "revising"},
     {"recalling", "questioning", "lasting"},
     {"conversation"},
     {"dialog"},

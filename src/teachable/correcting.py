@@ -32,9 +32,9 @@ from teachable.language.referents import Referents
 from teachable.language.saying import Saying
 from teachable.reasoning.library import ModelLibrary
 from teachable.reasoning.models import remove_matching
+from teachable.tasks.editing import task_name
 from teachable.tasks.reasons import Entry
 from teachable.tasks.run import TaskRun
-from teachable.tasks.tcn import TCN
 from teachable.world.atoms import Atom, Literal, State
 
 TAUGHT = (CommandFrame, StepsFrame, GoalFrame, ConditionFrame, LoopFrame, RepeatFrame, AgainFrame)
@@ -97,12 +97,6 @@ def restore(run: TaskRun, copy: TaskRun) -> None:
     again = copied(copy)  # the checkpoint's copy stays as it is, to go back to again
     for f in fields(TaskRun):
         setattr(run, f.name, getattr(again, f.name))
-
-
-def task_name(tcn: TCN) -> str:
-    """The task as an edit names it: "the tour" (by its concept), else its verb."""
-    concept = next((s.concept for s in tcn.explicit_slots if s.concept), "")
-    return f"the {concept}" if concept else tcn.name.replace("-", " ")
 
 
 class Corrector:

@@ -23,6 +23,7 @@ from teachable.language.frames import (
     ConditionFrame,
     CorrectionFrame,
     DoneFrame,
+    EditFrame,
     FactFrame,
     ForgetFrame,
     Frame,
@@ -30,11 +31,13 @@ from teachable.language.frames import (
     LoopFrame,
     QuestionFrame,
     RepeatFrame,
+    ReteachFrame,
     StepsFrame,
     StopFrame,
     SynonymFrame,
     TimedFrame,
     TriggerFrame,
+    UndoChangeFrame,
     UnwatchFrame,
 )
 from teachable.language.grounding import Grounded, distinguishing
@@ -55,6 +58,7 @@ from teachable.lasting import Lasting
 from teachable.memory.knowledge import Kept
 from teachable.questioning import Confirmation, teaches
 from teachable.recalling import MindHearing
+from teachable.revising import Reviser
 from teachable.structure import Asked, Outcome, Structures
 from teachable.tasks import shaping
 from teachable.tasks.tcn import identity_of
@@ -82,9 +86,9 @@ class Dialog(Conversation):
         self.teller = Teller(executive, interpreter)  # facts told, and `!` lines
         self.lasting = Lasting(executive, interpreter, self.structures)  # time, triggers
         self.last: Command | None = None  # the last command that was done, for "the same"
-        self.corrector = Corrector(
-            executive, self.answerer.saying, interpreter.referents
-        )  # "No.", "Undo that."
+        saying = self.answerer.saying
+        self.corrector = Corrector(executive, saying, interpreter.referents)  # "No."
+        self.reviser = Reviser(executive, interpreter, saying)  # edits and their undoing
 
     # -- hearing ------------------------------------------------------------------------------
 
@@ -114,6 +118,9 @@ class Dialog(Conversation):
             return None
         if self.teller.forgetting and (sure := self.teller.sure(stripped)) is not None:
             return self.emit(*sure)  # "Are you sure?" answered
+        self.reviser.heard()
+        if self.reviser.proposed and (edited := self.reviser.answer(stripped)) is not None:
+            return self.emit(*edited)  # "Now the tour is: ... Is that right?" answered
         if self.pending in ("answer", "help") and not is_stop(stripped):  # its own question
             reply = self.mindful.reply(stripped, self.pending == "help")
             if isinstance(reply, Asked):
@@ -255,7 +262,16 @@ class Dialog(Conversation):
         elif isinstance(frame, CorrectionFrame):
             self._correct(frame)
         elif isinstance(frame, ForgetFrame):
-            self.emit(*self.teller.forget(frame.task))
+            self.emit(*self.teller.forget(frame.task, frame.text))
+        elif isinstance(frame, EditFrame):
+            self.emit(*self.reviser.edit(frame))
+        elif isinstance(frame, UndoChangeFrame):
+            self.emit(*self.reviser.undo(frame))
+        elif isinstance(frame, ReteachFrame):
+            said, command = self.reviser.reteach(frame)
+            self.emit(*said)
+            if command is not None:
+                self._run(command, quiet=False)
         elif isinstance(frame, ConditionFrame):
             self._structure(frame, self.structures.condition(frame, overrides), overrides)
         elif isinstance(frame, LoopFrame):
@@ -379,6 +395,7 @@ class Dialog(Conversation):
 
     def _run(self, command: Command, quiet: bool) -> bool:
         """Hand a command to the executive; False if it could not start."""
+        command = self.reviser.fresh(command)  # the first lesson of a task taught anew
         self.interpreter.note(command.call)
         self.last = command
         asked = self.executive.instruct(command)

@@ -62,6 +62,7 @@ class Teller:
         self.dynamic = frozenset(changing | seen | initial | {"visible"} | set(STATES))
         self._words = {v: k for k, v in reversed(list(self.lexicon.relations.items()))}
         self.forgetting: str | None = None  # the task "Are you sure?" asks about
+        self.forget_said = ""  # how it was said
 
     # -- goals that cannot be -----------------------------------------------------------------
 
@@ -80,14 +81,14 @@ class Teller:
 
     # -- forgetting --------------------------------------------------------------------------
 
-    def forget(self, words: str) -> Said:
+    def forget(self, words: str, said: str = "") -> Said:
         """ "Forget how to discard.": "Are you sure?" first."""
         name = words.replace(" ", "-")
         known = [t for t in self.executive.knowledge.tcns.values() if t.name == name]
         if not known:
             return "error", messages.say("forget_unknown", task=words)
         rules = sum(len(self.executive.knowledge.policy_of(t.key)) for t in known)
-        self.forgetting = name
+        self.forgetting, self.forget_said = name, said
         return "question", messages.say("forget_sure", task=words, rules=rules)
 
     def sure(self, text: str) -> Said | None:
@@ -101,7 +102,7 @@ class Teller:
             return "message", messages.say("forget_kept", task=words)
         if self.executive.stack and any(r.tcn.name == name for r in self.executive.stack):
             return "error", messages.say("forget_busy", task=words)
-        kept = self.executive.knowledge.forget(name)
+        kept = self.executive.knowledge.forget(name, self.forget_said)
         key = "forgotten" if kept is Kept.SAVED else "forget_failed"
         return ("message" if kept is Kept.SAVED else "error"), messages.say(key, task=words)
 

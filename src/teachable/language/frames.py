@@ -346,6 +346,9 @@ Frame = (
     | ClockFrame
     | ForgetFrame
     | CorrectionFrame
+    | EditFrame
+    | ReteachFrame
+    | UndoChangeFrame
     | ConditionFrame
     | LoopFrame
     | RepeatFrame

@@ -275,6 +275,38 @@ TEMPLATES = {
     "undo_over": "That was part of a task I have finished and learned ({task}), so there is "
     "no step to take back. To change it, say for example 'Forget the last step of {name}.' or "
     "'Let me teach you again how to {verb}.'",
+    "edit_confirm": "Now {now}. Is that right?",
+    "edit_now": "{task} is: {steps}",
+    "edit_goal_step": "make sure that {goal}",
+    "edit_no_steps": "nothing at all",
+    "edit_kept": "Ok, {task} stays as it was.",
+    "edit_done": "Ok, that is how I will do {task} from now on.",
+    "edit_done_unsaved": "Ok, that is how I will do {task} while I run; my memory file could "
+    "not keep it.",
+    "edit_unknown": "I don't know a task I could call {task}. Say 'What can you do?' to hear "
+    "the tasks I know.",
+    "edit_busy": "I am doing that task now: say 'Stop.' first, then change it.",
+    "edit_structured": "{task} has branches or loops, so I can't change its steps one by "
+    "one. Say 'Let me teach you again how to ...' to teach it anew.",
+    "edit_which": "{question} Say the step with a name I can't mistake.",
+    "edit_unknown_step": "I don't know how to {verb}, so it can't be a step yet: teach it to "
+    "me first.",
+    "edit_no_step": "I can't find that step. As I know it, {now}.",
+    "undo_no_change": "I have made no change to {task} that I could undo.",
+    "undo_gone": "I no longer know how to {task}",
+    "change_edit": "an edit of {task}",
+    "change_reteach": "teaching me {task} anew",
+    "change_forget": "forgetting how to {task}",
+    "change_undone": 'Ok, I have undone "{said}" ({who}, {when}). Now {now}.',
+    "change_undone_unsaved": 'I have undone "{said}" ({who}, {when}) while I run; my '
+    "memory file could not keep it. Now {now}.",
+    "reteach_unknown": "I don't know how to {task} yet, so just teach me: give me the task, "
+    "with what it is done to.",
+    "reteach_ready": "Ok, teach me how to {task} as if I had never learned it: give me the "
+    "task, with what it is done to. What I know now stays until you are done; 'Stop.' keeps "
+    "it.",
+    "reteach_now": "Ok, teach me how to {task} as if I had never learned it; what I know now "
+    "stays until you are done, and 'Stop.' keeps it.",
     "bad_text": (
         "Your message holds a character that is not valid text (shown as \ufffd), so I "
         "ignored it. Please type it again."

@@ -7,6 +7,7 @@ from collections.abc import Iterable
 from dataclasses import replace
 from typing import Any
 
+from teachable.tasks.editing import Version
 from teachable.tasks.graph import numbered
 from teachable.tasks.rules import PolicyRule, ProposalRule
 from teachable.tasks.tcn import NEXT, TCN, Condition, Slot, Subgoal
@@ -178,3 +179,22 @@ def proposal_out(rule: ProposalRule) -> JSON:
 
 def proposal_in(data: JSON) -> ProposalRule:
     return ProposalRule(data["task"], literals_in(data["conditions"]), call_in(data["action"]))
+
+
+def version_out(v: Version) -> JSON:
+    """What memory held of a task at one time (an edit's before or after), as JSON."""
+    return {
+        "tcns": [tcn_out(t) for t in v.tcns],
+        "policy": [policy_out(r) for r in v.policy],
+        "proposals": [proposal_out(r) for r in v.proposals],
+        "synonyms": [list(pair) for pair in v.synonyms],
+    }
+
+
+def version_in(data: JSON) -> Version:
+    return Version(
+        tuple(tcn_in(t) for t in data["tcns"]),
+        tuple(policy_in(r) for r in data["policy"]),
+        tuple(proposal_in(r) for r in data["proposals"]),
+        tuple((str(w), str(t)) for w, t in data["synonyms"]),
+    )

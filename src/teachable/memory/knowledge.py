@@ -15,6 +15,8 @@ from __future__ import annotations
 import enum
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from contextlib import suppress
+from dataclasses import replace
+from datetime import UTC, datetime
 
 from teachable.errors import MemoryBusy, MemoryFileError
 from teachable.learning.hierarchy import task_model
@@ -22,6 +24,7 @@ from teachable.memory.store import Memory
 from teachable.reasoning.library import ModelLibrary
 from teachable.reasoning.models import ActionModel
 from teachable.tasks.describe import describe
+from teachable.tasks.editing import Change, Version
 from teachable.tasks.episode import Episode, Lesson
 from teachable.tasks.rules import PolicyRule, ProposalRule
 from teachable.tasks.tcn import TCN, Signature
@@ -64,6 +67,8 @@ class Knowledge:
         self._kept_policy, self._kept_proposals = [], []
         self.synonyms: dict[str, str] = self.memory.synonyms(self.domain)
         self.facts: set[Atom] = set(self.memory.facts(self.domain, self.world))
+        self.changes: list[Change] = self.memory.changes(self.domain)
+        self.replacing: dict[str, str] = {}  # tasks taught anew (key -> what was said)
         self._forget_indexes()
 
     def _forget_indexes(self) -> None:
@@ -101,7 +106,10 @@ class Knowledge:
         return found
 
     def policy_of(self, task: str) -> list[PolicyRule]:
-        """The policy rules of one task, in the order they were learned."""
+        """The policy rules of one task, in the order they were learned (none while it is
+        taught anew: what it is replacing is not used)."""
+        if task in self.replacing:
+            return []
         found = self._policy_by_task.get(task)
         if found is None:
             if self._policy is not None:
@@ -113,6 +121,8 @@ class Knowledge:
         return found
 
     def proposals_of(self, task: str) -> list[ProposalRule]:
+        if task in self.replacing:
+            return []
         found = self._proposals_by_task.get(task)
         if found is None:
             if self._proposals is not None:
@@ -150,19 +160,70 @@ class Knowledge:
             proposals,
             budget,
         )
-        return self.keep(lesson)
+        said = self.replacing.pop(tcn.key, None)
+        if said is None:
+            return self.keep(lesson)
+        old = self.version(tcn.name, tcn.key)  # taught anew: the lesson replaces it all
+        new = Version((lesson.tcn,), lesson.policy, lesson.proposals, old.synonyms)
+        kept = self.revise(Change(tcn.name, "reteach", said, old, new))
+        self.record(lesson.episode)
+        return kept
 
-    def forget(self, name: str) -> Kept:
-        """Forget the learned task (every form of it) and its rules."""
-        keys = [t.key for t in self.tcns.values() if t.name == name]
-        if self.memory.read_only:
-            return Kept.UNSAVED
-        try:
-            self.memory.forget(self.domain, name, keys)
-        except MemoryFileError:
-            return Kept.UNSAVED
-        self.reload()
-        return Kept.SAVED
+    def forget(self, name: str, said: str = "") -> Kept:
+        """Forget the learned task (every form of it), its rules and its words: a change
+        kept in memory, which can be undone."""
+        return self.revise(Change(name, "forget", said, self.version(name), Version()))
+
+    # -- changes -----------------------------------------------------------------------------
+
+    def version(self, name: str, key: str | None = None) -> Version:
+        """What is known of the task `name` (of its form `key` only, if given)."""
+        tcns = tuple(t for t in self.learned_tasks() if t.name == name and key in (None, t.key))
+        keys = {t.key for t in tcns}
+        return Version(
+            tcns,
+            tuple(r for r in self.policy if r.task in keys),
+            tuple(r for r in self.proposals if r.task in keys),
+            tuple((w, t) for w, t in sorted(self.synonyms.items()) if t == name and key is None),
+        )
+
+    def revise(self, change: Change, undoes: Change | None = None) -> Kept:
+        """Make a change to a task (`undoes`: the change it takes back), and keep it with
+        the task in memory, in one transaction, if it can."""
+        before, after = change.before, change.after
+        keys = before.keys | after.keys
+        self.tcns = {i: t for i, t in self.tcns.items() if t.key not in keys}
+        self.tcns.update((t.identity, t) for t in after.tcns)
+        self._policy = [r for r in self.policy if r.task not in keys] + list(after.policy)
+        self._proposals = [r for r in self.proposals if r.task not in keys] + list(after.proposals)
+        self._kept_policy = [r for r in self._kept_policy if r.task not in keys]
+        self._kept_proposals = [r for r in self._kept_proposals if r.task not in keys]
+        self._kept_policy += after.policy  # known whether the rules are loaded again or not
+        self._kept_proposals += after.proposals
+        for word, _ in before.synonyms:
+            self.synonyms.pop(word, None)
+        self.synonyms.update(after.synonyms)
+        self._forget_indexes()
+        kept, made = Kept.UNSAVED, replace(change, made=_now())
+        if not self.memory.read_only:
+            try:
+                made = self.memory.change(self.domain, change, undoes.id if undoes else 0)
+                kept = Kept.SAVED
+            except MemoryFileError as e:
+                self.write_error = str(e)
+        self.changes.append(made)
+        if undoes is not None:
+            self.changes = [
+                replace(c, undone=made.made) if c is undoes else c for c in self.changes
+            ]
+        return kept
+
+    def last_change(self, name: str) -> Change | None:
+        """The last change to the task `name` not taken back (an undo is no such change)."""
+        for change in reversed(self.changes):
+            if change.task == name and not change.undone and change.kind != "undo":
+                return change
+        return None
 
     def keep(self, lesson: Lesson) -> Kept:
         """Know what a task taught, and write it to memory (one transaction) if it can."""
@@ -239,3 +300,7 @@ class Knowledge:
         if not found:
             return None
         return "\n\n".join(describe(t, self.policy, self.proposals, t.key) for t in found)
+
+
+def _now() -> str:
+    return datetime.now(UTC).isoformat(timespec="seconds")

@@ -20,7 +20,7 @@ from pathlib import Path
 from teachable.errors import MemoryBusy, MemoryFileError, MemoryReadOnly
 
 APPLICATION_ID = 0x54544348  # "TTCH": what marks a teachable memory
-SCHEMA_VERSION = 5
+SCHEMA_VERSION = 6
 BUSY_WAIT = 10.0  # seconds to wait for another process that holds the file locked
 
 TABLES = {
@@ -44,6 +44,10 @@ TABLES = {
     "fact": """CREATE TABLE fact (
         domain TEXT NOT NULL, world TEXT NOT NULL, atom TEXT NOT NULL, told TEXT NOT NULL,
         PRIMARY KEY (domain, world, atom))""",
+    "change": """CREATE TABLE change (
+        id INTEGER PRIMARY KEY, domain TEXT NOT NULL, task TEXT NOT NULL, kind TEXT NOT NULL,
+        said TEXT NOT NULL, who TEXT NOT NULL, made TEXT NOT NULL, before TEXT NOT NULL,
+        after TEXT NOT NULL, undone TEXT NOT NULL DEFAULT '')""",
 }
 WHAT = {
     "tcn": "the learned tasks",
@@ -52,6 +56,7 @@ WHAT = {
     "episode_step": "the steps of the episodes",
     "synonym": "the verbs taught as other words for tasks",
     "fact": "the facts told about things (their categories, properties and owners)",
+    "change": "the changes made to learned tasks",
 }
 INDEXES = ("CREATE INDEX IF NOT EXISTS rule_by_domain ON rule (domain, kind)",)
 
@@ -90,11 +95,19 @@ def _v4_to_v5(db: sqlite3.Connection) -> None:
     db.execute(TABLES["fact"])
 
 
+def _v5_to_v6(db: sqlite3.Connection) -> None:
+    """Version 6 keeps every change made to a learned task (an edit of its steps, teaching
+    it anew, forgetting it): who made it, when, what was said, and the task before and
+    after, so that a change can be undone (episodic memory)."""
+    db.execute(TABLES["change"])
+
+
 MIGRATIONS: dict[int, Callable[[sqlite3.Connection], None]] = {
     1: _v1_to_v2,
     2: _v2_to_v3,
     3: _v3_to_v4,
     4: _v4_to_v5,
+    5: _v5_to_v6,
 }
 
 

@@ -11,6 +11,7 @@ import json
 import sqlite3
 from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager, suppress
+from dataclasses import replace
 from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any, TypeVar
@@ -20,6 +21,7 @@ from platformdirs import user_data_dir
 from teachable.errors import MemoryBusy, MemoryFileError, MemoryReadOnly, TeachableError
 from teachable.memory import codec, schema
 from teachable.memory.schema import BUSY_WAIT, SCHEMA_VERSION
+from teachable.tasks.editing import Change
 from teachable.tasks.episode import Episode, EpisodeStep, Lesson
 from teachable.tasks.rules import PolicyRule, ProposalRule
 from teachable.tasks.tcn import TCN
@@ -197,6 +199,67 @@ class Memory:
                 self.db.execute("DELETE FROM tcn WHERE domain=? AND key=?", (domain, key))
                 self.db.execute("DELETE FROM rule WHERE domain=? AND task=?", (domain, key))
             self.db.execute("DELETE FROM synonym WHERE domain=? AND task=?", (domain, name))
+
+    # -- changes to learned tasks (episodic memory) --------------------------------------
+
+    def change(self, domain: str, change: Change, undoes: int = 0) -> Change:
+        """Make a change to a task in one transaction: what `before` holds leaves memory,
+        what `after` holds takes its place, and the change is kept (marking the one it
+        undoes, if any). Returns the change as kept, with its number and time."""
+        made = _now()
+        with self.transaction():
+            for key in change.before.keys | change.after.keys:
+                self.db.execute("DELETE FROM tcn WHERE domain=? AND key=?", (domain, key))
+                self.db.execute("DELETE FROM rule WHERE domain=? AND task=?", (domain, key))
+            for word, _ in change.before.synonyms:
+                self.db.execute("DELETE FROM synonym WHERE domain=? AND word=?", (domain, word))
+            for tcn in change.after.tcns:
+                self.db.execute(
+                    "INSERT OR REPLACE INTO tcn VALUES (?, ?, ?, ?, ?)",
+                    (domain, tcn.key, tcn.name, _dump(codec.tcn_out(tcn)), made),
+                )
+            for rule in change.after.policy:
+                self._add_rule(domain, rule.task, "policy", codec.policy_out(rule))
+            for prop in change.after.proposals:
+                self._add_rule(domain, prop.task, "proposal", codec.proposal_out(prop))
+            for word, task in change.after.synonyms:
+                self.db.execute(
+                    "INSERT OR REPLACE INTO synonym VALUES (?, ?, ?)", (domain, word, task)
+                )
+            cur = self.db.execute(
+                "INSERT INTO change (domain, task, kind, said, who, made, before, after) "
+                "VALUES (?, ?, ?, ?, ?, ?, ?, ?)",
+                (
+                    domain,
+                    change.task,
+                    change.kind,
+                    change.said,
+                    change.who,
+                    made,
+                    _dump(codec.version_out(change.before)),
+                    _dump(codec.version_out(change.after)),
+                ),
+            )
+            if undoes:
+                self.db.execute("UPDATE change SET undone=? WHERE id=?", (made, undoes))
+        return replace(change, id=int(cur.lastrowid or 0), made=made)
+
+    def changes(self, domain: str) -> list[Change]:
+        """The changes made to the domain's tasks, oldest first; one that cannot be read is
+        named in `problems`."""
+        out = []
+        query = (
+            "SELECT id, task, kind, said, who, made, before, after, undone FROM change "
+            "WHERE domain=? ORDER BY id"
+        )
+        for cid, task, kind, said, who, made, before, after, undone in self._rows(query, (domain,)):
+            try:
+                old, new = (codec.version_in(json.loads(v)) for v in (before, after))
+            except (ValueError, TypeError, KeyError, AttributeError, TeachableError) as e:
+                self._damaged(f"the change number {cid} to {task} is damaged ({_fault(e)})")
+                continue
+            out.append(Change(task, kind, said, old, new, who, made, int(cid), undone))
+        return out
 
     def add_synonym(self, domain: str, word: str, task: str) -> None:
         with self.transaction():
