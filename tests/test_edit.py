@@ -105,7 +105,7 @@ def test_every_change_is_kept_with_who_and_when_and_the_last_one_can_be_undone(
     again = Agent(memory=memory)  # the changes are in memory: undone after a restart
     undone = again.tell("Undo the last change to the tour.")
     assert undone[-1].text.startswith(
-        'Ok, I have undone "Forget the last step of the tour." (the instructor, '
+        'Ok, I have undone "Forget the last step of the tour.", a change the instructor made.'
     )
     assert undone[-1].text.endswith("say 'This is the conference room.'.")
     again.tell("Undo the last change to the tour.")

@@ -209,10 +209,7 @@ class Reviser:
             if now
             else messages.say("undo_gone", task=change.task.replace("-", " "))
         )
-        when = change.made.replace("T", " ").split("+")[0]
-        text = messages.say(
-            _kept_key(kept, "change_undone"), said=said, who=change.who, when=when, now=state
-        )
+        text = messages.say(_kept_key(kept, "change_undone"), said=said, who=change.who, now=state)
         return "message", text
 
     # -- teaching anew ---------------------------------------------------------------------

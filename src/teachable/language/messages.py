@@ -297,9 +297,9 @@ TEMPLATES = {
     "change_edit": "an edit of {task}",
     "change_reteach": "teaching me {task} anew",
     "change_forget": "forgetting how to {task}",
-    "change_undone": 'Ok, I have undone "{said}" ({who}, {when}). Now {now}.',
-    "change_undone_unsaved": 'I have undone "{said}" ({who}, {when}) while I run; my '
-    "memory file could not keep it. Now {now}.",
+    "change_undone": 'Ok, I have undone "{said}", a change {who} made. Now {now}.',
+    "change_undone_unsaved": 'I have undone "{said}", a change {who} made, while I run; '
+    "my memory file could not keep it. Now {now}.",
     "reteach_unknown": "I don't know how to {task} yet, so just teach me: give me the task, "
     "with what it is done to.",
     "reteach_ready": "Ok, teach me how to {task} as if I had never learned it: give me the "
