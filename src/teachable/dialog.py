@@ -12,6 +12,7 @@ from dataclasses import replace
 
 from teachable.answers import Answerer
 from teachable.conversation import Conversation
+from teachable.correcting import Corrector
 from teachable.errors import ParseFailure
 from teachable.executive import Executive
 from teachable.language import messages
@@ -20,7 +21,9 @@ from teachable.language.frames import (
     ClockFrame,
     CommandFrame,
     ConditionFrame,
+    CorrectionFrame,
     DoneFrame,
+    EditFrame,
     FactFrame,
     ForgetFrame,
     Frame,
@@ -28,11 +31,13 @@ from teachable.language.frames import (
     LoopFrame,
     QuestionFrame,
     RepeatFrame,
+    ReteachFrame,
     StepsFrame,
     StopFrame,
     SynonymFrame,
     TimedFrame,
     TriggerFrame,
+    UndoChangeFrame,
     UnwatchFrame,
 )
 from teachable.language.grounding import Grounded, distinguishing
@@ -53,6 +58,7 @@ from teachable.lasting import Lasting
 from teachable.memory.knowledge import Kept
 from teachable.questioning import Confirmation, teaches
 from teachable.recalling import MindHearing
+from teachable.revising import Reviser
 from teachable.structure import Asked, Outcome, Structures
 from teachable.tasks import shaping
 from teachable.tasks.tcn import identity_of
@@ -80,6 +86,9 @@ class Dialog(Conversation):
         self.teller = Teller(executive, interpreter)  # facts told, and `!` lines
         self.lasting = Lasting(executive, interpreter, self.structures)  # time, triggers
         self.last: Command | None = None  # the last command that was done, for "the same"
+        saying = self.answerer.saying
+        self.corrector = Corrector(executive, saying, interpreter.referents)  # "No."
+        self.reviser = Reviser(executive, interpreter, saying)  # edits and their undoing
 
     # -- hearing ------------------------------------------------------------------------------
 
@@ -109,6 +118,9 @@ class Dialog(Conversation):
             return None
         if self.teller.forgetting and (sure := self.teller.sure(stripped)) is not None:
             return self.emit(*sure)  # "Are you sure?" answered
+        self.reviser.heard()
+        if self.reviser.proposed and (edited := self.reviser.answer(stripped)) is not None:
+            return self.emit(*edited)  # "Now the tour is: ... Is that right?" answered
         if self.pending in ("answer", "help") and not is_stop(stripped):  # its own question
             reply = self.mindful.reply(stripped, self.pending == "help")
             if isinstance(reply, Asked):
@@ -137,6 +149,7 @@ class Dialog(Conversation):
         if self.pending == "help" and not isinstance(frame, FactFrame | QuestionFrame | StopFrame):
             self.emit("error", self.mindful.help_hint())  # where is it, or "I don't know"?
             return self._repeat_question()
+        self.corrector.heard(frame, self.pending)
         self._dispatch(frame, {})
         return None
 
@@ -246,8 +259,19 @@ class Dialog(Conversation):
             self._ask(executive.done())
         elif isinstance(frame, GoalFrame):
             self._hear_goal(frame, overrides)
+        elif isinstance(frame, CorrectionFrame):
+            self._correct(frame)
         elif isinstance(frame, ForgetFrame):
-            self.emit(*self.teller.forget(frame.task))
+            self.emit(*self.teller.forget(frame.task, frame.text))
+        elif isinstance(frame, EditFrame):
+            self.emit(*self.reviser.edit(frame))
+        elif isinstance(frame, UndoChangeFrame):
+            self.emit(*self.reviser.undo(frame))
+        elif isinstance(frame, ReteachFrame):
+            said, command = self.reviser.reteach(frame)
+            self.emit(*said)
+            if command is not None:
+                self._run(command, quiet=False)
         elif isinstance(frame, ConditionFrame):
             self._structure(frame, self.structures.condition(frame, overrides), overrides)
         elif isinstance(frame, LoopFrame):
@@ -273,6 +297,17 @@ class Dialog(Conversation):
         if isinstance(outcome, Offer):  # a new word in a structure: taken as a new task
             return self._structure(frame, Asked(self.executive.instruct(outcome.new)), overrides)
         return self._problem(outcome, frame, overrides)
+
+    def _correct(self, frame: CorrectionFrame) -> None:
+        """ "No, put it on the table.": the last step taken back, and the one said instead."""
+        undone = self.corrector.undo()
+        for kind, text in undone.said:
+            self.emit(kind, text)
+        self.pending = undone.pending if undone.ok else self.pending
+        if not (undone.ok and frame.steps):
+            return self._repeat_question()
+        self.corrector.heard(StepsFrame(frame.text, frame.steps), self.pending)
+        return self._hear_steps(frame.steps, {})
 
     def _stop(self) -> None:
         if not self.executive.stack and (parked := self.executive.unpark("keep")) is not None:
@@ -360,6 +395,7 @@ class Dialog(Conversation):
 
     def _run(self, command: Command, quiet: bool) -> bool:
         """Hand a command to the executive; False if it could not start."""
+        command = self.reviser.fresh(command)  # the first lesson of a task taught anew
         self.interpreter.note(command.call)
         self.last = command
         asked = self.executive.instruct(command)
