@@ -865,9 +865,9 @@ CASES += [
     same(6, "Throw the soda in the garbage.", "Put the soda in the garbage.", SODA_AT_GARBAGE),
     same(6, "Toss the soda into the trash.", "Put the soda in the garbage.", SODA_AT_GARBAGE),
     # synonyms of a learned task: understood, or offered as a question and accepted
-    same(6, "Throw away the mug.", "Discard the mug.", DISCARD),
-    same(6, "Throw out the mug.", "Discard the mug.", DISCARD),
-    same(6, "Get rid of the mug.", "Discard the mug.", DISCARD),
+    same(6, "Throw away the mug.", "Discard the mug.", DISCARD, confirm="Yes."),
+    same(6, "Throw out the mug.", "Discard the mug.", DISCARD, confirm="Yes."),
+    same(6, "Get rid of the mug.", "Discard the mug.", DISCARD, confirm="Yes."),
     same(6, "Chuck the mug.", "Discard the mug.", DISCARD, confirm="Yes."),
     same(6, "Trash the mug.", "Discard the mug.", DISCARD, confirm="Yes, I do."),
     same(6, "Dump the mug.", "Discard the mug.", DISCARD, confirm="yeah"),
@@ -925,7 +925,12 @@ CASES += [
     same(6, "Show me the red block.", "Point to the red block.", world=T),
     same(6, "Point at the blue block.", "Point to the blue block.", world=T),
     same(
-        6, "Throw away the green block.", "Discard the green block.", (*G_BIN[0], G_BIN[1]), world=T
+        6,
+        "Throw away the green block.",
+        "Discard the green block.",
+        (*G_BIN[0], G_BIN[1]),
+        world=T,
+        confirm="Yes.",
     ),
     same(
         6,
@@ -991,6 +996,8 @@ CASES += [
     answers("How do you deliver something?", r"(?i)hold|give|\bha(s|ve)\b", ctx=DELIVER),
     answers("How do you lead a tour?", r"(?i)main[- ]office", r"(?i)copy[- ]room", ctx=TOUR),
     answers("What does discard mean?", r"(?i)garbage", ctx=DISCARD),
+    # "Why?" before anything was done: answered so, not learned and not refused
+    answers("Why?", r"(?i)not done anything"),
     # in the middle of a task being taught: answered, and the task waits as it was
     answers("What can you do?", *PRIMITIVES, ctx="Discard the soda."),
     answers("Where is the garbage?", r"(?i)kitchen", ctx="Discard the soda."),
@@ -1151,7 +1158,6 @@ CASES += [
     # nothing to do: it says so, and learns nothing
     refuse(9, "Can you?"),
     refuse(9, "What?"),
-    refuse(9, "Why?"),
     refuse(9, "asdf qwerty"),
     refuse(9, "The soda."),
     refuse(9, "I'd say so."),

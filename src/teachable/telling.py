@@ -111,8 +111,8 @@ class Teller:
         """ "Toss means discard.": another word for a task, kept in memory."""
         if not self.interpreter.knows_task(task):
             return "error", messages.say("synonym_unknown", word=word, task=task)
-        if self.interpreter.knows_task(word):
-            return "error", messages.say("synonym_taken", word=word)
+        if self.interpreter.knows_learned(word) or word == task:
+            return "error", messages.say("synonym_taken", word=word)  # a primitive's word may
         kept = self.executive.knowledge.add_synonym(word, task)
         key = "synonym_kept" if kept is Kept.SAVED else "synonym_for_now"
         return "message", messages.say(key, word=word, task=task)

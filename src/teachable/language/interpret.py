@@ -12,6 +12,7 @@ from dataclasses import replace
 
 from teachable.language import messages
 from teachable.language.english import seconds_of
+from teachable.language.fitting import Primitives
 from teachable.language.frames import (
     CommandFrame,
     FrameArg,
@@ -74,8 +75,8 @@ class Interpreter:
         self.models = models
         self.learned = learned
         self.synonyms = synonyms  # verb phrases taught as other words for tasks
-        self.signatures = {m.signature for m in models}
-        self.primitive_names = {m.name for m in models}
+        self.primitives = Primitives(lexicon, models, world.static_state())
+        self.primitive_names = self.primitives.names
         # Properties the models test: what things afford, not how they look.
         self.affordances = frozenset(
             {lit.atom.pred for m in models for lit in m.pre if len(lit.atom.args) == 1}
@@ -208,7 +209,12 @@ class Interpreter:
         meant = self.synonyms().get(frame.verb_phrase)
         if meant is not None:  # "Toss the mug." after "Toss means discard."
             verb, _, particle = meant.partition(" ")
-            frame = replace(frame, verb=verb, particle=particle or None)
+            taught = replace(frame, verb=verb, particle=particle or None)
+            if not self.lexicon.senses(frame.verb_phrase):
+                return self.command(taught, beliefs, overrides)
+            heard = self.command(taught, beliefs, overrides)  # a primitive's word too: its
+            if isinstance(heard, Command) and heard.kind == "learned":  # task where it fits
+                return heard
         unknown = not is_english(frame.verb) and frame.verb not in self.vocabulary
         if not self._known_verb(frame) and not unknown and not is_verb(frame.verb):
             return Problem(messages.say("not_a_verb", text=frame.text, verb=frame.verb))
@@ -220,9 +226,9 @@ class Interpreter:
         if not isinstance(args, list):
             return args
         phrase = frame.verb_phrase
-        fitted, near_miss = self._primitive(phrase, args)
+        fitted, near_miss = self.primitives.fit(phrase, args)
         reading = self.lexicon.particle_reading(frame, args) if fitted is None else None
-        fitted = self._primitive(*reading)[0] if reading is not None else fitted  # "turn on"
+        fitted = self.primitives.fit(*reading)[0] if reading is not None else fitted  # "turn on"
         if fitted is not None:
             return Command(fitted, "primitive")
         name = phrase.replace(" ", "-")
@@ -262,8 +268,11 @@ class Interpreter:
 
     def knows_task(self, words: str) -> bool:
         """Whether a verb phrase names a primitive or a learned task ("pick up", "discard")."""
+        return bool(self.lexicon.senses(words)) or self.knows_learned(words)
+
+    def knows_learned(self, words: str) -> bool:
         name = words.replace(" ", "-")
-        return bool(self.lexicon.senses(words)) or any(s[0] == name for s in self.learned())
+        return any(s[0] == name for s in self.learned())
 
     def _args(
         self, frame: CommandFrame, beliefs: State, overrides: Overrides
@@ -355,61 +364,6 @@ class Interpreter:
         problem = self.problem_of(g)
         assert problem is not None
         return problem
-
-    def _primitive(self, phrase: str, args: list[Arg]) -> tuple[TaskCall | None, Problem | None]:
-        """The primitive call the words name, if the arguments fit one of its models; and
-        otherwise, when the roles fit but a concept stands where a thing is needed, why."""
-        near_miss = None
-        senses = self.lexicon.senses(phrase)
-        arities = [len(sig) for name, sig in self.signatures if any(v.task == name for v in senses)]
-        if arities and len(args) < min(arities):
-            return None, Problem(messages.say("too_few", verb=phrase))
-        fitting: list[TaskCall] = []
-        for sense in senses:
-            shaped = [Arg(sense.roles.get(a.role, a.role), a.value, a.kind) for a in args]
-            if sense.double_object and len(shaped) == 2 and all(not a.role for a in shaped):
-                p, o = shaped
-                shaped = [o, Arg(sense.double_object, p.value, p.kind)]
-            call = TaskCall(sense.task, tuple(shaped))
-            if call.signature in self.signatures:
-                fitting.append(call)
-                continue
-            roles = tuple(a.role for a in shaped)
-            renamed = any(a.role != b.role for a, b in zip(args, shaped, strict=True))
-            for name, sig in self.signatures:
-                if name == sense.task and tuple(r for r, _ in sig) == roles and near_miss is None:
-                    # "Drive in a square" reads as go-to only by renaming "in": no near miss
-                    near_miss = None if renamed else self._kind_miss(phrase, shaped, sig)
-        if fitting:  # "Go to the garbage": approach it, since go-to takes a place
-            return next((c for c in fitting if self._types_fit(c)), fitting[0]), None
-        return None, near_miss
-
-    def _types_fit(self, call: TaskCall) -> bool:
-        """Whether the call's things have the types one of its models asks for."""
-        static = self.static
-        for model in self.models:
-            if model.signature != call.signature:
-                continue
-            if all(
-                not p.types or any(Atom(t, (a.value,)) in static for t in p.types)
-                for p, a in zip(model.params, call.args, strict=True)
-                if a.kind == "entity"
-            ):
-                return True
-        return False
-
-    def _kind_miss(
-        self, verb: str, args: list[Arg], sig: tuple[tuple[str, str], ...]
-    ) -> Problem | None:
-        """Why words that fit a primitive's roles do not fit its kinds: a concept where a
-        thing is needed ("Pick up a unicorn"), or where words to say are ("Say hello")."""
-        for a, (_, kind) in zip(args, sig, strict=True):
-            if a.kind != "concept" or kind == "concept":
-                continue
-            if kind == "text":
-                return Problem(messages.say("quote", verb=verb, words=a.value.replace("-", " ")))
-            return Problem(messages.say("unseen", what=messages.indefinite(a.value.split("-"))))
-        return None
 
     # -- goals -----------------------------------------------------------------------------
 

@@ -4,19 +4,32 @@ how to toss. Do you mean discard?") instead of starting a new one.
 
 The verbs come from WordNet 3.0, as Debian ships it (the `wordnet-base` package, which
 scripts/setup installs: /usr/share/wordnet/data.verb; another copy is named by the
-environment variable TEACHABLE_WORDNET). Nothing is downloaded. Two verbs are near when they
-share a sense, or when a sense of one is a sense of the other's or the kind of it that it
-names directly (a hypernym). Without WordNet no verbs are near, and only spelling is offered.
-The file is read once, on first use (about 0.15 s)."""
+environment variable TEACHABLE_WORDNET). Nothing is downloaded. A new word is near a known
+verb when a sense of the one is related to a sense of the other by WordNet's own links:
+
+- they share a sense ("throw away" and "discard");
+- the new word's sense is a kind of the known verb's, directly or through one kind between
+  them ("chuck": throw away, a kind of abandon, a kind of discard);
+- the known verb's sense is directly a kind of the new word's;
+- a sense in the new word's verb group (WordNet's "$": senses of one verb that are alike)
+  is the known verb's, or what it is directly a kind of ("take" something somewhere is in
+  the group of bring and convey, of which "deliver" is a kind), or the other way round.
+
+The links go one way only: two hops up from the new word, one from the task, so that a task
+is not offered for a verb as general as "move". Without WordNet no verbs are near, and only
+spelling is offered. The file is read once, on first use (about 0.15 s)."""
 
 from __future__ import annotations
 
 import functools
 import os
 from collections import defaultdict
+from dataclasses import dataclass
 from pathlib import Path
 
 DEBIAN = Path("/usr/share/wordnet/data.verb")
+HYPERNYM = "@"
+VERB_GROUP = "$"
 
 
 def source() -> Path | None:
@@ -26,49 +39,65 @@ def source() -> Path | None:
     return path if path.is_file() else None
 
 
+@dataclass(frozen=True)
+class Senses:
+    """WordNet's verbs: each word's senses, and each sense's links."""
+
+    of_word: dict[str, frozenset[str]]
+    kind_of: dict[str, frozenset[str]]  # sense -> the senses it is directly a kind of
+    group: dict[str, frozenset[str]]  # sense -> the senses of its verb group
+
+    def up(self, sense: str, steps: int) -> frozenset[str]:
+        """The sense and what it is a kind of, at most `steps` kinds up."""
+        seen, edge = {sense}, {sense}
+        for _ in range(steps):
+            edge = {p for s in edge for p in self.kind_of.get(s, ())} - seen
+            seen |= edge
+        return frozenset(seen)
+
+    def grouped(self, sense: str) -> frozenset[str]:
+        return self.group.get(sense, frozenset()) | {sense}
+
+
 @functools.cache
-def _senses() -> tuple[dict[str, frozenset[str]], dict[str, tuple[str, ...]]]:
-    """word -> the offsets of its senses; offset -> the words of the sense and of the senses
-    it is a kind of."""
+def _senses() -> Senses:
     path = source()
     by_word: dict[str, set[str]] = defaultdict(set)
-    words_of: dict[str, list[str]] = {}
-    parents: dict[str, list[str]] = defaultdict(list)
-    if path is None:
-        return {}, {}
-    with path.open(encoding="latin-1") as lines:
-        for line in lines:
-            if line.startswith("  "):
-                continue  # the licence at the top
-            fields = line.split(" | ", 1)[0].split()
-            offset, count = fields[0], int(fields[3], 16)
-            words = [fields[4 + 2 * i].lower().replace("_", "-") for i in range(count)]
-            words_of[offset] = words
-            for w in words:
-                by_word[w].add(offset)
-            at = 4 + 2 * count
-            pointers = int(fields[at])
-            for i in range(pointers):
-                symbol, target = fields[at + 1 + 4 * i], fields[at + 2 + 4 * i]
-                if symbol == "@":
-                    parents[offset].append(target)
-    near = {
-        offset: tuple(
-            dict.fromkeys([*words, *(w for p in parents[offset] for w in words_of.get(p, []))])
-        )
-        for offset, words in words_of.items()
-    }
-    return {w: frozenset(s) for w, s in by_word.items()}, near
+    links: dict[str, dict[str, set[str]]] = {s: defaultdict(set) for s in (HYPERNYM, VERB_GROUP)}
+    if path is not None:
+        with path.open(encoding="latin-1") as lines:
+            for line in lines:
+                if line.startswith("  "):
+                    continue  # the licence at the top
+                fields = line.split(" | ", 1)[0].split()
+                offset, count = fields[0], int(fields[3], 16)
+                for i in range(count):
+                    by_word[fields[4 + 2 * i].lower().replace("_", "-")].add(offset)
+                at = 4 + 2 * count
+                for i in range(int(fields[at])):
+                    symbol, target = fields[at + 1 + 4 * i], fields[at + 2 + 4 * i]
+                    if symbol in links:
+                        links[symbol][offset].add(target)
+
+    def frozen(d: dict[str, set[str]]) -> dict[str, frozenset[str]]:
+        return {k: frozenset(v) for k, v in d.items()}
+
+    return Senses(frozen(by_word), frozen(links[HYPERNYM]), frozen(links[VERB_GROUP]))
 
 
 def near(word: str, other: str) -> bool:
-    """Whether the verbs `word` and `other` ("throw-away", "discard") mean nearly the same."""
-    by_word, words = _senses()
+    """Whether the verb `word`, new to the agent ("chuck", "throw-away"), means nearly what
+    the verb `other` ("discard") it knows means."""
     a, b = word.lower(), other.lower()
     if a == b:
         return True
-    mine = by_word.get(a, frozenset())
-    theirs = by_word.get(b, frozenset())
-    if mine & theirs:
-        return True
-    return any(b in words.get(s, ()) for s in mine) or any(a in words.get(s, ()) for s in theirs)
+    senses = _senses()
+    mine = senses.of_word.get(a, frozenset())
+    theirs = senses.of_word.get(b, frozenset())
+    for s in mine:
+        for t in theirs:
+            if t in senses.up(s, 2) or s in senses.up(t, 1):
+                return True
+            if senses.grouped(s) & senses.up(t, 1) or senses.grouped(t) & senses.up(s, 1):
+                return True
+    return False

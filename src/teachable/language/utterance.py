@@ -17,11 +17,19 @@ def offer_words(offer: Offer) -> dict[str, str]:
 
 
 def yes_or_no(text: str) -> bool | None:
+    """True for a yes, False for a no, None for neither. A yes or a no may be said in
+    parts, each a yes (or each a no), with thanks or a please among them: "Yes, I do.",
+    "No, I don't.", "Yeah, sure, thanks."."""
     words = english()
     said = " ".join(text.lower().replace("’", "'").strip(" .!?,").split())
-    if said in words.yes:
-        return True
-    return False if said in words.no else None
+    polite = {" ".join(p) for p in words.closers}
+    found: set[bool] = set()
+    for part in (p.strip() for p in said.split(",")):
+        if part in words.yes or part in words.no:
+            found.add(part in words.yes)
+        elif part not in polite:
+            return None
+    return found.pop() if len(found) == 1 else None
 
 
 def said(frame: CommandFrame) -> str:

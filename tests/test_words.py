@@ -1,0 +1,98 @@
+"""Words a new user types that the agent first took wrongly or not at all (issue 10): verbs
+near a learned task by WordNet's links, a yes said in parts, a primitive's word taught as
+another task's, and arguments in another order than the model's."""
+
+from __future__ import annotations
+
+import pytest
+from conftest import DELIVER, DISCARD, actions, errors, questions, tell_all
+
+from teachable import Agent
+from teachable.language.thesaurus import near, source
+from teachable.language.utterance import yes_or_no
+
+wordnet = pytest.mark.skipif(source() is None, reason="WordNet's verbs are not installed")
+
+
+@wordnet
+@pytest.mark.parametrize(
+    ("word", "task"),
+    [
+        ("throw-away", "discard"),  # one sense
+        ("chuck", "discard"),  # throw away, a kind of abandon, a kind of discard
+        ("ditch", "discard"),
+        ("take", "deliver"),  # in the verb group of bring, of which deliver is a kind
+        ("bring", "deliver"),
+    ],
+)
+def test_verbs_near_a_task_by_wordnet(word: str, task: str) -> None:
+    assert near(word, task)
+
+
+@wordnet
+@pytest.mark.parametrize(("word", "task"), [("move", "deliver"), ("recycle", "discard")])
+def test_verbs_too_general_or_unrelated_are_not_near(word: str, task: str) -> None:
+    assert not near(word, task)
+
+
+@wordnet
+def test_chuck_is_offered_as_discard_not_learned() -> None:
+    agent = Agent()
+    tell_all(agent, DISCARD)
+    assert questions(agent.tell("Chuck the mug.")) == [
+        "I don't know how to chuck. Do you mean discard?"
+    ]
+    assert actions(agent.tell("Yes.")) == ["pick-up(mug)", "put-down(mug,garbage)"]
+    assert not agent.stack
+
+
+@wordnet
+def test_take_to_a_person_is_offered_as_deliver() -> None:
+    agent = Agent()
+    tell_all(agent, DELIVER)
+    agent.tell("Go to the kitchen.")
+    assert questions(agent.tell("Take the soda to Bethany.")) == [
+        "I don't know how to take. Do you mean deliver?"
+    ]
+    assert actions(agent.tell("Yes, I do."))[-1] == "give(soda,bethany)"
+
+
+@pytest.mark.parametrize(
+    ("said", "meant"),
+    [
+        ("Yes, I do.", True),
+        ("No, I don't.", False),
+        ("Yeah, sure, thanks.", True),
+        ("Yes, please.", True),
+        ("yes, no", None),
+        ("Thanks.", None),
+        ("Yes, put it away.", None),
+    ],
+)
+def test_a_yes_or_a_no_in_parts(said: str, meant: bool | None) -> None:
+    assert yes_or_no(said) is meant
+
+
+def test_a_primitive_word_taught_as_a_task_means_it_where_the_task_fits() -> None:
+    agent = Agent()
+    tell_all(agent, DISCARD)
+    assert agent.tell("Toss means discard.")[-1].text == "Now 'toss' means discard to me."
+    assert actions(agent.tell("Toss the mug.")) == ["pick-up(mug)", "put-down(mug,garbage)"]
+    agent.tell("Pick up the package.")
+    agent.tell("Approach the table.")
+    # the task takes no place: the primitive's reading stays
+    assert actions(agent.tell("Toss the package onto the table.")) == ["put-down(package,table)"]
+
+
+def test_a_learned_task_word_is_not_taught_again() -> None:
+    agent = Agent()
+    tell_all(agent, DISCARD)
+    tell_all(agent, DELIVER)
+    assert errors(agent.tell("Deliver means discard.")) == [
+        "'deliver' already names something I know how to do."
+    ]
+
+
+def test_arguments_in_the_order_their_kinds_say() -> None:
+    assert actions(Agent().tell("Drive two meters forward.")) == ["drive(forward,2)"]
+    assert actions(Agent().tell("Drive forward two meters.")) == ["drive(forward,2)"]
