@@ -96,3 +96,37 @@ def test_a_learned_task_word_is_not_taught_again() -> None:
 def test_arguments_in_the_order_their_kinds_say() -> None:
     assert actions(Agent().tell("Drive two meters forward.")) == ["drive(forward,2)"]
     assert actions(Agent().tell("Drive forward two meters.")) == ["drive(forward,2)"]
+
+
+def test_the_speaker_as_first_object_is_no_argument_of_a_primitive() -> None:
+    agent = Agent(world="tabletop")
+    assert actions(agent.tell("Show me the red block.")) == ["point(red-block)"]
+    # a verb that names no primitive keeps it: a task to learn
+    assert questions(Agent().tell("Show me the mug.")) == ["What is the goal or first subtask?"]
+
+
+def test_down_there_in_the_room_it_stands_in_is_down() -> None:
+    agent = Agent()
+    tell_all(agent, ["Go to the copy room.", "Pick up the stapler."])
+    events = agent.tell("Put it down there.")
+    assert actions(events) == ["put-down(stapler)"] and not agent.stack
+    agent.tell("Pick it up.")
+    assert actions(agent.tell("Put the stapler down here.")) == ["put-down(stapler)"]
+
+
+def test_down_there_after_a_container_is_into_it() -> None:
+    agent = Agent()
+    tell_all(agent, ["Pick up the soda.", "Put the soda in the garbage.", "Pick up the mug."])
+    assert actions(agent.tell("Put it down there.")) == ["put-down(mug,garbage)"]
+
+
+def test_him_with_no_one_named_is_the_one_person_in_view() -> None:
+    agent = Agent()
+    tell_all(agent, ["Go to the main office.", "Pick up the book."])
+    assert actions(agent.tell("Give it to him.")) == ["give(book,david)"]
+    # no one in view: it still asks
+    agent = Agent()
+    agent.tell("Pick up the soda.")
+    assert errors(agent.tell("Give it to her.")) == [
+        "I don't know what 'her' is: nothing was named before it. Please name it."
+    ]

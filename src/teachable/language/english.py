@@ -52,6 +52,7 @@ class English:
     no: frozenset[str]
     phrasal_verbs: dict[str, str]
     light_verbs: frozenset[str]
+    speaker: frozenset[str]
     structure: Structure
     mind: dict[str, frozenset[str]]  # the agent's own steps: their verbs
     explaining: Explaining
@@ -78,6 +79,7 @@ def english() -> English:
         no=frozenset(data["no"]),
         phrasal_verbs={k.lower(): v for k, v in data["phrasal_verbs"].items()},
         light_verbs=frozenset(data["light_verbs"]),
+        speaker=frozenset(data["speaker"]),
         mind={k: frozenset(v) for k, v in data["mind"].items()},
         durations={k.lower(): int(v) for k, v in data["durations"].items()},
         lasting={k: frozenset(v) for k, v in data["lasting"].items()},

@@ -12,6 +12,7 @@ import itertools
 from collections.abc import Iterator, Sequence
 
 from teachable.language import messages
+from teachable.language.english import english
 from teachable.language.lexicon import Lexicon
 from teachable.language.meanings import Problem
 from teachable.reasoning.models import ActionModel
@@ -31,11 +32,14 @@ class Primitives:
         self.names = {m.name for m in models}
         self.static = static
 
-    def fit(self, phrase: str, args: list[Arg]) -> tuple[TaskCall | None, Problem | None]:
+    def fit(
+        self, phrase: str, args: list[Arg], speaker: bool = False
+    ) -> tuple[TaskCall | None, Problem | None]:
         """The primitive call the words name, if the arguments fit one of its models; and
-        otherwise, when the roles fit but a concept stands where a thing is needed, why."""
+        otherwise, when the roles fit but a concept stands where a thing is needed, why.
+        With `speaker`, the senses said to the one who speaks ("show me ...")."""
         near_miss = None
-        senses = self.lexicon.senses(phrase)
+        senses = [v for v in self.lexicon.senses(phrase) if v.speaker == speaker]
         arities = [len(sig) for name, sig in self.signatures if any(v.task == name for v in senses)]
         if arities and len(args) < min(arities):
             return None, Problem(messages.say("too_few", verb=phrase))
@@ -61,7 +65,18 @@ class Primitives:
                     near_miss = None if renamed else self._kind_miss(phrase, shaped, sig)
         if fitting:  # "Go to the garbage": approach it, since go-to takes a place
             return next((c for c in fitting if self._types_fit(c)), fitting[0]), None
+        told = None if speaker else self._without_speaker(args)
+        if told is not None:  # "Show me the red block."
+            return self.fit(phrase, told, speaker=True)[0], near_miss
         return None, near_miss
+
+    @staticmethod
+    def _without_speaker(args: list[Arg]) -> list[Arg] | None:
+        """The arguments without a first object that names the one who speaks ("me"), when
+        another object follows it."""
+        if len(args) < 2 or args[0].role or args[1].role or args[0].kind != "concept":
+            return None
+        return args[1:] if args[0].value in english().speaker else None
 
     def _reordered(self, call: TaskCall) -> TaskCall | None:
         """The call with its arguments without a preposition in the one other order whose

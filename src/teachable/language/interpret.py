@@ -47,6 +47,7 @@ from teachable.language.meanings import (
     Problem,
     Which,
 )
+from teachable.language.places import current_location, particle_before_place, without_here
 from teachable.language.referents import Referents
 from teachable.language.restrictions import is_locative, narrow, placing
 from teachable.language.thesaurus import near
@@ -110,6 +111,8 @@ class Interpreter:
             return Grounded(overrides[np])
         if self.referents.pronoun(np) is not None:
             meant = self.referents.resolve(np, exclude=self.named)
+            if meant is None:  # "him", no one named yet: the one person in view
+                meant = self.referents.present(np, beliefs, exclude=self.named)
             return Grounded(meant) if meant is not None else Unresolved(np.text)
         if "other" in np.modifiers:
             return self._other(np, beliefs)
@@ -218,6 +221,7 @@ class Interpreter:
         unknown = not is_english(frame.verb) and frame.verb not in self.vocabulary
         if not self._known_verb(frame) and not unknown and not is_verb(frame.verb):
             return Problem(messages.say("not_a_verb", text=frame.text, verb=frame.verb))
+        frame = particle_before_place(frame, lambda np: self.referents.pronoun(np) == "place")
         args = self._args(frame, beliefs, overrides)
         if isinstance(args, Which) and self.lexicon.senses(frame.verb_phrase):
             narrowed = self._as_restriction(frame)  # "the block on the table": not "which?"
@@ -229,6 +233,9 @@ class Interpreter:
         fitted, near_miss = self.primitives.fit(phrase, args)
         reading = self.lexicon.particle_reading(frame, args) if fitted is None else None
         fitted = self.primitives.fit(*reading)[0] if reading is not None else fitted  # "turn on"
+        here = without_here(args, current_location(self.lexicon.values, beliefs))
+        if fitted is None and here is not None:  # "Put it down there", in the room it is in
+            fitted = self.primitives.fit(phrase, here)[0]
         if fitted is not None:
             return Command(fitted, "primitive")
         name = phrase.replace(" ", "-")

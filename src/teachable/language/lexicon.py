@@ -35,6 +35,9 @@ class VerbSense:
     words: frozenset[str]
     roles: Mapping[str, str] = field(default_factory=lambda: _frozen({}))
     double_object: str | None = None
+    # Only with the one who speaks as its first object: "Show me the red block." points to
+    # it, while "Show the blocks." is a task to learn.
+    speaker: bool = False
     phrases: Mapping[str, str] = field(default_factory=lambda: _frozen({}))
     example: str = ""  # a sentence that commands it, for "What can you do?"
 
@@ -111,6 +114,7 @@ def load_lexicon(path: Path) -> Lexicon:
                 words=frozenset(raw["words"]),
                 roles=_frozen(raw.get("roles", {})),
                 double_object=raw.get("double_object"),
+                speaker=bool(raw.get("speaker", False)),
                 phrases=_frozen(phrases),
                 example=raw.get("example", ""),
             )

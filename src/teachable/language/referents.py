@@ -8,7 +8,10 @@ from collections.abc import Collection
 from dataclasses import dataclass, field
 
 from teachable.language.frames import NounPhrase
+from teachable.world.atoms import State
 from teachable.world.entities import SELF, World
+
+VISIBLE = "visible"  # what perception says of each thing in view
 
 # The kind of referent each pronoun stands for.
 PRONOUNS = {
@@ -55,6 +58,20 @@ class Referents:
         if kind == "place":  # "there" is a place, or else a thing one puts things in
             pool = pool + self.last.get("thing", [])
         return next((e for e in pool if e not in exclude), None)
+
+    def present(self, np: NounPhrase, beliefs: State, exclude: Collection[str] = ()) -> str | None:
+        """What a pronoun for a person ("him", "her") points to when no person was named:
+        the one person in view, if there is exactly one."""
+        if self.pronoun(np) != "person":
+            return None
+        seen = [
+            a.args[0]
+            for a in beliefs
+            if a.pred == VISIBLE
+            and a.args[0] not in exclude
+            and getattr(self.world.entities.get(a.args[0]), "kind", None) == "person"
+        ]
+        return seen[0] if len(seen) == 1 else None
 
     def others(self, pool: Collection[str]) -> list[str]:
         """ "the other one": of `pool` (or of the last choices offered), those not named last."""
