@@ -130,3 +130,82 @@ def test_him_with_no_one_named_is_the_one_person_in_view() -> None:
     assert errors(agent.tell("Give it to her.")) == [
         "I don't know what 'her' is: nothing was named before it. Please name it."
     ]
+
+
+@pytest.mark.parametrize(
+    ("said", "done"),
+    [
+        (
+            "After you pick up the soda, approach the garbage.",
+            ["pick-up(soda)", "approach(garbage)"],
+        ),
+        ("Approach the garbage after picking up the soda.", ["pick-up(soda)", "approach(garbage)"]),
+        (
+            "Once you've picked up the soda, approach the garbage.",
+            ["pick-up(soda)", "approach(garbage)"],
+        ),
+        ("Before going to the hallway, grab the soda.", ["pick-up(soda)", "go-to(hallway)"]),
+        # "it" is the pantry, named by the step done second
+        ("Before you open the pantry, approach it.", ["approach(pantry)", "open(pantry)"]),
+    ],
+)
+def test_steps_said_out_of_order_are_done_in_order(said: str, done: list[str]) -> None:
+    assert actions(Agent().tell(said)) == done
+
+
+@pytest.mark.parametrize(
+    "said",
+    [
+        "After five minutes, go to the kitchen.",  # no command in the clause
+        "Go to the hallway after the meeting.",
+        "Once you have the mug, go to the hallway.",  # a state, not a step
+    ],
+)
+def test_a_clause_that_is_no_step_is_not_taken_as_one(said: str) -> None:
+    agent = Agent()
+    events = agent.tell(said)
+    assert not actions(events) and not agent.stack and errors(events)
+
+
+def test_steps_out_of_order_inside_a_task_are_its_steps_in_order() -> None:
+    agent = Agent()
+    agent.tell("Lead a tour.")
+    events = agent.tell("After you go to the main office, say 'This is the main office.'")
+    assert actions(events) == ["go-to(main-office)", "say(This is the main office.)"]
+    assert questions(events) == ["What do I do next?"]
+
+
+def test_a_primitive_verb_with_where_the_thing_is_from_picks_that_thing() -> None:
+    agent = Agent()
+    agent.tell("Go to the main office.")
+    events = agent.tell("Grab the book from the desk.")
+    assert actions(events) == ["pick-up(book)"] and not agent.stack
+
+
+def test_a_direction_after_go_is_no_verb() -> None:
+    agent = Agent()
+    assert actions(agent.tell("Go forward 3 meters.")) == ["drive(forward,3)"]
+    assert not agent.stack
+
+
+def test_two_objects_a_person_first_are_the_learned_task_with_to() -> None:
+    agent = Agent()
+    tell_all(agent, DELIVER)
+    agent.tell("Go to the kitchen.")
+    assert actions(agent.tell("Deliver Bethany the soda."))[-1] == "give(soda,bethany)"
+    assert not agent.stack
+
+
+@pytest.mark.parametrize(
+    ("said", "answer"),
+    [
+        ("Can you see the soda?", "Yes: the soda is visible."),
+        ("Do you see the soda?", "Yes: the soda is visible."),
+        ("Do you see the milk?", "I don't know where the milk is: I have not seen it."),
+    ],
+)
+def test_asked_what_it_sees_it_answers_and_learns_nothing(said: str, answer: str) -> None:
+    agent = Agent()
+    events = agent.tell(said)
+    assert [e.text for e in events if e.type == "message"] == [answer]
+    assert not agent.stack and not actions(events)

@@ -53,6 +53,11 @@ class English:
     phrasal_verbs: dict[str, str]
     light_verbs: frozenset[str]
     speaker: frozenset[str]
+    sources: frozenset[str]
+    perceiving: frozenset[str]
+    dative: str
+    clauses: dict[tuple[str, ...], bool]  # the word opening a clause -> its step is first
+    clause_not: frozenset[str]  # verbs of clauses that say no step
     structure: Structure
     mind: dict[str, frozenset[str]]  # the agent's own steps: their verbs
     explaining: Explaining
@@ -80,6 +85,13 @@ def english() -> English:
         phrasal_verbs={k.lower(): v for k, v in data["phrasal_verbs"].items()},
         light_verbs=frozenset(data["light_verbs"]),
         speaker=frozenset(data["speaker"]),
+        sources=frozenset(data["sources"]),
+        perceiving=frozenset(data["perceiving"]),
+        dative=str(data["dative"]),
+        clauses={
+            tuple(k.split()): bool(v) for k, v in data["clauses"].items() if isinstance(v, bool)
+        },
+        clause_not=frozenset(data["clauses"]["not_steps"]),
         mind={k: frozenset(v) for k, v in data["mind"].items()},
         durations={k.lower(): int(v) for k, v in data["durations"].items()},
         lasting={k: frozenset(v) for k, v in data["lasting"].items()},

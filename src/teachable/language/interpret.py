@@ -11,7 +11,7 @@ from collections.abc import Callable, Collection, Mapping, Sequence
 from dataclasses import replace
 
 from teachable.language import messages
-from teachable.language.english import seconds_of
+from teachable.language.english import english, seconds_of
 from teachable.language.fitting import Primitives
 from teachable.language.frames import (
     CommandFrame,
@@ -242,15 +242,37 @@ class Interpreter:
         call = TaskCall(name, tuple(args))
         if identity_of(call) in self.learned():
             return Command(call, "learned")
+        shifted = self._dative(call)  # "Deliver Bethany the soda."
+        if shifted is not None:
+            return Command(shifted, "learned")
         if near_miss is not None:
             return near_miss
-        narrowed = self._as_restriction(frame) if name in self.primitive_names else None
+        primitive = (
+            name in self.primitive_names
+            or (  # "Grab the book from the desk."
+                bool(self.lexicon.senses(phrase))
+                and all(a.role in english().sources for a in frame.args[1:])
+            )
+        )
+        narrowed = self._as_restriction(frame) if primitive else None
         if narrowed is not None:  # "Pick up the mug in the kitchen": which mug
             return self.command(narrowed, beliefs, overrides)
         offer = self._offer(frame, call)  # "Discrad the mug.": do you mean discard?
         if offer is None and unknown:
             return Problem(messages.say("unknown_word", word=frame.verb))
         return offer or Command(call, "new")
+
+    def _dative(self, call: TaskCall) -> TaskCall | None:
+        """The call of two objects, a person first, as the learned task that takes the
+        other object and the person "to"."""
+        if len(call.args) != 2 or any(a.role or a.kind != "entity" for a in call.args):
+            return None
+        person, thing = call.args
+        known = self.entities.get(person.value)
+        if known is None or known.kind != "person":
+            return None
+        shifted = replace(call, args=(thing, replace(person, role=english().dative)))
+        return shifted if identity_of(shifted) in self.learned() else None
 
     def _offer(self, frame: CommandFrame, call: TaskCall) -> Offer | None:
         """A learned task the new verb may mean: near in meaning (WordNet) or in spelling,

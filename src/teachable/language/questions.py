@@ -10,6 +10,8 @@ from lark import Token, Transformer, v_args
 
 from teachable.language.frames import CommandFrame, NounPhrase, QuestionFrame
 
+SEEN = "seen"  # as in "Is the soda seen?": the lexicon names its predicate (visible)
+
 
 @v_args(inline=True)
 class QuestionForms(Transformer[Token, object]):
@@ -37,6 +39,10 @@ class QuestionForms(Transformer[Token, object]):
 
     def ask_who(self, relation: str, place: NounPhrase) -> QuestionFrame:
         return QuestionFrame(self.text.strip(), "who", place, relation)
+
+    def ask_seen(self, subject: NounPhrase) -> QuestionFrame:
+        """ "Do you see the soda?": whether it is visible."""
+        return QuestionFrame(self.text.strip(), "whether", subject, SEEN)
 
     def ask_task(self, name: str, *rest: Any) -> QuestionFrame:
         """ "How do you discard something?", "What do you know about discarding?"."""

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import re
 
+from teachable.language.clauses import in_order
 from teachable.language.english import english
 from teachable.language.verbs import base_form, is_verb
 
@@ -59,7 +60,7 @@ def asked_whether(text: str) -> str:
 def plain_request(text: str) -> str:
     """The sentence without what only makes it polite, a question to put to someone said
     as the words to say (`asked_whether`)."""
-    return asked_whether(_in_turn(text, _plain(text)))
+    return asked_whether(_in_turn(text, in_order(_plain(text))))
 
 
 _TURN = re.compile(r"^\W*(first|then|next|after that|and then|afterwards|second|secondly)\b", re.I)
@@ -94,6 +95,8 @@ def _plain(text: str) -> str:
                 gerund = True
         for phrase in words.openers:
             if last - first > len(phrase) and _matches(tokens[first : first + len(phrase)], phrase):
+                if _asks_seen(phrase, tokens[first + len(phrase)].group(0)):
+                    continue  # "Can you see the soda?"
                 first += len(phrase)
                 while first < last and tokens[first].group(0) in (",", ":", "-"):
                     first += 1
@@ -157,8 +160,20 @@ _NOT_AFTER_LIGHT = frozenset(
         "on",
         "near",
         "ahead",
+        "forward",  # "Go forward 3 meters." is no command "forward"
+        "forwards",
+        "backward",
+        "backwards",
+        "left",
+        "right",
+        "straight",
+        "around",
     ]
 )
+
+
+def _asks_seen(opener: tuple[str, ...], following: str) -> bool:
+    return opener[-1] == "you" and _low(following) in english().perceiving
 
 
 def _phrasal(tokens: list[re.Match[str]], i: int) -> tuple[str, int] | None:
