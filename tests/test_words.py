@@ -209,3 +209,13 @@ def test_asked_what_it_sees_it_answers_and_learns_nothing(said: str, answer: str
     events = agent.tell(said)
     assert [e.text for e in events if e.type == "message"] == [answer]
     assert not agent.stack and not actions(events)
+
+
+def test_a_relation_said_the_other_way_round() -> None:
+    agent = Agent()
+    agent.tell("Deliver the package to David.")
+    events = agent.tell("The package should end up with David.")
+    assert actions(events)[-1] == "give(package,david)" and not agent.stack
+    table = Agent(world="tabletop")
+    assert actions(table.tell("Point to the block under the yellow block.")) == ["point(red-block)"]
+    assert actions(table.tell("Point to the block beneath the yellow one.")) == ["point(red-block)"]

@@ -128,6 +128,9 @@ def clause_literal(
     if obj is None and clause.relation in reader.lexicon.states:
         table = reader.lexicon.states  # "the light is on": a state, not "on" something
     pred = table.get(clause.relation) or reader.lexicon.relations.get(clause.relation)
+    inverse = reader.lexicon.inverse.get(clause.relation)
+    if pred is None and inverse is not None and obj is not None:  # "... with David"
+        return Literal(Atom(inverse, (obj, subject)), positive=not clause.negated)
     if pred is None:
         pred = clause.relation if clause.relation in reader.arity else None
     if pred is None:

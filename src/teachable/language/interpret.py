@@ -49,7 +49,7 @@ from teachable.language.meanings import (
 )
 from teachable.language.places import current_location, particle_before_place, without_here
 from teachable.language.referents import Referents
-from teachable.language.restrictions import is_locative, narrow, placing
+from teachable.language.restrictions import holding_up, is_locative, narrow, placing
 from teachable.language.thesaurus import near
 from teachable.language.verbs import is_verb
 from teachable.reasoning.models import ActionModel
@@ -152,6 +152,10 @@ class Interpreter:
             place = self.ground(r.place, beliefs, overrides)
             if not isinstance(place, Grounded):
                 return place
+            inverse = self.lexicon.inverse.get(r.relation)  # "the block under the yellow one"
+            if inverse is not None:
+                candidates = holding_up(candidates, place.entity, inverse, beliefs)
+                continue
             relation = placing(r.relation, self.lexicon.relations)
             room = self.world.entities[place.entity].kind == "location"
             candidates = narrow(candidates, place.entity, relation, beliefs, through=room)
@@ -349,7 +353,9 @@ class Interpreter:
                 isinstance(before.value, NounPhrase)
                 and isinstance(pp.value, NounPhrase)
                 and pp.role
-                and is_locative(pp.role, self.lexicon.relations)
+                and (
+                    is_locative(pp.role, self.lexicon.relations) or pp.role in self.lexicon.inverse
+                )
             ):
                 np = replace(
                     before.value, where=(*before.value.where, Restriction(pp.role, pp.value))

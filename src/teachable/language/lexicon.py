@@ -52,6 +52,10 @@ class Lexicon:
     # A state word that is also a relation word: "the light is on" (switched on), as against
     # "the mug is on the table".
     states: Mapping[str, str] = field(default_factory=lambda: _frozen({}))
+    # Relation words that name a predicate with its two things the other way round: "the
+    # package is with David" is holding(david, package), "the block under the yellow block"
+    # the one the yellow block is on.
+    inverse: Mapping[str, str] = field(default_factory=lambda: _frozen({}))
     # Values the agent computes from what it believes: "the current location" is the
     # room it is in (`current-location = "at(self, ?x)"`), for "Remember ... as ...".
     values: Mapping[str, str] = field(default_factory=lambda: _frozen({}))
@@ -126,6 +130,7 @@ def load_lexicon(path: Path) -> Lexicon:
         robot_relations=_frozen(data.get("robot_relations", {})),
         complements=_frozen(data.get("complements", {})),
         states=_frozen(data.get("states", {})),
+        inverse=_frozen(data.get("inverse_relations", {})),
         values=_frozen(data.get("values", {})),
         examples=_frozen({**EXAMPLES, **data.get("examples", {})}),
     )

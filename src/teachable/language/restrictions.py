@@ -62,3 +62,10 @@ def narrow(
 ) -> list[str]:
     """The candidates that are where the phrase says."""
     return sorted(c for c in candidates if located(c, place, relation, beliefs, through))
+
+
+def holding_up(candidates: Collection[str], thing: str, pred: str, beliefs: State) -> list[str]:
+    """The candidates that `thing` is `pred` ("on"): "the block under the yellow block"."""
+    return sorted(
+        c for c in candidates if any(a.pred == pred and a.args == (thing, c) for a in beliefs)
+    )
