@@ -1188,3 +1188,71 @@ CASES += [
     refuse(9, "What if the red block was blue?", world=T),
     refuse(9, "The green.", world=T),
 ]
+
+# -- more wordings a new user types, found by trying the agent as one (each class) ----------
+
+DELIVERED = (*G_DAVID[0], G_DAVID[1], "Go to the kitchen.")
+
+CASES += [
+    same(1, "Please go forward two meters.", "Drive forward 2."),
+    same(1, "Could you grab the book from the desk for me?", "Pick up the book.", IN_MAIN_OFFICE),
+    goal("David should end up with the package.", G_DAVID),
+    goal("The package should be with David.", G_DAVID),
+    goal("I want the package to end up with David.", G_DAVID),
+    same(
+        3,
+        "Before going to the hallway, grab the soda.",
+        ("Pick up the soda.", "Go to the hallway."),
+    ),
+    same(
+        3,
+        "Once you've picked up the soda, approach the garbage.",
+        ("Pick up the soda.", "Approach the garbage."),
+    ),
+    same(
+        3,
+        "Go to the hallway before picking up the soda.",
+        ("Go to the hallway.", "Pick up the soda."),
+    ),
+    same(
+        3,
+        "After going to the copy room, pick up the stapler.",
+        ("Go to the copy room.", "Pick up the stapler."),
+    ),
+    same(
+        3,
+        ("After you go to the main office, say 'This is the main office.'", "You are done."),
+        ("Go to the main office.", "Say 'This is the main office.'", "You are done."),
+        "Lead a tour.",
+    ),
+    same(4, "Hand it to him.", "Give the book to David.", BOOK_TO_DAVID),
+    same(
+        4,
+        "Put the stapler down here.",
+        "Put down the stapler.",
+        (*IN_COPY_ROOM, "Pick up the stapler."),
+    ),
+    same(5, "Grab the book from the desk.", "Pick up the book.", IN_MAIN_OFFICE),
+    same(5, "Take the book off the desk.", "Pick up the book.", IN_MAIN_OFFICE),
+    same(5, "Pick up the block underneath the yellow block.", "Pick up the red block.", world=T),
+    same(5, "Point to the block below the yellow block.", "Point to the red block.", world=T),
+    same(6, "Go forward 3 meters.", "Drive forward 3."),
+    same(6, "Deliver Bethany the soda.", "Deliver the soda to Bethany.", DELIVERED),
+    same(
+        6, "Could you chuck the package?", "Discard the package.", DISCARD, confirm="Yes, please."
+    ),
+    same(6, "Ditch the package.", "Discard the package.", DISCARD, confirm="Yes, I do."),
+    same(
+        6,
+        "Take the mug to Bethany.",
+        "Deliver the mug to Bethany.",
+        DELIVERED,
+        confirm="Yes.",
+    ),
+    same(6, "Show me the green block.", "Point to the green block.", world=T),
+    starts(6, "Show the blocks.", "show", "blocks", world=T),
+    answers("Can you see the soda?", r"(?i)^yes"),
+    answers("Do you see the soda?", r"(?i)^yes"),
+    answers("Do you see the milk?", r"(?i)not seen"),
+    answers("Can you see the red block?", r"(?i)^yes", world=T),
+]
