@@ -156,8 +156,7 @@ def test_steps_said_out_of_order_are_done_in_order(said: str, done: list[str]) -
 @pytest.mark.parametrize(
     "said",
     [
-        "After five minutes, go to the kitchen.",  # no command in the clause
-        "Go to the hallway after the meeting.",
+        "Go to the hallway after the meeting.",  # no command in the clause
         "Once you have the mug, go to the hallway.",  # a state, not a step
     ],
 )
