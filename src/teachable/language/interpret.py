@@ -11,7 +11,8 @@ from collections.abc import Callable, Collection, Mapping, Sequence
 from dataclasses import replace
 
 from teachable.language import messages
-from teachable.language.english import seconds_of
+from teachable.language.english import english, seconds_of
+from teachable.language.fitting import Primitives
 from teachable.language.frames import (
     CommandFrame,
     FrameArg,
@@ -46,8 +47,9 @@ from teachable.language.meanings import (
     Problem,
     Which,
 )
+from teachable.language.places import current_location, particle_before_place, without_here
 from teachable.language.referents import Referents
-from teachable.language.restrictions import is_locative, narrow, placing
+from teachable.language.restrictions import holding_up, is_locative, narrow, placing
 from teachable.language.thesaurus import near
 from teachable.language.verbs import is_verb
 from teachable.reasoning.models import ActionModel
@@ -74,8 +76,8 @@ class Interpreter:
         self.models = models
         self.learned = learned
         self.synonyms = synonyms  # verb phrases taught as other words for tasks
-        self.signatures = {m.signature for m in models}
-        self.primitive_names = {m.name for m in models}
+        self.primitives = Primitives(lexicon, models, world.static_state())
+        self.primitive_names = self.primitives.names
         # Properties the models test: what things afford, not how they look.
         self.affordances = frozenset(
             {lit.atom.pred for m in models for lit in m.pre if len(lit.atom.args) == 1}
@@ -109,6 +111,8 @@ class Interpreter:
             return Grounded(overrides[np])
         if self.referents.pronoun(np) is not None:
             meant = self.referents.resolve(np, exclude=self.named)
+            if meant is None:  # "him", no one named yet: the one person in view
+                meant = self.referents.present(np, beliefs, exclude=self.named)
             return Grounded(meant) if meant is not None else Unresolved(np.text)
         if "other" in np.modifiers:
             return self._other(np, beliefs)
@@ -148,6 +152,10 @@ class Interpreter:
             place = self.ground(r.place, beliefs, overrides)
             if not isinstance(place, Grounded):
                 return place
+            inverse = self.lexicon.inverse.get(r.relation)  # "the block under the yellow one"
+            if inverse is not None:
+                candidates = holding_up(candidates, place.entity, inverse, beliefs)
+                continue
             relation = placing(r.relation, self.lexicon.relations)
             room = self.world.entities[place.entity].kind == "location"
             candidates = narrow(candidates, place.entity, relation, beliefs, through=room)
@@ -208,10 +216,16 @@ class Interpreter:
         meant = self.synonyms().get(frame.verb_phrase)
         if meant is not None:  # "Toss the mug." after "Toss means discard."
             verb, _, particle = meant.partition(" ")
-            frame = replace(frame, verb=verb, particle=particle or None)
+            taught = replace(frame, verb=verb, particle=particle or None)
+            if not self.lexicon.senses(frame.verb_phrase):
+                return self.command(taught, beliefs, overrides)
+            heard = self.command(taught, beliefs, overrides)  # a primitive's word too: its
+            if isinstance(heard, Command) and heard.kind == "learned":  # task where it fits
+                return heard
         unknown = not is_english(frame.verb) and frame.verb not in self.vocabulary
         if not self._known_verb(frame) and not unknown and not is_verb(frame.verb):
             return Problem(messages.say("not_a_verb", text=frame.text, verb=frame.verb))
+        frame = particle_before_place(frame, lambda np: self.referents.pronoun(np) == "place")
         args = self._args(frame, beliefs, overrides)
         if isinstance(args, Which) and self.lexicon.senses(frame.verb_phrase):
             narrowed = self._as_restriction(frame)  # "the block on the table": not "which?"
@@ -220,24 +234,49 @@ class Interpreter:
         if not isinstance(args, list):
             return args
         phrase = frame.verb_phrase
-        fitted, near_miss = self._primitive(phrase, args)
+        fitted, near_miss = self.primitives.fit(phrase, args)
         reading = self.lexicon.particle_reading(frame, args) if fitted is None else None
-        fitted = self._primitive(*reading)[0] if reading is not None else fitted  # "turn on"
+        fitted = self.primitives.fit(*reading)[0] if reading is not None else fitted  # "turn on"
+        here = without_here(args, current_location(self.lexicon.values, beliefs))
+        if fitted is None and here is not None:  # "Put it down there", in the room it is in
+            fitted = self.primitives.fit(phrase, here)[0]
         if fitted is not None:
             return Command(fitted, "primitive")
         name = phrase.replace(" ", "-")
         call = TaskCall(name, tuple(args))
         if identity_of(call) in self.learned():
             return Command(call, "learned")
+        shifted = self._dative(call)  # "Deliver Bethany the soda."
+        if shifted is not None:
+            return Command(shifted, "learned")
         if near_miss is not None:
             return near_miss
-        narrowed = self._as_restriction(frame) if name in self.primitive_names else None
+        primitive = (
+            name in self.primitive_names
+            or (  # "Grab the book from the desk."
+                bool(self.lexicon.senses(phrase))
+                and all(a.role in english().sources for a in frame.args[1:])
+            )
+        )
+        narrowed = self._as_restriction(frame) if primitive else None
         if narrowed is not None:  # "Pick up the mug in the kitchen": which mug
             return self.command(narrowed, beliefs, overrides)
         offer = self._offer(frame, call)  # "Discrad the mug.": do you mean discard?
         if offer is None and unknown:
             return Problem(messages.say("unknown_word", word=frame.verb))
         return offer or Command(call, "new")
+
+    def _dative(self, call: TaskCall) -> TaskCall | None:
+        """The call of two objects, a person first, as the learned task that takes the
+        other object and the person "to"."""
+        if len(call.args) != 2 or any(a.role or a.kind != "entity" for a in call.args):
+            return None
+        person, thing = call.args
+        known = self.entities.get(person.value)
+        if known is None or known.kind != "person":
+            return None
+        shifted = replace(call, args=(thing, replace(person, role=english().dative)))
+        return shifted if identity_of(shifted) in self.learned() else None
 
     def _offer(self, frame: CommandFrame, call: TaskCall) -> Offer | None:
         """A learned task the new verb may mean: near in meaning (WordNet) or in spelling,
@@ -262,8 +301,11 @@ class Interpreter:
 
     def knows_task(self, words: str) -> bool:
         """Whether a verb phrase names a primitive or a learned task ("pick up", "discard")."""
+        return bool(self.lexicon.senses(words)) or self.knows_learned(words)
+
+    def knows_learned(self, words: str) -> bool:
         name = words.replace(" ", "-")
-        return bool(self.lexicon.senses(words)) or any(s[0] == name for s in self.learned())
+        return any(s[0] == name for s in self.learned())
 
     def _args(
         self, frame: CommandFrame, beliefs: State, overrides: Overrides
@@ -311,7 +353,9 @@ class Interpreter:
                 isinstance(before.value, NounPhrase)
                 and isinstance(pp.value, NounPhrase)
                 and pp.role
-                and is_locative(pp.role, self.lexicon.relations)
+                and (
+                    is_locative(pp.role, self.lexicon.relations) or pp.role in self.lexicon.inverse
+                )
             ):
                 np = replace(
                     before.value, where=(*before.value.where, Restriction(pp.role, pp.value))
@@ -355,61 +399,6 @@ class Interpreter:
         problem = self.problem_of(g)
         assert problem is not None
         return problem
-
-    def _primitive(self, phrase: str, args: list[Arg]) -> tuple[TaskCall | None, Problem | None]:
-        """The primitive call the words name, if the arguments fit one of its models; and
-        otherwise, when the roles fit but a concept stands where a thing is needed, why."""
-        near_miss = None
-        senses = self.lexicon.senses(phrase)
-        arities = [len(sig) for name, sig in self.signatures if any(v.task == name for v in senses)]
-        if arities and len(args) < min(arities):
-            return None, Problem(messages.say("too_few", verb=phrase))
-        fitting: list[TaskCall] = []
-        for sense in senses:
-            shaped = [Arg(sense.roles.get(a.role, a.role), a.value, a.kind) for a in args]
-            if sense.double_object and len(shaped) == 2 and all(not a.role for a in shaped):
-                p, o = shaped
-                shaped = [o, Arg(sense.double_object, p.value, p.kind)]
-            call = TaskCall(sense.task, tuple(shaped))
-            if call.signature in self.signatures:
-                fitting.append(call)
-                continue
-            roles = tuple(a.role for a in shaped)
-            renamed = any(a.role != b.role for a, b in zip(args, shaped, strict=True))
-            for name, sig in self.signatures:
-                if name == sense.task and tuple(r for r, _ in sig) == roles and near_miss is None:
-                    # "Drive in a square" reads as go-to only by renaming "in": no near miss
-                    near_miss = None if renamed else self._kind_miss(phrase, shaped, sig)
-        if fitting:  # "Go to the garbage": approach it, since go-to takes a place
-            return next((c for c in fitting if self._types_fit(c)), fitting[0]), None
-        return None, near_miss
-
-    def _types_fit(self, call: TaskCall) -> bool:
-        """Whether the call's things have the types one of its models asks for."""
-        static = self.static
-        for model in self.models:
-            if model.signature != call.signature:
-                continue
-            if all(
-                not p.types or any(Atom(t, (a.value,)) in static for t in p.types)
-                for p, a in zip(model.params, call.args, strict=True)
-                if a.kind == "entity"
-            ):
-                return True
-        return False
-
-    def _kind_miss(
-        self, verb: str, args: list[Arg], sig: tuple[tuple[str, str], ...]
-    ) -> Problem | None:
-        """Why words that fit a primitive's roles do not fit its kinds: a concept where a
-        thing is needed ("Pick up a unicorn"), or where words to say are ("Say hello")."""
-        for a, (_, kind) in zip(args, sig, strict=True):
-            if a.kind != "concept" or kind == "concept":
-                continue
-            if kind == "text":
-                return Problem(messages.say("quote", verb=verb, words=a.value.replace("-", " ")))
-            return Problem(messages.say("unseen", what=messages.indefinite(a.value.split("-"))))
-        return None
 
     # -- goals -----------------------------------------------------------------------------
 
