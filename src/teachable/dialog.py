@@ -30,6 +30,7 @@ from teachable.language.frames import (
     GoalFrame,
     LoopFrame,
     QuestionFrame,
+    RegoalFrame,
     RepeatFrame,
     ReteachFrame,
     StepsFrame,
@@ -259,6 +260,12 @@ class Dialog(Conversation):
             self._ask(executive.done())
         elif isinstance(frame, GoalFrame):
             self._hear_goal(frame, overrides)
+        elif isinstance(frame, RegoalFrame):  # "Stop, the goal is ...": a learned task's
+            regoaled = self.reviser.regoal(frame, self.teller.impossible)
+            if regoaled is None:
+                return self._hear_goal(frame.goal, overrides)  # a task taught now: its goal
+            self.emit(*regoaled)
+            self._ask(executive.advance() if regoaled[0] != "error" else None)
         elif isinstance(frame, CorrectionFrame):
             self._correct(frame)
         elif isinstance(frame, ForgetFrame):

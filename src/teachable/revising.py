@@ -11,6 +11,7 @@ the new lesson ends: a lesson given up with "Stop." changes nothing."""
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 from teachable.executive import Executive
@@ -21,6 +22,7 @@ from teachable.language.frames import (
     NounPhrase,
     Number,
     Quoted,
+    RegoalFrame,
     ReteachFrame,
     UndoChangeFrame,
 )
@@ -28,10 +30,13 @@ from teachable.language.grounding import Grounded
 from teachable.language.interpret import Command, Interpreter, Problem, Which
 from teachable.language.saying import Saying
 from teachable.language.utterance import yes_or_no
-from teachable.memory.knowledge import Kept, Knowledge
-from teachable.tasks import editing
+from teachable.memory.knowledge import Kept, Knowledge, Replacing
+from teachable.tasks import editing, shaping
 from teachable.tasks.editing import Change, task_name
-from teachable.tasks.tcn import TCN, Subgoal, identity_of, signature_key
+from teachable.tasks.graph import new_id
+from teachable.tasks.run import TaskRun
+from teachable.tasks.tcn import END, TCN, Condition, Subgoal, identity_of, signature_key
+from teachable.world.atoms import Literal
 from teachable.world.calls import TaskCall
 
 Said = tuple[str, str]
@@ -212,6 +217,50 @@ class Reviser:
         text = messages.say(_kept_key(kept, "change_undone"), said=said, who=change.who, now=state)
         return "message", text
 
+    # -- a goal corrected ------------------------------------------------------------------
+
+    def regoal(
+        self, frame: RegoalFrame, impossible: Callable[[tuple[Literal, ...]], str | None]
+    ) -> Said | None:
+        """ "Stop, the goal is that the soda is in the fridge.": the learned task at hand (or
+        just done) is given up and runs again with the goal said, for this case (a branch
+        on its arguments) or for the task (`always`: its goal replaced), on the stack for
+        the executive to advance; the lesson of that run is a change kept in memory. None
+        when no learned task is at hand: the goal is heard as any goal is."""
+        ex = self.executive
+        kept = next((p for p in reversed(ex.parked) if p.reason != "interrupted"), None)
+        runs = [r for r in ex.stack if not r.anonymous]
+        if not runs and kept is not None:  # a kept goal it watches, or a wait
+            runs = [r for r in kept.runs if not r.anonymous]
+        run = runs[0] if runs else ex.finished
+        tcn = ex.knowledge.tcns.get(identity_of(run.call)) if run is not None else None
+        if run is None or tcn is None:
+            return None
+        goal = self.interpreter.goal(frame.goal, ex.beliefs, {})
+        if isinstance(goal, Problem | Which):
+            return "error", goal.text if isinstance(goal, Problem) else goal.question
+        why = impossible(goal.literals)  # "the mug is in the sink": the sink holds nothing
+        if why is not None:
+            return "error", why
+        ex.stop()
+        if kept is not None and run in kept.runs:
+            ex.parked.remove(kept)
+        again = TaskRun(tcn, run.call, dict(run.binding), ex.beliefs, instructed=True)
+        static, kinds = ex.world.static_state() | ex.working_memory.known, ex.categories
+        if frame.always:
+            shaping.whole_goal(again, goal.literals, goal.phrases, static, kinds)
+        else:
+            node = shaping.goal_node(again, goal.literals, goal.phrases, static, kinds)
+            case = tuple((s.var, again.binding[s.var]) for s in tcn.explicit_slots)
+            nodes = again.tcn.subgoals
+            node = replace(node, id=new_id(nodes), when=Condition(equals=case), goto=END)
+            again.tcn = replace(again.tcn, subgoals=(node, *nodes))
+        self.knowledge.replacing[tcn.key] = Replacing(frame.text, "goal", frame.always)
+        ex.stack.append(again)
+        key = "regoal_always" if frame.always else "regoal_case"
+        said = self.saying.clauses(goal.literals)
+        return "message", messages.say(key, task=ex.phrasing.phrase(run.call), goal=said)
+
     # -- teaching anew ---------------------------------------------------------------------
 
     def reteach(self, frame: ReteachFrame) -> tuple[Said, Command | None]:
@@ -243,7 +292,7 @@ class Reviser:
             return command
         self.reteaching = None
         key = signature_key(*identity_of(command.call))
-        self.knowledge.replacing[key] = waiting[1]
+        self.knowledge.replacing[key] = Replacing(waiting[1])
         return replace(command, kind="new")
 
     def heard(self) -> None:

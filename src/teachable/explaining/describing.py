@@ -145,13 +145,14 @@ class Describer:
         return messages.say("describe_only" if only else "describe_make", goal=goal)
 
     def _condition(self, c: Condition, names: Mapping[str, str]) -> str:
-        said = self.saying.clauses(c.literals, {**_anything(c.literals), **names})
-        return messages.say("describe_unless" if c.negated else "describe_when", condition=said)
+        said = self.saying.condition(c, {**_anything(c.literals), **names})
+        key = "describe_unless" if c.negated else "describe_once" if c.wait else "describe_when"
+        return messages.say(key, condition=said)
 
     def _loop(self, c: Condition, names: Mapping[str, str]) -> str:
         if c.times:
             return messages.say("describe_times", times=messages.english().number_to_words(c.times))
-        said = self.saying.clauses(c.literals, {**_anything(c.literals), **names})
+        said = self.saying.condition(c, {**_anything(c.literals), **names})
         if c.each:
             said = self.saying.clauses(c.literals, {**_it(c.literals), **names})
             whole, _, rest = said.partition("it is ")

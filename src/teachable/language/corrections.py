@@ -5,14 +5,19 @@ tour.". parser.py's transformer takes them over."""
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from lark import Token, Transformer, v_args
 
 from teachable.language.frames import (
     ArgValue,
+    Clause,
     CommandFrame,
     CorrectionFrame,
     EditFrame,
+    GoalFrame,
     NounPhrase,
+    RegoalFrame,
     ReteachFrame,
     StepsFrame,
     UndoChangeFrame,
@@ -26,6 +31,25 @@ class CorrectionForms(Transformer[Token, object]):
     """`text` is the original sentence (set by the parser's transformer)."""
 
     text: str
+
+    def regoal(self, *items: object) -> RegoalFrame:
+        goal, always = next(i for i in items if isinstance(i, tuple))
+        return RegoalFrame(self.text.strip(), replace(goal, text=self.text.strip()), always)
+
+    def regoal_for_good(self, goal: GoalFrame) -> RegoalFrame:
+        return RegoalFrame(self.text.strip(), replace(goal, text=self.text.strip()), True)
+
+    def new_goal(self, goal: GoalFrame) -> tuple[GoalFrame, bool]:
+        return goal, False  # for this case
+
+    def goal_for_good(self, goal: GoalFrame) -> tuple[GoalFrame, bool]:
+        return goal, True  # "from now on, the goal is ..."
+
+    def goal_always(self, *items: object) -> tuple[GoalFrame, bool]:
+        """ "the goal is always that ...": for the task."""
+        clauses = tuple(c for i in items if isinstance(i, tuple) for c in i)
+        kept = tuple(c for c in clauses if isinstance(c, Clause))
+        return GoalFrame(self.text.strip(), kept), True
 
     def correction(self, *items: object) -> CorrectionFrame:
         steps: tuple[CommandFrame, ...] = ()

@@ -309,6 +309,16 @@ class CorrectionFrame:
 
 
 @dataclass(frozen=True, slots=True)
+class RegoalFrame:
+    """ "Stop, the goal is that the soda is in the fridge.": the goal of the task at hand
+    (or just done) corrected, for this case, or for the task (`always`)."""
+
+    text: str
+    goal: GoalFrame
+    always: bool = False
+
+
+@dataclass(frozen=True, slots=True)
 class EditFrame:
     """An edit of a learned task's steps, said of the task `task` ("the tour"): a step
     added (`step`, at `place`: "first", "last", or "after"/"before" the step of `anchor`),
@@ -340,7 +350,8 @@ class UndoChangeFrame:
 
 
 Frame = (
-    TimedFrame
+    RegoalFrame
+    | TimedFrame
     | TriggerFrame
     | UnwatchFrame
     | ClockFrame

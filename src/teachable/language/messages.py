@@ -258,6 +258,7 @@ TEMPLATES = {
     "describe_if": "{condition}, ",
     "describe_when": "if {condition}",
     "describe_unless": "unless {condition}",
+    "describe_once": "once {condition}",
     "describe_otherwise": "; otherwise {then}",
     "describe_nothing": "I do nothing",
     "describe_only": "the only goal is that {goal}",
@@ -298,6 +299,12 @@ TEMPLATES = {
     "undo_gone": "I no longer know how to {task}",
     "change_edit": "an edit of {task}",
     "change_reteach": "teaching me {task} anew",
+    "change_goal": "a new goal for {task}",
+    "clock_says": "the clock says {time}",
+    "time_passed": "{time} have passed",
+    "regoal_case": "Ok: this time, to {task}, the goal is that {goal}. I will learn it for "
+    "this case.",
+    "regoal_always": "Ok: to {task}, the goal is now that {goal}, and so from now on.",
     "change_forget": "forgetting how to {task}",
     "change_undone": 'Ok, I have undone "{said}", a change {who} made. Now {now}.',
     "change_undone_unsaved": 'I have undone "{said}", a change {who} made, while I run; '

@@ -18,9 +18,10 @@ from teachable.language.known import POSSESSIVE
 from teachable.language.lexicon import Lexicon
 from teachable.language.phrasing import Phrasing
 from teachable.language.verbs import participle
-from teachable.tasks.tcn import TCN, Condition
+from teachable.tasks.tcn import TCN, UNKNOWN, Condition
 from teachable.world.atoms import Literal
 from teachable.world.calls import Arg, TaskCall
+from teachable.world.clock import duration_text, time_text
 from teachable.world.entities import SELF, Entity
 
 # is: "the soda is in the garbage"; must: "I must be near the garbage"; was: "the fridge
@@ -135,8 +136,18 @@ class Saying:
         return messages.alternatives(said, "and")
 
     def condition(self, c: Condition, names: Mapping[str, str] | None = None) -> str:
-        """What a node's condition tests, as a clause: "the fridge is closed"."""
-        return self.clauses(c.literals, names)
+        """What a node's condition tests, as a clause: "the fridge is closed", "it is the
+        soda" (a value the task holds, or one of its arguments, by what it is)."""
+        said = [self.clauses(c.literals, names)] if c.literals else []
+        for var, value in c.equals:
+            who = (names or {}).get(var) or self.name(var)
+            be = "is not" if c.negated else "is"
+            said.append(f"{who} {be} {self.name(value) if value != UNKNOWN else 'unknown'}")
+        if c.clock >= 0:
+            said.append(messages.say("clock_says", time=time_text(c.clock)))
+        if c.after:
+            said.append(messages.say("time_passed", time=duration_text(c.after)))
+        return messages.alternatives(said, "and")
 
     def call(self, call: TaskCall, names: Mapping[str, str] | None = None) -> str:
         """ "put the soda in the garbage"; with `names`, its arguments in other words."""

@@ -15,7 +15,7 @@ from __future__ import annotations
 import enum
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from contextlib import suppress
-from dataclasses import replace
+from dataclasses import dataclass, replace
 from datetime import UTC, datetime
 
 from teachable.errors import MemoryBusy, MemoryFileError
@@ -24,7 +24,7 @@ from teachable.memory.store import Memory
 from teachable.reasoning.library import ModelLibrary
 from teachable.reasoning.models import ActionModel
 from teachable.tasks.describe import describe
-from teachable.tasks.editing import Change, Version
+from teachable.tasks.editing import Change, Kind, Version
 from teachable.tasks.episode import Episode, Lesson
 from teachable.tasks.rules import PolicyRule, ProposalRule
 from teachable.tasks.tcn import TCN, Signature
@@ -68,7 +68,7 @@ class Knowledge:
         self.synonyms: dict[str, str] = self.memory.synonyms(self.domain)
         self.facts: set[Atom] = set(self.memory.facts(self.domain, self.world))
         self.changes: list[Change] = self.memory.changes(self.domain)
-        self.replacing: dict[str, str] = {}  # tasks taught anew (key -> what was said)
+        self.replacing: dict[str, Replacing] = {}  # tasks whose next lesson is a change
         self._forget_indexes()
 
     def _forget_indexes(self) -> None:
@@ -108,7 +108,7 @@ class Knowledge:
     def policy_of(self, task: str) -> list[PolicyRule]:
         """The policy rules of one task, in the order they were learned (none while it is
         taught anew: what it is replacing is not used)."""
-        if task in self.replacing:
+        if task in self.replacing and self.replacing[task].fresh:
             return []
         found = self._policy_by_task.get(task)
         if found is None:
@@ -121,7 +121,7 @@ class Knowledge:
         return found
 
     def proposals_of(self, task: str) -> list[ProposalRule]:
-        if task in self.replacing:
+        if task in self.replacing and self.replacing[task].fresh:
             return []
         found = self._proposals_by_task.get(task)
         if found is None:
@@ -160,12 +160,15 @@ class Knowledge:
             proposals,
             budget,
         )
-        said = self.replacing.pop(tcn.key, None)
-        if said is None:
+        change = self.replacing.pop(tcn.key, None)
+        if change is None:
             return self.keep(lesson)
         old = self.version(tcn.name, tcn.key)  # taught anew: the lesson replaces it all
-        new = Version((lesson.tcn,), lesson.policy, lesson.proposals, old.synonyms)
-        kept = self.revise(Change(tcn.name, "reteach", said, old, new))
+        policy, proposals = lesson.policy, lesson.proposals
+        if not change.fresh:  # a goal for one case: the rules of the others stay
+            policy, proposals = (*old.policy, *policy), (*old.proposals, *proposals)
+        new = Version((lesson.tcn,), policy, proposals, old.synonyms)
+        kept = self.revise(Change(tcn.name, change.kind, change.said, old, new))
         self.record(lesson.episode)
         return kept
 
@@ -300,6 +303,16 @@ class Knowledge:
         if not found:
             return None
         return "\n\n".join(describe(t, self.policy, self.proposals, t.key) for t in found)
+
+
+@dataclass(frozen=True, slots=True)
+class Replacing:
+    """The next lesson of a task is a change to it, kept as one: "reteach" (taught anew)
+    or "goal" (its goal corrected); `fresh`: what was learned before is not used."""
+
+    said: str
+    kind: Kind = "reteach"
+    fresh: bool = True
 
 
 def _now() -> str:

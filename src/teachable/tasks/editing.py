@@ -17,8 +17,8 @@ from teachable.tasks.tcn import END, NEXT, TCN, Subgoal
 from teachable.world.calls import TaskCall
 
 # edit: a step added or dropped; reteach: taught anew; forget: forgotten; undo: a change
-# taken back (the change it takes back is marked undone).
-Kind = typing.Literal["edit", "reteach", "forget", "undo"]
+# taken back (the change it takes back is marked undone); goal: its goal corrected.
+Kind = typing.Literal["edit", "reteach", "forget", "undo", "goal"]
 ORDINALS = {"first": 0, "second": 1, "third": 2, "fourth": 3, "fifth": 4, "last": -1}
 
 
