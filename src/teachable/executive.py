@@ -162,6 +162,8 @@ class Executive(Acting, Watching):
         when, repeat = general_condition(when, run.binding), general_condition(repeat, run.binding)
         if repeat is not None:
             shaping.begin_loop(run, repeat, witness)
+            if repeat.after:  # "for ten minutes": from now
+                run.reached[run.loops[-1]] = self.now
         if when is not None and when.wait and when.timed:  # "At 8:15, ...": wait for it
             self.wait_until(run.due(Subgoal(when=when), self.now))
         now = shaping.entered_now(run, when, self.beliefs, self.now)

@@ -88,13 +88,16 @@ class Lasting:
         return Asked(self.executive.instruct(command, repeat=repeat))
 
     def until_time(self, frame: LoopFrame, overrides: Overrides) -> Outcome:
-        """ "Wait until 9:00.", "Patrol until 5 pm.": the loop ends once the time has come."""
-        assert frame.body is not None
+        """ "Wait until 9:00.", "Patrol until 5 pm.", "Repeat the following tasks until
+        9:00.": the loop ends once the time has come."""
+        repeat = Condition(clock=frame.clock, negated=True)
+        if frame.body is None:  # its steps are said next
+            shaping.begin_loop(self.executive.task_at_hand(), repeat)
+            return Asked(self.executive.advance())
         command = self.interpreter.command(frame.body, self.executive.beliefs, overrides)
         if not isinstance(command, Command):
             return command
         self.interpreter.note(command.call)
-        repeat = Condition(clock=frame.clock, negated=True)
         return Asked(self.executive.instruct(command, repeat=repeat))
 
     def trigger(self, frame: TriggerFrame, overrides: Overrides) -> Outcome | str:
