@@ -12,6 +12,7 @@ from teachable.explaining.rehearsal import Rehearsal
 from teachable.explaining.why import Explainer
 from teachable.explaining.why_not import WhyNot
 from teachable.language import messages
+from teachable.language.english import english
 from teachable.language.frames import Clause, GoalFrame, QuestionFrame
 from teachable.language.grounding import Grounded
 from teachable.language.interpret import Interpreter, Problem, Which
@@ -27,7 +28,8 @@ from teachable.world.clock import time_text
 from teachable.world.entities import SELF, World
 
 PLACING = ("in", "on")
-UNGROUNDED = ("abilities", "doing", "holding", "task", "goal", "time")  # kinds that name no thing
+# the kinds of question that name no thing
+UNGROUNDED = ("abilities", "doing", "holding", "task", "goal", "time", "visible", "where_speaker")
 
 
 class Answerer:
@@ -74,6 +76,10 @@ class Answerer:
             return self.doing(pending)
         if q.kind == "time":
             return messages.say("clock_is", time=time_text(self.executive.now))
+        if q.kind == "visible":
+            return self.visible(beliefs)
+        if q.kind == "where_speaker":
+            return messages.say("speaker_where")
         if q.kind == "holding":
             held = [a.args[0] for a in beliefs if a.pred == "grabbed"]
             return f"I am holding {self._name(held[0])}." if held else "I am holding nothing."
@@ -156,6 +162,28 @@ class Answerer:
 
     # -- where things are -------------------------------------------------------------------
 
+    def visible(self, beliefs: State) -> str:
+        """ "What do you see?": the things in view, the room it stands in aside."""
+        entities = self.world.entities
+        seen = sorted(
+            a.args[0]
+            for a in beliefs
+            if a.pred == "visible"
+            and a.args[0] in entities
+            and entities[a.args[0]].kind not in ("location", "robot")
+        )
+        if seen:
+            return messages.say(
+                "seeing", things=messages.alternatives([self._name(e) for e in seen], "and")
+            )
+        room = _value(beliefs, "at", SELF)
+        return messages.say("seeing_nothing", place=self._name(room) if room else "where I am")
+
+    def _not_seen(self, entity: str) -> str:
+        known = self.world.entities.get(entity)
+        it = english().explaining.pronoun_of(known.kind if known is not None else "")
+        return messages.say("not_seen", what=self._name(entity), it=it)
+
     def where(self, entity: str, beliefs: State) -> str:
         entities = self.world.entities
         if entity == SELF:
@@ -192,7 +220,7 @@ class Answerer:
                 f"{name}: {where}." if seen else f"When I last saw {self._name(entity)}, {where}."
             )
         if place is None:
-            return messages.say("not_seen", what=self._name(entity))
+            return self._not_seen(entity)
         if seen:
             return f"{name} is {place}."
         told = self.executive.working_memory.told
@@ -252,7 +280,7 @@ class Answerer:
         known = Atom("visible", (subject,)) in beliefs or self._placement(subject, beliefs)
         heard = Atom("event", (subject,)) in beliefs  # an event is heard of, not seen
         if not known and not heard and subject != SELF:
-            return messages.say("not_seen", what=self._name(subject))
+            return self._not_seen(subject)
         return "No, as far as I know." if heard else "No, as far as I can see."
 
     # -- how it does a task ----------------------------------------------------------------

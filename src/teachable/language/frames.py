@@ -68,6 +68,7 @@ class CommandFrame:
     verb: str
     particle: str | None
     args: tuple[FrameArg, ...]
+    also: bool = False  # "and the stapler": the verb before it again, on another thing
 
     @property
     def verb_phrase(self) -> str:

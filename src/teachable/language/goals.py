@@ -34,6 +34,13 @@ class Reader(Protocol):
 
     def problem_of(self, g: Grounding) -> Problem | Which | None: ...
 
+    def is_person(self, entity: str) -> bool: ...
+
+    def is_place_pronoun(self, word: str) -> bool: ...
+
+    @property
+    def place_role(self) -> str: ...
+
 
 def read_goal(
     reader: Reader, frame: GoalFrame, beliefs: State, overrides: Overrides
@@ -101,6 +108,9 @@ def clause_literal(
     """The literal a clause says; `resolve` may stand a phrase for something other than an
     entity (a variable of a condition: "a plate")."""
     clause = _phrasal(reader.lexicon, clause)
+    if clause.object is None and reader.is_place_pronoun(clause.relation):  # "it is there"
+        where = NounPhrase(clause.relation, clause.relation)
+        clause = replace(clause, relation=reader.place_role, object=where)
 
     def entity(np: NounPhrase) -> str | Problem | Which:
         found = resolve(np) if resolve is not None else None
@@ -130,7 +140,9 @@ def clause_literal(
     pred = table.get(clause.relation) or reader.lexicon.relations.get(clause.relation)
     inverse = reader.lexicon.inverse.get(clause.relation)
     if pred is None and inverse is not None and obj is not None:  # "... with David"
-        return Literal(Atom(inverse, (obj, subject)), positive=not clause.negated)
+        holder = obj if not reader.is_person(subject) or reader.is_person(obj) else subject
+        held = subject if holder == obj else obj  # "David ends up with the package"
+        return Literal(Atom(inverse, (holder, held)), positive=not clause.negated)
     if pred is None:
         pred = clause.relation if clause.relation in reader.arity else None
     if pred is None:

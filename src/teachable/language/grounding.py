@@ -100,6 +100,9 @@ def ground_noun_phrase(
         candidates = [e for e in pool if e.id == joined or joined in e.words]
     if not candidates and len(words) > 1:
         candidates = _compound(words, pool)
+    if not candidates and np.determiner in DEFINITE:  # "the person": a kind of entity
+        *rest, head = words
+        candidates = [e for e in pool if e.kind == head and _fits(e, rest)]
     if len(candidates) > 1:
         exact = [e for e in candidates if " ".join(words) in (n.lower() for n in e.names)]
         seen = [e for e in candidates if e.id in visible]

@@ -6,7 +6,6 @@ Outcomes are values: the meaning, a problem to tell the instructor about, or a q
 
 from __future__ import annotations
 
-import difflib
 from collections.abc import Callable, Collection, Mapping, Sequence
 from dataclasses import replace
 
@@ -47,10 +46,10 @@ from teachable.language.meanings import (
     Problem,
     Which,
 )
+from teachable.language.offers import dative, offered
 from teachable.language.places import current_location, particle_before_place, without_here
 from teachable.language.referents import Referents
 from teachable.language.restrictions import holding_up, is_locative, narrow, placing
-from teachable.language.thesaurus import near
 from teachable.language.verbs import is_verb
 from teachable.reasoning.models import ActionModel
 from teachable.tasks.tcn import TCN, identity_of
@@ -182,6 +181,17 @@ class Interpreter:
             return self._restricted(np, beliefs, {}, among)
         return ground_noun_phrase(np, self.entities, set(), self.vocabulary, among=among)
 
+    def is_person(self, entity: str) -> bool:
+        known = self.entities.get(entity)
+        return known is not None and known.kind == "person"
+
+    def is_place_pronoun(self, word: str) -> bool:
+        return self.referents.pronoun(NounPhrase(word, word)) == "place"
+
+    @property
+    def place_role(self) -> str:
+        return self.referents.place_role
+
     def note(self, call: TaskCall) -> None:
         """Remember what a command named, for the pronouns of what follows."""
         for a in call.args:
@@ -246,7 +256,7 @@ class Interpreter:
         call = TaskCall(name, tuple(args))
         if identity_of(call) in self.learned():
             return Command(call, "learned")
-        shifted = self._dative(call)  # "Deliver Bethany the soda."
+        shifted = dative(call, self.entities, self.learned())  # "Deliver Bethany the soda."
         if shifted is not None:
             return Command(shifted, "learned")
         if near_miss is not None:
@@ -261,36 +271,10 @@ class Interpreter:
         narrowed = self._as_restriction(frame) if primitive else None
         if narrowed is not None:  # "Pick up the mug in the kitchen": which mug
             return self.command(narrowed, beliefs, overrides)
-        offer = self._offer(frame, call)  # "Discrad the mug.": do you mean discard?
+        offer = offered(frame, call, self.learned())  # "Discrad the mug.": do you mean discard?
         if offer is None and unknown:
             return Problem(messages.say("unknown_word", word=frame.verb))
         return offer or Command(call, "new")
-
-    def _dative(self, call: TaskCall) -> TaskCall | None:
-        """The call of two objects, a person first, as the learned task that takes the
-        other object and the person "to"."""
-        if len(call.args) != 2 or any(a.role or a.kind != "entity" for a in call.args):
-            return None
-        person, thing = call.args
-        known = self.entities.get(person.value)
-        if known is None or known.kind != "person":
-            return None
-        shifted = replace(call, args=(thing, replace(person, role=english().dative)))
-        return shifted if identity_of(shifted) in self.learned() else None
-
-    def _offer(self, frame: CommandFrame, call: TaskCall) -> Offer | None:
-        """A learned task the new verb may mean: near in meaning (WordNet) or in spelling,
-        with the same kinds of arguments in the same roles."""
-        word = frame.verb_phrase
-        for tcn in self.learned().values():
-            renamed = replace(call, name=tcn.name)
-            if identity_of(renamed) != tcn.identity or tcn.name == call.name:
-                continue
-            spelled = difflib.SequenceMatcher(None, call.name, tcn.name).ratio() >= 0.8
-            if spelled or near(call.name, tcn.name):
-                said = tcn.name.replace("-", " ")
-                return Offer(word, said, Command(renamed, "learned"), Command(call, "new"))
-        return None
 
     def _known_verb(self, frame: CommandFrame) -> bool:
         """Whether the verb names a primitive or a learned task (whatever English says)."""

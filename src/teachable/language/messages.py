@@ -127,7 +127,10 @@ TEMPLATES = {
     "waiting_goal": "I am waiting for you to tell me its goal or first subtask.",
     "waiting_next": "I am waiting for you to tell me what to do next.",
     "waiting_help": "I am looking for {what}, and waiting for you to tell me where it is.",
-    "not_seen": "I don't know where {what} is: I have not seen it.",
+    "not_seen": "I don't know where {what} is: I have not seen {it}.",
+    "seeing": "I see {things}.",
+    "seeing_nothing": "I see nothing but {place}.",
+    "speaker_where": "I don't know where you are: you are not someone I can see.",
     "closed_inside": "I can't see inside {place}: it is closed.",
     "cannot_see": "I don't know what is there: I can't see {place} from here.",
     "nothing": "I see nothing {where}.",
@@ -137,6 +140,7 @@ TEMPLATES = {
         "I don't know how to {verb} yet. Teach me: tell me to {verb} something, and then "
         "tell me its goal or its steps."
     ),
+    "not_as_well": "I can't {phrase} as well: I would have to undo what I did to {done}.",
     "rest_not_done": "So I have not done the rest of what you said: {steps}.",
     "not_a_verb": (
         "I don't understand '{text}': '{verb}' is not a verb, so it cannot name a task to "

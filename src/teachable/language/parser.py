@@ -49,6 +49,7 @@ from teachable.language.frames import (
     state_of,
 )
 from teachable.language.questions import QuestionForms
+from teachable.language.stepping import StepForms
 from teachable.language.structures import structured
 from teachable.language.timing import TimingForms
 
@@ -71,7 +72,7 @@ def _lark() -> Lark:
 
 
 @v_args(inline=True)
-class _ToFrames(QuestionForms, TimingForms, CorrectionForms):
+class _ToFrames(QuestionForms, TimingForms, CorrectionForms, StepForms):
     """One method per grammar rule; `text` is the original sentence, for exact substrings."""
 
     def __init__(self, text: str) -> None:
@@ -141,19 +142,6 @@ class _ToFrames(QuestionForms, TimingForms, CorrectionForms):
     def bare_np(self, *words: Token) -> NounPhrase:
         *modifiers, head = (word.lower() for word in words)
         return NounPhrase(self._span(words[0], words[-1]), head, tuple(modifiers))
-
-    def steps(self, *items: CommandFrame | tuple[FrameArg, ...]) -> StepsFrame:
-        """The commands in order; an elided one takes the verb of the one before it."""
-        out: list[CommandFrame] = []
-        for item in items:
-            if isinstance(item, CommandFrame):
-                out.append(item)
-            elif out:
-                out.append(CommandFrame(out[-1].text, out[-1].verb, out[-1].particle, item))
-        return StepsFrame(self.text.strip(), tuple(out))
-
-    def elided(self, *args: FrameArg) -> tuple[FrameArg, ...]:
-        return args
 
     # goals: every clause rule gives one Clause per subject ("the soda and the mug are ...")
     def goal(self, *items: Clauses | bool | str | NounPhrase) -> GoalFrame:

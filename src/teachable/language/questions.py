@@ -44,6 +44,14 @@ class QuestionForms(Transformer[Token, object]):
         """ "Do you see the soda?": whether it is visible."""
         return QuestionFrame(self.text.strip(), "whether", subject, SEEN)
 
+    def ask_visible(self, *words: Token) -> QuestionFrame:
+        """ "What do you see?": what is in view."""
+        return QuestionFrame(self.text.strip(), "visible")
+
+    def ask_where_speaker(self, *words: Token) -> QuestionFrame:
+        """ "Where am I?": the instructor is no thing of the world."""
+        return QuestionFrame(self.text.strip(), "where_speaker")
+
     def ask_task(self, name: str, *rest: Any) -> QuestionFrame:
         """ "How do you discard something?", "What do you know about discarding?"."""
         return QuestionFrame(self.text.strip(), "task", task=name)

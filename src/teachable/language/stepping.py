@@ -1,0 +1,48 @@
+"""The transformer methods of several steps in one sentence (grammar.lark's `steps`): "Pick
+up the papers and put them on the table.", "Go to the hallway and then to the main office"
+(the verb left out), "Grab the papers and the stapler." (another thing for the same verb).
+parser.py's transformer takes them over."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from lark import Token, Transformer, v_args
+
+from teachable.language.frames import CommandFrame, FrameArg, NounPhrase, StepsFrame
+
+
+class _Also:
+    """ "and the stapler": the thing the command before it is done to next."""
+
+    def __init__(self, np: NounPhrase) -> None:
+        self.np = np
+
+
+@v_args(inline=True)
+class StepForms(Transformer[Token, object]):
+    """`text` is the original sentence (set by the parser's transformer)."""
+
+    text: str
+
+    def steps(self, *items: CommandFrame | tuple[FrameArg, ...] | _Also) -> StepsFrame:
+        """The commands in order; an elided one takes the verb of the one before it, and a
+        noun phrase alone the verb and the other arguments of the one before it."""
+        out: list[CommandFrame] = []
+        for item in items:
+            if isinstance(item, CommandFrame):
+                out.append(item)
+            elif isinstance(item, _Also) and out and out[-1].args:
+                before = out[-1]
+                first, *rest = before.args
+                args = (replace(first, value=item.np), *rest)
+                out.append(replace(before, args=args, also=True))
+            elif isinstance(item, tuple) and out:
+                out.append(CommandFrame(out[-1].text, out[-1].verb, out[-1].particle, item))
+        return StepsFrame(self.text.strip(), tuple(out))
+
+    def elided(self, *args: FrameArg) -> tuple[FrameArg, ...]:
+        return args
+
+    def also_object(self, np: NounPhrase) -> _Also:
+        return _Also(np)
