@@ -351,6 +351,9 @@ class Dialog(Conversation):
         if isinstance(heard, Problem | Which):
             return self._problem(heard, frame, overrides)
         self.emit(*heard.said)
+        if heard.contrary and self.pending == "goal":  # "The fridge isn't open.", to be so
+            self.emit("message", messages.say("as_goal"))
+            return self._hear_goal(GoalFrame(frame.text, frame.clauses), overrides)
         if heard.taken and self.pending == "help":  # told where the thing it looks for is
             return self._ask(self.executive.helped(True))
         if self.executive.stack and heard.taken:

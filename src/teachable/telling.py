@@ -46,6 +46,7 @@ class Heard:
 
     said: Said
     taken: bool = False
+    contrary: bool = False  # what it sees is otherwise: said as the task's goal, it may be one
 
 
 class Teller:
@@ -140,13 +141,13 @@ class Teller:
             verdict = judge(lit, perceived)
             x = about(lit)
             if verdict is Verdict.UNLIKE and (x == SELF or atom("visible", x) in perceived):
-                return Heard(("message", self._seen_otherwise(lit, perceived)))  # seen wins
+                return Heard(("message", self._seen_otherwise(lit, perceived)), contrary=True)
             static = ex.working_memory.static
             why = impossible(ex.beliefs - static, static, ex.world.entities, lit)
             if why is not None:
                 return Heard(("error", messages.say("cannot_be", reason=why)))
             if verdict is Verdict.UNLIKE:
-                return Heard(("message", self._seen_otherwise(lit, perceived)))
+                return Heard(("message", self._seen_otherwise(lit, perceived)), contrary=True)
             if verdict is Verdict.OUT_OF_VIEW:
                 believe.append(lit)
         self._believe(believe)

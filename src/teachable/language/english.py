@@ -47,6 +47,7 @@ class English:
     contractions: dict[str, str]
     copula_s: frozenset[str]
     gerund_openers: tuple[tuple[str, ...], ...]
+    end_openers: tuple[tuple[str, ...], ...]  # "When you're done, <goal>": no command after
     modals: frozenset[str]
     yes: frozenset[str]
     no: frozenset[str]
@@ -79,6 +80,7 @@ def english() -> English:
         contractions={k.lower(): v for k, v in data["contractions"].items()},
         copula_s=frozenset(data["copula_s"]["followed_by"]),
         gerund_openers=phrases("gerund_openers"),
+        end_openers=phrases("end_openers"),
         modals=frozenset(data["modals"]),
         yes=frozenset(data["yes"]),
         no=frozenset(data["no"]),

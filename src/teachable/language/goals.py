@@ -4,7 +4,7 @@ complement), as literals over what the beliefs know."""
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import replace
 from typing import Protocol
 
@@ -14,6 +14,7 @@ from teachable.language.grounding import Concept, Grounded, Grounding, is_englis
 from teachable.language.known import POSSESSIVE, owner_word
 from teachable.language.lexicon import Lexicon
 from teachable.language.meanings import Goal, Overrides, Phrases, Problem, Which
+from teachable.reasoning.models import ActionModel
 from teachable.world.atoms import Atom, Literal, State
 from teachable.world.entities import SELF
 
@@ -29,6 +30,12 @@ class Reader(Protocol):
 
     @property
     def vocabulary(self) -> frozenset[str]: ...
+
+    @property
+    def types(self) -> Mapping[str, tuple[tuple[str, ...], ...]]: ...
+
+    @property
+    def static(self) -> State: ...
 
     def ground(self, np: NounPhrase, beliefs: State, overrides: Overrides) -> Grounding: ...
 
@@ -139,6 +146,8 @@ def clause_literal(
         table = reader.lexicon.states  # "the light is on": a state, not "on" something
     pred = table.get(clause.relation) or reader.lexicon.relations.get(clause.relation)
     inverse = reader.lexicon.inverse.get(clause.relation)
+    if pred is not None and inverse is not None and obj is not None:  # "the bin contains it"
+        pred = pred if _typed(reader, Atom(pred, (subject, obj)), beliefs) else None
     if pred is None and inverse is not None and obj is not None:  # "... with David"
         holder = obj if not reader.is_person(subject) or reader.is_person(obj) else subject
         held = subject if holder == obj else obj  # "David ends up with the package"
@@ -162,6 +171,29 @@ def clause_literal(
     if clause.negated and complement is not None and len(args) == 1:
         return Literal(Atom(complement, args))  # "the fridge isn't open": it is closed
     return Literal(Atom(pred, args), positive=not clause.negated)
+
+
+def predicate_types(models: Sequence[ActionModel]) -> dict[str, tuple[tuple[str, ...], ...]]:
+    """The types each argument of a predicate has where a model makes it true ("contains":
+    a vessel, then a liquid, by fill's parameters); () where no model types it."""
+    out: dict[str, tuple[tuple[str, ...], ...]] = {}
+    for m in models:
+        types = {p.var: p.types for p in (*m.params, *m.extra)}
+        for a in m.add:
+            said = tuple(types.get(x, ()) for x in a.args)
+            if a.pred not in out or sum(map(bool, said)) > sum(map(bool, out[a.pred])):
+                out[a.pred] = said
+    return out
+
+
+def _typed(reader: Reader, atom: Atom, beliefs: State) -> bool:
+    """Whether the arguments have the types the models give the predicate (any one will do)."""
+    wanted = reader.types.get(atom.pred, ())
+    facts = beliefs | reader.static
+    return all(
+        not kinds or any(Atom(k, (x,)) in facts for k in kinds)
+        for x, kinds in zip(atom.args, wanted, strict=False)
+    )
 
 
 def category(reader: Reader, subject: str, kind: NounPhrase, negated: bool) -> Literal | Problem:

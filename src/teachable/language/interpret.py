@@ -21,7 +21,7 @@ from teachable.language.frames import (
     Quoted,
     Restriction,
 )
-from teachable.language.goals import read_goal
+from teachable.language.goals import predicate_types, read_goal
 from teachable.language.grounding import (
     Ambiguous,
     Concept,
@@ -93,6 +93,7 @@ class Interpreter:
             words |= e.words
         self.vocabulary = frozenset(words)
         self.referents = Referents(world)
+        self.types = predicate_types(models)  # "the garbage contains the soda": not a liquid
         self.static = world.static_state()
         self.named: set[str] = set()  # what the command being read names, for its pronouns
         self.naming = Naming(world.entities, told, self.arity)  # "The fork is a utensil."

@@ -140,6 +140,7 @@ TEMPLATES = {
         "I don't know how to {verb} yet. Teach me: tell me to {verb} something, and then "
         "tell me its goal or its steps."
     ),
+    "as_goal": "So I take it as the goal.",
     "not_as_well": "I can't {phrase} as well: I would have to undo what I did to {done}.",
     "rest_not_done": "So I have not done the rest of what you said: {steps}.",
     "not_a_verb": (

@@ -93,6 +93,11 @@ def _plain(text: str) -> str:
             if last - first > len(phrase) and _matches(tokens[first : first + len(phrase)], phrase):
                 first += len(phrase)
                 gerund = True
+        for phrase in words.end_openers:  # "When you're done, the soda should be ..."
+            if last - first > len(phrase) and _matches(tokens[first : first + len(phrase)], phrase):
+                after = first + len(phrase) + (tokens[first + len(phrase)].group(0) == ",")
+                if after < last and not is_verb(tokens[after].group(0)):
+                    first, changed = after, True
         for phrase in words.openers:
             if last - first > len(phrase) and _matches(tokens[first : first + len(phrase)], phrase):
                 if _asks_seen(phrase, tokens[first + len(phrase)].group(0)):
