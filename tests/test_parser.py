@@ -530,7 +530,8 @@ def test_parse_returns_a_frame_or_raises_parse_failure(text: str) -> None:
 
 def test_the_grammar_has_only_the_intended_conflicts(caplog: pytest.LogCaptureFixture) -> None:
     """Shift/reduce conflicts only where a noun phrase or a number's unit may go on (WORD,
-    "one", "of": "the can of soda"), where a comma may join another step or clause or end the
+    "one"; "of" is none: "the can of soda" is read to its end, and a place said in a relative
+    clause has no "of" of its own), where a comma may join another step or clause or end the
     sentence before "please" (COMMA), where "and" joins subjects before it joins clauses
     (AND: "the soda and the mug are ..."), where "and that" joins clauses (THAT), and where
     "there is" begins a clause of being somewhere (IS, ARE: "there is a mug on the table",
@@ -550,7 +551,7 @@ def test_the_grammar_has_only_the_intended_conflicts(caplog: pytest.LogCaptureFi
         for record in caplog.records
         if record.msg.startswith("Shift/Reduce") and isinstance(record.args, tuple)
     }
-    assert conflicts == {"WORD", "ONE", "OF", "COMMA", "AND", "THAT", "IS", "ARE"}
+    assert conflicts == {"WORD", "ONE", "COMMA", "AND", "THAT", "IS", "ARE"}
 
 
 def test_the_lark_parser_is_built_once() -> None:

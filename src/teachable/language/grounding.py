@@ -9,6 +9,7 @@ from collections.abc import Collection, Mapping
 from dataclasses import dataclass
 from functools import lru_cache
 
+from teachable.language.adjectives import same_as
 from teachable.language.frames import NounPhrase
 from teachable.language.messages import english
 from teachable.language.wordlists import english_words
@@ -100,6 +101,8 @@ def ground_noun_phrase(
         candidates = [e for e in pool if e.id == joined or joined in e.words]
     if not candidates and len(words) > 1:
         candidates = _compound(words, pool)
+    if not candidates and len(words) > 1:  # "the big block": the large one
+        candidates = _synonymous(words, pool)
     if not candidates and np.determiner in DEFINITE:  # "the person": a kind of entity
         *rest, head = words
         candidates = [e for e in pool if e.kind == head and _fits(e, rest)]
@@ -137,6 +140,19 @@ def _compound(words: list[str], pool: Collection[Entity]) -> list[Entity]:
     if modifiers and modifiers[-1] not in properties:
         return [e for e in pool if _fits(e, modifiers) and e.kind != "location"]
     return []
+
+
+def _synonymous(words: list[str], pool: Collection[Entity]) -> list[Entity]:
+    """The things the words fit with each modifier no thing has put in another word of the
+    same sense (WordNet's adjectives: "big" for "large")."""
+    known = {w for e in pool for w in e.words}
+    *modifiers, head = words
+    options: list[set[str]] = []
+    for w in modifiers:
+        options.append({w} if w in known else set(same_as(w) & known))
+        if not options[-1]:
+            return []
+    return [e for e in pool if head in e.words and all(o & e.words for o in options)]
 
 
 def _plural_of_known(words: list[str], pool: Collection[Entity]) -> bool:

@@ -117,19 +117,29 @@ class _ToFrames(QuestionForms, TimingForms, CorrectionForms, StepForms):
         return Number(number, unit.lower() if unit is not None else None)
 
     # noun phrases
-    def det_np(self, det: Token, *words: Token | Restriction) -> NounPhrase:
+    def det_np(self, det: Token, *items: Token | Restriction | tuple[Any, ...]) -> NounPhrase:
+        words = [x for i in items for x in (i if isinstance(i, tuple) else (i,))]
         where = tuple(w for w in words if isinstance(w, Restriction))
-        tokens = [w for w in words if isinstance(w, Token)]
+        tokens = [w for w in words if isinstance(w, Token) and w.type != "RELATIVE"]
+        tokens[-1:-1] = [w for w in words if isinstance(w, Token) and w.type == "RELATIVE"]
         while det.lower() == "all" and len(tokens) > 1 and tokens[0].lower() in ("the", "of"):
             tokens = tokens[1:]  # "all the blocks", "all of the blocks"
         *modifiers, head = (word.lower() for word in tokens)
         text = self._span(det, tokens[-1])
         return NounPhrase(text, head, tuple(modifiers), det.lower(), where)
 
-    def relative(self, *items: Token | str | NounPhrase) -> Restriction:
-        relation = next(i for i in items if isinstance(i, str) and not isinstance(i, Token))
-        place = next(i for i in items if isinstance(i, NounPhrase))
-        return Restriction(relation, place)
+    def relative(self, *items: Token | str | NounPhrase) -> tuple[Restriction | Token, ...]:
+        """Where the thing is, and what it is like (a word put before the head)."""
+        out: list[Restriction | Token] = []
+        for i, item in enumerate(items):
+            if isinstance(item, NounPhrase) and isinstance(items[i - 1], str):
+                out.append(Restriction(str(items[i - 1]), item))
+            elif isinstance(item, Token) and item.type == "RELATIVE":
+                out.append(item)
+        return tuple(out)
+
+    def rel_property(self, word: Token) -> Token:
+        return Token("RELATIVE", word.lower(), word.start_pos, end_pos=word.end_pos)
 
     def np_where(self, np: NounPhrase, relation: str, place: NounPhrase) -> NounPhrase:
         return NounPhrase(
