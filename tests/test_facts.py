@@ -172,7 +172,7 @@ def test_a_belief_told_is_corrected_by_what_the_robot_then_sees() -> None:
     agent.tell("Go to the copy room.")
     assert atom("in", "david", "copy-room") not in agent.beliefs  # he is not there
     assert said(agent.tell("Where is David?")) == [
-        "I don't know where David is: I have not seen it."
+        "I don't know where David is: I have not seen them."
     ]
     agent.tell("The stapler is in the kitchen.")  # told while it sees the stapler here
     assert atom("in", "stapler", "copy-room") in agent.beliefs

@@ -218,3 +218,106 @@ def test_a_relation_said_the_other_way_round() -> None:
     table = Agent(world="tabletop")
     assert actions(table.tell("Point to the block under the yellow block.")) == ["point(red-block)"]
     assert actions(table.tell("Point to the block beneath the yellow one.")) == ["point(red-block)"]
+
+
+def test_another_thing_for_the_same_verb_is_done_after_it_or_refused_with_why() -> None:
+    agent = Agent()
+    open_both = agent.tell("Open the fridge and the pantry.")
+    assert actions(open_both) == [
+        "approach(fridge)",
+        "open(fridge)",
+        "approach(pantry)",
+        "open(pantry)",
+    ]
+    agent.tell("Go to the copy room.")
+    events = agent.tell("Grab the papers and the stapler.")
+    assert actions(events) == ["pick-up(papers)"]  # the one arm keeps the papers
+    assert errors(events) == [
+        "I can't pick up the stapler as well: "
+        "I would have to undo what I did to pick up the papers."
+    ]
+
+
+def test_a_fact_said_as_the_goal_it_is_asked_for_is_taken_as_the_goal() -> None:
+    agent = Agent()
+    tell_all(agent, ["Approach the fridge.", "Open the fridge.", "Secure the fridge."])
+    events = agent.tell("The fridge isn't open.")
+    assert [e.text for e in events if e.type == "message"][:2] == [
+        "No, I see that the fridge is open.",
+        "So I take it as the goal.",
+    ]
+    assert actions(events) == ["close(fridge)"] and not agent.stack
+
+
+@pytest.mark.parametrize(
+    ("said", "answer"),
+    [
+        ("Where am I?", "I don't know where you are: you are not someone I can see."),
+        ("Do you see David?", "I don't know where David is: I have not seen them."),
+    ],
+)
+def test_questions_about_the_speaker_and_persons(said: str, answer: str) -> None:
+    agent = Agent()
+    events = agent.tell(said)
+    assert [e.text for e in events if e.type == "message"] == [answer]
+    assert not agent.stack and not actions(events)
+
+
+def test_what_it_sees_is_listed_without_the_room() -> None:
+    agent = Agent()
+    (answer,) = [e.text for e in agent.tell("What do you see?") if e.type == "message"]
+    assert answer.startswith("I see ") and "the soda" in answer and "kitchen" not in answer
+
+
+@pytest.mark.parametrize(
+    ("said", "done"),
+    [
+        ("Switch the light on.", ["switch-on(kitchen-light)"]),
+        ("Turn the light on.", ["switch-on(kitchen-light)"]),
+    ],
+)
+def test_on_at_the_end_is_the_verb_s_particle(said: str, done: list[str]) -> None:
+    assert actions(Agent().tell(said)) == done
+
+
+@wordnet
+def test_an_adjective_no_thing_has_is_read_as_its_synonym() -> None:
+    agent = Agent(world="tabletop")
+    assert actions(agent.tell("Pick up the big blue block.")) == ["pick-up(blue-block)"]
+    assert errors(Agent(world="tabletop").tell("Pick up the huge green block.")) == [
+        "I don't see a huge green block."
+    ]
+
+
+def test_a_relative_clause_says_what_the_thing_is_like() -> None:
+    agent = Agent(world="tabletop")
+    said = "Point to the large block that is on the table and is blue."
+    assert actions(agent.tell(said)) == ["point(blue-block)"]
+
+
+@pytest.mark.parametrize(
+    ("context", "said", "done"),
+    [
+        (["Discard the soda."], "The garbage should contain the soda.", "put-down(soda,garbage)"),
+        (
+            ["Discard the soda."],
+            "When you're done, the soda should be in the garbage.",
+            "put-down(soda,garbage)",
+        ),
+        (["Discard the soda."], "The goal: the soda is in the garbage.", "put-down(soda,garbage)"),
+        (
+            ["Deliver the package to David."],
+            "David should end up with the package.",
+            "give(package,david)",
+        ),
+        (
+            ["Bring the red box to the main office."],
+            "The goal is that it is there.",
+            "put-down(box)",
+        ),
+    ],
+)
+def test_goals_in_other_words(context: list[str], said: str, done: str) -> None:
+    agent = Agent()
+    tell_all(agent, context)
+    assert actions(agent.tell(said))[-1] == done and not agent.stack
