@@ -233,8 +233,7 @@ def test_another_thing_for_the_same_verb_is_done_after_it_or_refused_with_why() 
     events = agent.tell("Grab the papers and the stapler.")
     assert actions(events) == ["pick-up(papers)"]  # the one arm keeps the papers
     assert errors(events) == [
-        "I can't pick up the stapler as well: "
-        "I would have to undo what I did to pick up the papers."
+        "I can't grab the stapler as well: I would have to undo what I just did."
     ]
 
 

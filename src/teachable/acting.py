@@ -126,24 +126,6 @@ class Acting(abc.ABC):
                 return "help" if result == "help" else "refused"
         return self._do(run, call, key, False, instructed=True)
 
-    def undoing(self, before: TaskCall, call: TaskCall) -> str | None:
-        """Why `call` can't be done as well as `before`, just done ("Grab the papers and
-        the stapler." with one arm): a precondition of its model that does not hold now,
-        and that `before`'s model made false. None when nothing of the kind stands in the way."""
-        primitives = ModelLibrary(self.primitive_models)
-        model, required = primitives.for_call(before), primitives.required(call)
-        binding = model.binding_for(before) if model is not None else None
-        if model is None or binding is None or required is None:
-            return None
-        undone = {a.substitute(binding) for a in model.delete}
-        if any(
-            lit.positive and lit.atom in undone and not lit.holds(self.beliefs) for lit in required
-        ):
-            return messages.say(
-                "not_as_well", phrase=self.phrasing.phrase(call), done=self.phrasing.phrase(before)
-            )
-        return None
-
     def _top_level_primitive(self, call: TaskCall) -> Question | None:
         """A primitive commanded outside any task is done, after what its preconditions
         need (approach the pantry before opening it), or refused with the reason."""

@@ -401,11 +401,6 @@ class Dialog(Conversation):
             self.confirming = Confirmation(command, rest)
             self.emit("question", messages.say("do_you_mean", **offer_words(command)))
             return False
-        last = self.last.call if frame.also and self.last is not None else None
-        if last is not None and (why := self.executive.undoing(last, command.call)):
-            self.emit("error", why)  # "Grab the papers and the stapler." with one arm
-            self._repeat_question()
-            return False
         return self._run(command, quiet)
 
     def _run(self, command: Command, quiet: bool) -> bool:

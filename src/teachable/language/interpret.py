@@ -46,7 +46,7 @@ from teachable.language.meanings import (
     Problem,
     Which,
 )
-from teachable.language.offers import dative, offered
+from teachable.language.offers import dative, offered, said_again, undoing
 from teachable.language.places import current_location, particle_before_place, without_here
 from teachable.language.referents import Referents
 from teachable.language.restrictions import holding_up, is_locative, narrow, placing
@@ -95,6 +95,7 @@ class Interpreter:
         self.referents = Referents(world)
         self.types = predicate_types(models)  # "the garbage contains the soda": not a liquid
         self.static = world.static_state()
+        self.last_call: TaskCall | None = None
         self.named: set[str] = set()  # what the command being read names, for its pronouns
         self.naming = Naming(world.entities, told, self.arity)  # "The fork is a utensil."
         self.naming.entities()  # the kinds told before are words from the start
@@ -195,6 +196,7 @@ class Interpreter:
 
     def note(self, call: TaskCall) -> None:
         """Remember what a command named, for the pronouns of what follows."""
+        self.last_call = call
         for a in call.args:
             if a.kind == "entity":
                 self.referents.note(a.value, a.role)
@@ -251,8 +253,13 @@ class Interpreter:
         here = without_here(args, current_location(self.lexicon.values, beliefs))
         if fitted is None and here is not None:  # "Put it down there", in the room it is in
             fitted = self.primitives.fit(phrase, here)[0]
-        if fitted is not None:
-            return Command(fitted, "primitive")
+        if fitted is not None:  # "and the stapler": not when it undoes the step before it
+            why = undoing(self.models, self.last_call, fitted, beliefs) if frame.also else None
+            return (
+                Problem(messages.say("not_as_well", said=said_again(frame)))
+                if why
+                else (Command(fitted, "primitive"))
+            )
         name = phrase.replace(" ", "-")
         call = TaskCall(name, tuple(args))
         if identity_of(call) in self.learned():

@@ -141,7 +141,7 @@ TEMPLATES = {
         "tell me its goal or its steps."
     ),
     "as_goal": "So I take it as the goal.",
-    "not_as_well": "I can't {phrase} as well: I would have to undo what I did to {done}.",
+    "not_as_well": "I can't {said} as well: I would have to undo what I just did.",
     "rest_not_done": "So I have not done the rest of what you said: {steps}.",
     "not_a_verb": (
         "I don't understand '{text}': '{verb}' is not a verb, so it cannot name a task to "
