@@ -49,6 +49,7 @@ from teachable.language.frames import (
     state_of,
 )
 from teachable.language.questions import QuestionForms
+from teachable.language.stepping import StepForms
 from teachable.language.structures import structured
 from teachable.language.timing import TimingForms
 
@@ -71,7 +72,7 @@ def _lark() -> Lark:
 
 
 @v_args(inline=True)
-class _ToFrames(QuestionForms, TimingForms, CorrectionForms):
+class _ToFrames(QuestionForms, TimingForms, CorrectionForms, StepForms):
     """One method per grammar rule; `text` is the original sentence, for exact substrings."""
 
     def __init__(self, text: str) -> None:
@@ -116,19 +117,29 @@ class _ToFrames(QuestionForms, TimingForms, CorrectionForms):
         return Number(number, unit.lower() if unit is not None else None)
 
     # noun phrases
-    def det_np(self, det: Token, *words: Token | Restriction) -> NounPhrase:
+    def det_np(self, det: Token, *items: Token | Restriction | tuple[Any, ...]) -> NounPhrase:
+        words = [x for i in items for x in (i if isinstance(i, tuple) else (i,))]
         where = tuple(w for w in words if isinstance(w, Restriction))
-        tokens = [w for w in words if isinstance(w, Token)]
+        tokens = [w for w in words if isinstance(w, Token) and w.type != "RELATIVE"]
+        tokens[-1:-1] = [w for w in words if isinstance(w, Token) and w.type == "RELATIVE"]
         while det.lower() == "all" and len(tokens) > 1 and tokens[0].lower() in ("the", "of"):
             tokens = tokens[1:]  # "all the blocks", "all of the blocks"
         *modifiers, head = (word.lower() for word in tokens)
         text = self._span(det, tokens[-1])
         return NounPhrase(text, head, tuple(modifiers), det.lower(), where)
 
-    def relative(self, *items: Token | str | NounPhrase) -> Restriction:
-        relation = next(i for i in items if isinstance(i, str) and not isinstance(i, Token))
-        place = next(i for i in items if isinstance(i, NounPhrase))
-        return Restriction(relation, place)
+    def relative(self, *items: Token | str | NounPhrase) -> tuple[Restriction | Token, ...]:
+        """Where the thing is, and what it is like (a word put before the head)."""
+        out: list[Restriction | Token] = []
+        for i, item in enumerate(items):
+            if isinstance(item, NounPhrase) and isinstance(items[i - 1], str):
+                out.append(Restriction(str(items[i - 1]), item))
+            elif isinstance(item, Token) and item.type == "RELATIVE":
+                out.append(item)
+        return tuple(out)
+
+    def rel_property(self, word: Token) -> Token:
+        return Token("RELATIVE", word.lower(), word.start_pos, end_pos=word.end_pos)
 
     def np_where(self, np: NounPhrase, relation: str, place: NounPhrase) -> NounPhrase:
         return NounPhrase(
@@ -141,19 +152,6 @@ class _ToFrames(QuestionForms, TimingForms, CorrectionForms):
     def bare_np(self, *words: Token) -> NounPhrase:
         *modifiers, head = (word.lower() for word in words)
         return NounPhrase(self._span(words[0], words[-1]), head, tuple(modifiers))
-
-    def steps(self, *items: CommandFrame | tuple[FrameArg, ...]) -> StepsFrame:
-        """The commands in order; an elided one takes the verb of the one before it."""
-        out: list[CommandFrame] = []
-        for item in items:
-            if isinstance(item, CommandFrame):
-                out.append(item)
-            elif out:
-                out.append(CommandFrame(out[-1].text, out[-1].verb, out[-1].particle, item))
-        return StepsFrame(self.text.strip(), tuple(out))
-
-    def elided(self, *args: FrameArg) -> tuple[FrameArg, ...]:
-        return args
 
     # goals: every clause rule gives one Clause per subject ("the soda and the mug are ...")
     def goal(self, *items: Clauses | bool | str | NounPhrase) -> GoalFrame:
