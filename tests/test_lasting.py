@@ -310,3 +310,97 @@ def test_lines_switch_things_and_end_events_only_where_they_can() -> None:
     assert errors(agent.tell("! The soda is on.")) == [
         "Nothing changed: the soda can't be switched on or off."
     ]
+
+
+# -- found by trying it as a new user -----------------------------------------------------------
+
+
+def test_a_kept_task_is_learned_once_its_goal_holds(tmp_path: Path) -> None:
+    memory = tmp_path / "memory.sqlite"
+    agent = Agent(memory=memory)
+    tell_all(agent, [*KEEP, "Stop."])  # stopped, not "You are done.": learned all the same
+    again = Agent(memory=memory)
+    events = again.tell("Keep the mug in the fridge.")
+    assert questions(events) == [] and holds(again, "in(mug, fridge)")
+
+
+def test_a_newer_kept_goal_replaces_one_it_contradicts_and_restores_are_said() -> None:
+    agent = Agent()
+    agent.tell("Always keep the soda in the fridge.")
+    events = agent.tell("Always keep the soda in the pantry.")
+    assert (
+        "I no longer keep it so that the soda is in the fridge: it can't be so as well."
+        in messages(events)
+    )
+    assert [k for k, _ in agent.standing()] == ["keep"]
+    assert actions(agent.tell("What are you doing?")) == []  # no thrashing
+    tell_all(agent, ["Never leave the fridge open.", "Always keep the mug in the fridge."])
+    broken = agent.tell("! The mug is on the table.")
+    assert "It is no longer so that the mug is in the fridge: I make it so again." in messages(
+        broken
+    )
+    assert holds(agent, "in(mug, fridge)") and holds(agent, "closed(fridge)")  # both, at once
+    ended = agent.tell("You are done.")
+    assert messages(ended)[0] == "I no longer keep it so that the mug is in the fridge."
+
+
+def test_a_trigger_says_it_of_what_it_is_about_and_gives_up_what_it_cannot_do() -> None:
+    agent = Agent()
+    agent.tell("Whenever the soda is on the table, put it in the fridge.")
+    agent.tell("! The soda is in the pantry.")
+    events = agent.tell("! The soda is on the table.")
+    assert actions(events)[-1] == "put-down(soda,fridge)"
+    agent.tell("Whenever the mug is on the table, put the table in the fridge.")
+    agent.tell("! The mug is in the pantry.")
+    failed = agent.tell("! The mug is on the table.")
+    assert errors(failed) and questions(failed) == [] and not agent.stack
+
+
+def test_a_condition_says_it_of_the_thing_it_names() -> None:
+    agent = Agent()
+    agent.tell("Open the fridge.")  # the fridge was named last
+    events = agent.tell("If the pantry is closed then open it.")
+    assert actions(events)[-1] == "open(pantry)"
+
+
+def test_a_trigger_keeps_the_adjectives_of_what_it_watches_for() -> None:
+    agent = Agent(world="tabletop")
+    agent.tell("Whenever you see a red block, put it in the garbage.")
+    for block in ("yellow", "red"):
+        agent.tell(f"! The {block} block is in the pantry.")
+        events = agent.tell(f"! The {block} block is on the table.")
+        moved = [a for a in actions(events) if a.startswith("put-down")]
+        assert moved == ([] if block == "yellow" else ["put-down(red-block,garbage)"])
+
+
+def test_more_ways_to_say_time() -> None:
+    agent = Agent()
+    agent.tell("Wait for an hour.")
+    assert clock(agent) == "9:00"
+    agent.tell("Wait a moment.")
+    at = agent.tell("At 10 am, say 'Ten.'")
+    assert messages(at)[0] == "I wait until 10:00."
+    noon = agent.tell("At noon, say 'Noon.'")
+    assert messages(noon)[0] == "I wait until 12:00."
+    table = Agent(world="tabletop")
+    assert actions(table.tell("Wait for two minutes.")) == ["wait(120)"]
+    assert time_text(table.simulator.clock.now) == "8:02"
+
+
+def test_repeat_until_a_time_and_stop_watching_everything() -> None:
+    agent = Agent()
+    events = tell_all(
+        agent, ["Repeat the following tasks until 9:00.", "Go to the hallway.", "Repeat."]
+    )
+    assert errors(events) == [] and clock(agent) == "9:00"
+    agent.tell("When David arrives, say 'Welcome.'")
+    assert messages(agent.tell("Stop watching.")) == ["Ok, I no longer watch for anything."]
+    assert agent.standing() == []
+
+
+def test_pause_alone_waits_and_pause_the_tour_sets_it_aside() -> None:
+    agent = Agent()
+    assert actions(agent.tell("Pause.")) == ["wait()"]
+    tell_all(agent, ["Lead a tour.", "Go to the main office."])
+    assert messages(agent.tell("Pause the tour."))[0].startswith("Ok, I set aside 'lead a tour'")
+    assert not agent.stack

@@ -98,3 +98,20 @@ def test_a_goal_that_cannot_be_or_no_task_at_hand() -> None:
     refused = agent.tell("Stop, the goal is that the soda is in the sink.")
     assert errors(refused) == ["That can't be: the sink is not a container."]
     assert holds(agent, "in(soda, garbage)") and actions(refused) == []
+
+
+def test_it_in_a_new_goal_is_the_task_s_thing_and_a_goal_must_say_of_it() -> None:
+    agent = Agent()
+    tell_all(agent, DISCARD)
+    unrelated = agent.tell("From now on, the goal is that the mug is in the pantry.")
+    assert errors(unrelated)[0].startswith("That goal does not say what becomes of the soda")
+    said = agent.tell("From now on, the goal is that it is in the pantry.")
+    assert holds(agent, "in(soda, pantry)") and errors(said) == []
+
+
+def test_undo_alone_takes_back_the_last_step() -> None:
+    agent = Agent()
+    tell_all(agent, ["Tidy the kitchen.", "Pick up the mug."])
+    events = agent.tell("Undo.")
+    assert questions(events) == ["What is the goal or first subtask?"]  # as before the step
+    assert not holds(agent, "grabbed(mug)")

@@ -20,7 +20,6 @@ from teachable.language.lexicon import Lexicon
 from teachable.language.phrasing import Phrasing
 from teachable.language.saying import Saying, general_call
 from teachable.language.verbs import base_form
-from teachable.tasks.run import TaskRun
 from teachable.tasks.tcn import TCN
 from teachable.watching import Standing
 from teachable.world.atoms import Atom, Literal, State
@@ -126,7 +125,7 @@ class Answerer:
         aside = self._aside()
         if not stack:
             return " ".join(t for t in (waiting, aside) if t) or messages.say("doing_nothing")
-        tasks = [self.task_words(run) for run in stack]
+        tasks = [self.executive.task_words(run) for run in stack]
         text = messages.say("doing", task=tasks[0])
         if len(tasks) > 1:
             text += " " + messages.say("doing_within", tasks=", then ".join(tasks[1:]))
@@ -135,21 +134,13 @@ class Answerer:
             text += " " + (waiting or messages.say(key))
         return f"{text} {aside}" if aside else text
 
-    def task_words(self, run: TaskRun) -> str:
-        """A run in words: its command; a task of its own by what it keeps or does."""
-        if not run.anonymous:
-            return self.phrasing.phrase(run.call)
-        kept = [lit.substitute(run.binding) for n in run.subgoals() if n.keep for lit in n.atoms]
-        if kept:
-            return messages.say("keep_that", goal=self.saying.clauses(kept))
-        steps = [self.phrasing.phrase(n.perform) for n in run.subgoals() if n.perform]
-        return messages.alternatives(steps, "and") if steps else messages.say("doing_steps")
-
     def standing(self) -> list[tuple[Standing, str]]:
         """What lasts beyond the task at hand, as (kind, words): "keep", "world" (a wait
         for the world), "interrupted" (set aside), "trigger"."""
         ex = self.executive
-        out: list[tuple[Standing, str]] = [(p.reason, self.task_words(p.task)) for p in ex.parked]
+        out: list[tuple[Standing, str]] = [
+            (p.reason, self.executive.task_words(p.task)) for p in ex.parked
+        ]
         return out + [("trigger", t.text) for t in ex.triggers]
 
     def _aside(self) -> str:

@@ -18,7 +18,6 @@ from teachable.executive import Executive
 from teachable.language import messages
 from teachable.language.frames import (
     AgainFrame,
-    ClockFrame,
     CommandFrame,
     ConditionFrame,
     CorrectionFrame,
@@ -36,10 +35,7 @@ from teachable.language.frames import (
     StepsFrame,
     StopFrame,
     SynonymFrame,
-    TimedFrame,
-    TriggerFrame,
     UndoChangeFrame,
-    UnwatchFrame,
 )
 from teachable.language.grounding import Grounded, distinguishing
 from teachable.language.interpret import Command, Interpreter, Offer, Overrides, Problem, Which
@@ -238,24 +234,14 @@ class Dialog(Conversation):
         elif isinstance(frame, StopFrame):
             self._stop()
         elif isinstance(frame, DoneFrame) and not executive.stack:
-            if (parked := executive.unpark("keep")) is not None:  # the kept goal, or a wait
-                executive.stack.extend(parked.runs)
+            if executive.end_watch() is not None:  # the kept goal, or a wait
                 return self._ask(executive.done())
             self.emit("message", messages.say("no_task", **self.lexicon.examples))
-        elif isinstance(frame, TimedFrame):
-            self._structure(frame, self.lasting.timed(frame, overrides), overrides)
-        elif isinstance(frame, TriggerFrame):
-            out = self.lasting.trigger(frame, overrides)
-            if isinstance(out, str):
-                self.emit("message", out)
+        elif (lasting := self.lasting.hear(frame, overrides)) is not None:  # time, triggers
+            if isinstance(lasting, tuple):
+                self.emit(*lasting)
                 return self._repeat_question()
-            self._structure(frame, out, overrides)
-        elif isinstance(frame, UnwatchFrame):
-            self.emit("message", self.lasting.unwatch(frame, overrides))
-        elif isinstance(frame, ClockFrame):
-            self.emit(*self.lasting.clock(frame, change=False))
-        elif isinstance(frame, LoopFrame) and frame.clock >= 0:
-            self._structure(frame, self.lasting.until_time(frame, overrides), overrides)
+            self._structure(frame, lasting, overrides)
         elif isinstance(frame, DoneFrame):
             self._ask(executive.done())
         elif isinstance(frame, GoalFrame):
@@ -291,7 +277,7 @@ class Dialog(Conversation):
             self._ask(executive.advance())
         elif isinstance(frame, FactFrame):
             self._hear_fact(frame, overrides)
-        else:
+        elif isinstance(frame, CommandFrame):
             self._hear_command(frame, overrides)
         return None
 
@@ -317,14 +303,14 @@ class Dialog(Conversation):
         return self._hear_steps(frame.steps, {})
 
     def _stop(self) -> None:
-        if not self.executive.stack and (parked := self.executive.unpark("keep")) is not None:
-            self.executive.stack.extend(parked.runs)  # "Stop." ends a kept goal, or a wait
+        if not self.executive.stack:
+            self.executive.end_watch(say=False)  # "Stop." ends a kept goal, or a wait
         top = self.executive.stop()  # with no task, a command may be looking for something
         looking = self.last.call if self.pending == "help" and self.last is not None else None
         call, self.pending = top.call if top is not None else looking, None
         if call is None:
             return self.emit("message", messages.say("no_task", **self.lexicon.examples))
-        phrase = self.answerer.task_words(top) if top is not None else self.phrasing.phrase(call)
+        phrase = self.executive.task_words(top) if top is not None else self.phrasing.phrase(call)
         self.emit("message", messages.say("stopped", phrase=phrase))
 
     def _hear_goal(self, frame: GoalFrame, overrides: Overrides) -> None:

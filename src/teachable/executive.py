@@ -81,7 +81,7 @@ class Executive(Acting, Watching):
         self.paused: Callable[[], Asking] | None = None  # what "can you help?" paused
         self.parked: list[Parked] = []  # kept goals, waits for the world, interrupted tasks
         self.triggers: list[Trigger] = []  # "Whenever you see ..., ...", for the session
-        self.floor = 0
+        self.floor, self.slot = 0, None
         self.saying = Saying(phrasing.lexicon, phrasing, lambda: world.entities)
         self.perceive()
 
@@ -300,10 +300,16 @@ class Executive(Acting, Watching):
             if isinstance(decision, Impasse):
                 if decision.unknown:
                     self.emit("error", messages.say("unknown_goal", name=decision.unknown), None)
+                if run.reflex:  # a trigger's response that cannot go on is given up
+                    self.stack.remove(run)
+                    continue
                 return "next"
             taken += 1
             result = self._do(run, decision.call, node.tag, decision.completes)
             if result == "refused":
+                if run.reflex:
+                    self.stack.remove(run)
+                    continue
                 return "next"
             if result in ("asked", "help"):
                 return self._paused(result, self.advance)
@@ -339,6 +345,10 @@ class Executive(Acting, Watching):
             shaping.subtask_over(self.stack[-1], run, learned)
         else:
             self.emit("message", messages.say("ready"), None)
+
+    def learn_so_far(self, run: TaskRun) -> None:
+        run.tcn = replace(run.tcn, subgoals=sealed(run.tcn.subgoals))
+        self._learn(run)
 
     def _learn(self, run: TaskRun) -> bool:
         """Learn from the run and keep it in memory; False if there was nothing to learn."""

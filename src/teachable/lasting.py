@@ -13,10 +13,11 @@ from teachable.errors import ParseFailure
 from teachable.executive import Executive
 from teachable.language import messages
 from teachable.language.conditions import Reading, read_condition
-from teachable.language.english import english, seconds_of
+from teachable.language.english import english, seconds_in, seconds_of
 from teachable.language.frames import (
     ClockFrame,
     CommandFrame,
+    Frame,
     GoalFrame,
     LoopFrame,
     NounPhrase,
@@ -38,6 +39,7 @@ from teachable.watching import Parked, Trigger
 from teachable.world.clock import duration_text, time_text
 
 PRONOUNS = ("it", "them", "him", "her", "there")
+Said = tuple[str, str]
 
 
 class Lasting:
@@ -47,6 +49,22 @@ class Lasting:
         self.executive = executive
         self.interpreter = interpreter
         self.structures = structures
+
+    def hear(self, frame: Frame, overrides: Overrides) -> Outcome | Said | None:
+        """What comes of a sentence of time or triggers: an outcome for the dialog to say,
+        or words to say; None for any other sentence."""
+        if isinstance(frame, TimedFrame):
+            return self.timed(frame, overrides)
+        if isinstance(frame, TriggerFrame):
+            out = self.trigger(frame, overrides)
+            return ("message", out) if isinstance(out, str) else out
+        if isinstance(frame, UnwatchFrame):
+            return "message", self.unwatch(frame, overrides)
+        if isinstance(frame, ClockFrame):
+            return self.clock(frame, change=False)
+        if isinstance(frame, LoopFrame) and frame.clock >= 0:
+            return self.until_time(frame, overrides)
+        return None
 
     def timed(self, frame: TimedFrame, overrides: Overrides) -> Outcome:
         """ "At 8:15, ..." and "After five minutes, ...": a step (or steps) the agent waits
@@ -71,10 +89,16 @@ class Lasting:
         loop on the clock); None when the last argument is no such time, or when the
         command takes it (wait takes a time)."""
         last = frame.args[-1] if frame.args else None
-        if last is None or last.role != "for" or not isinstance(last.value, Number):
+        if last is None or last.role != "for":
             return None
-        seconds = _seconds(last.value)
-        if isinstance(seconds, Problem):
+        value = last.value
+        if isinstance(value, NounPhrase):  # "for an hour"
+            seconds: int | Problem | None = seconds_in(
+                value.determiner, (*value.modifiers, value.head)
+            )
+        else:
+            seconds = _seconds(value) if isinstance(value, Number) else None
+        if not isinstance(seconds, int):
             return None
         whole = self.interpreter.command(frame, self.executive.beliefs, overrides)
         if isinstance(whole, Command) and whole.kind == "primitive":
@@ -109,7 +133,7 @@ class Lasting:
             return read
         if not isinstance(frame.body, CommandFrame):
             return Problem(messages.say("trigger_steps"))
-        told = {**overrides, **self._pronouns(frame.body, read)}
+        told = {**overrides, **self.structures.standing(frame.body, read)}
         command = self.interpreter.command(frame.body, ex.beliefs, told)
         if not isinstance(command, Command):
             return command
@@ -121,23 +145,12 @@ class Lasting:
         ex.watch(Trigger(Condition(read.literals), call, frame.text, frozenset(things | words)))
         return messages.say("watching", rule=frame.text)
 
-    def _pronouns(self, body: CommandFrame, read: Reading) -> dict[NounPhrase, str]:
-        """ "it" in the response: what the condition is about (a thing it names, or what
-        one of its variables stands for now)."""
-        named = [a for lit in read.literals for a in lit.atom.args if a not in ("self",)]
-        things = [a for a in named if not a.startswith("?")] or [
-            read.witness[a] for a in named if a in read.witness
-        ]
-        out: dict[NounPhrase, str] = {}
-        for arg in body.args:
-            np = arg.value
-            pronoun = isinstance(np, NounPhrase) and np.determiner is None and np.head in PRONOUNS
-            if pronoun and things and isinstance(np, NounPhrase):
-                out[np] = things[-1]
-        return out
-
     def unwatch(self, frame: UnwatchFrame, overrides: Overrides) -> str:
         ex = self.executive
+        if frame.thing is None:  # "Stop watching."
+            ended = len(ex.triggers)
+            ex.triggers = []
+            return messages.say("unwatched_all" if ended else "not_watching", what="anything")
         g = self.interpreter.ground(frame.thing, ex.beliefs, overrides)
         thing = g.entity if isinstance(g, Grounded) else frame.thing.head
         ended = ex.unwatch(thing) or ex.unwatch(frame.thing.head)
@@ -177,6 +190,8 @@ class Lasting:
         verb = frame.verb_phrase
         if verb not in words["interrupt"] | words["resume"] or len(frame.args) > 1:
             return None
+        if not frame.args and any(verb in v.words for v in self.interpreter.lexicon.verbs):
+            return None  # "Pause." alone is the domain's wait
         name = ""
         if frame.args:
             value = frame.args[0].value
@@ -188,12 +203,12 @@ class Lasting:
             run = ex.interrupt(name)
             if run is None:
                 return "error", messages.say("not_doing", what=name or "anything"), None
-            said = messages.say("interrupted", task=ex.phrasing.phrase(run.call))
+            said = messages.say("interrupted", task=ex.task_words(run))
             return "message", said, None
         parked = ex.unpark("interrupted", name) or (ex.unpark(None, name) if name else None)
         if parked is None:
             return "error", messages.say("nothing_parked", what=name or "a task"), None
-        said = messages.say("resumed", task=ex.phrasing.phrase(parked.task.call))
+        said = messages.say("resumed", task=ex.task_words(parked.task))
         return "message", said, parked
 
     def kept_outside(self, frame: GoalFrame) -> bool:

@@ -236,9 +236,20 @@ class Reviser:
         tcn = ex.knowledge.tcns.get(identity_of(run.call)) if run is not None else None
         if run is None or tcn is None:
             return None
-        goal = self.interpreter.goal(frame.goal, ex.beliefs, {})
+        things = [a.value for a in run.call.args if a.kind == "entity"]
+        told = {  # "From now on, the goal is that it is in the pantry.": "it" is the soda
+            np: things[0]
+            for c in frame.goal.clauses
+            for np in (c.subject, c.object)
+            if np is not None and np.determiner is None and np.head in ("it", "them") and things
+        }
+        goal = self.interpreter.goal(frame.goal, ex.beliefs, told)
         if isinstance(goal, Problem | Which):
             return "error", goal.text if isinstance(goal, Problem) else goal.question
+        named = {a for lit in goal.literals for a in lit.atom.args}
+        if frame.always and things and not named & set(things):  # the task's own things
+            what = messages.alternatives([ex.phrasing.entity(t) for t in things], "or")
+            return "error", messages.say("regoal_unrelated", what=what)
         why = impossible(goal.literals)  # "the mug is in the sink": the sink holds nothing
         if why is not None:
             return "error", why

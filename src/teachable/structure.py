@@ -40,6 +40,7 @@ from teachable.tasks.tcn import Condition
 from teachable.tasks.teaching import is_held
 from teachable.world.atoms import Atom, Literal
 from teachable.world.calls import Arg
+from teachable.world.entities import SELF
 
 PRONOUNS = ("it", "them", "him", "her", "one")
 
@@ -274,9 +275,9 @@ class Structures:
         self, body: CommandFrame | GoalFrame | StepsFrame, reading: Reading
     ) -> dict[NounPhrase, str]:
         """The phrases of what follows a condition that name what its variables stand for:
-        "it", or the same kind ("a plate" ... "the plate")."""
-        if not reading.witness:
-            return {}
+        "it", or the same kind ("a plate" ... "the plate"); else a pronoun is the first
+        thing the condition names ("If the pantry is closed then open it.": the pantry),
+        a person for "him" and "her"."""
         phrases: list[NounPhrase] = []
         if isinstance(body, StepsFrame):
             return {}  # each step is read on its own
@@ -293,4 +294,21 @@ class Structures:
                 ):
                     out[np] = reading.witness[var]
                     break
+            else:
+                named = self._named(reading, person=np.head in ("him", "her"))
+                if np.determiner is None and np.head in PRONOUNS[:4] and named is not None:
+                    out[np] = named
         return out
+
+    def standing(self, body: CommandFrame, reading: Reading) -> dict[NounPhrase, str]:
+        return self._standing(body, reading)
+
+    def _named(self, reading: Reading, person: bool) -> str | None:
+        """The first thing (or person) a condition names, in the order it names them."""
+        entities = self.interpreter.entities
+        for lit in reading.literals:
+            for a in lit.atom.args:
+                known = entities.get(a)
+                if known is not None and a != SELF and (known.kind == "person") == person:
+                    return a
+        return None

@@ -26,8 +26,9 @@ from teachable.tasks import shaping
 from teachable.tasks.graph import loops_around
 from teachable.tasks.run import TaskRun
 from teachable.tasks.tcn import Condition, Subgoal
-from teachable.world.atoms import State
+from teachable.world.atoms import Literal, State
 from teachable.world.calls import TaskCall
+from teachable.world.changes import exclusive
 from teachable.world.clock import time_text
 from teachable.world.simulator import Simulator
 
@@ -75,10 +76,15 @@ class Watching(abc.ABC):
     parked: list[Parked]
     triggers: list[Trigger]
     floor: int  # runs below it are not the advance's own: a woken run parks only its own
+    slot: int | None  # where the runs being woken were parked: they go back there
 
     @abc.abstractmethod
     def perceive(self) -> State:
         """Look at the world."""
+
+    @abc.abstractmethod
+    def learn_so_far(self, run: TaskRun) -> None:
+        """Learn from the run as it is, and keep the lesson; the run goes on."""
 
     @abc.abstractmethod
     def advance(self, floor: int = 0) -> Question | None:
@@ -124,17 +130,45 @@ class Watching(abc.ABC):
     # -- parking ------------------------------------------------------------------------------
 
     def park(self, reason: Reason) -> None:
-        """Set aside the runs of this advance (all of the stack above the floor)."""
+        """Set aside the runs of this advance (all of the stack above the floor); runs woken
+        from their place go back to it, so the order is the order they were first set aside."""
         runs = self.stack[self.floor :]
         del self.stack[self.floor :]
         if runs:
-            self.parked.append(Parked(runs, reason, self.beliefs, self.now))
+            at = len(self.parked) if self.slot is None else min(self.slot, len(self.parked))
+            self.parked.insert(at, Parked(runs, reason, self.beliefs, self.now))
+            self.slot = None
+
+    def kept(self, parked: Parked) -> tuple[Literal, ...]:
+        """The goal a parked group keeps (none for a wait or a task set aside)."""
+        top = parked.runs[-1]
+        node = top.current()
+        if parked.reason != "keep" or node is None or not node.keep:
+            return ()
+        return tuple(lit.substitute(top.binding) for lit in node.atoms)
+
+    def task_words(self, run: TaskRun) -> str:
+        """A run in words: its command; a task of its own by what it keeps or does."""
+        if not run.anonymous:
+            return self.saying.phrasing.phrase(run.call)
+        kept = [lit.substitute(run.binding) for n in run.subgoals() if n.keep for lit in n.atoms]
+        if kept:
+            return messages.say("keep_that", goal=self.saying.clauses(kept))
+        steps = [self.saying.phrasing.phrase(n.perform) for n in run.subgoals() if n.perform]
+        return messages.alternatives(steps, "and") if steps else messages.say("doing_steps")
 
     def keeping(self, run: TaskRun, node: Subgoal) -> None:
         """A kept goal holds: watch it. Said once, when it first holds."""
         if not run.keeping:
             goal = self.saying.clauses([lit.substitute(run.binding) for lit in node.atoms])
             self.emit("message", messages.say("keeping", goal=goal), None)
+            if run.open and not run.anonymous:  # taught: learned now, kept after a restart
+                self.learn_so_far(run)
+            atoms = tuple(lit.substitute(run.binding) for lit in node.atoms)
+            for old in [p for p in self.parked if exclusive(self.kept(p), atoms)]:
+                self.parked.remove(old)  # the newer goal stands; both can't hold at once
+                said = self.saying.clauses(self.kept(old))
+                self.emit("message", messages.say("keep_replaced", old=said), None)
         run.keeping = True
         self.park("keep")
 
@@ -148,16 +182,24 @@ class Watching(abc.ABC):
         question: Question | None = None
         if self._fire():
             question = self.advance(self.floor)
-        for parked in list(self.parked):
-            if question is not None:
+        for _ in range(3):  # again while restoring one kept goal broke another
+            woke = False
+            for parked in list(self.parked):
+                if question is not None or parked.reason == "interrupted":
+                    continue
+                if parked.beliefs == self.beliefs and parked.now == self.now:
+                    continue
+                self.slot, woke = self.parked.index(parked), True
+                self.parked.remove(parked)
+                goal = self.kept(parked)
+                if goal and not all(lit.holds(self.beliefs) for lit in goal):
+                    said = self.saying.clauses(goal)
+                    self.emit("message", messages.say("restoring", goal=said), None)
+                self._resume(self._loop_over(parked))
+                question = self.advance(self.floor)
+                self.slot = None
+            if not woke or question is not None:
                 break
-            if parked.reason == "interrupted" or (
-                parked.beliefs == self.beliefs and parked.now == self.now
-            ):
-                continue
-            self.parked.remove(parked)
-            self._resume(self._loop_over(parked))
-            question = self.advance(self.floor)
         self.floor = 0
         return question
 
@@ -194,6 +236,17 @@ class Watching(abc.ABC):
             self.parked.remove(parked)
             return parked
         return None
+
+    def end_watch(self, say: bool = True) -> Parked | None:
+        """ "You are done." or "Stop." with no task at hand: the last kept goal or wait set
+        aside ends (said which), back on the stack for the executive to finish or stop."""
+        parked = self.unpark("keep")
+        if parked is not None:
+            if say:
+                said = messages.say("watch_ended", task=self.task_words(parked.task))
+                self.emit("message", said, None)
+            self.stack.extend(parked.runs)
+        return parked
 
     def resume(self, parked: Parked) -> Question | None:
         self._resume(parked)
@@ -247,7 +300,7 @@ class Watching(abc.ABC):
                 binding = dict(zip(trigger.condition.variables(), values, strict=True))
                 run = shaping.anonymous(self.domain, self.beliefs)
                 shaping.teach(run, Subgoal(perform=trigger.call.substitute(binding)), True)
-                run.open = False
+                run.open, run.reflex = False, True
                 self.emit("message", messages.say("fired", rule=trigger.text), None)
                 self.stack.append(run)
                 fired = True

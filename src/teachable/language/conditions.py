@@ -100,7 +100,8 @@ def describe(reader: Reader, np: NounPhrase, var: str) -> tuple[Literal, ...] | 
     found = category(reader, var, kind, False)
     if isinstance(found, Problem):
         return Problem(messages.say("unknown_word", word=" ".join(np.words)))
-    return (found,)
+    said = [Literal(Atom(m, (var,))) for m in np.modifiers if reader.arity.get(m) == 1]
+    return (found, *(lit for lit in said if lit != found))  # "a red block": red, too
 
 
 def members(

@@ -110,6 +110,14 @@ def english() -> English:
     )
 
 
+def seconds_in(determiner: str | None, words: tuple[str, ...]) -> int | None:
+    """ "an hour", "a minute", "a moment": the seconds of one unit said with an article;
+    None for any other words."""
+    if determiner in ("a", "an", "one") and len(words) == 1:
+        return seconds_of(1, words[0])
+    return None
+
+
 def seconds_of(value: float, unit: str | None) -> int | None:
     """How many seconds "two minutes" is; None when the unit is no unit of time."""
     factor = english().durations.get(unit or "")

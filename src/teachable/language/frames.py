@@ -285,10 +285,10 @@ class TriggerFrame:
 
 @dataclass(frozen=True, slots=True)
 class UnwatchFrame:
-    """ "Stop watching for David.": the standing rules about it end."""
+    """ "Stop watching for David.": the standing rules about it end (all of them: none)."""
 
     text: str
-    thing: NounPhrase
+    thing: NounPhrase | None
 
 
 @dataclass(frozen=True, slots=True)

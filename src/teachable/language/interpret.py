@@ -10,7 +10,7 @@ from collections.abc import Callable, Collection, Mapping, Sequence
 from dataclasses import replace
 
 from teachable.language import messages
-from teachable.language.english import english, seconds_of
+from teachable.language.english import english, seconds_in, seconds_of
 from teachable.language.fitting import Primitives
 from teachable.language.frames import (
     CommandFrame,
@@ -383,6 +383,8 @@ class Interpreter:
             return Arg(role, value.text, "text")
         if isinstance(value, Number):
             return Arg(role, f"{seconds_of(value.value, value.unit) or value.value:g}", "number")
+        if time := seconds_in(value.determiner, (*value.modifiers, value.head)):
+            return Arg(role, str(time), "number")  # "for a minute"
         g = self.ground(value, beliefs, overrides)
         if isinstance(g, Grounded):
             return Arg(role, g.entity, "entity")

@@ -28,6 +28,7 @@ TEMPLATES = {
     "when to do it.",
     "not_watching": "I am not watching for {what}.",
     "unwatched": "Ok, I no longer watch for {what}.",
+    "unwatched_all": "Ok, I no longer watch for anything.",
     "clock_is": "My clock says {time}.",
     "clock_moved": "The clock moves on{passed}: it is {time} now.",
     "not_doing": "I am not doing {what} now, so there is nothing to interrupt.",
@@ -35,6 +36,9 @@ TEMPLATES = {
     "nothing_parked": "I have not set aside {what} that I could continue.",
     "resumed": "I go on: {task}.",
     "keep_that": "keep it so that {goal}",
+    "keep_replaced": "I no longer keep it so that {old}: it can't be so as well.",
+    "restoring": "It is no longer so that {goal}: I make it so again.",
+    "watch_ended": "I no longer {task}.",
     "doing_steps": "do what you told me",
     "aside_keep": "I am keeping watch: {task}.",
     "aside_world": "I am waiting for something to change, to go on: {task}.",
@@ -309,6 +313,9 @@ TEMPLATES = {
     "time_passed": "{time} have passed",
     "regoal_case": "Ok: this time, to {task}, the goal is that {goal}. I will learn it for "
     "this case.",
+    "regoal_unrelated": "That goal does not say what becomes of {what}, so it can't be the "
+    "goal of the task from now on. Say it of {what}, or say 'Stop, the goal is ...' for "
+    "this time only.",
     "regoal_always": "Ok: to {task}, the goal is now that {goal}, and so from now on.",
     "change_forget": "forgetting how to {task}",
     "change_undone": 'Ok, I have undone "{said}", a change {who} made. Now {now}.',

@@ -42,11 +42,16 @@ class TimingForms(Transformer[Token, object]):
     def lasting(self, word: Token) -> str:
         return word.lower()
 
-    def clock_time(self, time: Token, half: str | None = None) -> int:
+    def clock_time(self, time: Token | int, half: str | None = None) -> int:
+        if isinstance(time, int):
+            return time  # noon, midnight
         seconds = parse_time(f"{time} {half}" if half else str(time))
         if seconds is None:
             raise ParseFailure(self.text)  # "25:99" is no time of day
         return seconds
+
+    def noon(self, word: Token) -> int:
+        return 0 if word.lower() == "midnight" else 12 * 3600
 
     def half(self, word: Token) -> str:
         return word.lower().replace(".", "")
@@ -73,7 +78,9 @@ class TimingForms(Transformer[Token, object]):
         return TriggerFrame(self.text.strip(), clauses, body)
 
     def unwatch(self, *items: Any) -> UnwatchFrame:
-        return UnwatchFrame(self.text.strip(), next(i for i in items if isinstance(i, NounPhrase)))
+        """ "Stop watching for David."; "Stop watching." (every rule ends)."""
+        thing = next((i for i in items if isinstance(i, NounPhrase)), None)
+        return UnwatchFrame(self.text.strip(), thing)
 
     def event_verb(self, *words: Token) -> str:
         return " ".join(w.lower() for w in words)

@@ -75,6 +75,7 @@ class TaskRun:
     reached: dict[int, int] = field(default_factory=dict)  # when a timed node was first reached
     heads: dict[int, State] = field(default_factory=dict)  # the beliefs at each loop head
     keeping: bool = False  # a kept goal of it has held: the agent watches it
+    reflex: bool = False  # a trigger's response: given up, not asked about, if it fails
 
     def subgoals(self) -> tuple[Subgoal, ...]:
         return self.tcn.current_subgoals()

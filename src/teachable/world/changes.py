@@ -57,6 +57,23 @@ def changed(
     return state
 
 
+def exclusive(kept: Sequence[Literal], other: Sequence[Literal]) -> bool:
+    """Whether two goals can't hold at once by these rules: a literal and its negation, a
+    thing in or on two places, a thing in two states of one kind (open and closed)."""
+    for a in kept:
+        for b in other:
+            x, y = a.atom, b.atom
+            if x == y and a.positive != b.positive:
+                return True
+            if not (a.positive and b.positive) or x == y or x.args[:1] != y.args[:1]:
+                continue
+            if x.pred in ("in", "on") and y.pred in ("in", "on"):
+                return True
+            if x.pred in STATES and STATES[x.pred] == STATES.get(y.pred):
+                return True
+    return False
+
+
 def impossible(
     state: State, static: State, entities: Mapping[str, Entity], lit: Literal
 ) -> str | None:

@@ -28,6 +28,22 @@ def refuse(reason: str) -> Outcome:
     return Outcome(ok=False, reason=reason)
 
 
+WAITS: tuple[Form, ...] = ((), (("for", "number"),))  # "Wait.", "Wait for two minutes."
+
+
+def wait(call: TaskCall) -> Outcome:
+    """The wait every domain has: nothing changes, the clock moves on by what it takes
+    (world/clock.py: a step, or the seconds it is told)."""
+    for arg in call.args:
+        try:
+            seconds = float(arg.value)
+        except ValueError:
+            return refuse(f"'{arg.value}' is not a length of time")
+        if not 0 <= seconds < float("inf"):
+            return refuse(f"'{arg.value}' is not a length of time")
+    return OK
+
+
 @dataclass(frozen=True)
 class Primitive(Generic[S]):
     """A primitive task: the argument forms it accepts and the function that runs it."""

@@ -18,7 +18,7 @@ from collections.abc import Mapping
 from teachable.domains.office.appliances import Appliances
 from teachable.world.atoms import WILDCARD, State, atom
 from teachable.world.calls import TaskCall
-from teachable.world.dynamics import OK, THING, Primitive, dispatch, refuse
+from teachable.world.dynamics import OK, THING, WAITS, Primitive, dispatch, refuse, wait
 from teachable.world.entities import SELF, World
 from teachable.world.simulator import Outcome, Pose
 
@@ -255,9 +255,7 @@ class OfficeSimulator(Appliances):
         return Outcome(ok=True, path=tuple(path))
 
     def _wait(self, call: TaskCall) -> Outcome:
-        if call.args and (_finite(call.args[0].value) or -1) < 0:
-            return refuse(f"'{call.args[0].value}' is not a length of time")
-        return OK  # the clock moves on by what the wait takes (world/clock.py)
+        return wait(call)
 
 
 def _finite(amount: str) -> float | None:
@@ -294,5 +292,5 @@ PRIMITIVES: Mapping[str, Primitive[OfficeSimulator]] = {
     "switch-off": Primitive((THING,), OfficeSimulator._switch_off),
     "pour": Primitive(((*THING, ("in", "entity")),), OfficeSimulator._pour),
     "fill": Primitive(((*THING, ("with", "entity")),), OfficeSimulator._fill),
-    "wait": Primitive(((), (("for", "number"),)), OfficeSimulator._wait),
+    "wait": Primitive(WAITS, OfficeSimulator._wait),
 }

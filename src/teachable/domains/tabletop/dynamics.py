@@ -21,7 +21,16 @@ from collections.abc import Iterable, Mapping
 
 from teachable.world.atoms import WILDCARD, Atom, State, atom
 from teachable.world.calls import TaskCall
-from teachable.world.dynamics import OK, THING, FactSimulator, Primitive, dispatch, refuse
+from teachable.world.dynamics import (
+    OK,
+    THING,
+    WAITS,
+    FactSimulator,
+    Primitive,
+    dispatch,
+    refuse,
+    wait,
+)
 from teachable.world.entities import SELF, World
 from teachable.world.simulator import Outcome, Pose
 
@@ -232,4 +241,5 @@ PRIMITIVES: Mapping[str, Primitive[TabletopSimulator]] = {
     "open": Primitive((THING,), TabletopSimulator._open),
     "close": Primitive((THING,), TabletopSimulator._close),
     "point": Primitive((THING,), TabletopSimulator._point),
+    "wait": Primitive(WAITS, lambda simulator, call: wait(call)),
 }
