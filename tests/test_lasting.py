@@ -404,3 +404,12 @@ def test_pause_alone_waits_and_pause_the_tour_sets_it_aside() -> None:
     tell_all(agent, ["Lead a tour.", "Go to the main office."])
     assert messages(agent.tell("Pause the tour."))[0].startswith("Ok, I set aside 'lead a tour'")
     assert not agent.stack
+
+
+def test_stays_and_remains_say_a_kept_goal() -> None:
+    agent = Agent()
+    agent.tell("Make sure the fridge stays closed.")
+    agent.tell("The soda should remain in the fridge.")
+    assert sorted(k for k, _ in agent.standing()) == ["keep", "keep"]
+    agent.tell("! The soda is on the table.")
+    assert holds(agent, "in(soda, fridge)") and holds(agent, "closed(fridge)")

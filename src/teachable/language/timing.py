@@ -42,6 +42,13 @@ class TimingForms(Transformer[Token, object]):
     def lasting(self, word: Token) -> str:
         return word.lower()
 
+    def wish_stays(
+        self, subjects: tuple[NounPhrase, ...], predicate: Predicate
+    ) -> tuple[Clause, ...]:
+        """ "the fridge stays closed", "the soda should remain in the fridge": kept."""
+        relation, obj = predicate
+        return tuple(Clause(s, relation, obj, lasting="always") for s in subjects)
+
     def clock_time(self, time: Token | int, half: str | None = None) -> int:
         if isinstance(time, int):
             return time  # noon, midnight
