@@ -292,7 +292,12 @@ class Dialog(Conversation):
         return self._problem(outcome, frame, overrides)
 
     def _correct(self, frame: CorrectionFrame) -> None:
-        """ "No, put it on the table.": the last step taken back, and the one said instead."""
+        """ "No, put it on the table.": the last step taken back, and the one said instead;
+        nothing is taken back when what is said instead can't be taken ("No, on the table.")."""
+        for step in frame.steps:
+            meant = self.interpreter.command(step, self.executive.beliefs, {})
+            if isinstance(meant, Problem):
+                return self._problem(meant, frame, {})
         undone = self.corrector.undo()
         for kind, text in undone.said:
             self.emit(kind, text)
