@@ -19,6 +19,7 @@ from teachable.language.interpret import Interpreter
 from teachable.language.phrasing import Phrasing
 from teachable.learning.variables import rule_kinds
 from teachable.memory.knowledge import Knowledge
+from teachable.memory.learned import LearnedTasks
 from teachable.memory.store import IN_MEMORY, Memory
 from teachable.memory.working import WorkingMemory
 from teachable.questioning import Clarification
@@ -152,7 +153,8 @@ class Agent:
         return self.dialog.listeners
 
     @property
-    def tcns(self) -> dict[Signature, TCN]:
+    def tcns(self) -> LearnedTasks:
+        """The learned tasks by identity (a mapping; each TCN read from memory when used)."""
         return self.knowledge.tcns
 
     @property

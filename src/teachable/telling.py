@@ -31,6 +31,7 @@ from teachable.language.requests import plain_request, sentences
 from teachable.language.utterance import yes_or_no
 from teachable.memory.knowledge import Kept
 from teachable.memory.told import HELD, PLACING, Verdict, about, judge
+from teachable.tasks.tcn import tasks_named
 from teachable.world.atoms import WILDCARD, Atom, Literal, State, atom
 from teachable.world.changes import STATES, impossible
 from teachable.world.entities import KINDS, SELF
@@ -85,7 +86,7 @@ class Teller:
     def forget(self, words: str, said: str = "") -> Said:
         """ "Forget how to discard.": "Are you sure?" first."""
         name = words.replace(" ", "-")
-        known = [t for t in self.executive.knowledge.tcns.values() if t.name == name]
+        known = tasks_named(self.executive.knowledge.tcns, name)
         if not known:
             return "error", messages.say("forget_unknown", task=words)
         rules = sum(len(self.executive.knowledge.policy_of(t.key)) for t in known)

@@ -19,7 +19,7 @@ from teachable.reasoning.library import ModelLibrary
 from teachable.tasks.graph import owner
 from teachable.tasks.reasons import How
 from teachable.tasks.run import Impasse, Satisfied, TaskRun
-from teachable.tasks.tcn import END, identity_of
+from teachable.tasks.tcn import END, identity_of, tasks_named
 from teachable.tasks.teaching import Unbound, elaborate, variant
 from teachable.world.atoms import State
 from teachable.world.calls import TaskCall
@@ -51,7 +51,8 @@ class Rehearsal:
         if call.signature in executive.primitive_signatures:
             return self._said(phrase, self._primitive(call), None), True
         tcn = knowledge.tcns.get(identity_of(call))
-        tcn = tcn or variant(knowledge.tcns.values(), call, self.saying.lexicon.relations)
+        relations = self.saying.lexicon.relations
+        tcn = tcn or variant(tasks_named(knowledge.tcns, call.name), call, relations)
         if tcn is None:
             return messages.say("unknown_task", verb=call.name.replace("-", " ")), True
         bound = elaborate(tcn, call, executive.beliefs)

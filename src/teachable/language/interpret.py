@@ -52,7 +52,7 @@ from teachable.language.referents import Referents
 from teachable.language.restrictions import holding_up, is_locative, narrow, placing
 from teachable.language.verbs import is_verb
 from teachable.reasoning.models import ActionModel
-from teachable.tasks.tcn import TCN, identity_of
+from teachable.tasks.tcn import TCN, identity_of, tasks_named
 from teachable.world.atoms import Atom, Literal, State
 from teachable.world.calls import Arg, TaskCall
 from teachable.world.entities import Entity, World
@@ -288,16 +288,14 @@ class Interpreter:
         """Whether the verb names a primitive or a learned task (whatever English says)."""
         if self.lexicon.senses(frame.verb_phrase):
             return True
-        name = frame.verb_phrase.replace(" ", "-")
-        return any(sig[0] == name for sig in self.learned())
+        return self.knows_learned(frame.verb_phrase)
 
     def knows_task(self, words: str) -> bool:
         """Whether a verb phrase names a primitive or a learned task ("pick up", "discard")."""
         return bool(self.lexicon.senses(words)) or self.knows_learned(words)
 
     def knows_learned(self, words: str) -> bool:
-        name = words.replace(" ", "-")
-        return any(s[0] == name for s in self.learned())
+        return bool(tasks_named(self.learned(), words.replace(" ", "-")))  # by the index
 
     def _args(
         self, frame: CommandFrame, beliefs: State, overrides: Overrides

@@ -20,6 +20,7 @@ from datetime import UTC, datetime
 
 from teachable.errors import MemoryBusy, MemoryFileError
 from teachable.learning.hierarchy import task_model
+from teachable.memory.learned import LearnedTasks
 from teachable.memory.store import Memory
 from teachable.reasoning.library import ModelLibrary
 from teachable.reasoning.models import ActionModel
@@ -47,7 +48,7 @@ class Knowledge:
         self.domain = domain
         self.world = world  # the world whose things the facts told are about
         self.primitives = primitives  # the primitives' models, as this agent knows them
-        self.tcns: dict[Signature, TCN] = {}
+        self.tcns = LearnedTasks()
         self._policy: list[PolicyRule] | None = None  # all of them, once asked for
         self._proposals: list[ProposalRule] | None = None
         self._kept_policy: list[PolicyRule] = []  # the rules of the lessons kept since loading
@@ -61,7 +62,7 @@ class Knowledge:
 
     def reload(self) -> None:
         """Read the learned tasks and rules of the domain from memory."""
-        self.tcns = {t.identity: t for t in self.memory.tcns(self.domain)}
+        self.tcns = LearnedTasks(self.memory, self.domain)  # an index: TCNs read when used
         self._upto = self.memory.last_rule()
         self._policy, self._proposals = None, None
         self._kept_policy, self._kept_proposals = [], []
@@ -94,8 +95,8 @@ class Knowledge:
         """The models to plan with: the primitives', and those of the learned tasks (but
         the excluded ones: a task may not plan with itself or its callers)."""
         if self._library is None:
-            learned = (task_model(t) for t in self.tcns.values())
-            self._library = ModelLibrary((*self.primitives, *(m for m in learned if m)))
+            learned = self.tcns.models(task_model)  # decoding only tasks unlike the others
+            self._library = ModelLibrary((*self.primitives, *learned))
             self._excluding.clear()
         exclude = tuple(exclude)
         if not exclude:
@@ -181,7 +182,8 @@ class Knowledge:
 
     def version(self, name: str, key: str | None = None) -> Version:
         """What is known of the task `name` (of its form `key` only, if given)."""
-        tcns = tuple(t for t in self.learned_tasks() if t.name == name and key in (None, t.key))
+        named = sorted(self.tcns.named(name), key=lambda t: t.key)
+        tcns = tuple(t for t in named if key in (None, t.key))
         keys = {t.key for t in tcns}
         return Version(
             tcns,
@@ -195,7 +197,7 @@ class Knowledge:
         the task in memory, in one transaction, if it can."""
         before, after = change.before, change.after
         keys = before.keys | after.keys
-        self.tcns = {i: t for i, t in self.tcns.items() if t.key not in keys}
+        self.tcns.drop_keys(keys)
         self.tcns.update((t.identity, t) for t in after.tcns)
         self._policy = [r for r in self.policy if r.task not in keys] + list(after.policy)
         self._proposals = [r for r in self.proposals if r.task not in keys] + list(after.proposals)

@@ -93,19 +93,36 @@ class Memory:
     def all_tcns(self) -> list[TCN]:
         return self._tcns("ORDER BY domain, name, key", ())
 
+    def task_index(self, domain: str) -> list[tuple[str, str]]:
+        """The key and name of every task of the domain, in the order of `tcns`, without
+        reading their TCNs."""
+        rows = self._rows("SELECT key, name FROM tcn WHERE domain=? ORDER BY name, key", (domain,))
+        return [(str(key), str(name)) for key, name in rows]
+
+    def task_bodies(self, domain: str) -> dict[str, str]:
+        """Every task's stored description (JSON, not decoded), by key."""
+        rows = self._rows("SELECT key, body FROM tcn WHERE domain=?", (domain,))
+        return {str(key): str(body) for key, body in rows}
+
+    def tcn(self, domain: str, key: str) -> TCN | None:
+        """The TCN of one task, or None (named in `problems` if it cannot be read)."""
+        rows = self._rows("SELECT body FROM tcn WHERE domain=? AND key=?", (domain, key))
+        return self._tcn(domain, key, rows[0][0]) if rows else None
+
     def _tcns(self, where: str, params: Sequence[str]) -> list[TCN]:
         """The TCNs that can be read; each one that cannot is named in `problems`."""
-        out = []
-        for domain, key, body in self._rows(f"SELECT domain, key, body FROM tcn {where}", params):
-            try:
-                tcn = codec.tcn_in(json.loads(body))
-                if tcn.key != key or tcn.domain != domain:
-                    raise ValueError("its description does not match its name")
-            except (ValueError, TypeError, KeyError, AttributeError, TeachableError) as e:
-                self._damaged(f"the learned task {key} ({domain}) is damaged ({_fault(e)})")
-                continue
-            out.append(tcn)
-        return out
+        rows = self._rows(f"SELECT domain, key, body FROM tcn {where}", params)
+        return [t for t in (self._tcn(d, k, b) for d, k, b in rows) if t is not None]
+
+    def _tcn(self, domain: str, key: str, body: str) -> TCN | None:
+        try:
+            tcn = codec.tcn_in(json.loads(body))
+            if tcn.key != key or tcn.domain != domain:
+                raise ValueError("its description does not match its name")
+        except (ValueError, TypeError, KeyError, AttributeError, TeachableError) as e:
+            self._damaged(f"the learned task {key} ({domain}) is damaged ({_fault(e)})")
+            return None
+        return tcn
 
     def policy(
         self, domain: str, task: str | None = None, upto: int | None = None

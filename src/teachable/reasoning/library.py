@@ -3,13 +3,15 @@
 from __future__ import annotations
 
 from collections.abc import Iterable
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, fields, replace
 from functools import cached_property
 
 from teachable.reasoning.match import index_of, match
 from teachable.reasoning.models import ActionModel, Step, ground, type_literals
 from teachable.world.atoms import Atom, Literal, State
 from teachable.world.calls import TaskCall
+
+_NAMELESS = tuple(f.name for f in fields(ActionModel) if f.name != "name")
 
 
 @dataclass(frozen=True)
@@ -34,8 +36,13 @@ class ModelLibrary:
         only in their names (learned tasks that do the same thing, from the same
         preconditions) only the first, since a plan with one of them is a plan with any."""
         seen: set[ActionModel] = set()
+        alike: set[tuple[int, ...]] = set()  # models made from one by renaming share its parts
         out = []
         for m in self.models:
+            parts = tuple(id(getattr(m, f)) for f in _NAMELESS)
+            if parts in alike:
+                continue  # the same parts as a model before it: equal to it but for the name
+            alike.add(parts)
             nameless = replace(m, name="")
             if m.has_effects and nameless not in seen:
                 seen.add(nameless)

@@ -11,7 +11,17 @@ from dataclasses import replace
 from teachable.tasks.episode import EpisodeStep
 from teachable.tasks.graph import append, close_loop, owner
 from teachable.tasks.run import TaskRun
-from teachable.tasks.tcn import END, NEXT, OPEN, TCN, Condition, Signature, Subgoal, identity_of
+from teachable.tasks.tcn import (
+    END,
+    NEXT,
+    OPEN,
+    TCN,
+    Condition,
+    Signature,
+    Subgoal,
+    identity_of,
+    tasks_named,
+)
 from teachable.tasks.teaching import Unbound, add_goal, elaborate, goal_over_slots, new_tcn, variant
 from teachable.world.atoms import Literal, State
 from teachable.world.calls import TaskCall
@@ -156,7 +166,7 @@ def started(
     """The run a command starts: a new task, open while it is taught, when no learned one
     fits; else a learned task, or one in another form (its goal's relation from "into"),
     its slots bound in the beliefs (Unbound: a slot finds nothing here)."""
-    derived = variant(tcns.values(), call, relations)
+    derived = variant(tasks_named(tcns, call.name), call, relations)
     if new and derived is None:
         tcn, binding = new_tcn(call, domain)
         return TaskRun(tcn, call, binding, beliefs, open=True)

@@ -6,6 +6,7 @@ of discard) by matching their description (`garbage(?arg2)`) against the beliefs
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, replace
 
 from teachable.world.atoms import Atom, Literal
@@ -174,3 +175,12 @@ def identity_of(call: TaskCall) -> Signature:
 def signature_key(name: str, roles: tuple[tuple[str, str], ...]) -> str:
     """`deliver(entity, to:entity)` for the name and the (role, kind) of each argument."""
     return f"{name}({', '.join(f'{r}:{k}' if r else k for r, k in roles)})"
+
+
+def tasks_named(tcns: Mapping[Signature, TCN], name: str) -> list[TCN]:
+    """The tasks of this name, in order: a memory's index of tasks (which has `named`)
+    decodes only those; any other mapping is scanned."""
+    named = getattr(tcns, "named", None)
+    if named is not None:
+        return list(named(name))
+    return [t for t in tcns.values() if t.name == name]
