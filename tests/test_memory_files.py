@@ -72,6 +72,42 @@ def test_the_v1_fixture_itself_is_never_changed() -> None:
     assert header(V1) == (0, "1")
 
 
+V6 = V1.with_name("memory-v6.sqlite")  # discard and the tour taught, run, the tour edited
+
+
+def test_a_version_6_memory_keeps_its_whole_states_and_adds_changes(tmp_path: Path) -> None:
+    """Version 7 keeps each step's state as what changed; the episodes a version 6 file
+    kept whole read as they did, opened read-only (not migrated) or migrated."""
+    before = Memory(V6, read_only=True).episodes("office")
+    assert [(e.task, len(e.steps)) for e in before] == [
+        ("discard(entity)", 3),
+        ("lead(concept:tour)", 4),
+        ("discard(entity)", 4),
+        ("go-to", 1),
+    ]
+    path = tmp_path / "v6.sqlite"
+    shutil.copyfile(V6, path)
+    agent = Agent(memory=path)
+    assert header(path) == (APPLICATION_ID, str(SCHEMA_VERSION))
+    assert Memory(path).episodes("office") == before
+    assert questions(agent.tell("Discard the soda.")) == []
+    assert len(actions(agent.tell("Lead a tour."))) == 3  # as edited in version 6
+    after = Memory(path).episodes("office")
+    assert after[:4] == before
+    assert [str(s.subtask) for s in after[4].steps][-1] == "put-down(soda, in: garbage)"
+    with sqlite3.connect(path) as db:
+        kept = [json.loads(r[0]) for r in db.execute("SELECT start_state FROM episode_step")]
+    assert all(isinstance(k, list) for k in kept[:12]) and all("added" in k for k in kept[12:])
+    again = Memory(tmp_path / "v7.sqlite")  # the old episodes, kept as changes, read the same
+    for episode in before:
+        again.record("office", episode)
+    assert again.episodes("office") == before
+
+
+def test_the_v6_fixture_itself_is_never_changed() -> None:
+    assert header(V6) == (APPLICATION_ID, "6")
+
+
 # -- other programs' databases --------------------------------------------------------------
 
 

@@ -33,6 +33,19 @@ def state_in(data: Iterable[str]) -> frozenset[Atom]:
     return frozenset(parse_literal(t).atom for t in data)
 
 
+def change_out(before: frozenset[Atom], after: frozenset[Atom]) -> JSON:
+    """A state as what changed since the state before it: the atoms added and removed."""
+    return {"added": state_out(after - before), "removed": state_out(before - after)}
+
+
+def state_after(before: frozenset[Atom], data: Any) -> frozenset[Atom]:
+    """A state kept whole (a list, as every memory before version 7 keeps them) or as what
+    changed since `before` (`change_out`)."""
+    if isinstance(data, dict):
+        return (before - state_in(data["removed"])) | state_in(data["added"])
+    return state_in(data)
+
+
 def call_out(call: TaskCall) -> JSON:
     return {"name": call.name, "args": [[a.role, a.value, a.kind] for a in call.args]}
 

@@ -20,7 +20,7 @@ from pathlib import Path
 from teachable.errors import MemoryBusy, MemoryFileError, MemoryReadOnly
 
 APPLICATION_ID = 0x54544348  # "TTCH": what marks a teachable memory
-SCHEMA_VERSION = 6
+SCHEMA_VERSION = 7
 BUSY_WAIT = 10.0  # seconds to wait for another process that holds the file locked
 
 TABLES = {
@@ -102,12 +102,21 @@ def _v5_to_v6(db: sqlite3.Connection) -> None:
     db.execute(TABLES["change"])
 
 
+def _v6_to_v7(db: sqlite3.Connection) -> None:
+    """Version 7 keeps the state at each step of an episode, and at its end, as what changed
+    since the state before (`{"added": [...], "removed": [...]}`), not whole: at 10,000
+    things a whole state is 30,000 atoms a step. The episodes already kept stay as they are
+    (a whole state, a list, is read as ever); a teachable that reads up to version 6 would
+    misread the new ones, hence the version."""
+
+
 MIGRATIONS: dict[int, Callable[[sqlite3.Connection], None]] = {
     1: _v1_to_v2,
     2: _v2_to_v3,
     3: _v3_to_v4,
     4: _v4_to_v5,
     5: _v5_to_v6,
+    6: _v6_to_v7,
 }
 
 

@@ -329,9 +329,10 @@ class Memory:
                 _dump(codec.call_out(episode.call)),
                 _now(),
                 _dump(codec.state_out(episode.start_state)),
-                _dump(codec.state_out(episode.end_state)),
+                _dump(codec.change_out(last_state(episode), episode.end_state)),
             ),
         )
+        before = episode.start_state  # each step's state is kept as what changed since
         for seq, step in enumerate(episode.steps):
             self.db.execute(
                 "INSERT INTO episode_step VALUES (?, ?, ?, ?, ?, ?)",
@@ -340,10 +341,11 @@ class Memory:
                     seq,
                     _dump(codec.call_out(step.subtask)),
                     step.subgoal,
-                    _dump(codec.state_out(step.start_state)),
+                    _dump(codec.change_out(before, step.start_state)),
                     int(step.instructed),
                 ),
             )
+            before = step.start_state
 
     # -- episodic memory ------------------------------------------------------------------
 
@@ -356,29 +358,25 @@ class Memory:
         out = []
         rows = self.db.execute(query + " ORDER BY id", params).fetchall()
         for eid, name, call, start, end in rows:
-            steps = tuple(
-                EpisodeStep(
-                    codec.call_in(json.loads(sub)),
-                    goal,
-                    codec.state_in(json.loads(state)),
-                    bool(instructed),
+            state = first = codec.state_in(json.loads(start))
+            steps = []
+            for sub, goal, kept, instructed in self.db.execute(
+                "SELECT subtask, subgoal, start_state, instructed FROM episode_step "
+                "WHERE episode=? ORDER BY seq",
+                (eid,),
+            ):
+                state = codec.state_after(state, json.loads(kept))
+                steps.append(
+                    EpisodeStep(codec.call_in(json.loads(sub)), goal, state, bool(instructed))
                 )
-                for sub, goal, state, instructed in self.db.execute(
-                    "SELECT subtask, subgoal, start_state, instructed FROM episode_step "
-                    "WHERE episode=? ORDER BY seq",
-                    (eid,),
-                )
-            )
-            out.append(
-                Episode(
-                    name,
-                    codec.call_in(json.loads(call)),
-                    codec.state_in(json.loads(start)),
-                    steps,
-                    codec.state_in(json.loads(end)),
-                )
-            )
+            last = codec.state_after(state, json.loads(end))
+            out.append(Episode(name, codec.call_in(json.loads(call)), first, tuple(steps), last))
         return out
+
+
+def last_state(episode: Episode) -> frozenset[Atom]:
+    """The state the episode's end is kept against: that of its last step, or its start."""
+    return episode.steps[-1].start_state if episode.steps else episode.start_state
 
 
 def _write_error(path: str, e: sqlite3.OperationalError) -> MemoryFileError:
