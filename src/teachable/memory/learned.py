@@ -20,6 +20,14 @@ from teachable.memory.store import Memory
 from teachable.reasoning.models import ActionModel
 from teachable.tasks.tcn import TCN, Signature, signature_key
 
+Roles = tuple[tuple[str, str], ...]
+
+
+def _quoted(name: str) -> str:
+    """The name as the stored JSON writes it."""
+    plain = name.isascii() and name.isprintable() and '"' not in name and "\\" not in name
+    return f'"{name}"' if plain else json.dumps(name, ensure_ascii=False)
+
 
 class LearnedTasks(MutableMapping[Signature, TCN]):
     """Identity -> TCN, as a dict of every readable TCN of the domain would be."""
@@ -101,16 +109,16 @@ class LearnedTasks(MutableMapping[Signature, TCN]):
         own name, and is not decoded: a TCN that reads so is decodable and the same task
         renamed, and a model depends on nothing but the TCN."""
         stored = self.memory.task_bodies(self.domain) if self.memory is not None else {}
-        seen: dict[str, tuple[TCN, ActionModel | None]] = {}
+        seen: dict[str, tuple[Roles, ActionModel | None]] = {}
         out = []
         for key in list(self._order):
             name, tcn = self._order[key], self._decoded.get(key)
             shape = None
             if tcn is None and key in stored:
-                named = '"name": ' + json.dumps(name, ensure_ascii=False)
+                named = f'"name": {_quoted(name)}'
                 shape = stored[key].replace(named, '"name": ?')
                 like = seen.get(shape) if named in stored[key] else None
-                if like is not None and signature_key(name, like[0].identity[1]) == key:
+                if like is not None and signature_key(name, like[0]) == key:
                     if like[1] is not None:
                         out.append(replace(like[1], name=name))
                     continue
@@ -119,7 +127,7 @@ class LearnedTasks(MutableMapping[Signature, TCN]):
                 continue
             made = model(tcn)
             if shape is not None:
-                seen.setdefault(shape, (tcn, made))
+                seen.setdefault(shape, (tcn.identity[1], made))
             if made is not None:
                 out.append(made)
         return out
