@@ -27,21 +27,22 @@ class Entity:
     categories: tuple[str, ...] = ()
     properties: tuple[str, ...] = ()
     proper: bool = False
+    # Every word that can describe this entity in a noun phrase, made once: grounding a
+    # noun phrase tests the words of every entity of the world.
+    words: frozenset[str] = field(init=False, repr=False, compare=False)
 
-    def static_atoms(self) -> frozenset[Atom]:
-        preds = {self.kind, *self.categories, *self.properties}
-        return frozenset(Atom(p, (self.id,)) for p in preds)
-
-    @property
-    def words(self) -> frozenset[str]:
-        """Every word that can describe this entity in a noun phrase."""
+    def __post_init__(self) -> None:
         out: set[str] = set()
         for n in self.names:
             out.update(n.lower().split())
         out.update(c.replace("-", " ") for c in self.categories)
         out.update(self.categories)
         out.update(self.properties)
-        return frozenset(out)
+        object.__setattr__(self, "words", frozenset(out))
+
+    def static_atoms(self) -> frozenset[Atom]:
+        preds = {self.kind, *self.categories, *self.properties}
+        return frozenset(Atom(p, (self.id,)) for p in preds)
 
     def describe(self) -> str:
         """How the agent refers to it in a message: "David", "the soda"."""
