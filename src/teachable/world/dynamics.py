@@ -86,17 +86,47 @@ class FactSimulator:
     def __init__(self, world: World, derived: frozenset[str] = frozenset()) -> None:
         self.world = world
         self._static = world.static_state()
-        self._state: State = frozenset(a for a in world.initial if a.pred not in derived)
+        self._now: State = frozenset()
+        self._by_pred: dict[str, set[Atom]] = {}  # the dynamic facts of each predicate
+        self._about: dict[str, set[Atom]] = {}  # ... and of each first argument
+        self._state = frozenset(a for a in world.initial if a.pred not in derived)
         self.trail: list[str] = self._rooms()
         self.clock = Clock(world.clock)
+
+    @property
+    def _state(self) -> State:
+        return self._now
+
+    @_state.setter
+    def _state(self, state: State) -> None:
+        """A new state, its facts indexed by predicate and by first argument from what
+        changed: perception asks for a few facts of a world of thousands."""
+        gone, new = self._now - state, state - self._now
+        for index, key in ((self._by_pred, _pred), (self._about, _subject)):
+            for a in gone:
+                facts = index[key(a)]
+                facts.discard(a)
+                if not facts:
+                    del index[key(a)]
+            for a in new:
+                index.setdefault(key(a), set()).add(a)
+        self._now = state
+
+    def _facts(self, *preds: str) -> list[Atom]:
+        """The dynamic facts of these predicates."""
+        return [a for p in preds for a in self._by_pred.get(p, ())]
+
+    def _facts_about(self, things: Iterable[str], preds: frozenset[str]) -> set[Atom]:
+        """The dynamic facts of these predicates whose first argument is one of `things`."""
+        return {a for x in things for a in self._about.get(x, ()) if a.pred in preds}
 
     def heard_of(self) -> frozenset[Atom]:
         """What the robot knows wherever it is: which events are finished (the meeting is
         announced over, not seen)."""
-        return frozenset(a for a in self._state if a.pred == "finished")
+        return frozenset(self._facts("finished"))
 
     def _rooms(self) -> list[str]:
-        return [a.args[1] for a in self._state if a.pred == "at" and a.args[0] == SELF]
+        return [a.args[1] for a in self._facts("at") if a.args[0] == SELF]
 
     def change(self, literals: Sequence[Literal]) -> Outcome:
         """Make the literals hold in the world, behind the robot's back (a `!` line), with
@@ -120,7 +150,7 @@ class FactSimulator:
 
     def grabbed(self) -> str | None:
         """What the arm holds, if anything."""
-        return next((a.args[0] for a in self._state if a.pred == "grabbed"), None)
+        return next((a.args[0] for a in self._facts("grabbed")), None)
 
     def is_closed(self, x: str) -> bool:
         return atom("closed", x) in self._state
@@ -136,7 +166,7 @@ class FactSimulator:
         """state = (state - delete) | add; a delete may use the wildcard (near(self, _))."""
         patterns = list(delete)
         preds = {p.pred for p in patterns}  # only those atoms are matched: states are large
-        gone = [a for a in self._state if a.pred in preds and any(p.matches(a) for p in patterns)]
+        gone = [a for a in self._facts(*preds) if any(p.matches(a) for p in patterns)]
         self._state = self._state.difference(gone) | frozenset(add)
 
     def _leave(self, o: str, relation: str, d: str) -> Outcome:
@@ -170,3 +200,11 @@ class FactSimulator:
     def _hand_busy(self) -> Outcome | None:
         """The refusal when the hand is needed to open or close but is busy, or None."""
         return None
+
+
+def _pred(a: Atom) -> str:
+    return a.pred
+
+
+def _subject(a: Atom) -> str:
+    return a.args[0] if a.args else ""

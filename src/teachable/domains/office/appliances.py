@@ -53,7 +53,7 @@ class Appliances(Building):
 
     def _empty(self, among: frozenset[str] | None = None) -> set[Atom]:
         """empty(v) for each vessel (of `among`, if given) that contains nothing."""
-        full = {a.args[0] for a in self._state if a.pred == "contains"}
+        full = {a.args[0] for a in self._facts("contains")}
         return {
             atom("empty", v)
             for v in self._vessels

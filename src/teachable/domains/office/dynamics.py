@@ -60,11 +60,11 @@ class OfficeSimulator(Appliances):
 
     def perceive(self) -> State:
         seen = self.visible()
-        beliefs = {a for a in self._state if a.pred in ("at", "near", "grabbed")}
+        beliefs = set(self._facts("at", "near", "grabbed"))
         if self.grabbed() is None:
             beliefs.add(atom("arm-free", SELF))
         # where each visible thing is, whether it is open, and what visible persons hold
-        beliefs |= {a for a in self._state if a.pred in _SEEN_FACTS and a.args[0] in seen}
+        beliefs |= self._facts_about(seen, _SEEN_FACTS)
         beliefs |= {atom("visible", x) for x in seen} | self._empty(seen)
         return self._static | frozenset(beliefs) | self.heard_of()
 
