@@ -59,7 +59,7 @@ class LearnedTasks(MutableMapping[Signature, TCN]):
         if found is not None or key not in self._order:
             return found
         tcn = self.memory.tcn(self.domain, key) if self.memory is not None else None
-        if tcn is None or tcn.name != self._order[key]:
+        if tcn is None:
             self._remove(key)
             return None
         self._decoded[key] = tcn
@@ -100,7 +100,7 @@ class LearnedTasks(MutableMapping[Signature, TCN]):
     def named(self, name: str) -> list[TCN]:
         """The tasks of this name, in order; only they are decoded."""
         found = (self._read(k) for k in list(self._names.get(name, ())))
-        return [t for t in found if t is not None]
+        return [t for t in found if t is not None and t.name == name]  # as the name column says
 
     def models(self, model: Callable[[TCN], ActionModel | None]) -> list[ActionModel]:
         """`model` of every task, in order, None left out: what `[model(t) for t in
