@@ -93,19 +93,36 @@ class Memory:
     def all_tcns(self) -> list[TCN]:
         return self._tcns("ORDER BY domain, name, key", ())
 
+    def task_index(self, domain: str) -> list[tuple[str, str]]:
+        """The key and name of every task of the domain, in the order of `tcns`, without
+        reading their TCNs."""
+        rows = self._rows("SELECT key, name FROM tcn WHERE domain=? ORDER BY name, key", (domain,))
+        return [(str(key), str(name)) for key, name in rows]
+
+    def task_bodies(self, domain: str) -> dict[str, str]:
+        """Every task's stored description (JSON, not decoded), by key."""
+        rows = self._rows("SELECT key, body FROM tcn WHERE domain=?", (domain,))
+        return {str(key): str(body) for key, body in rows}
+
+    def tcn(self, domain: str, key: str) -> TCN | None:
+        """The TCN of one task, or None (named in `problems` if it cannot be read)."""
+        rows = self._rows("SELECT body FROM tcn WHERE domain=? AND key=?", (domain, key))
+        return self._tcn(domain, key, rows[0][0]) if rows else None
+
     def _tcns(self, where: str, params: Sequence[str]) -> list[TCN]:
         """The TCNs that can be read; each one that cannot is named in `problems`."""
-        out = []
-        for domain, key, body in self._rows(f"SELECT domain, key, body FROM tcn {where}", params):
-            try:
-                tcn = codec.tcn_in(json.loads(body))
-                if tcn.key != key or tcn.domain != domain:
-                    raise ValueError("its description does not match its name")
-            except (ValueError, TypeError, KeyError, AttributeError, TeachableError) as e:
-                self._damaged(f"the learned task {key} ({domain}) is damaged ({_fault(e)})")
-                continue
-            out.append(tcn)
-        return out
+        rows = self._rows(f"SELECT domain, key, body FROM tcn {where}", params)
+        return [t for t in (self._tcn(d, k, b) for d, k, b in rows) if t is not None]
+
+    def _tcn(self, domain: str, key: str, body: str) -> TCN | None:
+        try:
+            tcn = codec.tcn_in(json.loads(body))
+            if tcn.key != key or tcn.domain != domain:
+                raise ValueError("its description does not match its name")
+        except (ValueError, TypeError, KeyError, AttributeError, TeachableError) as e:
+            self._damaged(f"the learned task {key} ({domain}) is damaged ({_fault(e)})")
+            return None
+        return tcn
 
     def policy(
         self, domain: str, task: str | None = None, upto: int | None = None
@@ -312,9 +329,10 @@ class Memory:
                 _dump(codec.call_out(episode.call)),
                 _now(),
                 _dump(codec.state_out(episode.start_state)),
-                _dump(codec.state_out(episode.end_state)),
+                _dump(codec.change_out(last_state(episode), episode.end_state)),
             ),
         )
+        before = episode.start_state  # each step's state is kept as what changed since
         for seq, step in enumerate(episode.steps):
             self.db.execute(
                 "INSERT INTO episode_step VALUES (?, ?, ?, ?, ?, ?)",
@@ -323,10 +341,11 @@ class Memory:
                     seq,
                     _dump(codec.call_out(step.subtask)),
                     step.subgoal,
-                    _dump(codec.state_out(step.start_state)),
+                    _dump(codec.change_out(before, step.start_state)),
                     int(step.instructed),
                 ),
             )
+            before = step.start_state
 
     # -- episodic memory ------------------------------------------------------------------
 
@@ -339,29 +358,25 @@ class Memory:
         out = []
         rows = self.db.execute(query + " ORDER BY id", params).fetchall()
         for eid, name, call, start, end in rows:
-            steps = tuple(
-                EpisodeStep(
-                    codec.call_in(json.loads(sub)),
-                    goal,
-                    codec.state_in(json.loads(state)),
-                    bool(instructed),
+            state = first = codec.state_in(json.loads(start))
+            steps = []
+            for sub, goal, kept, instructed in self.db.execute(
+                "SELECT subtask, subgoal, start_state, instructed FROM episode_step "
+                "WHERE episode=? ORDER BY seq",
+                (eid,),
+            ):
+                state = codec.state_after(state, json.loads(kept))
+                steps.append(
+                    EpisodeStep(codec.call_in(json.loads(sub)), goal, state, bool(instructed))
                 )
-                for sub, goal, state, instructed in self.db.execute(
-                    "SELECT subtask, subgoal, start_state, instructed FROM episode_step "
-                    "WHERE episode=? ORDER BY seq",
-                    (eid,),
-                )
-            )
-            out.append(
-                Episode(
-                    name,
-                    codec.call_in(json.loads(call)),
-                    codec.state_in(json.loads(start)),
-                    steps,
-                    codec.state_in(json.loads(end)),
-                )
-            )
+            last = codec.state_after(state, json.loads(end))
+            out.append(Episode(name, codec.call_in(json.loads(call)), first, tuple(steps), last))
         return out
+
+
+def last_state(episode: Episode) -> frozenset[Atom]:
+    """The state the episode's end is kept against: that of its last step, or its start."""
+    return episode.steps[-1].start_state if episode.steps else episode.start_state
 
 
 def _write_error(path: str, e: sqlite3.OperationalError) -> MemoryFileError:
