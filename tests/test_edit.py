@@ -13,6 +13,7 @@ from conftest import DISCARD, actions, errors, questions, tell_all
 
 from teachable import Agent
 from teachable.memory.schema import SCHEMA_VERSION
+from teachable.world.atoms import atom
 
 FIXTURES = Path(__file__).resolve().parent / "fixtures"
 TOUR = [
@@ -129,7 +130,9 @@ def test_forgetting_a_task_is_a_change_that_can_be_undone(tmp_path: Path) -> Non
     restored = Agent(memory=memory)
     assert [t.key for t in restored.learned_tasks()] == ["discard(entity)"]
     toss = restored.tell("Toss the mug.")  # its rules and its words are back
-    assert questions(toss) == [] and actions(toss)[0] == "pick-up(mug)"
+    # (of two plans as short, which comes first depends on the searches run before)
+    assert questions(toss) == [] and "pick-up(mug)" in actions(toss)
+    assert atom("in", "mug", "garbage") in restored.state
 
 
 def test_a_version_5_memory_opens_is_migrated_and_can_be_edited(tmp_path: Path) -> None:
