@@ -413,3 +413,10 @@ def test_stays_and_remains_say_a_kept_goal() -> None:
     assert sorted(k for k, _ in agent.standing()) == ["keep", "keep"]
     agent.tell("! The soda is on the table.")
     assert holds(agent, "in(soda, fridge)") and holds(agent, "closed(fridge)")
+
+
+def test_a_bare_length_of_time_is_how_long_a_primitive_takes() -> None:
+    agent = Agent()
+    assert actions(agent.tell("Wait 5 minutes.")) == ["wait(300)"]
+    assert clock(agent) == "8:05"
+    assert actions(agent.tell("Drive forward 2 meters.")) == ["drive(forward,2)"]

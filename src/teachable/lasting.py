@@ -89,6 +89,13 @@ class Lasting:
         loop on the clock); None when the last argument is no such time, or when the
         command takes it (wait takes a time)."""
         last = frame.args[-1] if frame.args else None
+        if last is not None and not last.role and isinstance(last.value, Number):
+            if not isinstance(_seconds(last.value), int):
+                return None  # "Drive forward 2 meters."
+            timed = replace(frame, args=(*frame.args[:-1], replace(last, role="for")))
+            meant = self.interpreter.command(timed, self.executive.beliefs, overrides)
+            if isinstance(meant, Command) and meant.kind == "primitive":
+                return Asked(self.executive.instruct(meant))  # "Wait 5 minutes."
         if last is None or last.role != "for":
             return None
         value = last.value
