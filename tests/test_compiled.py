@@ -25,7 +25,7 @@ def folder(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
 
 def test_a_parser_is_kept_and_loaded_back(folder: Path) -> None:
     first = compiled.lalr_parser(GRAMMAR)
-    kept = list(folder.glob("parser-*.pickle"))
+    kept = list(folder.glob("parser-*.lalr"))
     assert len(kept) == 1
     again = compiled.lalr_parser(GRAMMAR)
     assert again is not first
@@ -37,13 +37,13 @@ def test_a_changed_grammar_gets_its_own_parser(folder: Path) -> None:
     compiled.lalr_parser(GRAMMAR)
     changed = GRAMMAR.replace("WORD+", "WORD+ NUMBER?") + "%import common.NUMBER\n"
     parsed = compiled.lalr_parser(changed).parse("drive 3")
-    assert len(list(folder.glob("parser-*.pickle"))) == 2
+    assert len(list(folder.glob("parser-*.lalr"))) == 2
     assert [str(t) for t in parsed.children] == ["drive", "3"]
 
 
 def test_a_damaged_file_is_built_again_and_replaced(folder: Path) -> None:
     compiled.lalr_parser(GRAMMAR)
-    [kept] = folder.glob("parser-*.pickle")
+    [kept] = folder.glob("parser-*.lalr")
     kept.write_bytes(b"not a parser")
     assert compiled.lalr_parser(GRAMMAR).parse("a b").children
     assert kept.read_bytes() != b"not a parser"
@@ -61,13 +61,52 @@ def test_a_folder_that_cannot_be_written_only_costs_the_build(
     assert compiled.lalr_parser(GRAMMAR).parse("a").children
 
 
+SENTENCES = (
+    "Pick up the soda.",
+    "The goal is that the soda is in the garbage.",
+    "Could you grab the stapler, please?",
+    "Whenever you see David, say hello.",
+    "At 8:15, go to the kitchen.",
+    'Remember "blue" as the color.',
+    "PICK UP THE SODA.",  # keywords in capitals
+    "pick up the café",  # a word that is not ASCII
+    "Go tſ the kitchen.",  # a long s, which a regular expression's IGNORECASE folds to s
+    "",
+    "x",
+    "Put the soda in.",
+    "Pick up the soda. Then go.",
+)
+
+
+def _outcome(parser: object, text: str, start: str) -> object:
+    from lark.exceptions import UnexpectedInput
+
+    try:
+        return parser.parse(text, start=start)  # type: ignore[attr-defined]
+    except UnexpectedInput as error:
+        return (type(error).__name__, error.column, getattr(error, "token", None))
+
+
 def test_the_sentence_parser_loaded_from_the_cache_reads_the_same(folder: Path) -> None:
+    """The states and lexers made on demand give lark's answers, failures included, in any
+    order of sentences (an error must leave nothing half made behind)."""
     grammar = (Path(parser.__file__).parent / "grammar.lark").read_text(encoding="utf-8")
-    options = {"lexer": "contextual", "start": ["sentence", "statement", "noun_phrase"]}
+    options = {"lexer": "contextual", "start": ["sentence", "statement", "noun_phrase", "fact"]}
     built = compiled.lalr_parser(grammar, maybe_placeholders=True, **options)
     loaded = compiled.lalr_parser(grammar, maybe_placeholders=True, **options)
-    for text in ("Pick up the soda.", "The goal is that the soda is in the garbage."):
-        assert loaded.parse(text, start="sentence") == built.parse(text, start="sentence")
+    assert type(loaded.parser.parser).__name__ == "TableOnDemand"
+    for text in (*SENTENCES, *reversed(SENTENCES)):
+        for start in options["start"]:
+            assert _outcome(loaded, text, start) == _outcome(built, text, start), (text, start)
+
+
+def test_a_kept_parser_of_another_format_is_built_again(
+    folder: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    compiled.lalr_parser(GRAMMAR)
+    monkeypatch.setattr(compiled, "FORMAT", compiled.FORMAT + 1)
+    assert compiled.lalr_parser(GRAMMAR).parse("a").children
+    assert len(list(folder.glob("parser-*.lalr"))) == 2  # the new format under its own name
 
 
 # -- word lists kept in the cache folder ------------------------------------------------------
