@@ -20,6 +20,7 @@ from teachable.language.lexicon import Lexicon
 from teachable.language.phrasing import Phrasing
 from teachable.language.saying import Saying, general_call
 from teachable.language.verbs import base_form
+from teachable.reasoning.match import facts
 from teachable.tasks.tcn import TCN
 from teachable.watching import Standing
 from teachable.world.atoms import Atom, Literal, State
@@ -80,7 +81,7 @@ class Answerer:
         if q.kind == "where_speaker":
             return messages.say("speaker_where")
         if q.kind == "holding":
-            held = [a.args[0] for a in beliefs if a.pred == "grabbed"]
+            held = [a.args[0] for a in facts(beliefs, "grabbed")]
             return f"I am holding {self._name(held[0])}." if held else "I am holding nothing."
         if q.kind in ("task", "goal") and q.task is not None:
             return self.task(q.task, "goal" if q.kind == "goal" else "how")
@@ -180,7 +181,7 @@ class Answerer:
         if entity == SELF:
             room = _value(beliefs, "at", SELF)
             near = _value(beliefs, "near", SELF)
-            held = [a.args[0] for a in beliefs if a.pred == "grabbed"]
+            held = [a.args[0] for a in facts(beliefs, "grabbed")]
             text = f"I am in {self._name(room)}" if room else "I don't know where I am"
             if near:
                 text += f", near {self._name(near)}"
@@ -189,9 +190,7 @@ class Answerer:
             return text + "."
         name = _capital(self._name(entity))
         if entities[entity].kind == "location":
-            nexts = sorted(
-                a.args[1] for a in beliefs if a.pred == "connected" and a.args[0] == entity
-            )
+            nexts = sorted(a.args[1] for a in facts(beliefs, "connected") if a.args[0] == entity)
             joined = messages.alternatives([self._name(n) for n in nexts], "and")
             return (
                 f"{name} is a place; from there one can go to {joined}."
@@ -200,9 +199,7 @@ class Answerer:
             )
         if Atom("grabbed", (entity,)) in beliefs:
             return f"I am holding {self._name(entity)}."
-        holder = next(
-            (a.args[0] for a in beliefs if a.pred == "holding" and a.args[1] == entity), None
-        )
+        holder = next((a.args[0] for a in facts(beliefs, "holding") if a.args[1] == entity), None)
         place = self._placement(entity, beliefs)
         seen = Atom("visible", (entity,)) in beliefs
         if holder is not None:
@@ -300,7 +297,7 @@ class Answerer:
 
 
 def _value(beliefs: State, pred: str, first: str) -> str | None:
-    return next((a.args[1] for a in beliefs if a.pred == pred and a.args[0] == first), None)
+    return next((a.args[1] for a in facts(beliefs, pred) if a.args[0] == first), None)
 
 
 def _capital(text: str) -> str:

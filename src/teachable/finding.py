@@ -27,6 +27,7 @@ from collections.abc import Callable, Iterator
 
 from teachable.memory.working import HELD, PLACING
 from teachable.reasoning.library import ModelLibrary
+from teachable.reasoning.match import facts
 from teachable.reasoning.models import ActionModel
 from teachable.world.atoms import Literal, State, atom
 from teachable.world.calls import TaskCall
@@ -192,12 +193,12 @@ def believed_place(thing: str, beliefs: State) -> tuple[str, tuple[str, ...]] | 
 
 
 def _room(beliefs: State) -> str:
-    return next((a.args[1] for a in beliefs if a.pred == "at" and a.args[0] == SELF), "")
+    return next((a.args[1] for a in facts(beliefs, "at") if a.args[0] == SELF), "")
 
 
 def _connections(beliefs: State) -> dict[str, list[str]]:
     links: dict[str, list[str]] = {}
-    for a in sorted(a for a in beliefs if a.pred == "connected"):
+    for a in sorted(facts(beliefs, "connected")):
         links.setdefault(a.args[0], []).append(a.args[1])
     return links
 

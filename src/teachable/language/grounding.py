@@ -80,6 +80,27 @@ def _fits(entity: Entity, words: Collection[str]) -> bool:
     return set(words) <= entity.words
 
 
+_WORD_INDEXES: list[tuple[Mapping[str, Entity], dict[str, list[Entity]]]] = []
+
+
+def _described_by(entities: Mapping[str, Entity], words: Collection[str]) -> list[Entity]:
+    """The entities (other than the robot) that every word describes, in the world's order:
+    found through an index of each word's entities, made once for a world's entities, so
+    that a phrase is grounded among thousands of things without testing each."""
+    index = next((i for known, i in _WORD_INDEXES if known is entities), None)
+    if index is None:
+        index = {}
+        for e in entities.values():
+            if e.kind != "robot":
+                for w in e.words:
+                    index.setdefault(w, []).append(e)
+        _WORD_INDEXES[:] = [(entities, index), *_WORD_INDEXES[:3]]
+    if not words:
+        return [e for e in entities.values() if e.kind != "robot"]
+    rarest = min((index.get(w, []) for w in words), key=len)
+    return [e for e in rarest if _fits(e, words)]
+
+
 def ground_noun_phrase(
     np: NounPhrase,
     entities: Mapping[str, Entity],
@@ -92,10 +113,11 @@ def ground_noun_phrase(
     if np.head in ROBOT_WORDS and not np.modifiers:
         return Grounded(SELF)
     words = [w for w in np.words if w not in PRONOUN_HEADS] or list(np.words)
-    pool = [e for e in entities.values() if e.kind != "robot"]
-    if among is not None:
-        pool = [e for e in pool if e.id in among]
-    candidates = [e for e in pool if _fits(e, words)]
+    candidates = [e for e in _described_by(entities, words) if among is None or e.id in among]
+    pool: list[Entity] = []  # every entity it may be: needed only when none fits the words
+    if not candidates:
+        pool = [e for e in entities.values() if e.kind != "robot"]
+        pool = pool if among is None else [e for e in pool if e.id in among]
     if not candidates and all("-" in w or w in vocabulary for w in words):
         joined = "-".join(words)
         candidates = [e for e in pool if e.id == joined or joined in e.words]

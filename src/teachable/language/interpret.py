@@ -51,6 +51,7 @@ from teachable.language.places import current_location, particle_before_place, w
 from teachable.language.referents import Referents
 from teachable.language.restrictions import holding_up, is_locative, narrow, placing
 from teachable.language.verbs import is_verb
+from teachable.reasoning.match import facts
 from teachable.reasoning.models import ActionModel
 from teachable.tasks.tcn import TCN, identity_of, tasks_named
 from teachable.world.atoms import Atom, Literal, State
@@ -122,7 +123,7 @@ class Interpreter:
             if base in overrides:  # the answer to "Which one?" about the phrase before
                 return Grounded(overrides[base])
             return self._restricted(np, beliefs, overrides)
-        visible = {a.args[0] for a in beliefs if a.pred == "visible"}
+        visible = {a.args[0] for a in facts(beliefs, "visible")}
         g = ground_noun_phrase(np, self.entities, visible, self.vocabulary)
         split = possessive(np) if not isinstance(g, Grounded | Ambiguous) else None
         if split is None:

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
+from teachable.reasoning.match import StateIndex, adopt
 from teachable.world.atoms import Atom, State
 from teachable.world.entities import SELF
 
@@ -33,8 +34,17 @@ class WorkingMemory:
         # events are heard of wherever the agent is: perception says what holds of them, and
         # what the instructor told of one stands
         self.events = frozenset(a.args[0] for a in static if a.pred == "event")
+        self.index: StateIndex | None = None  # of the last beliefs, made from the one before
 
     def update(self, perceived: State) -> State:
+        """The beliefs now, with their index (for matching, and for `facts`) made from the
+        index of the beliefs before: in a large world most of the atoms stay the same."""
+        beliefs = self._believed(perceived)
+        self.index = StateIndex(beliefs) if self.index is None else self.index.changed(beliefs)
+        adopt(self.index)
+        return beliefs
+
+    def _believed(self, perceived: State) -> State:
         """The beliefs now: the perception, plus the memories it does not contradict."""
         # Perception holds every static fact of the world: only the rest is looked at, one
         # pass in Python over what changes rather than over the whole world.

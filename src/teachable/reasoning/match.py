@@ -13,14 +13,43 @@ Binding = Mapping[str, str]
 class StateIndex:
     """A state indexed by predicate, so that matching a pattern scans only its predicate."""
 
-    def __init__(self, state: State) -> None:
+    def __init__(self, state: State, by_pred: dict[str, list[Atom]] | None = None) -> None:
         self.state = state
-        self.by_pred: dict[str, list[Atom]] = defaultdict(list)
-        for a in state:
-            self.by_pred[a.pred].append(a)
+        if by_pred is None:
+            by_pred = defaultdict(list)
+            for a in state:
+                by_pred[a.pred].append(a)
+        self.by_pred = by_pred
 
     def candidates(self, pattern: Atom) -> list[Atom]:
         return self.by_pred.get(pattern.pred, [])
+
+    def facts(self, pred: str) -> list[Atom]:
+        """The atoms of one predicate: what `for a in state if a.pred == pred` finds."""
+        return self.by_pred.get(pred, [])
+
+    def changed(self, state: State) -> StateIndex:
+        """The index of `state`, made from this one: only the predicates of the atoms that
+        differ are indexed again. The beliefs of one perception differ from the last in a
+        handful of atoms, among tens of thousands in a large world."""
+        if state is self.state:
+            return self
+        added, removed = state - self.state, self.state - state
+        if len(added) + len(removed) > len(state) // 4:
+            return StateIndex(state)
+        by_pred = dict(self.by_pred)
+        touched: dict[str, list[Atom]] = defaultdict(list)
+        for a in added:
+            touched[a.pred].append(a)
+        for a in removed:
+            touched.setdefault(a.pred, [])
+        for pred, new in touched.items():
+            kept = [a for a in by_pred.get(pred, ()) if a not in removed]
+            if kept or new:
+                by_pred[pred] = kept + new
+            else:
+                del by_pred[pred]
+        return StateIndex(state, by_pred)
 
 
 _INDEXED: list[tuple[State, StateIndex]] = []  # the indexes of the last states matched
@@ -34,9 +63,25 @@ def index_of(state: State | StateIndex) -> StateIndex:
     for known, index in tuple(_INDEXED):
         if known is state:
             return index
-    made = StateIndex(state)
-    _INDEXED[:] = [(state, made), *_INDEXED[:3]]
-    return made
+    return adopt(StateIndex(state))
+
+
+def adopt(index: StateIndex) -> StateIndex:
+    """Keep `index` as the index of its state, for `index_of` to find (working memory gives
+    the index of each beliefs it makes, made from the last one's)."""
+    _INDEXED[:] = [(index.state, index), *[kept for kept in _INDEXED if kept[1] is not index][:3]]
+    return index
+
+
+def facts(state: State | StateIndex, pred: str) -> list[Atom]:
+    """The atoms of one predicate in the state: through its index when it has one (the
+    beliefs have), else by looking at every atom, without making an index to keep."""
+    if isinstance(state, StateIndex):
+        return state.facts(pred)
+    for known, index in tuple(_INDEXED):
+        if known is state:
+            return index.facts(pred)
+    return [a for a in state if a.pred == pred]
 
 
 def unify(pattern: Atom, ground: Atom, binding: Binding) -> dict[str, str] | None:

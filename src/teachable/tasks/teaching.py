@@ -9,7 +9,7 @@ import re
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, replace
 
-from teachable.reasoning.match import match
+from teachable.reasoning.match import facts, match
 from teachable.tasks.tcn import TCN, Slot, Subgoal
 from teachable.world.atoms import Atom, Literal, State
 from teachable.world.calls import TaskCall
@@ -120,7 +120,7 @@ def elaborate(tcn: TCN, call: TaskCall, beliefs: State) -> dict[str, str] | Unbo
     choices = list(itertools.islice(match(described, beliefs, binding), MAX_CHOICES))
     if not choices:
         return Unbound(implicit[0])
-    visible = {a.args[0] for a in beliefs if a.pred == "visible"}
+    visible = {a.args[0] for a in facts(beliefs, "visible")}
     goal = tcn.goal or ()
 
     def rank(choice: dict[str, str]) -> tuple[bool, int, list[str]]:

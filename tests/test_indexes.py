@@ -1,0 +1,64 @@
+"""The indexes that let a large world answer quickly give the answers a look at every atom
+or entity gives: the beliefs' index made from the last one's, and the words of entities."""
+
+from __future__ import annotations
+
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from teachable import Agent
+from teachable.domains.office.worldgen import generate_world
+from teachable.language.grounding import _described_by, _fits
+from teachable.reasoning.match import StateIndex, facts, index_of
+from teachable.world.atoms import Atom
+from teachable.world.worldfile import parse_world
+
+ATOMS = st.builds(
+    Atom,
+    st.sampled_from(["in", "on", "open", "visible", "holding"]),
+    st.tuples(st.sampled_from(["mug", "soda", "fridge", "kitchen"])),
+)
+STATES = st.frozensets(ATOMS, max_size=20)
+
+
+def _by_pred(index: StateIndex) -> dict[str, set[Atom]]:
+    return {p: set(atoms) for p, atoms in index.by_pred.items() if atoms}
+
+
+BASE = frozenset(Atom("in", (f"thing-{i}", "kitchen")) for i in range(100))
+
+
+@settings(max_examples=200, deadline=None)
+@given(first=STATES, changes=st.lists(STATES, min_size=1, max_size=4))
+def test_an_index_made_from_the_last_one_is_the_index_made_whole(
+    first: frozenset[Atom], changes: list[frozenset[Atom]]
+) -> None:
+    """States that share most of their atoms (as a large world's beliefs do), and some
+    that share few (made whole again)."""
+    index = StateIndex(BASE | first)
+    for n, change in enumerate(changes):
+        state = change if n == 2 else BASE - {Atom("in", (f"thing-{n}", "kitchen"))} | change
+        index = index.changed(state)
+        assert index.state is state
+        assert _by_pred(index) == _by_pred(StateIndex(state))
+        assert all(atoms for atoms in index.by_pred.values())
+
+
+def test_the_beliefs_come_with_their_index_and_facts_reads_it() -> None:
+    agent = Agent(memory=":memory:")
+    agent.tell("Go to the kitchen.")
+    beliefs = agent.beliefs
+    assert index_of(beliefs).state is beliefs
+    assert set(facts(beliefs, "visible")) == {a for a in beliefs if a.pred == "visible"}
+    stranger = frozenset({Atom("visible", ("mug",)), Atom("in", ("mug", "kitchen"))})
+    assert facts(stranger, "visible") == [Atom("visible", ("mug",))]  # no index kept for it
+
+
+def test_the_words_of_entities_find_what_a_look_at_every_entity_finds() -> None:
+    world = parse_world(generate_world(8, 300, 5, seed=4), "generated")
+    entities = world.entities
+    phrases = {tuple(sorted(e.words))[:k] for e in entities.values() for k in (1, 2)}
+    phrases |= {(), ("no-such-word",), ("red", "mug")}
+    for words in sorted(phrases):
+        expected = [e for e in entities.values() if e.kind != "robot" and _fits(e, words)]
+        assert _described_by(entities, words) == expected, words
