@@ -34,6 +34,8 @@ class StateIndex:
         handful of atoms, among tens of thousands in a large world."""
         if state is self.state:
             return self
+        if abs(len(state) - len(self.state)) > len(state) // 4:  # not alike: made whole
+            return StateIndex(state)
         added, removed = state - self.state, self.state - state
         if len(added) + len(removed) > len(state) // 4:
             return StateIndex(state)
@@ -63,6 +65,8 @@ def index_of(state: State | StateIndex) -> StateIndex:
     for known, index in tuple(_INDEXED):
         if known is state:
             return index
+    if _INDEXED:  # most states matched are a step away from the last (the beliefs, a plan's)
+        return adopt(_INDEXED[0][1].changed(state))
     return adopt(StateIndex(state))
 
 
