@@ -62,3 +62,17 @@ def test_the_words_of_entities_find_what_a_look_at_every_entity_finds() -> None:
     for words in sorted(phrases):
         expected = [e for e in entities.values() if e.kind != "robot" and _fits(e, words)]
         assert _described_by(entities, words) == expected, words
+
+
+def test_the_same_perception_gives_the_same_beliefs_until_something_is_told() -> None:
+    agent = Agent(memory=":memory:")
+    executive = agent.executive
+    first = executive.perceive()
+    assert executive.simulator.perceive() is executive.simulator.perceive()
+    assert executive.perceive() is first  # the world did not change: nothing to do again
+    milk = Atom("in", ("milk", "conference-room"))  # not so: believed only as told
+    executive.working_memory.tell([milk], [Atom("in", ("milk", "_"))])
+    told = executive.perceive()
+    assert told is not first and milk in told and index_of(told).state is told
+    agent.tell("Go to the conference room.")
+    assert agent.beliefs is not told and Atom("at", ("self", "conference-room")) in agent.beliefs

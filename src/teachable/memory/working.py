@@ -35,11 +35,16 @@ class WorkingMemory:
         # what the instructor told of one stands
         self.events = frozenset(a.args[0] for a in static if a.pred == "event")
         self.index: StateIndex | None = None  # of the last beliefs, made from the one before
+        self._perceived: State | None = None  # what they were believed from (None: told since)
 
     def update(self, perceived: State) -> State:
         """The beliefs now, with their index (for matching, and for `facts`) made from the
-        index of the beliefs before: in a large world most of the atoms stay the same."""
+        index of the beliefs before: in a large world most of the atoms stay the same. The
+        same perception, with nothing told since, gives the same beliefs."""
+        if perceived is self._perceived and self.index is not None:
+            return adopt(self.index).state
         beliefs = self._believed(perceived)
+        self._perceived = perceived
         self.index = StateIndex(beliefs) if self.index is None else self.index.changed(beliefs)
         adopt(self.index)
         return beliefs
@@ -78,6 +83,7 @@ class WorkingMemory:
     def tell(self, add: Iterable[Atom] = (), retract: Iterable[Atom] = ()) -> None:
         """Believe what the instructor told of things out of view, in place of the memories
         it replaces (`retract`: patterns, "_" for any entity); `update` makes it a belief."""
+        self._perceived = None
         patterns = list(retract)
         kept = {a for a in self.remembered if not any(p.matches(a) for p in patterns)}
         self.remembered = frozenset(kept | set(add))
@@ -85,4 +91,5 @@ class WorkingMemory:
 
     def know(self, facts: Iterable[Atom]) -> None:
         """The told facts that last, believed from now on beside what is perceived."""
+        self._perceived = None
         self.known = frozenset(facts)

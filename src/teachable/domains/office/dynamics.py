@@ -39,6 +39,8 @@ class OfficeSimulator(Appliances):
 
     def __init__(self, world: World) -> None:
         super().__init__(world, DERIVED)
+        self._perceived: State = frozenset()
+        self._perceived_for: State | None = None
         self._change(add=self._appliance_facts())
         self.said: list[str] = []
 
@@ -59,6 +61,14 @@ class OfficeSimulator(Appliances):
         return self._static | self._state | derived
 
     def perceive(self) -> State:
+        """What the robot perceives: the same object again while the world's facts are the
+        same (working memory then has nothing to do)."""
+        if self._perceived_for is not self._state:
+            self._perceived = self._perceive()
+            self._perceived_for = self._state
+        return self._perceived
+
+    def _perceive(self) -> State:
         seen = self.visible()
         beliefs = set(self._facts("at", "near", "grabbed"))
         if self.grabbed() is None:
@@ -66,7 +76,7 @@ class OfficeSimulator(Appliances):
         # where each visible thing is, whether it is open, and what visible persons hold
         beliefs |= self._facts_about(seen, _SEEN_FACTS)
         beliefs |= {atom("visible", x) for x in seen} | self._empty(seen)
-        return self._static | frozenset(beliefs) | self.heard_of()
+        return self._static.union(beliefs, self.heard_of())
 
     def execute(self, call: TaskCall) -> Outcome:
         return dispatch(self, PRIMITIVES, self.world, call, self.clock)
