@@ -7,6 +7,7 @@ The phrases are English, kept as data in english.toml beside this file."""
 
 from __future__ import annotations
 
+import functools
 import re
 
 from teachable.language.clauses import in_order
@@ -79,6 +80,7 @@ def _plain(text: str) -> str:
     """The sentence without what only makes it polite; the text itself when nothing is
     taken off. Quoted texts stay exactly as they were."""
     tokens = list(_TOKEN.finditer(text))
+    low = tuple(_low(t.group(0)) for t in tokens)  # the words to match phrases against
     words = english()
     first, last = 0, len(tokens)
     end = ""
@@ -90,16 +92,16 @@ def _plain(text: str) -> str:
     while changed:
         changed = False
         for phrase in words.gerund_openers:
-            if last - first > len(phrase) and _matches(tokens[first : first + len(phrase)], phrase):
+            if last - first > len(phrase) and low[first : first + len(phrase)] == phrase:
                 first += len(phrase)
                 gerund = True
         for phrase in words.end_openers:  # "When you're done, the soda should be ..."
-            if last - first > len(phrase) and _matches(tokens[first : first + len(phrase)], phrase):
+            if last - first > len(phrase) and low[first : first + len(phrase)] == phrase:
                 after = first + len(phrase) + (tokens[first + len(phrase)].group(0) == ",")
                 if after < last and not is_verb(tokens[after].group(0)):
                     first, changed = after, True
         for phrase in words.openers:
-            if last - first > len(phrase) and _matches(tokens[first : first + len(phrase)], phrase):
+            if last - first > len(phrase) and low[first : first + len(phrase)] == phrase:
                 if _asks_seen(phrase, tokens[first + len(phrase)].group(0)):
                     continue  # "Can you see the soda?"
                 first += len(phrase)
@@ -108,7 +110,7 @@ def _plain(text: str) -> str:
                 changed = True
                 break
         for phrase in words.closers:
-            if last - first > len(phrase) and _matches(tokens[last - len(phrase) : last], phrase):
+            if last - first > len(phrase) and low[last - len(phrase) : last] == phrase:
                 last -= len(phrase)
                 while last > first and tokens[last - 1].group(0) in (",", "-"):
                     last -= 1
@@ -123,14 +125,14 @@ def _plain(text: str) -> str:
         and is_verb(tokens[first + 1].group(0))
     ):
         first += 1  # "Go find the stapler." -> "find the stapler."
-    kept = tokens[first:last]
+    kept, kept_low = tokens[first:last], low[first:last]
     out: list[str] = []
     skip = 0
     for i, m in enumerate(kept):
         if i:
             out.append(text[kept[i - 1].end() : m.start()])
         word = _written_out(m.group(0), kept[i + 1].group(0) if i + 1 < len(kept) else "")
-        phrasal = _phrasal(kept, i)
+        phrasal = _phrasal(kept_low, i)
         if phrasal is not None:  # "get rid of" -> "get-rid-of", anywhere in the sentence
             verb, n = phrasal
             out.append(verb)
@@ -181,17 +183,19 @@ def _asks_seen(opener: tuple[str, ...], following: str) -> bool:
     return opener[-1] == "you" and _low(following) in english().perceiving
 
 
-def _phrasal(tokens: list[re.Match[str]], i: int) -> tuple[str, int] | None:
-    """The verb of several words that starts at token i, as one word, and its length."""
+def _phrasal(low: tuple[str, ...], i: int) -> tuple[str, int] | None:
+    """The verb of several words that starts at word i (of the words `low`, as `_low`
+    makes them), as one word, and its length."""
     for said, verb in english().phrasal_verbs.items():
-        words = tuple(said.split())
-        if len(tokens) - i >= len(words) and _matches(tokens[i : i + len(words)], words):
+        words = _split(said)
+        if low[i : i + len(words)] == words:
             return verb, len(words)
     return None
 
 
-def _matches(tokens: list[re.Match[str]], phrase: tuple[str, ...]) -> bool:
-    return all(_low(t.group(0)) == w for t, w in zip(tokens, phrase, strict=True))
+@functools.cache
+def _split(said: str) -> tuple[str, ...]:
+    return tuple(said.split())
 
 
 def _low(token: str) -> str:
