@@ -108,6 +108,39 @@ def test_the_v6_fixture_itself_is_never_changed() -> None:
     assert header(V6) == (APPLICATION_ID, "6")
 
 
+V7 = V1.with_name("memory-v7.sqlite")  # discard, the tour, deliver; toss, a fact, an edit
+
+
+def test_a_version_7_memory_opens_read_only_and_migrates_with_its_tasks_indexed(
+    tmp_path: Path,
+) -> None:
+    """Version 8 indexes the tasks by name and by what their models change (memory/index.py);
+    a version 7 file works read-only, unindexed, and migrated, indexed, the same."""
+    keys = ["deliver(entity, to:entity)", "discard(entity)", "lead(concept:tour)"]
+    old = Agent(memory=Memory(V7, read_only=True))
+    assert not old.memory.indexed and [t.key for t in old.learned_tasks()] == keys
+    tossed = ["pick-up(mug)", "approach(garbage)", "put-down(mug,garbage)"]
+    assert actions(old.tell("Toss the mug.")) == tossed
+    path = tmp_path / "v7.sqlite"
+    shutil.copyfile(V7, path)
+    agent = Agent(memory=path)
+    assert header(path) == (APPLICATION_ID, str(SCHEMA_VERSION)) and agent.memory.indexed
+    with sqlite3.connect(path) as db:
+        shapes = dict(db.execute("SELECT key, shape FROM tcn").fetchall())
+        kept = {r[0] for r in db.execute("SELECT shape FROM shape")}
+    assert sorted(shapes) == keys and set(shapes.values()) == kept and None not in kept
+    assert [t.key for t in agent.learned_tasks()] == keys
+    assert agent.knowledge.facts and agent.knowledge.synonyms == {"toss": "discard"}
+    assert actions(agent.tell("Toss the mug.")) == tossed
+    assert len(actions(agent.tell("Lead a tour."))) == 3  # as edited in version 7
+    tell_all(agent, ["Patrol the hallway.", "Go to the copy room.", "You are done."])
+    assert "patrol(entity)" in [t.key for t in Agent(memory=path).learned_tasks()]
+
+
+def test_the_v7_fixture_itself_is_never_changed() -> None:
+    assert header(V7) == (APPLICATION_ID, "7")
+
+
 # -- other programs' databases --------------------------------------------------------------
 
 

@@ -20,14 +20,14 @@ from pathlib import Path
 from teachable.errors import MemoryBusy, MemoryFileError, MemoryReadOnly
 
 APPLICATION_ID = 0x54544348  # "TTCH": what marks a teachable memory
-SCHEMA_VERSION = 7
+SCHEMA_VERSION = 8
 BUSY_WAIT = 10.0  # seconds to wait for another process that holds the file locked
 
 TABLES = {
     "meta": "CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL)",
     "tcn": """CREATE TABLE tcn (
         domain TEXT NOT NULL, key TEXT NOT NULL, name TEXT NOT NULL, body TEXT NOT NULL,
-        updated TEXT NOT NULL, PRIMARY KEY (domain, key))""",
+        updated TEXT NOT NULL, shape TEXT, PRIMARY KEY (domain, key))""",
     "rule": """CREATE TABLE rule (
         id INTEGER PRIMARY KEY, domain TEXT NOT NULL, task TEXT NOT NULL, kind TEXT NOT NULL,
         body TEXT NOT NULL, UNIQUE (domain, task, kind, body))""",
@@ -48,6 +48,12 @@ TABLES = {
         id INTEGER PRIMARY KEY, domain TEXT NOT NULL, task TEXT NOT NULL, kind TEXT NOT NULL,
         said TEXT NOT NULL, who TEXT NOT NULL, made TEXT NOT NULL, before TEXT NOT NULL,
         after TEXT NOT NULL, undone TEXT NOT NULL DEFAULT '')""",
+    "shape": """CREATE TABLE shape (
+        domain TEXT NOT NULL, shape TEXT NOT NULL, changes TEXT NOT NULL, deletes TEXT NOT NULL,
+        reads TEXT NOT NULL, PRIMARY KEY (domain, shape))""",
+    "shape_change": """CREATE TABLE shape_change (
+        domain TEXT NOT NULL, pred TEXT NOT NULL, shape TEXT NOT NULL,
+        PRIMARY KEY (domain, pred, shape))""",
 }
 WHAT = {
     "tcn": "the learned tasks",
@@ -57,8 +63,14 @@ WHAT = {
     "synonym": "the verbs taught as other words for tasks",
     "fact": "the facts told about things (their categories, properties and owners)",
     "change": "the changes made to learned tasks",
+    "shape": "the index of what the learned tasks change and read",
+    "shape_change": "the index of the learned tasks by what they change",
 }
 INDEXES = ("CREATE INDEX IF NOT EXISTS rule_by_domain ON rule (domain, kind)",)
+TASK_INDEXES = (  # version 8: the learned tasks by name and by shape (memory/index.py)
+    "CREATE INDEX IF NOT EXISTS tcn_by_name ON tcn (domain, name, key)",
+    "CREATE INDEX IF NOT EXISTS tcn_by_shape ON tcn (domain, shape, name, key)",
+)
 
 
 def _v1_to_v2(db: sqlite3.Connection) -> None:
@@ -110,6 +122,20 @@ def _v6_to_v7(db: sqlite3.Connection) -> None:
     misread the new ones, hence the version."""
 
 
+def _v7_to_v8(db: sqlite3.Connection) -> None:
+    """Version 8 indexes the learned tasks by name, and by what their models change and read
+    (memory/index.py), so that a memory of thousands of tasks is read only where a name or a
+    goal needs it. A task that cannot be read stays unindexed: opening it names it."""
+    from teachable.memory import index
+
+    db.execute("ALTER TABLE tcn ADD COLUMN shape TEXT")
+    for name in ("shape", "shape_change"):
+        db.execute(TABLES[name])
+    for statement in TASK_INDEXES:
+        db.execute(statement)
+    index.reindex(db)
+
+
 MIGRATIONS: dict[int, Callable[[sqlite3.Connection], None]] = {
     1: _v1_to_v2,
     2: _v2_to_v3,
@@ -117,6 +143,7 @@ MIGRATIONS: dict[int, Callable[[sqlite3.Connection], None]] = {
     4: _v4_to_v5,
     5: _v5_to_v6,
     6: _v6_to_v7,
+    7: _v7_to_v8,
 }
 
 
@@ -135,6 +162,7 @@ def connect(path: str, read_only: bool, busy_wait: float) -> sqlite3.Connection:
     while True:
         try:
             db.execute(f"PRAGMA busy_timeout = {int(min(busy_wait, 1.0) * 1000)}")
+            db.execute("PRAGMA cell_size_check = ON")  # each page read is checked
             _check(db, path, read_only)
             db.execute(f"PRAGMA busy_timeout = {int(min(busy_wait, 2.0) * 1000)}")
             return db
@@ -186,22 +214,83 @@ def _check(db: sqlite3.Connection, path: str, read_only: bool) -> None:
             )
         if read_only:
             raise MemoryFileError(f"{path} is empty, and read-only: there is nothing to use.")
-        return _create(db)
+        return _create(db, path)
     if version is None or version > SCHEMA_VERSION:
         shown = "unknown" if version is None else str(version)
         raise MemoryFileError(
             f"{path} has memory schema version {shown}, and this teachable reads versions "
             f"up to {SCHEMA_VERSION}. Use a newer teachable, or name another file with --memory."
         )
-    check = db.execute("PRAGMA quick_check").fetchone()
-    if check is None or check[0] != "ok":
-        raise MemoryFileError(f"{path} is damaged ({check[0] if check else '?'}). Restore a copy.")
     if read_only:
         return None
     _probe_write(db, path)
     if version < SCHEMA_VERSION:
-        _migrate(db, version)
+        check_intact(db, path)
+        _migrate(db, version, path)
     return None
+
+
+# -- damage --------------------------------------------------------------------------------
+# A damaged file is refused before anything is written to it, not at every open: reading a
+# whole file of thousands of tasks (`PRAGMA quick_check`) is what starting would cost. Each
+# write transaction of teachable notes, in the file, the change counter SQLite will give it
+# on commit (the header's bytes 24 to 28, one more at each commit in rollback-journal mode).
+# A file whose counter is the one noted, and whose length is the one its header says, was
+# last written by teachable, after teachable had checked or made it: it is not checked
+# again. A file another program wrote to (the counter moved), cut short or grown, is checked
+# in full before the first write. SQLite checks each page it reads (`cell_size_check`), and
+# a write that meets a malformed page is rolled back and named (store.py).
+
+
+def check_intact(db: sqlite3.Connection, path: str) -> None:
+    """Raise MemoryFileError if the file is damaged."""
+    check = db.execute("PRAGMA quick_check").fetchone()
+    if check is None or check[0] != "ok":
+        raise MemoryFileError(f"{path} is damaged ({check[0] if check else '?'}). Restore a copy.")
+
+
+def known_intact(db: sqlite3.Connection, path: str) -> bool:
+    """Whether the file is as teachable last wrote it (see above); ":memory:" always is."""
+    if path == ":memory:":
+        return True
+    head = _header(path)
+    if head is None:
+        return False
+    counter, valid_for, pages, page_size = head
+    try:
+        size = Path(path).stat().st_size
+        row = db.execute("SELECT value FROM meta WHERE key='intact'").fetchone()
+    except (OSError, sqlite3.DatabaseError):
+        return False
+    return (
+        row is not None
+        and str(row[0]) == str(counter)
+        and valid_for == counter
+        and (size == pages * page_size)
+    )
+
+
+def mark_intact(db: sqlite3.Connection, path: str) -> None:
+    """Inside a write transaction: note the change counter its commit will give the file."""
+    head = _header(path) if path != ":memory:" else None
+    counter = head[0] + 1 if head is not None else 1
+    db.execute("INSERT OR REPLACE INTO meta VALUES ('intact', ?)", (str(counter),))
+
+
+def _header(path: str) -> tuple[int, int, int, int] | None:
+    """The change counter, the counter the size is valid for, the size in pages and the
+    page size, from the file's header; None if it cannot be read."""
+    try:
+        with open(path, "rb") as f:
+            head = f.read(100)
+    except OSError:
+        return None
+    if len(head) < 100:
+        return None
+    page_size = int.from_bytes(head[16:18], "big")
+    counter, pages = int.from_bytes(head[24:28], "big"), int.from_bytes(head[28:32], "big")
+    valid_for = int.from_bytes(head[92:96], "big")
+    return counter, valid_for, pages, 65536 if page_size == 1 else page_size
 
 
 def _version(db: sqlite3.Connection) -> int | None:
@@ -243,34 +332,60 @@ def _writing(db: sqlite3.Connection) -> Iterator[None]:
     db.execute("COMMIT")
 
 
-def _create(db: sqlite3.Connection) -> None:
+def _create(db: sqlite3.Connection, path: str) -> None:
     with _writing(db):
-        for statement in (*TABLES.values(), *INDEXES):
+        for statement in (*TABLES.values(), *INDEXES, *TASK_INDEXES):
             db.execute(statement)
         db.execute("INSERT INTO meta VALUES ('schema_version', ?)", (str(SCHEMA_VERSION),))
         db.execute(f"PRAGMA application_id = {APPLICATION_ID}")
+        mark_intact(db, path)
 
 
-def _migrate(db: sqlite3.Connection, version: int) -> None:
+def _migrate(db: sqlite3.Connection, version: int, path: str) -> None:
     """Bring an older memory up to this schema in one transaction."""
     with _writing(db):
+        mark_intact(db, path)
         for v in range(version, SCHEMA_VERSION):
             MIGRATIONS[v](db)
         db.execute("UPDATE meta SET value=? WHERE key='schema_version'", (str(SCHEMA_VERSION),))
         db.execute(f"PRAGMA application_id = {APPLICATION_ID}")
 
 
-def restore_tables(db: sqlite3.Connection, read_only: bool) -> list[str]:
-    """Make anew (empty) any table a damaged memory has lost, and say what was lost."""
+def restore_tables(db: sqlite3.Connection, read_only: bool, path: str, intact: bool) -> list[str]:
+    """Make anew (empty) any table a damaged memory has lost, and say what was lost; the
+    index of the tasks is made anew from the tasks when it, or they, were lost. The file is
+    checked first unless it is `intact` (known_intact)."""
     tables = {r[0] for r in db.execute("SELECT name FROM sqlite_master WHERE type='table'")}
     lost = [name for name in TABLES if name not in tables]
     problems = []
     for name in lost:
+        if name in ("shape", "shape_change"):
+            continue  # an index, made anew below: nothing that was learned is lost with it
+        what = WHAT.get(name, name)
         if read_only:
-            problems.append(f"the memory has lost its table of {WHAT.get(name, name)}")
-            continue
-        db.execute(TABLES[name])
-        problems.append(
-            f"the memory had lost its table of {WHAT.get(name, name)}; I made it anew, empty"
-        )
+            problems.append(f"the memory has lost its table of {what}")
+        else:
+            problems.append(f"the memory had lost its table of {what}; I made it anew, empty")
+    if read_only or not lost:
+        return problems
+    from teachable.memory import index
+
+    if not intact:
+        check_intact(db, path)
+    with _writing(db):
+        mark_intact(db, path)
+        for name in lost:
+            db.execute(TABLES[name])
+        for statement in (*INDEXES, *TASK_INDEXES):
+            db.execute(statement)
+        if {"tcn", "shape", "shape_change"} & set(lost):
+            index.reindex(db)
     return problems
+
+
+def indexed(db: sqlite3.Connection) -> bool:
+    """Whether the learned tasks are indexed (schema v8, the index whole): a memory of an
+    older version opened read-only is not, and its tasks are all read to be known."""
+    tables = {r[0] for r in db.execute("SELECT name FROM sqlite_master WHERE type='table'")}
+    columns = {r[1] for r in db.execute("PRAGMA table_info(tcn)")}
+    return {"shape", "shape_change"} <= tables and "shape" in columns

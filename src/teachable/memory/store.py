@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import json
 import sqlite3
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from contextlib import contextmanager, suppress
 from dataclasses import replace
 from datetime import UTC, datetime
@@ -19,7 +19,7 @@ from typing import Any, TypeVar
 from platformdirs import user_data_dir
 
 from teachable.errors import MemoryBusy, MemoryFileError, MemoryReadOnly, TeachableError
-from teachable.memory import codec, schema
+from teachable.memory import codec, index, schema
 from teachable.memory.schema import BUSY_WAIT, SCHEMA_VERSION
 from teachable.tasks.editing import Change
 from teachable.tasks.episode import Episode, EpisodeStep, Lesson
@@ -61,7 +61,10 @@ class Memory:
                     ) from e
                 self.notices.append(f"I created the folder {parent} for the memory file.")
         self.db = schema.connect(self.path, self.read_only, busy_wait)
-        self.problems.extend(schema.restore_tables(self.db, self.read_only))
+        self.intact = schema.known_intact(self.db, self.path)  # else checked at the first write
+        self.problems.extend(schema.restore_tables(self.db, self.read_only, self.path, self.intact))
+        self.intact = self.intact or bool(self.problems)  # restoring checked it
+        self.indexed = schema.indexed(self.db)  # the tasks are indexed (memory/index.py)
 
     @contextmanager
     def transaction(self) -> Iterator[None]:
@@ -73,6 +76,10 @@ class Memory:
         except sqlite3.OperationalError as e:
             raise _write_error(self.path, e) from e
         try:
+            if not self.intact:  # checked once, before the first write (schema.py)
+                schema.check_intact(self.db, self.path)
+                self.intact = True
+            schema.mark_intact(self.db, self.path)
             yield
             self.db.execute("COMMIT")
         except BaseException as e:
@@ -80,6 +87,8 @@ class Memory:
                 self.db.execute("ROLLBACK")
             if isinstance(e, sqlite3.OperationalError):
                 raise _write_error(self.path, e) from e
+            if isinstance(e, sqlite3.DatabaseError):  # a malformed page met while writing
+                raise MemoryFileError(f"{self.path} is damaged ({e}). Restore a copy.") from e
             raise
 
     def close(self) -> None:
@@ -193,10 +202,7 @@ class Memory:
         """Write a task's TCN, its new rules and its episode in one transaction."""
         tcn = lesson.tcn
         with self.transaction():
-            self.db.execute(
-                "INSERT OR REPLACE INTO tcn VALUES (?, ?, ?, ?, ?)",
-                (tcn.domain, tcn.key, tcn.name, _dump(codec.tcn_out(tcn)), _now()),
-            )
+            index.write(self.db, tcn.domain, tcn, _dump(codec.tcn_out(tcn)), _now())
             for rule in lesson.policy:
                 self._add_rule(tcn.domain, rule.task, "policy", codec.policy_out(rule))
             for prop in lesson.proposals:
@@ -212,10 +218,16 @@ class Memory:
         """A learned task leaves memory, in one transaction: its TCNs (every form of it),
         their rules, and the words taught for it; its episodes stay, as what happened."""
         with self.transaction():
-            for key in keys:
-                self.db.execute("DELETE FROM tcn WHERE domain=? AND key=?", (domain, key))
-                self.db.execute("DELETE FROM rule WHERE domain=? AND task=?", (domain, key))
+            self._drop(domain, keys)
             self.db.execute("DELETE FROM synonym WHERE domain=? AND task=?", (domain, name))
+
+    def _drop(self, domain: str, keys: Iterable[str]) -> None:
+        """Take tasks out, with their rules (and the shapes no task has any more)."""
+        shapes = index.shapes_of(self.db, domain, keys)
+        for key in keys:
+            self.db.execute("DELETE FROM tcn WHERE domain=? AND key=?", (domain, key))
+            self.db.execute("DELETE FROM rule WHERE domain=? AND task=?", (domain, key))
+        index.drop_unused(self.db, domain, shapes)
 
     # -- changes to learned tasks (episodic memory) --------------------------------------
 
@@ -225,16 +237,11 @@ class Memory:
         undoes, if any). Returns the change as kept, with its number and time."""
         made = _now()
         with self.transaction():
-            for key in change.before.keys | change.after.keys:
-                self.db.execute("DELETE FROM tcn WHERE domain=? AND key=?", (domain, key))
-                self.db.execute("DELETE FROM rule WHERE domain=? AND task=?", (domain, key))
+            self._drop(domain, sorted(change.before.keys | change.after.keys))
             for word, _ in change.before.synonyms:
                 self.db.execute("DELETE FROM synonym WHERE domain=? AND word=?", (domain, word))
             for tcn in change.after.tcns:
-                self.db.execute(
-                    "INSERT OR REPLACE INTO tcn VALUES (?, ?, ?, ?, ?)",
-                    (domain, tcn.key, tcn.name, _dump(codec.tcn_out(tcn)), made),
-                )
+                index.write(self.db, domain, tcn, _dump(codec.tcn_out(tcn)), made)
             for rule in change.after.policy:
                 self._add_rule(domain, rule.task, "policy", codec.policy_out(rule))
             for prop in change.after.proposals:
