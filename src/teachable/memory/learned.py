@@ -1,14 +1,17 @@
 """The learned tasks of a domain, read from memory on demand.
 
-At start only an index is read: the key and the name of each task (two columns of the tcn
-table, no JSON). A task's TCN is decoded when it is first asked for, by identity (`in`,
-`[]`, `get`) or by name (`named`), and kept. A task the file holds damaged is then named in
-the memory's problems and is not there, as if it had never been read: the mapping holds
-what an eager read of every TCN would hold, in the same order, and costs a memory of
-thousands of tasks nothing until a task is used. Iterating over every task decodes them all.
+At start nothing is read but the rowid of the last task written: the tasks the file holds up
+to it are those it held when loaded. A task's TCN is decoded when it is first asked for, by
+identity (`in`, `[]`, `get`: a query by its key) or by name (`named`: a query of the name's
+keys), and kept; the whole list of keys and names is read only to go through every task. A
+task the file holds damaged is then named in the memory's problems and is not there, as if
+it had never been read: the mapping holds what an eager read of every TCN would hold, in the
+same order (the file's, then the tasks known since, in the order they came), and costs a
+memory of thousands of tasks nothing until a task is used.
 
 A task is looked up by its key, `signature_key` of its identity (the table's primary key);
-the decoded TCN's own identity must be the one asked for."""
+the decoded TCN's own identity must be the one asked for. A task another process writes
+while the agent runs is not seen (nor one it writes anew: its rowid is past the last)."""
 
 from __future__ import annotations
 
@@ -16,6 +19,7 @@ import json
 from collections.abc import Callable, Iterable, Iterator, MutableMapping
 from dataclasses import replace
 
+from teachable.memory import index
 from teachable.memory.store import Memory
 from teachable.reasoning.models import ActionModel
 from teachable.tasks.tcn import TCN, Signature, signature_key
@@ -35,30 +39,42 @@ class LearnedTasks(MutableMapping[Signature, TCN]):
     def __init__(self, memory: Memory | None = None, domain: str = "") -> None:
         self.memory = memory
         self.domain = domain
-        self._order: dict[str, str] = {}  # every task, in order: key -> name
-        self._names: dict[str, list[str]] = {}  # name -> keys, in order
+        self._upto = index.last_task(memory) if memory is not None else 0
         self._decoded: dict[str, TCN] = {}
-        for key, name in memory.task_index(domain) if memory is not None else ():
-            self._add(key, name)
+        self._added: dict[str, str] = {}  # key -> name: tasks known since loading, in order
+        self._removed: set[str] = set()  # the file's tasks taken out (or moved to _added)
+        self._kept: set[str] = set()  # the file's tasks set anew in place (rows written again)
 
-    def _add(self, key: str, name: str) -> None:
-        self._order[key] = name
-        self._names.setdefault(name, []).append(key)
+    def _file_keys(self, name: str | None = None) -> list[tuple[str, str]]:
+        """The key and name of the tasks of the file as loaded (of one name), in order,
+        without those taken out since."""
+        if self.memory is None:
+            return []
+        rows = index.task_keys(self.memory, self.domain, name)
+        return [
+            (key, n)
+            for key, n, rowid in rows
+            if (rowid <= self._upto or key in self._kept)
+            and key not in self._removed
+            and key not in self._added
+        ]
+
+    def _listing(self) -> list[tuple[str, str]]:
+        """Every task, in order: key and name."""
+        return [*self._file_keys(), *self._added.items()]
 
     def _remove(self, key: str) -> None:
-        name = self._order.pop(key)
         self._decoded.pop(key, None)
-        keys = self._names[name]
-        keys.remove(key)
-        if not keys:
-            del self._names[name]
+        self._added.pop(key, None)
+        self._kept.discard(key)
+        self._removed.add(key)
 
     def _read(self, key: str) -> TCN | None:
         """The TCN, decoded on first use; None (and out of the index) if it is damaged."""
         found = self._decoded.get(key)
-        if found is not None or key not in self._order:
+        if found is not None or key in self._added or key in self._removed:
             return found
-        tcn = self.memory.tcn(self.domain, key) if self.memory is not None else None
+        tcn = self.memory.tcn(self.domain, key, self._upto) if self.memory is not None else None
         if tcn is None:
             self._remove(key)
             return None
@@ -79,8 +95,16 @@ class LearnedTasks(MutableMapping[Signature, TCN]):
 
     def __setitem__(self, identity: Signature, tcn: TCN) -> None:
         key = tcn.key
-        if key not in self._order:
-            self._add(key, tcn.name)
+        if key not in self._added and key not in self._kept:
+            in_file = self.memory is not None and key not in self._removed
+            if (
+                in_file
+                and self.memory is not None
+                and index.has_task(self.memory, self.domain, key, self._upto)
+            ):
+                self._kept.add(key)  # where the file has it
+            else:
+                self._added[key] = tcn.name  # after the others
         self._decoded[key] = tcn
 
     def __delitem__(self, identity: Signature) -> None:
@@ -89,7 +113,7 @@ class LearnedTasks(MutableMapping[Signature, TCN]):
         self._remove(signature_key(*identity))
 
     def __iter__(self) -> Iterator[Signature]:
-        for key in list(self._order):
+        for key, _ in self._listing():
             tcn = self._read(key)
             if tcn is not None:
                 yield tcn.identity
@@ -99,7 +123,10 @@ class LearnedTasks(MutableMapping[Signature, TCN]):
 
     def named(self, name: str) -> list[TCN]:
         """The tasks of this name, in order; only they are decoded."""
-        found = (self._read(k) for k in list(self._names.get(name, ())))
+        keys = [k for k, _ in self._file_keys(name)] + [
+            k for k, n in self._added.items() if n == name
+        ]
+        found = (self._read(k) for k in keys)
         return [t for t in found if t is not None and t.name == name]  # as the name column says
 
     def models(self, model: Callable[[TCN], ActionModel | None]) -> list[ActionModel]:
@@ -108,11 +135,11 @@ class LearnedTasks(MutableMapping[Signature, TCN]):
         with the one name for the other, at the same places) has that one's model under its
         own name, and is not decoded: a TCN that reads so is decodable and the same task
         renamed, and a model depends on nothing but the TCN."""
-        stored = self.memory.task_bodies(self.domain) if self.memory is not None else {}
+        stored = index.task_bodies(self.memory, self.domain) if self.memory is not None else {}
         seen: dict[str, tuple[Roles, ActionModel | None]] = {}
         out = []
-        for key in list(self._order):
-            name, tcn = self._order[key], self._decoded.get(key)
+        for key, name in self._listing():
+            tcn = self._decoded.get(key)
             shape = None
             if tcn is None and key in stored:
                 named = f'"name": {_quoted(name)}'
@@ -134,5 +161,5 @@ class LearnedTasks(MutableMapping[Signature, TCN]):
 
     def drop_keys(self, keys: Iterable[str]) -> None:
         """Take out the tasks with these keys (read or not)."""
-        for key in set(keys) & self._order.keys():
+        for key in set(keys):
             self._remove(key)

@@ -102,25 +102,20 @@ class Memory:
     def all_tcns(self) -> list[TCN]:
         return self._tcns("ORDER BY domain, name, key", ())
 
-    def task_index(self, domain: str) -> list[tuple[str, str]]:
-        """The key and name of every task of the domain, in the order of `tcns`, without
-        reading their TCNs."""
-        rows = self._rows("SELECT key, name FROM tcn WHERE domain=? ORDER BY name, key", (domain,))
-        return [(str(key), str(name)) for key, name in rows]
-
-    def task_bodies(self, domain: str) -> dict[str, str]:
-        """Every task's stored description (JSON, not decoded), by key."""
-        rows = self._rows("SELECT key, body FROM tcn WHERE domain=?", (domain,))
-        return {str(key): str(body) for key, body in rows}
-
-    def tcn(self, domain: str, key: str) -> TCN | None:
-        """The TCN of one task, or None (named in `problems` if it cannot be read)."""
-        rows = self._rows("SELECT body FROM tcn WHERE domain=? AND key=?", (domain, key))
+    def tcn(self, domain: str, key: str, upto: int | None = None) -> TCN | None:
+        """The TCN of one task (written at most as the rowid `upto`), or None (named in
+        `problems` if it cannot be read)."""
+        query = "SELECT body FROM tcn WHERE domain=? AND key=?"
+        params: list[object] = [domain, key]
+        if upto is not None:
+            query += " AND rowid<=?"
+            params.append(upto)
+        rows = self.rows(query, params)
         return self._tcn(domain, key, rows[0][0]) if rows else None
 
     def _tcns(self, where: str, params: Sequence[str]) -> list[TCN]:
         """The TCNs that can be read; each one that cannot is named in `problems`."""
-        rows = self._rows(f"SELECT domain, key, body FROM tcn {where}", params)
+        rows = self.rows(f"SELECT domain, key, body FROM tcn {where}", params)
         return [t for t in (self._tcn(d, k, b) for d, k, b in rows) if t is not None]
 
     def _tcn(self, domain: str, key: str, body: str) -> TCN | None:
@@ -146,7 +141,7 @@ class Memory:
 
     def last_rule(self) -> int:
         """The number of the last rule written (0 when there is none)."""
-        rows = self._rows("SELECT max(id) FROM rule", ())
+        rows = self.rows("SELECT max(id) FROM rule", ())
         return int(rows[0][0] or 0) if rows else 0
 
     def _decoded(
@@ -176,7 +171,7 @@ class Memory:
         if upto is not None:
             query += " AND id<=?"
             params.append(upto)
-        rows = self._rows(query + " ORDER BY id", params)
+        rows = self.rows(query + " ORDER BY id", params)
         out = []
         for rid, name, body in rows:
             try:
@@ -187,7 +182,7 @@ class Memory:
             out.append(data)
         return out
 
-    def _rows(self, query: str, params: Sequence[object]) -> list[tuple[Any, ...]]:
+    def rows(self, query: str, params: Sequence[object]) -> list[tuple[Any, ...]]:
         try:
             return self.db.execute(query, params).fetchall()
         except sqlite3.DatabaseError as e:
@@ -211,7 +206,7 @@ class Memory:
 
     def synonyms(self, domain: str) -> dict[str, str]:
         """The verbs taught as other words for tasks: word -> task name."""
-        rows = self._rows("SELECT word, task FROM synonym WHERE domain=? ORDER BY word", (domain,))
+        rows = self.rows("SELECT word, task FROM synonym WHERE domain=? ORDER BY word", (domain,))
         return {str(word): str(task) for word, task in rows}
 
     def forget(self, domain: str, name: str, keys: Sequence[str]) -> None:
@@ -276,7 +271,7 @@ class Memory:
             "SELECT id, task, kind, said, who, made, before, after, undone FROM change "
             "WHERE domain=? ORDER BY id"
         )
-        for cid, task, kind, said, who, made, before, after, undone in self._rows(query, (domain,)):
+        for cid, task, kind, said, who, made, before, after, undone in self.rows(query, (domain,)):
             try:
                 old, new = (codec.version_in(json.loads(v)) for v in (before, after))
             except (ValueError, TypeError, KeyError, AttributeError, TeachableError) as e:
@@ -295,7 +290,7 @@ class Memory:
         `problems`."""
         out = []
         query = "SELECT atom FROM fact WHERE domain=? AND world=? ORDER BY atom"
-        for (text,) in self._rows(query, (domain, world)):
+        for (text,) in self.rows(query, (domain, world)):
             try:
                 out.append(parse_atom(str(text)))
             except ValueError as e:
