@@ -67,9 +67,10 @@ WHAT = {
     "shape_change": "the index of the learned tasks by what they change",
 }
 INDEXES = ("CREATE INDEX IF NOT EXISTS rule_by_domain ON rule (domain, kind)",)
-TASK_INDEXES = (  # version 8: the learned tasks by name and by shape (memory/index.py)
+TASK_INDEXES = (  # version 8: the tasks by name and by shape (memory/index.py), the rules by task
     "CREATE INDEX IF NOT EXISTS tcn_by_name ON tcn (domain, name, key)",
     "CREATE INDEX IF NOT EXISTS tcn_by_shape ON tcn (domain, shape, name, key)",
+    "CREATE INDEX IF NOT EXISTS rule_by_task ON rule (domain, task, kind)",
 )
 
 
@@ -124,8 +125,8 @@ def _v6_to_v7(db: sqlite3.Connection) -> None:
 
 def _v7_to_v8(db: sqlite3.Connection) -> None:
     """Version 8 indexes the learned tasks by name, and by what their models change and read
-    (memory/index.py), so that a memory of thousands of tasks is read only where a name or a
-    goal needs it. A task that cannot be read stays unindexed: opening it names it."""
+    (memory/index.py), and the rules by task, so that a memory of thousands of tasks is read
+    only where a name or a goal needs it. A task that cannot be read stays unindexed."""
     from teachable.memory import index
 
     db.execute("ALTER TABLE tcn ADD COLUMN shape TEXT")
@@ -221,25 +222,26 @@ def _check(db: sqlite3.Connection, path: str, read_only: bool) -> None:
             f"{path} has memory schema version {shown}, and this teachable reads versions "
             f"up to {SCHEMA_VERSION}. Use a newer teachable, or name another file with --memory."
         )
+    if not known_intact(db, path):
+        check_intact(db, path)
     if read_only:
         return None
     _probe_write(db, path)
     if version < SCHEMA_VERSION:
-        check_intact(db, path)
         _migrate(db, version, path)
     return None
 
 
 # -- damage --------------------------------------------------------------------------------
-# A damaged file is refused before anything is written to it, not at every open: reading a
-# whole file of thousands of tasks (`PRAGMA quick_check`) is what starting would cost. Each
-# write transaction of teachable notes, in the file, the change counter SQLite will give it
-# on commit (the header's bytes 24 to 28, one more at each commit in rollback-journal mode).
-# A file whose counter is the one noted, and whose length is the one its header says, was
-# last written by teachable, after teachable had checked or made it: it is not checked
-# again. A file another program wrote to (the counter moved), cut short or grown, is checked
-# in full before the first write. SQLite checks each page it reads (`cell_size_check`), and
-# a write that meets a malformed page is rolled back and named (store.py).
+# A damaged file is refused at open, before anything is written to it, but not by reading
+# the whole file every time (`PRAGMA quick_check`: 50 ms of a 56 ms start at 10,000 tasks).
+# Each write transaction of teachable notes, in the file, the change counter SQLite will give
+# it on commit (the header's bytes 24 to 28, one more at each commit in rollback-journal
+# mode). A file whose counter is the one noted, and whose length is the one its header says,
+# was last written by teachable, which had checked or made it: it is not checked again. A
+# file another program wrote to (the counter moved), cut short or grown is checked in full.
+# SQLite checks each page it reads (`cell_size_check`), and a write that meets a malformed
+# page is rolled back and named (store.py).
 
 
 def check_intact(db: sqlite3.Connection, path: str) -> None:
@@ -351,10 +353,9 @@ def _migrate(db: sqlite3.Connection, version: int, path: str) -> None:
         db.execute(f"PRAGMA application_id = {APPLICATION_ID}")
 
 
-def restore_tables(db: sqlite3.Connection, read_only: bool, path: str, intact: bool) -> list[str]:
+def restore_tables(db: sqlite3.Connection, read_only: bool, path: str) -> list[str]:
     """Make anew (empty) any table a damaged memory has lost, and say what was lost; the
-    index of the tasks is made anew from the tasks when it, or they, were lost. The file is
-    checked first unless it is `intact` (known_intact)."""
+    index of the tasks is made anew from the tasks when it, or they, were lost."""
     tables = {r[0] for r in db.execute("SELECT name FROM sqlite_master WHERE type='table'")}
     lost = [name for name in TABLES if name not in tables]
     problems = []
@@ -370,8 +371,6 @@ def restore_tables(db: sqlite3.Connection, read_only: bool, path: str, intact: b
         return problems
     from teachable.memory import index
 
-    if not intact:
-        check_intact(db, path)
     with _writing(db):
         mark_intact(db, path)
         for name in lost:

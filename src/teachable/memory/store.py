@@ -61,9 +61,7 @@ class Memory:
                     ) from e
                 self.notices.append(f"I created the folder {parent} for the memory file.")
         self.db = schema.connect(self.path, self.read_only, busy_wait)
-        self.intact = schema.known_intact(self.db, self.path)  # else checked at the first write
-        self.problems.extend(schema.restore_tables(self.db, self.read_only, self.path, self.intact))
-        self.intact = self.intact or bool(self.problems)  # restoring checked it
+        self.problems.extend(schema.restore_tables(self.db, self.read_only, self.path))
         self.indexed = schema.indexed(self.db)  # the tasks are indexed (memory/index.py)
 
     @contextmanager
@@ -76,10 +74,7 @@ class Memory:
         except sqlite3.OperationalError as e:
             raise _write_error(self.path, e) from e
         try:
-            if not self.intact:  # checked once, before the first write (schema.py)
-                schema.check_intact(self.db, self.path)
-                self.intact = True
-            schema.mark_intact(self.db, self.path)
+            schema.mark_intact(self.db, self.path)  # checked at open unless teachable wrote last
             yield
             self.db.execute("COMMIT")
         except BaseException as e:
