@@ -143,7 +143,8 @@ class Decider:
         stack: Sequence[Signature],
         enables: TaskCall | None = None,
     ) -> TaskCall | None:
-        return self.planned(target, self.knowledge.library(stack).planning, beliefs, enables)
+        models = self.knowledge.library(stack).planning_for(target)
+        return self.planned(target, models, beliefs, enables)
 
     def planned(
         self,

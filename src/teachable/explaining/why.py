@@ -219,7 +219,7 @@ class Explainer:
 
         depth = max(why.rule.distance if why.rule else 0, 1)
         budget = self.executive.search_budget
-        found = search(after, why.target, library.planning, depth, budget)
+        found = search(after, why.target, library.planning_for(why.target), depth, budget)
         return found.plan if found.found else ()
 
     def _link(self, entry: Entry, library: ModelLibrary) -> Link | None:

@@ -56,7 +56,7 @@ def explain_subtask(
     if first is None or not target:
         return None
     after = first.apply(step.start_state)
-    found = search(after, target, models.planning, depth, budget)
+    found = search(after, target, models.planning_for(target), depth, budget)
     if not found.found:
         return None
     trajectory: list[tuple[Step, State]] = [(first, step.start_state)]

@@ -17,14 +17,10 @@ import sqlite3
 from collections.abc import Iterable
 from dataclasses import dataclass, replace
 from hashlib import sha256
-from typing import TYPE_CHECKING
 
 from teachable.learning.hierarchy import task_model
 from teachable.reasoning.models import ActionModel
 from teachable.tasks.tcn import TCN
-
-if TYPE_CHECKING:
-    from teachable.memory.store import Memory
 
 NO_MODEL = "-"  # the shape of a task that has no model yet (no preconditions or goal)
 
@@ -134,66 +130,3 @@ def reindex(db: sqlite3.Connection) -> None:
             continue
         if tcn.key == key and tcn.domain == domain:
             index_task(db, domain, key, tcn)
-
-
-# -- reading ------------------------------------------------------------------------------
-
-
-def last_task(memory: Memory) -> int:
-    """The rowid of the last task written (0 when there is none): what the file held when
-    it was loaded is the tasks up to it."""
-    rows = memory.rows("SELECT max(rowid) FROM tcn", ())
-    return int(rows[0][0] or 0) if rows else 0
-
-
-def has_task(memory: Memory, domain: str, key: str, upto: int) -> bool:
-    query = "SELECT 1 FROM tcn WHERE domain=? AND key=? AND rowid<=?"
-    return bool(memory.rows(query, (domain, key, upto)))
-
-
-def task_keys(memory: Memory, domain: str, name: str | None = None) -> list[tuple[str, str, int]]:
-    """The key, name and rowid of every task of the domain (of one name), in the order of
-    `Memory.tcns`, without reading their TCNs."""
-    where, params = ("AND name=? ", (domain, name)) if name is not None else ("", (domain,))
-    query = f"SELECT key, name, rowid FROM tcn WHERE domain=? {where}ORDER BY name, key"
-    return [(str(k), str(n), int(r)) for k, n, r in memory.rows(query, params)]
-
-
-def task_bodies(memory: Memory, domain: str) -> dict[str, str]:
-    """Every task's stored description (JSON, not decoded), by key."""
-    rows = memory.rows("SELECT key, body FROM tcn WHERE domain=?", (domain,))
-    return {str(key): str(body) for key, body in rows}
-
-
-def unshaped(memory: Memory, domain: str, upto: int) -> list[str]:
-    """The keys of the tasks that are not indexed, in order."""
-    query = "SELECT key FROM tcn WHERE domain=? AND shape IS NULL AND rowid<=? ORDER BY name, key"
-    return [str(r[0]) for r in memory.rows(query, (domain, upto))]
-
-
-def of_shape(memory: Memory, domain: str, digest: str, upto: int, limit: int) -> list[str]:
-    """The keys of the first `limit` tasks of a shape, in order."""
-    query = "SELECT key FROM tcn WHERE domain=? AND shape=? AND rowid<=? ORDER BY name, key LIMIT ?"
-    return [str(r[0]) for r in memory.rows(query, (domain, digest, upto, limit))]
-
-
-def changing(memory: Memory, domain: str, pred: str) -> list[Shape]:
-    """The shapes whose models add or delete the predicate (a damaged one left out)."""
-    query = (
-        "SELECT s.shape, s.changes, s.deletes, s.reads FROM shape_change c JOIN shape s "
-        "ON s.domain = c.domain AND s.shape = c.shape WHERE c.domain=? AND c.pred=? "
-        "ORDER BY s.shape"
-    )
-    out = []
-    for row in memory.rows(query, (domain, pred)):
-        try:
-            out.append(read_shape(row))
-        except (ValueError, TypeError):
-            continue
-    return out
-
-
-def changed(memory: Memory, domain: str) -> list[str]:
-    """Every predicate some shape changes."""
-    query = "SELECT DISTINCT pred FROM shape_change WHERE domain=? ORDER BY pred"
-    return [str(r[0]) for r in memory.rows(query, (domain,))]

@@ -21,6 +21,7 @@ from datetime import UTC, datetime
 from teachable.errors import MemoryBusy, MemoryFileError
 from teachable.learning.hierarchy import task_model
 from teachable.memory.learned import LearnedTasks
+from teachable.memory.relevant import LearnedModels
 from teachable.memory.store import Memory
 from teachable.reasoning.library import ModelLibrary
 from teachable.reasoning.models import ActionModel
@@ -95,8 +96,8 @@ class Knowledge:
         """The models to plan with: the primitives', and those of the learned tasks (but
         the excluded ones: a task may not plan with itself or its callers)."""
         if self._library is None:
-            learned = self.tcns.models(task_model)  # decoding only tasks unlike the others
-            self._library = ModelLibrary((*self.primitives, *learned))
+            learned = LearnedModels(self.tcns, task_model)  # made as they are asked for
+            self._library = ModelLibrary(self.primitives, learned)
             self._excluding.clear()
         exclude = tuple(exclude)
         if not exclude:

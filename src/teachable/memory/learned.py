@@ -19,7 +19,7 @@ import json
 from collections.abc import Callable, Iterable, Iterator, MutableMapping
 from dataclasses import replace
 
-from teachable.memory import index
+from teachable.memory.index import Shape, read_shape
 from teachable.memory.store import Memory
 from teachable.reasoning.models import ActionModel
 from teachable.tasks.tcn import TCN, Signature, signature_key
@@ -39,7 +39,7 @@ class LearnedTasks(MutableMapping[Signature, TCN]):
     def __init__(self, memory: Memory | None = None, domain: str = "") -> None:
         self.memory = memory
         self.domain = domain
-        self._upto = index.last_task(memory) if memory is not None else 0
+        self._upto = last_task(memory) if memory is not None else 0
         self._decoded: dict[str, TCN] = {}
         self._added: dict[str, str] = {}  # key -> name: tasks known since loading, in order
         self._removed: set[str] = set()  # the file's tasks taken out (or moved to _added)
@@ -50,7 +50,7 @@ class LearnedTasks(MutableMapping[Signature, TCN]):
         without those taken out since."""
         if self.memory is None:
             return []
-        rows = index.task_keys(self.memory, self.domain, name)
+        rows = task_keys(self.memory, self.domain, name)
         return [
             (key, n)
             for key, n, rowid in rows
@@ -100,7 +100,7 @@ class LearnedTasks(MutableMapping[Signature, TCN]):
             if (
                 in_file
                 and self.memory is not None
-                and index.has_task(self.memory, self.domain, key, self._upto)
+                and has_task(self.memory, self.domain, key, self._upto)
             ):
                 self._kept.add(key)  # where the file has it
             else:
@@ -129,13 +129,48 @@ class LearnedTasks(MutableMapping[Signature, TCN]):
         found = (self._read(k) for k in keys)
         return [t for t in found if t is not None and t.name == name]  # as the name column says
 
+    def unindexed(self) -> list[tuple[tuple[int, str, str], TCN]]:
+        """The tasks the file's index does not say (those known since loading, and those
+        it holds unindexed), each with its place in the order."""
+        keys: list[tuple[tuple[int, str, str], str]] = []
+        if self.memory is not None and self.memory.indexed:
+            for key in unshaped(self.memory, self.domain, self._upto):
+                if key not in self._removed and key not in self._added and key not in self._kept:
+                    keys.append(((0, "", ""), key))
+        keys += [((0, "", ""), k) for k in self._kept]
+        keys += [((1, f"{i:09}", ""), k) for i, k in enumerate(self._added)]
+        out = []
+        for place, key in keys:
+            tcn = self._read(key)
+            if tcn is not None:
+                out.append((place if place[0] else (0, tcn.name, key), tcn))
+        return out
+
+    def of_shape(self, digest: str) -> Iterator[tuple[tuple[int, str, str], TCN]]:
+        """The file's tasks of a shape, in order, each with its place (those known anew
+        since loading are in `unindexed`)."""
+        if self.memory is None:
+            return
+        limit, seen = 4, 0
+        while True:
+            keys = of_shape_keys(self.memory, self.domain, digest, self._upto, limit)
+            for key in keys[seen:]:
+                if key in self._kept or key in self._added or key in self._removed:
+                    continue
+                tcn = self._read(key)
+                if tcn is not None:
+                    yield (0, tcn.name, key), tcn
+            if len(keys) < limit:
+                return
+            seen, limit = len(keys), limit * 4
+
     def models(self, model: Callable[[TCN], ActionModel | None]) -> list[ActionModel]:
         """`model` of every task, in order, None left out: what `[model(t) for t in
         self.values()]` gives. A task stored as another is but for its name (the same text
         with the one name for the other, at the same places) has that one's model under its
         own name, and is not decoded: a TCN that reads so is decodable and the same task
         renamed, and a model depends on nothing but the TCN."""
-        stored = index.task_bodies(self.memory, self.domain) if self.memory is not None else {}
+        stored = task_bodies(self.memory, self.domain) if self.memory is not None else {}
         seen: dict[str, tuple[Roles, ActionModel | None]] = {}
         out = []
         for key, name in self._listing():
@@ -163,3 +198,66 @@ class LearnedTasks(MutableMapping[Signature, TCN]):
         """Take out the tasks with these keys (read or not)."""
         for key in set(keys):
             self._remove(key)
+
+
+# -- the queries of the index (memory/index.py) ----------------------------------------------
+
+
+def last_task(memory: Memory) -> int:
+    """The rowid of the last task written (0 when there is none): what the file held when
+    it was loaded is the tasks up to it."""
+    rows = memory.rows("SELECT max(rowid) FROM tcn", ())
+    return int(rows[0][0] or 0) if rows else 0
+
+
+def has_task(memory: Memory, domain: str, key: str, upto: int) -> bool:
+    query = "SELECT 1 FROM tcn WHERE domain=? AND key=? AND rowid<=?"
+    return bool(memory.rows(query, (domain, key, upto)))
+
+
+def task_keys(memory: Memory, domain: str, name: str | None = None) -> list[tuple[str, str, int]]:
+    """The key, name and rowid of every task of the domain (of one name), in the order of
+    `Memory.tcns`, without reading their TCNs."""
+    where, params = ("AND name=? ", (domain, name)) if name is not None else ("", (domain,))
+    query = f"SELECT key, name, rowid FROM tcn WHERE domain=? {where}ORDER BY name, key"
+    return [(str(k), str(n), int(r)) for k, n, r in memory.rows(query, params)]
+
+
+def task_bodies(memory: Memory, domain: str) -> dict[str, str]:
+    """Every task's stored description (JSON, not decoded), by key."""
+    rows = memory.rows("SELECT key, body FROM tcn WHERE domain=?", (domain,))
+    return {str(key): str(body) for key, body in rows}
+
+
+def unshaped(memory: Memory, domain: str, upto: int) -> list[str]:
+    """The keys of the tasks that are not indexed, in order."""
+    query = "SELECT key FROM tcn WHERE domain=? AND shape IS NULL AND rowid<=? ORDER BY name, key"
+    return [str(r[0]) for r in memory.rows(query, (domain, upto))]
+
+
+def of_shape_keys(memory: Memory, domain: str, digest: str, upto: int, limit: int) -> list[str]:
+    """The keys of the first `limit` tasks of a shape, in order."""
+    query = "SELECT key FROM tcn WHERE domain=? AND shape=? AND rowid<=? ORDER BY name, key LIMIT ?"
+    return [str(r[0]) for r in memory.rows(query, (domain, digest, upto, limit))]
+
+
+def changing(memory: Memory, domain: str, pred: str) -> list[Shape]:
+    """The shapes whose models add or delete the predicate (a damaged one left out)."""
+    query = (
+        "SELECT s.shape, s.changes, s.deletes, s.reads FROM shape_change c JOIN shape s "
+        "ON s.domain = c.domain AND s.shape = c.shape WHERE c.domain=? AND c.pred=? "
+        "ORDER BY s.shape"
+    )
+    out = []
+    for row in memory.rows(query, (domain, pred)):
+        try:
+            out.append(read_shape(row))
+        except (ValueError, TypeError):
+            continue
+    return out
+
+
+def changed(memory: Memory, domain: str) -> list[str]:
+    """Every predicate some shape changes."""
+    query = "SELECT DISTINCT pred FROM shape_change WHERE domain=? ORDER BY pred"
+    return [str(r[0]) for r in memory.rows(query, (domain,))]

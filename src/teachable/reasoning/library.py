@@ -1,10 +1,15 @@
-"""The action models the agent can use now: its primitives' and its learned tasks'."""
+"""The action models the agent can use now: its primitives' and its learned tasks'.
+
+The learned tasks' models may be kept elsewhere (`Learned`: the memory) and made as they
+are asked for: the model of one call, and the models a search for a goal needs, so that a
+memory of thousands of learned tasks costs a decision only the tasks that can serve it."""
 
 from __future__ import annotations
 
-from collections.abc import Iterable
-from dataclasses import dataclass, fields, replace
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field, fields, replace
 from functools import cached_property
+from typing import Protocol
 
 from teachable.reasoning.match import index_of, match
 from teachable.reasoning.models import ActionModel, Step, ground, type_literals
@@ -14,21 +19,49 @@ from teachable.world.calls import TaskCall
 _NAMELESS = tuple(f.name for f in fields(ActionModel) if f.name != "name")
 
 
+class Learned(Protocol):
+    """Models kept outside the library, made as it asks (memory/relevant.py); each answer
+    is what the same question would get of the list of them all, but the excluded."""
+
+    def every(self, exclude: frozenset[object]) -> tuple[ActionModel, ...]: ...
+
+    def model(self, signature: object, exclude: frozenset[object]) -> ActionModel | None: ...
+
+    def deleted(self, exclude: frozenset[object]) -> frozenset[str] | None: ...
+
+    def serving(
+        self, goal: Sequence[Literal], given: Sequence[ActionModel], exclude: frozenset[object]
+    ) -> tuple[ActionModel, ...] | None: ...
+
+
 @dataclass(frozen=True)
 class ModelLibrary:
-    models: tuple[ActionModel, ...]
+    given: tuple[ActionModel, ...]  # the models held (the primitives', or all of them)
+    learned: Learned | None = field(default=None, compare=False)  # and those kept elsewhere
+    exclude: frozenset[object] = frozenset()  # the signatures of the learned left out
+
+    @cached_property
+    def models(self) -> tuple[ActionModel, ...]:
+        """Every model, the given first."""
+        if self.learned is None:
+            return self.given
+        return (*self.given, *self.learned.every(self.exclude))
 
     @cached_property
     def _by_signature(self) -> dict[object, ActionModel]:
         out: dict[object, ActionModel] = {}
-        for m in self.models:
+        for m in self.given if self.learned is not None else self.models:
             out.setdefault(m.signature, m)
         return out
 
     @cached_property
     def _undone(self) -> frozenset[str]:
         """The predicates some model deletes: the states an act can be for."""
-        return frozenset(a.pred for m in self.models for a in m.delete)
+        given = frozenset(a.pred for m in self.given for a in m.delete)
+        learned = self.learned.deleted(self.exclude) if self.learned is not None else frozenset()
+        if learned is None:
+            return frozenset(a.pred for m in self.models for a in m.delete)
+        return given | learned
 
     @cached_property
     def planning(self) -> tuple[ActionModel, ...]:
@@ -49,13 +82,36 @@ class ModelLibrary:
                 out.append(m)
         return tuple(out)
 
+    @cached_property
+    def _serving(self) -> dict[tuple[Literal, ...], tuple[ActionModel, ...]]:
+        return {}
+
+    def planning_for(self, goal: Sequence[Literal]) -> tuple[ActionModel, ...]:
+        """The models to search with for this goal: a search over them finds what it finds
+        over `planning` (only the learned tasks that can serve the goal are made; see
+        memory/relevant.py)."""
+        if self.learned is None:
+            return self.planning
+        key = tuple(goal)
+        found = self._serving.get(key)
+        if found is None:
+            found = self.learned.serving(key, self.given, self.exclude)
+            self._serving[key] = found = self.planning if found is None else found
+        return found
+
     def for_call(self, call: TaskCall) -> ActionModel | None:
-        return self._by_signature.get(call.signature)
+        found = self._by_signature.get(call.signature)
+        if found is None and self.learned is not None:
+            return self.learned.model(call.signature, self.exclude)
+        return found
 
     def excluding(self, signatures: Iterable[object]) -> ModelLibrary:
         """Without the given tasks: a task may not plan with itself or its callers."""
         out = set(signatures)
-        return ModelLibrary(tuple(m for m in self.models if m.signature not in out))
+        given = tuple(m for m in self.given if m.signature not in out)
+        if self.learned is None:
+            return ModelLibrary(given)
+        return ModelLibrary(given, self.learned, self.exclude | out)
 
     def step(self, call: TaskCall, state: State) -> Step | None:
         """The call as a ground step in `state` (its extra variables bound by the state), or
