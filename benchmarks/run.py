@@ -457,6 +457,7 @@ def bench_memory(settings: Settings) -> list[JSON]:
         one, empty = Path(tmp, "one.sqlite"), Path(tmp, "empty.sqlite")
         _memory_with(one, 1, world)
         Memory(empty).close()
+        _measure_memory(one, world, 1)  # what the process does once (the parser) is not timed
         m_one = _measure_memory(one, world, settings.memory_runs)
         m_empty = _measure_memory(empty, world, settings.memory_runs)
         for tasks in settings.memory_sizes():
