@@ -16,8 +16,9 @@ while the agent runs is not seen (nor one it writes anew: its rowid is past the 
 from __future__ import annotations
 
 import json
-from collections.abc import Callable, Iterable, Iterator, MutableMapping
+from collections.abc import Callable, Iterable, Iterator, MutableMapping, Sequence
 from dataclasses import replace
+from typing import cast
 
 from teachable.memory.index import Shape, read_shape
 from teachable.memory.store import Memory
@@ -44,6 +45,7 @@ class LearnedTasks(MutableMapping[Signature, TCN]):
         self._added: dict[str, str] = {}  # key -> name: tasks known since loading, in order
         self._removed: set[str] = set()  # the file's tasks taken out (or moved to _added)
         self._kept: set[str] = set()  # the file's tasks set anew in place (rows written again)
+        self._index: dict[object, object] = {}  # what the file's index said (it does not change)
 
     def _file_keys(self, name: str | None = None) -> list[tuple[str, str]]:
         """The key and name of the tasks of the file as loaded (of one name), in order,
@@ -129,12 +131,30 @@ class LearnedTasks(MutableMapping[Signature, TCN]):
         found = (self._read(k) for k in keys)
         return [t for t in found if t is not None and t.name == name]  # as the name column says
 
+    def shapes_changing(self, preds: Iterable[str]) -> dict[str, list[Shape]]:
+        """The file's shapes that change each predicate (asked of the file once)."""
+        preds = list(preds)
+        missing = [p for p in preds if ("changing", p) not in self._index]
+        if missing and self.memory is not None:
+            for pred, shapes in changing(self.memory, self.domain, missing).items():
+                self._index["changing", pred] = shapes
+        return {p: cast(list[Shape], self._index.get(("changing", p), [])) for p in preds}
+
+    def changed(self) -> list[str]:
+        """Every predicate some shape of the file changes."""
+        if "changed" not in self._index:
+            memory = self.memory
+            self._index["changed"] = changed(memory, self.domain) if memory is not None else []
+        return cast(list[str], self._index["changed"])
+
     def unindexed(self) -> list[tuple[tuple[int, str, str], TCN]]:
         """The tasks the file's index does not say (those known since loading, and those
         it holds unindexed), each with its place in the order."""
         keys: list[tuple[tuple[int, str, str], str]] = []
         if self.memory is not None and self.memory.indexed:
-            for key in unshaped(self.memory, self.domain, self._upto):
+            if "unshaped" not in self._index:
+                self._index["unshaped"] = unshaped(self.memory, self.domain, self._upto)
+            for key in cast(list[str], self._index["unshaped"]):
                 if key not in self._removed and key not in self._added and key not in self._kept:
                     keys.append(((0, "", ""), key))
         keys += [((0, "", ""), k) for k in self._kept]
@@ -153,7 +173,10 @@ class LearnedTasks(MutableMapping[Signature, TCN]):
             return
         limit, seen = 4, 0
         while True:
-            keys = of_shape_keys(self.memory, self.domain, digest, self._upto, limit)
+            if ("shape", digest, limit) not in self._index:
+                found = of_shape_keys(self.memory, self.domain, digest, self._upto, limit)
+                self._index["shape", digest, limit] = found
+            keys = cast(list[str], self._index["shape", digest, limit])
             for key in keys[seen:]:
                 if key in self._kept or key in self._added or key in self._removed:
                     continue
@@ -241,19 +264,21 @@ def of_shape_keys(memory: Memory, domain: str, digest: str, upto: int, limit: in
     return [str(r[0]) for r in memory.rows(query, (domain, digest, upto, limit))]
 
 
-def changing(memory: Memory, domain: str, pred: str) -> list[Shape]:
-    """The shapes whose models add or delete the predicate (a damaged one left out)."""
-    query = (
-        "SELECT s.shape, s.changes, s.deletes, s.reads FROM shape_change c JOIN shape s "
-        "ON s.domain = c.domain AND s.shape = c.shape WHERE c.domain=? AND c.pred=? "
-        "ORDER BY s.shape"
-    )
-    out = []
-    for row in memory.rows(query, (domain, pred)):
-        try:
-            out.append(read_shape(row))
-        except (ValueError, TypeError):
-            continue
+def changing(memory: Memory, domain: str, preds: Sequence[str]) -> dict[str, list[Shape]]:
+    """The shapes whose models add or delete each predicate (a damaged one left out)."""
+    out: dict[str, list[Shape]] = {p: [] for p in preds}
+    for at in range(0, len(preds), 400):
+        part = preds[at : at + 400]
+        query = (
+            "SELECT c.pred, s.shape, s.changes, s.deletes, s.reads FROM shape_change c "
+            "JOIN shape s ON s.domain = c.domain AND s.shape = c.shape WHERE c.domain=? "
+            f"AND c.pred IN ({', '.join('?' * len(part))}) ORDER BY c.pred, s.shape"
+        )
+        for pred, *row in memory.rows(query, (domain, *part)):
+            try:
+                out[str(pred)].append(read_shape(tuple(row)))
+            except (ValueError, TypeError, KeyError):
+                continue
     return out
 
 

@@ -14,7 +14,7 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable, Sequence
 
 from teachable.memory.index import Shape
-from teachable.memory.learned import LearnedTasks, changed, changing
+from teachable.memory.learned import LearnedTasks
 from teachable.reasoning.library import ModelLibrary
 from teachable.reasoning.models import ActionModel
 from teachable.tasks.tcn import TCN
@@ -33,7 +33,6 @@ class LearnedModels:
         self._every: list[ActionModel] | None = None
         self._made: dict[str, ActionModel | None] = {}
         self._by_signature: dict[object, ActionModel | None] = {}
-        self._changing: dict[str, list[Shape]] = {}
         self._unindexed: list[tuple[Place, ActionModel]] | None = None
 
     def _model(self, tcn: TCN) -> ActionModel | None:
@@ -62,7 +61,7 @@ class LearnedModels:
         if not self.indexed or self.tcns.memory is None:
             return None
         out = {a.pred for _, m in self._loose(exclude) for a in m.delete}
-        for pred in changed(self.tcns.memory, self.tcns.domain):
+        for pred in self.tcns.changed():
             if pred not in out and any(
                 pred in s.deletes and self._first(s, exclude) for s in self._shapes(pred)
             ):
@@ -81,6 +80,8 @@ class LearnedModels:
         needed = {lit.atom.pred for lit in goal}
         prims = [m for m in given if m.has_effects]
         loose = [(p, m) for p, m in self._loose(exclude) if m.has_effects]
+        prim_parts = [(fluent_predicates((m,)), read_predicates(m)) for m in prims]
+        loose_parts = [(fluent_predicates((m,)), read_predicates(m)) for _, m in loose]
         chosen_prims: set[int] = set()
         chosen_loose: set[int] = set()
         firsts: dict[str, tuple[Place, ActionModel] | None] = {}
@@ -88,36 +89,34 @@ class LearnedModels:
         grew = True
         while grew:
             grew = False
-            for i, m in enumerate(prims):
-                if i not in chosen_prims and not needed.isdisjoint(fluent_predicates((m,))):
-                    chosen_prims.add(i)
-                    needed |= read_predicates(m)
-                    grew = True
-            for i, (_, m) in enumerate(loose):
-                if i not in chosen_loose and not needed.isdisjoint(fluent_predicates((m,))):
-                    chosen_loose.add(i)
-                    needed |= read_predicates(m)
-                    grew = True
-            for pred in sorted(needed - asked):
-                asked.add(pred)
-                for shape in self._shapes(pred):
-                    if shape.digest in firsts:
-                        continue
-                    first = firsts[shape.digest] = self._first(shape, exclude)
-                    if first is not None:  # a shape no task has (but excluded ones) reads nothing
-                        needed |= shape.reads
+            for chosen, parts in ((chosen_prims, prim_parts), (chosen_loose, loose_parts)):
+                for i, (changes, reads) in enumerate(parts):
+                    if i not in chosen and not needed.isdisjoint(changes):
+                        chosen.add(i)
+                        needed |= reads
                         grew = True
+            new = sorted(needed - asked)
+            asked |= needed
+            for shape in (s for ss in self.tcns.shapes_changing(new).values() for s in ss):
+                if shape.digest in firsts:
+                    continue
+                first = firsts[shape.digest] = self._first(shape, exclude)
+                if first is not None:  # a shape no task has (but excluded ones) reads nothing
+                    needed |= shape.reads
+                    grew = True
         learned = [loose[i] for i in sorted(chosen_loose)]
         learned += [first for first in firsts.values() if first is not None]
         learned.sort(key=lambda pm: pm[0])
         kept = _planning([prims[i] for i in sorted(chosen_prims)] + [m for _, m in learned])
         covered = set(fluent_predicates(kept))
         witnesses = []
-        for m in (*prims, *(m for _, m in loose)):
-            if not fluent_predicates((m,)) <= covered:
+        for m, (changes, _) in zip(
+            (*prims, *(m for _, m in loose)), (*prim_parts, *loose_parts), strict=True
+        ):
+            if not changes <= covered:
                 witnesses.append(m)
-                covered |= fluent_predicates((m,))
-        for pred in changed(self.tcns.memory, self.tcns.domain):
+                covered |= changes
+        for pred in self.tcns.changed():
             for shape in self._shapes(pred) if pred not in covered else ():
                 first = self._first(shape, exclude)
                 if first is not None:
@@ -127,10 +126,7 @@ class LearnedModels:
         return (*kept, *witnesses)
 
     def _shapes(self, pred: str) -> list[Shape]:
-        found = self._changing.get(pred)
-        if found is None and self.tcns.memory is not None:
-            found = self._changing[pred] = changing(self.tcns.memory, self.tcns.domain, pred)
-        return found or []
+        return self.tcns.shapes_changing((pred,))[pred]
 
     def _first(self, shape: Shape, exclude: frozenset[object]) -> tuple[Place, ActionModel] | None:
         """The model of the first task of the shape that has one and is not excluded."""
