@@ -11,7 +11,9 @@ is never chosen, and the search finds what it found over every model."""
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Sequence
+from dataclasses import replace
+from typing import cast
 
 from teachable.memory.index import Shape
 from teachable.memory.learned import LearnedTasks
@@ -21,6 +23,8 @@ from teachable.tasks.tcn import TCN
 from teachable.world.atoms import Literal
 
 Place = tuple[int, str, str]  # where a task comes in the order of the learned tasks
+Parts = tuple[frozenset[str], frozenset[str]]  # what a model changes, and what it reads
+Given = tuple[list[ActionModel], list[Parts], list[tuple[ActionModel, ActionModel]]]
 
 
 class LearnedModels:
@@ -78,10 +82,9 @@ class LearnedModels:
         from teachable.reasoning.search.grounding import fluent_predicates, read_predicates
 
         needed = {lit.atom.pred for lit in goal}
-        prims = [m for m in given if m.has_effects]
+        prims, prim_parts, prim_planning = self._given(given)
         loose = [(p, m) for p, m in self._loose(exclude) if m.has_effects]
-        prim_parts = [(fluent_predicates((m,)), read_predicates(m)) for m in prims]
-        loose_parts = [(fluent_predicates((m,)), read_predicates(m)) for _, m in loose]
+        loose_parts = [(fluent_predicates((m,)), frozenset(read_predicates(m))) for _, m in loose]
         chosen_prims: set[int] = set()
         chosen_loose: set[int] = set()
         firsts: dict[str, tuple[Place, ActionModel] | None] = {}
@@ -107,7 +110,14 @@ class LearnedModels:
         learned = [loose[i] for i in sorted(chosen_loose)]
         learned += [first for first in firsts.values() if first is not None]
         learned.sort(key=lambda pm: pm[0])
-        kept = _planning([prims[i] for i in sorted(chosen_prims)] + [m for _, m in learned])
+        chosen = {id(prims[i]) for i in chosen_prims}
+        kept = [m for m, _ in prim_planning if id(m) in chosen]
+        seen = {nameless for m, nameless in prim_planning if id(m) in chosen}
+        for _, m in learned:  # as `ModelLibrary.planning` keeps them
+            nameless = replace(m, name="")
+            if nameless not in seen:
+                seen.add(nameless)
+                kept.append(m)
         covered = set(fluent_predicates(kept))
         witnesses = []
         for m, (changes, _) in zip(
@@ -124,6 +134,21 @@ class LearnedModels:
                     covered |= shape.changes
                     break
         return (*kept, *witnesses)
+
+    def _given(self, given: Sequence[ActionModel]) -> Given:
+        """The given models that change something, what each changes and reads, and those
+        of them `ModelLibrary.planning` keeps (with their nameless forms): made once for
+        the same models."""
+        key = ("given", id(given))
+        found = self.tcns._index.get(key)
+        if found is None or cast(tuple[object, Given], found)[0] is not given:
+            from teachable.reasoning.search.grounding import fluent_predicates, read_predicates
+
+            prims = [m for m in given if m.has_effects]
+            parts = [(fluent_predicates((m,)), frozenset(read_predicates(m))) for m in prims]
+            planning = [(m, replace(m, name="")) for m in ModelLibrary(tuple(given)).planning]
+            found = self.tcns._index[key] = (given, (prims, parts, planning))
+        return cast(tuple[object, Given], found)[1]
 
     def _shapes(self, pred: str) -> list[Shape]:
         return self.tcns.shapes_changing((pred,))[pred]
@@ -145,9 +170,3 @@ class LearnedModels:
                 if (made := self._model(tcn)) is not None
             ]
         return [(p, m) for p, m in self._unindexed if m.signature not in exclude]
-
-
-def _planning(models: Iterable[ActionModel]) -> list[ActionModel]:
-    """What `ModelLibrary.planning` keeps of these models: the first of those alike but for
-    their names."""
-    return list(ModelLibrary(tuple(models)).planning)
