@@ -24,7 +24,7 @@ from teachable.world.atoms import Literal
 
 Place = tuple[int, str, str]  # where a task comes in the order of the learned tasks
 Parts = tuple[frozenset[str], frozenset[str]]  # what a model changes, and what it reads
-Given = tuple[list[ActionModel], list[Parts], list[tuple[ActionModel, ActionModel]]]
+Given = tuple[list[ActionModel], list[Parts], list[ActionModel]]
 
 
 class LearnedModels:
@@ -111,13 +111,14 @@ class LearnedModels:
         learned += [first for first in firsts.values() if first is not None]
         learned.sort(key=lambda pm: pm[0])
         chosen = {id(prims[i]) for i in chosen_prims}
-        kept = [m for m, _ in prim_planning if id(m) in chosen]
-        seen = {nameless for m, nameless in prim_planning if id(m) in chosen}
-        for _, m in learned:  # as `ModelLibrary.planning` keeps them
-            nameless = replace(m, name="")
-            if nameless not in seen:
-                seen.add(nameless)
-                kept.append(m)
+        kept = [m for m in prim_planning if id(m) in chosen]
+        if learned:  # as `ModelLibrary.planning` keeps them: the first of those alike
+            seen = {replace(m, name="") for m in kept}
+            for _, m in learned:
+                nameless = replace(m, name="")
+                if nameless not in seen:
+                    seen.add(nameless)
+                    kept.append(m)
         covered = set(fluent_predicates(kept))
         witnesses = []
         for m, (changes, _) in zip(
@@ -137,8 +138,7 @@ class LearnedModels:
 
     def _given(self, given: Sequence[ActionModel]) -> Given:
         """The given models that change something, what each changes and reads, and those
-        of them `ModelLibrary.planning` keeps (with their nameless forms): made once for
-        the same models."""
+        of them `ModelLibrary.planning` keeps: made once for the same models."""
         key = ("given", id(given))
         found = self.tcns._index.get(key)
         if found is None or cast(tuple[object, Given], found)[0] is not given:
@@ -146,7 +146,7 @@ class LearnedModels:
 
             prims = [m for m in given if m.has_effects]
             parts = [(fluent_predicates((m,)), frozenset(read_predicates(m))) for m in prims]
-            planning = [(m, replace(m, name="")) for m in ModelLibrary(tuple(given)).planning]
+            planning = list(ModelLibrary(tuple(given)).planning)
             found = self.tcns._index[key] = (given, (prims, parts, planning))
         return cast(tuple[object, Given], found)[1]
 
