@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import json
 import sqlite3
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from contextlib import contextmanager, suppress
 from dataclasses import replace
 from datetime import UTC, datetime
@@ -19,7 +19,7 @@ from typing import Any, TypeVar
 from platformdirs import user_data_dir
 
 from teachable.errors import MemoryBusy, MemoryFileError, MemoryReadOnly, TeachableError
-from teachable.memory import codec, schema
+from teachable.memory import codec, index, schema
 from teachable.memory.schema import BUSY_WAIT, SCHEMA_VERSION
 from teachable.tasks.editing import Change
 from teachable.tasks.episode import Episode, EpisodeStep, Lesson
@@ -61,7 +61,8 @@ class Memory:
                     ) from e
                 self.notices.append(f"I created the folder {parent} for the memory file.")
         self.db = schema.connect(self.path, self.read_only, busy_wait)
-        self.problems.extend(schema.restore_tables(self.db, self.read_only))
+        self.problems.extend(schema.restore_tables(self.db, self.read_only, self.path))
+        self.indexed = schema.indexed(self.db)  # the tasks are indexed (memory/index.py)
 
     @contextmanager
     def transaction(self) -> Iterator[None]:
@@ -73,6 +74,7 @@ class Memory:
         except sqlite3.OperationalError as e:
             raise _write_error(self.path, e) from e
         try:
+            schema.mark_intact(self.db, self.path)  # checked at open unless teachable wrote last
             yield
             self.db.execute("COMMIT")
         except BaseException as e:
@@ -80,6 +82,8 @@ class Memory:
                 self.db.execute("ROLLBACK")
             if isinstance(e, sqlite3.OperationalError):
                 raise _write_error(self.path, e) from e
+            if isinstance(e, sqlite3.DatabaseError):  # a malformed page met while writing
+                raise MemoryFileError(f"{self.path} is damaged ({e}). Restore a copy.") from e
             raise
 
     def close(self) -> None:
@@ -93,25 +97,20 @@ class Memory:
     def all_tcns(self) -> list[TCN]:
         return self._tcns("ORDER BY domain, name, key", ())
 
-    def task_index(self, domain: str) -> list[tuple[str, str]]:
-        """The key and name of every task of the domain, in the order of `tcns`, without
-        reading their TCNs."""
-        rows = self._rows("SELECT key, name FROM tcn WHERE domain=? ORDER BY name, key", (domain,))
-        return [(str(key), str(name)) for key, name in rows]
-
-    def task_bodies(self, domain: str) -> dict[str, str]:
-        """Every task's stored description (JSON, not decoded), by key."""
-        rows = self._rows("SELECT key, body FROM tcn WHERE domain=?", (domain,))
-        return {str(key): str(body) for key, body in rows}
-
-    def tcn(self, domain: str, key: str) -> TCN | None:
-        """The TCN of one task, or None (named in `problems` if it cannot be read)."""
-        rows = self._rows("SELECT body FROM tcn WHERE domain=? AND key=?", (domain, key))
+    def tcn(self, domain: str, key: str, upto: int | None = None) -> TCN | None:
+        """The TCN of one task (written at most as the rowid `upto`), or None (named in
+        `problems` if it cannot be read)."""
+        query = "SELECT body FROM tcn WHERE domain=? AND key=?"
+        params: list[object] = [domain, key]
+        if upto is not None:
+            query += " AND rowid<=?"
+            params.append(upto)
+        rows = self.rows(query, params)
         return self._tcn(domain, key, rows[0][0]) if rows else None
 
     def _tcns(self, where: str, params: Sequence[str]) -> list[TCN]:
         """The TCNs that can be read; each one that cannot is named in `problems`."""
-        rows = self._rows(f"SELECT domain, key, body FROM tcn {where}", params)
+        rows = self.rows(f"SELECT domain, key, body FROM tcn {where}", params)
         return [t for t in (self._tcn(d, k, b) for d, k, b in rows) if t is not None]
 
     def _tcn(self, domain: str, key: str, body: str) -> TCN | None:
@@ -137,7 +136,7 @@ class Memory:
 
     def last_rule(self) -> int:
         """The number of the last rule written (0 when there is none)."""
-        rows = self._rows("SELECT max(id) FROM rule", ())
+        rows = self.rows("SELECT max(id) FROM rule", ())
         return int(rows[0][0] or 0) if rows else 0
 
     def _decoded(
@@ -167,7 +166,7 @@ class Memory:
         if upto is not None:
             query += " AND id<=?"
             params.append(upto)
-        rows = self._rows(query + " ORDER BY id", params)
+        rows = self.rows(query + " ORDER BY id", params)
         out = []
         for rid, name, body in rows:
             try:
@@ -178,7 +177,7 @@ class Memory:
             out.append(data)
         return out
 
-    def _rows(self, query: str, params: Sequence[object]) -> list[tuple[Any, ...]]:
+    def rows(self, query: str, params: Sequence[object]) -> list[tuple[Any, ...]]:
         try:
             return self.db.execute(query, params).fetchall()
         except sqlite3.DatabaseError as e:
@@ -193,10 +192,7 @@ class Memory:
         """Write a task's TCN, its new rules and its episode in one transaction."""
         tcn = lesson.tcn
         with self.transaction():
-            self.db.execute(
-                "INSERT OR REPLACE INTO tcn VALUES (?, ?, ?, ?, ?)",
-                (tcn.domain, tcn.key, tcn.name, _dump(codec.tcn_out(tcn)), _now()),
-            )
+            index.write(self.db, tcn.domain, tcn, _dump(codec.tcn_out(tcn)), _now())
             for rule in lesson.policy:
                 self._add_rule(tcn.domain, rule.task, "policy", codec.policy_out(rule))
             for prop in lesson.proposals:
@@ -205,17 +201,23 @@ class Memory:
 
     def synonyms(self, domain: str) -> dict[str, str]:
         """The verbs taught as other words for tasks: word -> task name."""
-        rows = self._rows("SELECT word, task FROM synonym WHERE domain=? ORDER BY word", (domain,))
+        rows = self.rows("SELECT word, task FROM synonym WHERE domain=? ORDER BY word", (domain,))
         return {str(word): str(task) for word, task in rows}
 
     def forget(self, domain: str, name: str, keys: Sequence[str]) -> None:
         """A learned task leaves memory, in one transaction: its TCNs (every form of it),
         their rules, and the words taught for it; its episodes stay, as what happened."""
         with self.transaction():
-            for key in keys:
-                self.db.execute("DELETE FROM tcn WHERE domain=? AND key=?", (domain, key))
-                self.db.execute("DELETE FROM rule WHERE domain=? AND task=?", (domain, key))
+            self._drop(domain, keys)
             self.db.execute("DELETE FROM synonym WHERE domain=? AND task=?", (domain, name))
+
+    def _drop(self, domain: str, keys: Iterable[str]) -> None:
+        """Take tasks out, with their rules (and the shapes no task has any more)."""
+        shapes = index.shapes_of(self.db, domain, keys)
+        for key in keys:
+            self.db.execute("DELETE FROM tcn WHERE domain=? AND key=?", (domain, key))
+            self.db.execute("DELETE FROM rule WHERE domain=? AND task=?", (domain, key))
+        index.drop_unused(self.db, domain, shapes)
 
     # -- changes to learned tasks (episodic memory) --------------------------------------
 
@@ -225,16 +227,11 @@ class Memory:
         undoes, if any). Returns the change as kept, with its number and time."""
         made = _now()
         with self.transaction():
-            for key in change.before.keys | change.after.keys:
-                self.db.execute("DELETE FROM tcn WHERE domain=? AND key=?", (domain, key))
-                self.db.execute("DELETE FROM rule WHERE domain=? AND task=?", (domain, key))
+            self._drop(domain, sorted(change.before.keys | change.after.keys))
             for word, _ in change.before.synonyms:
                 self.db.execute("DELETE FROM synonym WHERE domain=? AND word=?", (domain, word))
             for tcn in change.after.tcns:
-                self.db.execute(
-                    "INSERT OR REPLACE INTO tcn VALUES (?, ?, ?, ?, ?)",
-                    (domain, tcn.key, tcn.name, _dump(codec.tcn_out(tcn)), made),
-                )
+                index.write(self.db, domain, tcn, _dump(codec.tcn_out(tcn)), made)
             for rule in change.after.policy:
                 self._add_rule(domain, rule.task, "policy", codec.policy_out(rule))
             for prop in change.after.proposals:
@@ -269,7 +266,7 @@ class Memory:
             "SELECT id, task, kind, said, who, made, before, after, undone FROM change "
             "WHERE domain=? ORDER BY id"
         )
-        for cid, task, kind, said, who, made, before, after, undone in self._rows(query, (domain,)):
+        for cid, task, kind, said, who, made, before, after, undone in self.rows(query, (domain,)):
             try:
                 old, new = (codec.version_in(json.loads(v)) for v in (before, after))
             except (ValueError, TypeError, KeyError, AttributeError, TeachableError) as e:
@@ -288,7 +285,7 @@ class Memory:
         `problems`."""
         out = []
         query = "SELECT atom FROM fact WHERE domain=? AND world=? ORDER BY atom"
-        for (text,) in self._rows(query, (domain, world)):
+        for (text,) in self.rows(query, (domain, world)):
             try:
                 out.append(parse_atom(str(text)))
             except ValueError as e:
