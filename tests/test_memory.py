@@ -117,3 +117,35 @@ def test_a_process_killed_while_learning_leaves_memory_intact(memory_file: Path)
     assert [e.task for e in after.episodes("office")] == ["lead(concept:tour)"]
     again = Agent(memory=after).tell("Lead a tour.")
     assert [e.type for e in again].count("action") == 4
+
+
+def test_episode_starts_are_kept_as_changes_in_chains_that_read_back_whole(
+    tmp_path: Path,
+) -> None:
+    """Each start is kept against the end of the episode before, a whole one every CHAIN
+    episodes; an episode a rolled-back transaction took out is never kept against."""
+    from teachable.memory import episodes as kept
+    from teachable.tasks.episode import Episode
+    from teachable.world.atoms import atom
+    from teachable.world.calls import TaskCall
+
+    world = frozenset(atom("in", f"thing-{i}", "kitchen") for i in range(50))
+    memory = Memory(tmp_path / "m.sqlite")
+    written = []
+    for n in range(kept.CHAIN + 3):
+        start = world | {atom("at", "self", f"room-{n}")}
+        end = world | {atom("at", "self", f"room-{n + 1}")}
+        episode = Episode("go-to", TaskCall("go-to"), start, (), end)
+        memory.record("office", episode)
+        written.append(episode)
+    assert memory.episodes("office") == written
+    starts = [r[0] for r in memory.db.execute("SELECT start_state FROM episode ORDER BY id")]
+    whole = [n for n, text in enumerate(starts) if text.startswith("[")]
+    assert whole == [0, kept.CHAIN]
+    assert Memory(tmp_path / "m.sqlite", read_only=True).episodes("office")[-1] == written[-1]
+
+    with pytest.raises(RuntimeError), memory.transaction():  # this episode is rolled back
+        memory._add_episode("office", written[0])
+        raise RuntimeError
+    memory.record("office", written[1])
+    assert memory.episodes("office") == [*written, written[1]]

@@ -26,6 +26,8 @@ from teachable.cli import main
 from teachable.errors import MemoryBusy, MemoryFileError, MemoryReadOnly
 from teachable.memory.schema import APPLICATION_ID, SCHEMA_VERSION
 from teachable.memory.store import Memory
+from teachable.world.atoms import atom
+from teachable.world.entities import SELF
 
 V1 = Path(__file__).resolve().parent / "fixtures" / "memory-v1.sqlite"
 
@@ -139,6 +141,41 @@ def test_a_version_7_memory_opens_read_only_and_migrates_with_its_tasks_indexed(
 
 def test_the_v7_fixture_itself_is_never_changed() -> None:
     assert header(V7) == (APPLICATION_ID, "7")
+
+
+V8 = V1.with_name("memory-v8.sqlite")  # discard taught and run, then five one-step commands
+
+
+def test_a_version_8_memory_keeps_its_whole_starts_and_chains_new_ones(tmp_path: Path) -> None:
+    """Version 9 keeps an episode's start as what changed since the end of the episode
+    before; the episodes a version 8 file kept whole read as they did, read-only or
+    migrated, and the new ones written after them read back as they were."""
+    before = Memory(V8, read_only=True).episodes("office")
+    tasks = ["discard(entity)", "go-to", "approach", "open", "close", "go-to"]
+    assert [e.task for e in before] == tasks
+    path = tmp_path / "v8.sqlite"
+    shutil.copyfile(V8, path)
+    agent = Agent(memory=path)
+    assert header(path) == (APPLICATION_ID, str(SCHEMA_VERSION))
+    assert Memory(path).episodes("office") == before
+    assert questions(agent.tell("Discard the mug.")) == []
+    agent.tell("Go to the kitchen.")
+    agent.tell("Go to the main office.")
+    after = Memory(path).episodes("office")
+    assert after[: len(before)] == before
+    assert [e.task for e in after[len(before) :]] == ["discard(entity)", "go-to", "go-to"]
+    assert atom("at", SELF, "main-office") in after[-1].end_state
+    assert atom("at", SELF, "kitchen") in after[-1].start_state
+    with sqlite3.connect(path) as db:
+        starts = [json.loads(r[0]) for r in db.execute("SELECT start_state FROM episode")]
+    assert all(isinstance(s, list) for s in starts[: len(before)])
+    assert isinstance(starts[len(before)], list)  # the first of a process is whole
+    assert all(s["since"] for s in starts[len(before) + 1 :])  # then changes since the last
+    assert Memory(path, read_only=True).episodes("office", "go-to")[-1] == after[-1]
+
+
+def test_the_v8_fixture_itself_is_never_changed() -> None:
+    assert header(V8) == (APPLICATION_ID, "8")
 
 
 # -- other programs' databases --------------------------------------------------------------

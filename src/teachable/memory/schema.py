@@ -20,7 +20,7 @@ from pathlib import Path
 from teachable.errors import MemoryBusy, MemoryFileError, MemoryReadOnly
 
 APPLICATION_ID = 0x54544348  # "TTCH": what marks a teachable memory
-SCHEMA_VERSION = 8
+SCHEMA_VERSION = 9
 BUSY_WAIT = 10.0  # seconds to wait for another process that holds the file locked
 
 TABLES = {
@@ -137,6 +137,13 @@ def _v7_to_v8(db: sqlite3.Connection) -> None:
     index.reindex(db)
 
 
+def _v8_to_v9(db: sqlite3.Connection) -> None:
+    """Version 9 keeps the start state of an episode as what changed since the end of an
+    earlier one (`{"since": id, "added": [...], "removed": [...]}`, memory/episodes.py),
+    not whole. The episodes already kept stay as they are; a teachable that reads up to
+    version 8 would misread the new ones, hence the version."""
+
+
 MIGRATIONS: dict[int, Callable[[sqlite3.Connection], None]] = {
     1: _v1_to_v2,
     2: _v2_to_v3,
@@ -145,6 +152,7 @@ MIGRATIONS: dict[int, Callable[[sqlite3.Connection], None]] = {
     5: _v5_to_v6,
     6: _v6_to_v7,
     7: _v7_to_v8,
+    8: _v8_to_v9,
 }
 
 

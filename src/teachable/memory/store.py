@@ -19,10 +19,10 @@ from typing import Any, TypeVar
 from platformdirs import user_data_dir
 
 from teachable.errors import MemoryBusy, MemoryFileError, MemoryReadOnly, TeachableError
-from teachable.memory import codec, index, schema
+from teachable.memory import codec, episodes, index, schema
 from teachable.memory.schema import BUSY_WAIT, SCHEMA_VERSION
 from teachable.tasks.editing import Change
-from teachable.tasks.episode import Episode, EpisodeStep, Lesson
+from teachable.tasks.episode import Episode, Lesson
 from teachable.tasks.rules import PolicyRule, ProposalRule
 from teachable.tasks.tcn import TCN
 from teachable.world.atoms import Atom, parse_atom
@@ -63,6 +63,7 @@ class Memory:
         self.db = schema.connect(self.path, self.read_only, busy_wait)
         self.problems.extend(schema.restore_tables(self.db, self.read_only, self.path))
         self.indexed = schema.indexed(self.db)  # the tasks are indexed (memory/index.py)
+        self._links: dict[str, episodes.Link] = {}  # the last episode written, by domain
 
     @contextmanager
     def transaction(self) -> Iterator[None]:
@@ -317,63 +318,12 @@ class Memory:
         )
 
     def _add_episode(self, domain: str, episode: Episode) -> None:
-        cur = self.db.execute(
-            "INSERT INTO episode (domain, task, call, started, start_state, end_state) "
-            "VALUES (?, ?, ?, ?, ?, ?)",
-            (
-                domain,
-                episode.task,
-                _dump(codec.call_out(episode.call)),
-                _now(),
-                _dump(codec.state_out(episode.start_state)),
-                _dump(codec.change_out(last_state(episode), episode.end_state)),
-            ),
-        )
-        before = episode.start_state  # each step's state is kept as what changed since
-        for seq, step in enumerate(episode.steps):
-            self.db.execute(
-                "INSERT INTO episode_step VALUES (?, ?, ?, ?, ?, ?)",
-                (
-                    cur.lastrowid,
-                    seq,
-                    _dump(codec.call_out(step.subtask)),
-                    step.subgoal,
-                    _dump(codec.change_out(before, step.start_state)),
-                    int(step.instructed),
-                ),
-            )
-            before = step.start_state
+        self._links[domain] = episodes.write(self.db, domain, episode, self._links.get(domain))
 
     # -- episodic memory ------------------------------------------------------------------
 
     def episodes(self, domain: str, task: str | None = None) -> list[Episode]:
-        query = "SELECT id, task, call, start_state, end_state FROM episode WHERE domain=?"
-        params: Sequence[str] = (domain,)
-        if task is not None:
-            query += " AND task=?"
-            params = (domain, task)
-        out = []
-        rows = self.db.execute(query + " ORDER BY id", params).fetchall()
-        for eid, name, call, start, end in rows:
-            state = first = codec.state_in(json.loads(start))
-            steps = []
-            for sub, goal, kept, instructed in self.db.execute(
-                "SELECT subtask, subgoal, start_state, instructed FROM episode_step "
-                "WHERE episode=? ORDER BY seq",
-                (eid,),
-            ):
-                state = codec.state_after(state, json.loads(kept))
-                steps.append(
-                    EpisodeStep(codec.call_in(json.loads(sub)), goal, state, bool(instructed))
-                )
-            last = codec.state_after(state, json.loads(end))
-            out.append(Episode(name, codec.call_in(json.loads(call)), first, tuple(steps), last))
-        return out
-
-
-def last_state(episode: Episode) -> frozenset[Atom]:
-    """The state the episode's end is kept against: that of its last step, or its start."""
-    return episode.steps[-1].start_state if episode.steps else episode.start_state
+        return episodes.read(self.db, domain, task)
 
 
 def _write_error(path: str, e: sqlite3.OperationalError) -> MemoryFileError:
