@@ -365,8 +365,13 @@ def _parse(text: str, start: str) -> object:
         raise _failure(text, error) from None
 
 
+@functools.lru_cache(maxsize=1024)
 def parse(text: str) -> Frame:
     """One sentence to a frame: "Pick up the soda." -> CommandFrame(verb "pick", particle "up").
+
+    A frame is a value of the text alone, so the frames of the last sentences read are kept
+    (a command said again, as a taught task is, is not parsed again); a sentence that does
+    not parse is tried again each time.
 
     Questions and goals said as wishes are read first (their first words say so: "Where
     is ...", "The soda should be ..."), then commands, goals and the rest. A fact told
