@@ -31,6 +31,7 @@ from enum import Enum
 from teachable.reasoning.models import ActionModel, Step
 from teachable.reasoning.search.grounding import Grounded
 from teachable.reasoning.search.heuristic import FF, Estimate
+from teachable.reasoning.search.numbered import Numbers
 from teachable.reasoning.search.problem import Problem
 from teachable.world.atoms import Literal, State
 
@@ -67,7 +68,7 @@ class Node:
     """A state on the frontier, the steps (indices into the problem) that reach it, their
     cost, and the estimate it is ordered by."""
 
-    state: State
+    state: Numbers
     plan: tuple[int, ...]
     g: int
     h: int
@@ -129,7 +130,7 @@ class Strategy(ABC):
 
     @abstractmethod
     def generate(
-        self, parent: Node, estimate: Estimate, step: int, state: State, cost: int
+        self, parent: Node, estimate: Estimate, step: int, state: Numbers, cost: int
     ) -> None:
         """Queue (or prune) the successor `state` reached from `parent` by `step`."""
 
@@ -141,7 +142,7 @@ class AStar(Strategy):
     def __init__(self, problem: Problem, ff: FF) -> None:
         super().__init__(problem, ff)
         self.frontier = Queue()
-        self.best_g: dict[State, int] = {}
+        self.best_g: dict[Numbers, int] = {}
 
     @staticmethod
     def priority(g: int, h: int) -> tuple[int, ...]:
@@ -183,7 +184,7 @@ class AStar(Strategy):
         return Estimate(node.h, frozenset())  # evaluated when it was taken
 
     def generate(
-        self, parent: Node, estimate: Estimate, step: int, state: State, cost: int
+        self, parent: Node, estimate: Estimate, step: int, state: Numbers, cost: int
     ) -> None:
         g = parent.g + cost
         if self.best_g.get(state, g + 1) <= g:
@@ -203,7 +204,7 @@ class LazyGreedy(Strategy):
     def __init__(self, problem: Problem, ff: FF) -> None:
         super().__init__(problem, ff)
         self.queues = (Queue(), Queue())  # all successors, those by helpful actions
-        self.closed: set[State] = set()
+        self.closed: set[Numbers] = set()
         self.turn = 0
 
     @staticmethod
@@ -236,7 +237,7 @@ class LazyGreedy(Strategy):
         return self.ff(node.state)
 
     def generate(
-        self, parent: Node, estimate: Estimate, step: int, state: State, cost: int
+        self, parent: Node, estimate: Estimate, step: int, state: Numbers, cost: int
     ) -> None:
         if state in self.closed:
             return
@@ -273,9 +274,8 @@ def best_first(problem: Problem, strategy: Strategy, max_depth: int, node_limit:
         if len(node.plan) >= max_depth:
             cut_by_depth = True
             continue
-        for i in problem.applicable(node.state):
-            step = problem.steps[i]
-            strategy.generate(node, estimate, i, step.apply(node.state), step.cost)
+        for i, state, cost in problem.numbered.successors(node.state):
+            strategy.generate(node, estimate, i, state, cost)
     return Outcome(Status.DEPTH if cut_by_depth else Status.NO_PLAN, expanded=expanded)
 
 

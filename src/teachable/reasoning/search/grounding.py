@@ -3,7 +3,7 @@
 Beliefs hold the static facts of every entity in the world, so the search works on fluents
 only, the atoms some model changes: static atoms are checked once, here, when steps are
 grounded, and each step is compiled to sets, so that applying it and testing its
-preconditions are set operations. `Problem` is one search problem in that form.
+preconditions are set operations (`numbered` numbers those sets for the search itself).
 
 `replay` goes the other way: it grounds a plan (models and bindings) again over a whole
 state, step by step, and checks it reaches the goal; the focused search uses it for a plan
@@ -201,6 +201,8 @@ class Fluents:
         self.by_pred: dict[str, list[Atom]] = defaultdict(list)
         for a in atoms:
             self.by_pred[a.pred].append(a)
+        # each fluent's number: a search's states are sets of these (see `numbered`)
+        self.ids: dict[Atom, int] = {a: i for i, a in enumerate(atoms)}
 
     def matching(self, patterns: Iterable[Atom]) -> frozenset[Atom]:
         return frozenset(a for p in patterns for a in self.by_pred.get(p.pred, ()) if p.matches(a))
@@ -223,31 +225,6 @@ class Fluents:
             patterns=(),
             effects=effects,
         )
-
-
-class Grounding:
-    """The ground steps of some models over a state, compiled to fluent sets and indexed by
-    a precondition atom: what every search from that state with those models shares,
-    whatever its goal (and every search from a state that reaches the same steps)."""
-
-    def __init__(
-        self,
-        fluent: frozenset[str],
-        static: State,
-        grounded: list[Grounded],
-        steps: list[Compiled],
-        within: Fluents | None = None,
-    ) -> None:
-        self.fluent, self.static = fluent, static
-        self.grounded, self.steps = grounded, steps
-        self.within = within  # the fluents its states lie within, when known
-        self.by_atom: dict[Atom, list[int]] = defaultdict(list)
-        self.unconditioned: list[int] = []
-        for i, st in enumerate(self.steps):
-            if st.pre_pos:
-                self.by_atom[min(st.pre_pos)].append(i)
-            else:
-                self.unconditioned.append(i)
 
 
 # -- a plan grounded again over a state -------------------------------------------------------

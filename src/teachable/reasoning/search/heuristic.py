@@ -7,15 +7,15 @@ runs once for every state the search evaluates."""
 
 from __future__ import annotations
 
-import heapq
 import threading
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from weakref import WeakKeyDictionary
 
-from teachable.reasoning.search.grounding import Compiled, Grounding
+from teachable.reasoning.search.grounding import Compiled
+from teachable.reasoning.search.numbered import Grounding, Numbers
 from teachable.reasoning.search.problem import Problem
-from teachable.world.atoms import Atom, Literal, State
+from teachable.world.atoms import Atom, Literal
 
 
 @dataclass(frozen=True, slots=True)
@@ -30,28 +30,42 @@ class Estimate:
 class Relaxation:
     """The relaxed problem (no deletes) over compiled steps, for the FF heuristic. Each
     conditional effect becomes a relaxed action of its own; `owner` maps a relaxed action
-    back to its step (for preferred operators). Atoms are numbered once, so that the
-    exploration run for every state hashes integers, not atoms."""
+    back to its step (for preferred operators). Its atoms are numbered once, the goal's
+    first, and `table` turns a state's numbers (`numbered`) into these; the atoms of no
+    relaxed action share one last number that nothing needs."""
 
-    def __init__(self, steps: Sequence[Compiled], goal: Iterable[Atom]) -> None:
+    def __init__(
+        self,
+        steps: Sequence[Compiled],
+        goal: Iterable[Atom],
+        ids: Mapping[Atom, int],
+        goal_ids: Mapping[Atom, int],
+    ) -> None:
         self.ids: dict[Atom, int] = {}
         self.pre: list[tuple[int, ...]] = []
         self.add: list[tuple[int, ...]] = []
         self.owner: list[int] = []
         for a in goal:
             self._id(a)
+        self.goals = len(self.ids)
         for i, st in enumerate(steps):
             pre = frozenset(st.pre_pos)
             self._action(pre, st.add, i)
             for eff in st.effects:
                 self._action(pre | eff.pos, eff.add, i)
-        self.needs: list[list[int]] = [[] for _ in self.ids]
+        n = len(self.ids)
+        self.needs: list[list[int]] = [[] for _ in range(n + 1)]
         for i, p in enumerate(self.pre):
             for x in p:
                 self.needs[x].append(i)
-        self.unsat0 = [len(p) for p in self.pre]
-        self.free = [i for i, n in enumerate(self.unsat0) if n == 0]
-        self.known: dict[State, Estimate | None] = {}  # the estimates made, by state
+        self.pending0 = [len(p) * _UNMET for p in self.pre]
+        self.free = [i for i, p in enumerate(self.pre) if not p]
+        self.unknown = [_INFINITE] * n + [0]
+        self.table = [n] * len(ids)
+        for a, x in ids.items():
+            self.table[x] = self.ids.get(a, n)
+        self.goal_table = {goal_ids[a]: x for a, x in self.ids.items() if x < self.goals}
+        self.known: dict[Numbers, Estimate | None] = {}  # the estimates made, by state
 
     def _id(self, a: Atom) -> int:
         found = self.ids.get(a)
@@ -65,62 +79,77 @@ class Relaxation:
         self.owner.append(owner)
 
     def estimate(
-        self, state: State, positive: frozenset[Atom], negative_unmet: int
+        self, now: Iterable[int], missing: list[int], negative_unmet: int
     ) -> Estimate | None:
-        """Length of a relaxed plan to the goal and the steps of it applicable now (the
-        helpful actions), or None when the goal is unreachable even relaxed."""
-        missing = positive - state
-        if not missing:
+        """Length of a relaxed plan from the atoms `now` to the `missing` goal atoms (in
+        this relaxation's numbers) and the steps of it applicable now (the helpful
+        actions), or None when the goal is unreachable even relaxed.
+
+        The costs are those of h_add, each atom's achiever the first relaxed action to
+        reach its cost, atoms taken in the order (cost, number) and the actions that need
+        one in their order: the order of a priority queue of (cost, atom, action). Costs
+        only grow as atoms are taken, so each cost is a bucket, complete when it is
+        reached; and an action's count of unmet preconditions and the sum of its
+        preconditions' costs are one number, `pending` (unmet * _UNMET + sum)."""
+        left = len(missing)
+        if not left:
             return Estimate(negative_unmet, frozenset())
-        ids = self.ids
-        now = [ids[a] for a in state if a in ids]
-        infinite = 1 << 60
-        cost = [infinite] * len(ids)
+        needs, add, pre = self.needs, self.add, self.pre
+        pending = self.pending0[:]
+        cost = self.unknown[:]
+        achiever = [-1] * len(cost)
+        ready = list(self.free)
+        now = list(now)
         for x in now:
             cost[x] = 0
-        achiever = [-1] * len(ids)
-        unsat = self.unsat0[:]
-        pre_cost = [0] * len(self.pre)
-        needs, add = self.needs, self.add
-        heap: list[tuple[int, int, int]] = []
-        for i in self.free:
+        for x in now:
+            for i in needs[x]:
+                p = pending[i] - _UNMET
+                pending[i] = p
+                if not p:
+                    ready.append(i)
+        ready.sort()
+        bucket: list[int] = []
+        for i in ready:
             for e in add[i]:
-                if cost[e]:
-                    heap.append((1, e, i))
-        for x in now:
-            for i in needs[x]:
-                unsat[i] -= 1
-                if unsat[i] == 0:
-                    for e in add[i]:
-                        if cost[e]:
-                            heap.append((1, e, i))
-        heapq.heapify(heap)
-        remaining = {ids[a] for a in missing}
-        done = [False] * len(ids)
-        for x in now:
-            done[x] = True
-        pop, push = heapq.heappop, heapq.heappush
-        while heap and remaining:
-            c, x, by = pop(heap)
-            if done[x]:
+                if cost[e] > 1:
+                    cost[e] = 1
+                    achiever[e] = i
+                    bucket.append(e)
+        buckets = {1: bucket}
+        top, c, goals = 1, 0, self.goals
+        while left and c < top:
+            c += 1
+            taken = buckets.pop(c, None)
+            if taken is None:
                 continue
-            done[x] = True
-            cost[x] = c
-            achiever[x] = by
-            remaining.discard(x)
-            for i in needs[x]:
-                unsat[i] -= 1
-                pre_cost[i] += c
-                if unsat[i] == 0:
-                    nc = pre_cost[i] + 1
-                    for e in add[i]:
-                        if not done[e] and nc < cost[e]:
-                            cost[e] = nc
-                            push(heap, (nc, e, i))
-        if remaining:
+            taken.sort()
+            step = c - _UNMET
+            for x in taken:
+                if cost[x] != c:
+                    continue  # reached more cheaply since
+                if x < goals:
+                    left -= 1
+                    if not left:
+                        break
+                for i in needs[x]:
+                    p = pending[i] + step
+                    pending[i] = p
+                    if p < _UNMET:  # every precondition reached: p is the sum of costs
+                        nc = p + 1
+                        for e in add[i]:
+                            if nc < cost[e]:
+                                cost[e] = nc
+                                achiever[e] = i
+                                if nc in buckets:
+                                    buckets[nc].append(e)
+                                else:
+                                    buckets[nc] = [e]
+                                    top = max(top, nc)
+        if left:
             return None
         chosen: set[int] = set()
-        agenda = [ids[a] for a in missing]
+        agenda = list(missing)
         seen: set[int] = set()
         while agenda:
             x = agenda.pop()
@@ -130,9 +159,13 @@ class Relaxation:
             i = achiever[x]
             if i not in chosen:
                 chosen.add(i)
-                agenda.extend(self.pre[i])
-        helpful = frozenset(self.owner[i] for i in chosen if all(cost[x] == 0 for x in self.pre[i]))
+                agenda.extend(pre[i])
+        helpful = frozenset(self.owner[i] for i in chosen if all(cost[x] == 0 for x in pre[i]))
         return Estimate(len(chosen) + negative_unmet, helpful)
+
+
+_UNMET = 1 << 40  # one unmet precondition in `pending`: more than any sum of costs
+_INFINITE = 1 << 62
 
 
 KNOWN = 20_000  # estimates kept per relaxation before they are dropped
@@ -152,15 +185,25 @@ class FF:
             kept = _relaxations.setdefault(problem.grounding, {})
             relaxed = kept.get(problem.goal)
             if relaxed is None:
-                relaxed = kept[problem.goal] = Relaxation(problem.steps, problem.goal_pos)
+                relaxed = kept[problem.goal] = Relaxation(
+                    problem.steps,
+                    problem.goal_pos,
+                    problem.grounding.within.ids,
+                    problem.goal_ids,
+                )
         self.relaxed = relaxed
+        self.positive = problem.positive
 
-    def __call__(self, s: State) -> Estimate | None:
-        known = self.relaxed.known  # estimates are kept: searches to one goal meet states again
+    def __call__(self, s: Numbers) -> Estimate | None:
+        r = self.relaxed
+        known = r.known  # estimates are kept: searches to one goal meet states again
         if s in known:
             return known[s]
-        p = self.problem
-        found = known[s] = self.relaxed.estimate(s, p.goal_pos, p.negative_unmet(s))
+        goal_table = r.goal_table
+        missing = [goal_table[x] for x in self.positive - s]
+        found = known[s] = r.estimate(
+            map(r.table.__getitem__, s), missing, self.problem.negative_unmet(s)
+        )
         if len(known) > KNOWN:
             known.clear()
         return found

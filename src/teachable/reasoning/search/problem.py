@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import threading
 from collections import OrderedDict
-from collections.abc import Iterable, Iterator, Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import replace
 
 from teachable.reasoning.models import ActionModel
@@ -19,12 +19,12 @@ from teachable.reasoning.search.grounding import (
     Compiled,
     Fluents,
     Grounded,
-    Grounding,
     compile_step,
     fluent_predicates,
     ground_all,
     split,
 )
+from teachable.reasoning.search.numbered import Grounding, Numbers, numbers
 from teachable.world.atoms import WILDCARD, Atom, Literal, State
 
 GROUNDINGS = 16  # the universes kept, the most recently used
@@ -199,7 +199,12 @@ def grounding(
     if not _shareable(usable):
         grounded, compiled = _compiled(ground_all(usable, state), fluent, static)
         pairs = [(g, c) for g, c in zip(grounded, compiled, strict=True) if c is not None]
-        return Grounding(fluent, static, [g for g, _ in pairs], [c for _, c in pairs])
+        # every fluent a state can hold: the start's and what some step adds
+        reach = set(start).union(*(c.add for _, c in pairs))
+        reach.update(*(e.add for _, c in pairs for e in c.effects))
+        within = Fluents(frozenset(reach))
+        steps = [within.expand(c) for _, c in pairs]
+        return Grounding(fluent, static, [g for g, _ in pairs], steps, within)
     key = (usable, static)
     with _lock:  # agents of the web server may search in several threads
         universe = _universes.get(key)
@@ -214,8 +219,9 @@ def grounding(
 
 
 class Problem:
-    """A state, a goal and the ground steps over it, compiled to fluent sets. `possible` is
-    False when a static goal literal is false: no plan can change it."""
+    """A state, a goal and the ground steps over it, compiled to fluent sets; the search's
+    states are the numbers of their fluents (`numbered`). `possible` is False when a static
+    goal literal is false: no plan can change it."""
 
     def __init__(
         self,
@@ -227,39 +233,32 @@ class Problem:
         g = self.grounding = grounding(state, models, fluent)
         self.goal = tuple(goal)
         self.static = g.static
-        self.start = state - g.static
+        ids = g.within.ids
+        self.start: Numbers = numbers(state - g.static, ids)
         self.grounded, self.steps = g.grounded, g.steps
-        self.by_atom, self.unconditioned = g.by_atom, g.unconditioned
+        self.numbered = g.numbered
         parts = split(goal, g.fluent, self.static)
         self.possible = parts is not None
-        self.goal_pos, self.goal_neg, self.goal_patterns = parts or (frozenset(), frozenset(), ())
-        # each negative pattern as the atoms it matches, where the states' fluents are known
-        self.matched = (
-            tuple(g.within.matching((p,)) for p in self.goal_patterns)
-            if g.within is not None
-            else None
+        self.goal_pos, goal_neg, patterns = parts or (frozenset(), frozenset(), ())
+        # a goal atom no state can hold is given a number no state has
+        unheld = (a for a in self.goal_pos if a not in ids)
+        self.goal_ids = {a: ids[a] for a in self.goal_pos if a in ids}
+        self.goal_ids.update((a, -1 - k) for k, a in enumerate(unheld))
+        self.positive: Numbers = frozenset(self.goal_ids.values())
+        self.negative: Numbers = numbers(goal_neg, ids)
+        # each negative pattern as the numbers of the atoms it matches
+        self.matched = tuple(numbers(g.within.matching((p,)), ids) for p in patterns)
+
+    def holds(self, s: Numbers) -> bool:
+        return (
+            self.positive <= s
+            and self.negative.isdisjoint(s)
+            and all(m.isdisjoint(s) for m in self.matched)
         )
 
-    def _violated(self, s: State) -> Iterator[bool]:
-        if self.matched is not None:
-            return (not m.isdisjoint(s) for m in self.matched)
-        return (any(p.matches(a) for a in s) for p in self.goal_patterns)
-
-    def holds(self, s: State) -> bool:
-        return self.goal_pos <= s and self.goal_neg.isdisjoint(s) and not any(self._violated(s))
-
-    def negative_unmet(self, s: State) -> int:
+    def negative_unmet(self, s: Numbers) -> int:
         """How many negative goal literals `s` violates (a relaxed plan cannot fix those)."""
-        return len(self.goal_neg & s) + sum(1 for v in self._violated(s) if v)
-
-    def applicable(self, s: State) -> Iterator[int]:
-        """Steps whose preconditions hold: only those indexed under an atom of `s` can."""
-        candidates = list(self.unconditioned)
-        for a in s:
-            candidates.extend(self.by_atom.get(a, ()))
-        for i in sorted(candidates):
-            if self.steps[i].applicable(s):
-                yield i
+        return len(self.negative & s) + sum(1 for m in self.matched if not m.isdisjoint(s))
 
     def plan(self, indices: Iterable[int]) -> tuple[Grounded, ...]:
         return tuple(self.grounded[i] for i in indices)

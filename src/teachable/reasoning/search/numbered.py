@@ -1,0 +1,144 @@
+"""Steps over numbered fluents: the states a search holds are sets of small integers.
+
+A search hashes, compares and combines its states many thousands of times. Atoms are
+dataclasses whose hash and equality run Python code; integers are hashed and compared in C.
+So the fluents the states of a grounding can hold are numbered once (`Fluents.ids`), every
+state of a search is a frozenset of those numbers, and each ground step is compiled once
+more, to sets of numbers, with an index that finds the steps applicable in a state by their
+rarest precondition. The atoms come back only in the plan, which is of grounded steps."""
+
+from __future__ import annotations
+
+from collections import Counter
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass
+from itertools import chain
+
+from teachable.reasoning.search.grounding import Compiled, Fluents, Grounded
+from teachable.world.atoms import Atom, State
+
+Numbers = frozenset[int]  # a state of a search: the numbers of the fluents that hold
+
+
+def numbers(atoms: Iterable[Atom], ids: Mapping[Atom, int]) -> Numbers:
+    """The numbers of the atoms that have one (an atom without one is in no state)."""
+    return frozenset(ids[a] for a in atoms if a in ids)
+
+
+@dataclass(frozen=True, slots=True)
+class NumberedEffect:
+    """A conditional effect over numbers: fires when `pos` hold and none of `neg` does."""
+
+    pos: Numbers
+    neg: Numbers
+    add: Numbers
+    delete: Numbers
+
+
+@dataclass(frozen=True, slots=True)
+class NumberedStep:
+    """A compiled step over numbers, its patterns already expanded to the atoms they match."""
+
+    pre: Numbers
+    neg: Numbers
+    add: Numbers
+    delete: Numbers
+    effects: tuple[NumberedEffect, ...]
+    cost: int
+
+    def apply(self, s: Numbers) -> Numbers:
+        add, delete = self.add, self.delete
+        for eff in self.effects:
+            if eff.pos <= s and eff.neg.isdisjoint(s):
+                add = add | eff.add
+                delete = delete | eff.delete
+        return (s - delete) | add
+
+
+def _step(c: Compiled, ids: Mapping[Atom, int]) -> NumberedStep | None:
+    """The step over numbers; None when it needs an atom no state holds (never applicable).
+    What it adds is always numbered: the numbering covers every atom a state can reach."""
+    if not all(a in ids for a in c.pre_pos):
+        return None
+    effects = tuple(
+        NumberedEffect(
+            numbers(e.pos, ids), numbers(e.neg, ids), _all(e.add, ids), numbers(e.delete, ids)
+        )
+        for e in c.effects
+        if all(a in ids for a in e.pos)
+    )
+    return NumberedStep(
+        numbers(c.pre_pos, ids),
+        numbers(c.pre_neg, ids),
+        _all(c.add, ids),
+        numbers(c.delete, ids),
+        effects,
+        c.cost,
+    )
+
+
+def _all(atoms: Iterable[Atom], ids: Mapping[Atom, int]) -> Numbers:
+    return frozenset(ids[a] for a in atoms)
+
+
+class NumberedSteps:
+    """The steps of a grounding over numbers (index for index: a step that can never be
+    applied is None), and the index of each applicable-step test: a step is listed under
+    the precondition fewest steps share, so a state's atoms name few candidates."""
+
+    def __init__(self, steps: Sequence[Compiled], ids: Mapping[Atom, int]) -> None:
+        self.steps = [_step(c, ids) for c in steps]
+        usable = [(i, st) for i, st in enumerate(self.steps) if st is not None]
+        shared = Counter(x for _, st in usable for x in st.pre)
+        keyed: list[list[int]] = [[] for _ in range(len(ids))]
+        self.unkeyed: list[int] = []
+        for i, st in usable:
+            if st.pre:
+                keyed[min(st.pre, key=lambda x: (shared[x], x))].append(i)
+            else:
+                self.unkeyed.append(i)
+        self.keyed: list[tuple[int, ...]] = [tuple(k) for k in keyed]
+        empty: Numbers = frozenset()
+        self.pre = [empty if st is None else st.pre for st in self.steps]
+        self.neg = [empty if st is None else st.neg for st in self.steps]
+
+    def applicable(self, s: Numbers) -> list[int]:
+        """The steps whose preconditions hold in `s`, in the order of the steps."""
+        candidates = [*self.unkeyed, *chain.from_iterable(map(self.keyed.__getitem__, s))]
+        candidates.sort()
+        pre, neg = self.pre, self.neg
+        return [i for i in candidates if pre[i] <= s and (not neg[i] or neg[i].isdisjoint(s))]
+
+    def successors(self, s: Numbers) -> list[tuple[int, Numbers, int]]:
+        """Each applicable step, the state it leads to and its cost, in the order of the
+        steps."""
+        out = []
+        steps = self.steps
+        for i in self.applicable(s):
+            st = steps[i]
+            assert st is not None  # an applicable step has a numbered form
+            if st.effects:
+                out.append((i, st.apply(s), st.cost))
+            else:
+                out.append((i, (s - st.delete) | st.add, st.cost))
+        return out
+
+
+class Grounding:
+    """The ground steps of some models over a state, compiled to fluent sets and numbered:
+    what every search from that state with those models shares, whatever its goal (and
+    every search from a state that reaches the same steps). `within` holds every fluent a
+    state of theirs can hold, each with its number."""
+
+    def __init__(
+        self,
+        fluent: frozenset[str],
+        static: State,
+        grounded: list[Grounded],
+        steps: list[Compiled],
+        within: Fluents,
+    ) -> None:
+        self.fluent, self.static = fluent, static
+        self.grounded, self.steps = grounded, steps
+        self.within = within
+        self.numbered = NumberedSteps(steps, within.ids)
