@@ -27,6 +27,7 @@ from abc import ABC, abstractmethod
 from collections.abc import Sequence
 from dataclasses import dataclass
 from enum import Enum
+from typing import Any
 
 from teachable.reasoning.models import ActionModel, Step
 from teachable.reasoning.search.grounding import Grounded
@@ -65,49 +66,37 @@ class Outcome:
 
 @dataclass(frozen=True, slots=True)
 class Node:
-    """A state on the frontier, the steps (indices into the problem) that reach it, their
-    cost, and the estimate it is ordered by."""
+    """A state taken from the frontier, the steps (indices into the problem) that reach it,
+    their cost, and the estimate it is ordered by."""
 
     state: Numbers
     plan: tuple[int, ...]
     g: int
     h: int
-    exact: bool = True  # False: h is only a bound from below, the state not evaluated yet
 
 
-class Queue:
-    """Nodes by priority; equal priorities in the order they were queued (the count)."""
+# A successor on the frontier: its key (the strategy's priority, then the count, so that
+# ties go first in, first out), its state, the node it was reached from (None: the start)
+# and by which step, and its cost. It becomes a Node only when taken, so that the many
+# successors never taken cost no node and no plan.
+Entry = tuple[Any, ...]
 
-    def __init__(self) -> None:
-        self.heap: list[tuple[tuple[int, ...], int, Node]] = []
 
-    def __bool__(self) -> bool:
-        return bool(self.heap)
+def _made(state: Numbers, parent: Node | None, step: int, g: int, h: int) -> Node:
+    return Node(state, () if parent is None else (*parent.plan, step), g, h)
 
-    def push(self, priority: tuple[int, ...], count: int, node: Node) -> None:
-        heapq.heappush(self.heap, (priority, count, node))
 
-    def pop(self) -> Node:
-        return heapq.heappop(self.heap)[2]
-
-    def pop_entry(self) -> tuple[int, Node]:
-        _, count, node = heapq.heappop(self.heap)
-        return count, node
+Successors = list[tuple[int, Numbers, int]]  # step, the state it leads to, its cost
 
 
 class Strategy(ABC):
     """What the loop asks of a search: open the start, take the next node, test and
-    evaluate it, and queue a successor."""
+    evaluate it, and queue its successors."""
 
     def __init__(self, problem: Problem, ff: FF) -> None:
         self.problem = problem
         self.ff = ff
         self.counter = itertools.count()
-
-    @staticmethod
-    @abstractmethod
-    def priority(g: int, h: int) -> tuple[int, ...]:
-        """The order of the frontier for a node of cost `g` and estimate `h`: lowest first."""
 
     @abstractmethod
     def begin(self) -> Outcome | None:
@@ -129,33 +118,27 @@ class Strategy(ABC):
         """The node's estimate, or None when it is a dead end (not expanded)."""
 
     @abstractmethod
-    def generate(
-        self, parent: Node, estimate: Estimate, step: int, state: Numbers, cost: int
-    ) -> None:
-        """Queue (or prune) the successor `state` reached from `parent` by `step`."""
+    def generate(self, parent: Node, estimate: Estimate, successors: Successors) -> None:
+        """Queue (or prune) each successor of `parent`."""
 
 
 class AStar(Strategy):
     """A*: ordered by f = g + h, then h, each successor evaluated when it first reaches the
-    front of the queue (see the module text)."""
+    front of the queue (see the module text). An entry's key is (f, h, count) and it ends
+    with whether h is exact (False: only a bound from below, the state not evaluated)."""
 
     def __init__(self, problem: Problem, ff: FF) -> None:
         super().__init__(problem, ff)
-        self.frontier = Queue()
+        self.frontier: list[Entry] = []
         self.best_g: dict[Numbers, int] = {}
-
-    @staticmethod
-    def priority(g: int, h: int) -> tuple[int, ...]:
-        return g + h, h
 
     def begin(self) -> Outcome | None:
         start = self.problem.start
         first = self.ff(start)
         if first is None:
             return Outcome(Status.NO_PLAN)
-        self.frontier.push(
-            self.priority(0, first.h), next(self.counter), Node(start, (), 0, first.h)
-        )
+        h = first.h
+        heapq.heappush(self.frontier, (h, h, next(self.counter), start, None, -1, 0, True))
         self.best_g[start] = 0
         return None
 
@@ -163,18 +146,18 @@ class AStar(Strategy):
         return bool(self.frontier)
 
     def take(self) -> Node | None:
-        count, node = self.frontier.pop_entry()
-        if self.best_g.get(node.state, node.g) < node.g:
+        _, h, count, state, parent, step, g, exact = heapq.heappop(self.frontier)
+        if self.best_g.get(state, g) < g:
             return None
-        if node.exact:
-            return node
-        e = self.ff(node.state)
+        if exact:
+            return _made(state, parent, step, g, h)
+        e = self.ff(state)
         if e is None:
             return None  # a dead end: eager evaluation would never have queued it
-        node = Node(node.state, node.plan, node.g, e.h)
-        if e.h == 1:
-            return node  # its key was its true key: no node left can come before it
-        self.frontier.push(self.priority(node.g, e.h), count, node)
+        if e.h == 1:  # its key was its true key: no node left can come before it
+            return _made(state, parent, step, g, 1)
+        entry = (g + e.h, e.h, count, state, parent, step, g, True)
+        heapq.heappush(self.frontier, entry)
         return None
 
     def is_goal(self, node: Node) -> bool:
@@ -183,39 +166,41 @@ class AStar(Strategy):
     def evaluate(self, node: Node) -> Estimate | None:
         return Estimate(node.h, frozenset())  # evaluated when it was taken
 
-    def generate(
-        self, parent: Node, estimate: Estimate, step: int, state: Numbers, cost: int
-    ) -> None:
-        g = parent.g + cost
-        if self.best_g.get(state, g + 1) <= g:
-            return
-        self.best_g[state] = g
-        if self.problem.holds(state):
-            node = Node(state, (*parent.plan, step), g, 0)
-        else:  # not a goal: its estimate is at least 1, computed when it is taken
-            node = Node(state, (*parent.plan, step), g, 1, exact=False)
-        self.frontier.push(self.priority(g, node.h), next(self.counter), node)
+    def generate(self, parent: Node, estimate: Estimate, successors: Successors) -> None:
+        best_g, frontier, counter, holds = (
+            self.best_g,
+            self.frontier,
+            self.counter,
+            self.problem.holds,
+        )
+        for step, state, cost in successors:
+            g = parent.g + cost
+            if best_g.get(state, g + 1) <= g:
+                continue
+            best_g[state] = g
+            if holds(state):
+                entry = (g, 0, next(counter), state, parent, step, g, True)
+            else:  # not a goal: its estimate is at least 1, computed when it is taken
+                entry = (g + 1, 1, next(counter), state, parent, step, g, False)
+            heapq.heappush(frontier, entry)
 
 
 class LazyGreedy(Strategy):
     """Lazy greedy best-first search with preferred operators: ordered by the parent's h,
-    evaluated when taken, helpful successors also in a preferred queue taken in turn."""
+    evaluated when taken, helpful successors also in a preferred queue taken in turn. An
+    entry's key is (h, count)."""
 
     def __init__(self, problem: Problem, ff: FF) -> None:
         super().__init__(problem, ff)
-        self.queues = (Queue(), Queue())  # all successors, those by helpful actions
+        self.queues: tuple[list[Entry], list[Entry]] = ([], [])  # all, by helpful actions
         self.closed: set[Numbers] = set()
         self.turn = 0
-
-    @staticmethod
-    def priority(g: int, h: int) -> tuple[int, ...]:
-        return (h,)
 
     def begin(self) -> Outcome | None:
         start = self.problem.start
         if self.problem.holds(start):
             return Outcome(Status.FOUND)
-        self.queues[0].push(self.priority(0, 0), next(self.counter), Node(start, (), 0, 0))
+        heapq.heappush(self.queues[0], (0, next(self.counter), start, None, -1, 0))
         return None
 
     def pending(self) -> bool:
@@ -224,11 +209,11 @@ class LazyGreedy(Strategy):
     def take(self) -> Node | None:
         self.turn ^= 1
         queue = self.queues[self.turn] if self.queues[self.turn] else self.queues[1 - self.turn]
-        node = queue.pop()
-        if node.state in self.closed:
+        h, _, state, parent, step, g = heapq.heappop(queue)
+        if state in self.closed:
             return None
-        self.closed.add(node.state)
-        return node
+        self.closed.add(state)
+        return _made(state, parent, step, g, h)
 
     def is_goal(self, node: Node) -> bool:
         return self.problem.holds(node.state)
@@ -236,16 +221,16 @@ class LazyGreedy(Strategy):
     def evaluate(self, node: Node) -> Estimate | None:
         return self.ff(node.state)
 
-    def generate(
-        self, parent: Node, estimate: Estimate, step: int, state: Numbers, cost: int
-    ) -> None:
-        if state in self.closed:
-            return
-        node = Node(state, (*parent.plan, step), parent.g + cost, estimate.h)
-        priority, count = self.priority(node.g, estimate.h), next(self.counter)
-        if step in estimate.helpful:
-            self.queues[1].push(priority, count, node)
-        self.queues[0].push(priority, count, node)
+    def generate(self, parent: Node, estimate: Estimate, successors: Successors) -> None:
+        h, helpful, closed, counter = estimate.h, estimate.helpful, self.closed, self.counter
+        every, preferred = self.queues
+        for step, state, cost in successors:
+            if state in closed:
+                continue
+            entry = (h, next(counter), state, parent, step, parent.g + cost)
+            if step in helpful:
+                heapq.heappush(preferred, entry)
+            heapq.heappush(every, entry)
 
 
 STRATEGIES: dict[str, type[Strategy]] = {"astar": AStar, "greedy": LazyGreedy}
@@ -274,8 +259,7 @@ def best_first(problem: Problem, strategy: Strategy, max_depth: int, node_limit:
         if len(node.plan) >= max_depth:
             cut_by_depth = True
             continue
-        for i, state, cost in problem.numbered.successors(node.state):
-            strategy.generate(node, estimate, i, state, cost)
+        strategy.generate(node, estimate, problem.numbered.successors(node.state))
     return Outcome(Status.DEPTH if cut_by_depth else Status.NO_PLAN, expanded=expanded)
 
 

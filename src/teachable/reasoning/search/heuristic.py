@@ -148,19 +148,23 @@ class Relaxation:
                                     top = max(top, nc)
         if left:
             return None
+        # The relaxed plan: the achievers of the missing atoms, and of their preconditions in
+        # turn; an atom taken is marked by its cost made negative, so that an action is
+        # applicable now when the costs of its preconditions are all 0.
         chosen: set[int] = set()
         agenda = list(missing)
-        seen: set[int] = set()
         while agenda:
             x = agenda.pop()
-            if x in seen or cost[x] == 0:
-                continue
-            seen.add(x)
+            c = cost[x]
+            if c <= 0:
+                continue  # holds now, or taken already
+            cost[x] = -c
             i = achiever[x]
             if i not in chosen:
                 chosen.add(i)
                 agenda.extend(pre[i])
-        helpful = frozenset(self.owner[i] for i in chosen if all(cost[x] == 0 for x in pre[i]))
+        at = cost.__getitem__
+        helpful = frozenset(self.owner[i] for i in chosen if not any(map(at, pre[i])))
         return Estimate(len(chosen) + negative_unmet, helpful)
 
 
