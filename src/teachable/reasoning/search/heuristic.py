@@ -7,6 +7,7 @@ runs once for every state the search evaluates."""
 
 from __future__ import annotations
 
+import heapq
 import threading
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
@@ -58,9 +59,9 @@ class Relaxation:
         for i, p in enumerate(self.pre):
             for x in p:
                 self.needs[x].append(i)
-        self.pending0 = [len(p) * _UNMET for p in self.pre]
         self.free = [i for i, p in enumerate(self.pre) if not p]
-        self.unknown = [_INFINITE] * n + [0]
+        self.widest = max(1, *map(len, self.pre)) if self.pre else 1
+        self.start: dict[int, tuple[list[int], list[int]]] = {}  # by unit (see `explore`)
         self.table = [n] * len(ids)
         for a, x in ids.items():
             self.table[x] = self.ids.get(a, n)
@@ -83,74 +84,22 @@ class Relaxation:
     ) -> Estimate | None:
         """Length of a relaxed plan from the atoms `now` to the `missing` goal atoms (in
         this relaxation's numbers) and the steps of it applicable now (the helpful
-        actions), or None when the goal is unreachable even relaxed.
-
-        The costs are those of h_add, each atom's achiever the first relaxed action to
-        reach its cost, atoms taken in the order (cost, number) and the actions that need
-        one in their order: the order of a priority queue of (cost, atom, action). Costs
-        only grow as atoms are taken, so each cost is a bucket, complete when it is
-        reached; and an action's count of unmet preconditions and the sum of its
-        preconditions' costs are one number, `pending` (unmet * _UNMET + sum)."""
-        left = len(missing)
-        if not left:
+        actions), or None when the goal is unreachable even relaxed."""
+        if not missing:
             return Estimate(negative_unmet, frozenset())
-        needs, add, pre = self.needs, self.add, self.pre
-        pending = self.pending0[:]
-        cost = self.unknown[:]
-        achiever = [-1] * len(cost)
-        ready = list(self.free)
         now = list(now)
-        for x in now:
-            cost[x] = 0
-        for x in now:
-            for i in needs[x]:
-                p = pending[i] - _UNMET
-                pending[i] = p
-                if not p:
-                    ready.append(i)
-        ready.sort()
-        bucket: list[int] = []
-        for i in ready:
-            for e in add[i]:
-                if cost[e] > 1:
-                    cost[e] = 1
-                    achiever[e] = i
-                    bucket.append(e)
-        buckets = {1: bucket}
-        top, c, goals = 1, 0, self.goals
-        while left and c < top:
-            c += 1
-            taken = buckets.pop(c, None)
-            if taken is None:
-                continue
-            taken.sort()
-            step = c - _UNMET
-            for x in taken:
-                if cost[x] != c:
-                    continue  # reached more cheaply since
-                if x < goals:
-                    left -= 1
-                    if not left:
-                        break
-                for i in needs[x]:
-                    p = pending[i] + step
-                    pending[i] = p
-                    if p < _UNMET:  # every precondition reached: p is the sum of costs
-                        nc = p + 1
-                        for e in add[i]:
-                            if nc < cost[e]:
-                                cost[e] = nc
-                                achiever[e] = i
-                                if nc in buckets:
-                                    buckets[nc].append(e)
-                                else:
-                                    buckets[nc] = [e]
-                                    top = max(top, nc)
-        if left:
+        unit = _UNIT
+        explored = self.explore(now, missing, unit)
+        while explored is _TOO_LARGE:
+            unit <<= 32
+            explored = self.explore(now, missing, unit)
+        if explored is None:
             return None
+        cost, achiever = explored
         # The relaxed plan: the achievers of the missing atoms, and of their preconditions in
         # turn; an atom taken is marked by its cost made negative, so that an action is
         # applicable now when the costs of its preconditions are all 0.
+        pre = self.pre
         chosen: set[int] = set()
         agenda = list(missing)
         while agenda:
@@ -167,9 +116,80 @@ class Relaxation:
         helpful = frozenset(self.owner[i] for i in chosen if not any(map(at, pre[i])))
         return Estimate(len(chosen) + negative_unmet, helpful)
 
+    def explore(self, now: list[int], missing: list[int], unit: int) -> Explored:
+        """The h_add cost of each atom and its achiever, the first relaxed action to reach
+        that cost, as far as the missing atoms; None when one cannot be reached.
 
-_UNMET = 1 << 40  # one unmet precondition in `pending`: more than any sum of costs
-_INFINITE = 1 << 62
+        Atoms are taken in the order (cost, number) and the actions that need one in their
+        order, as a priority queue of (cost, atom, action) would take them; costs only grow
+        as atoms are taken, so each cost is a bucket, complete when it is reached. An
+        action's count of unmet preconditions and the sum of their costs are one number,
+        `pending` (unmet * unit + sum), small enough for Python's fast integers; a cost so
+        large that a sum could reach the unit gives _TOO_LARGE, to explore again with a
+        larger one."""
+        if unit not in self.start:
+            # every atom unreached but the last, the number of those no relaxed action reads
+            unknown = [unit] * (len(self.needs) - 1) + [0]
+            self.start[unit] = [len(p) * unit for p in self.pre], unknown
+        pending0, unknown = self.start[unit]
+        needs, add = self.needs, self.add
+        pending = pending0[:]
+        cost = unknown[:]
+        achiever = [-1] * len(cost)
+        ready = list(self.free)
+        for x in now:
+            cost[x] = 0
+        for x in now:
+            for i in needs[x]:
+                p = pending[i] - unit
+                pending[i] = p
+                if not p:
+                    ready.append(i)
+        ready.sort()
+        bucket: list[int] = []
+        for i in ready:
+            for e in add[i]:
+                if cost[e] > 1:
+                    cost[e] = 1
+                    achiever[e] = i
+                    bucket.append(e)
+        buckets = {1: bucket}
+        order = [1]  # the costs that have a bucket, as a heap
+        left, goals, ceiling = len(missing), self.goals, unit // self.widest
+        while left and order:
+            c = heapq.heappop(order)
+            taken = buckets.pop(c)
+            taken.sort()
+            step = c - unit
+            for x in taken:
+                if cost[x] != c:
+                    continue  # reached more cheaply since
+                if x < goals:
+                    left -= 1
+                    if not left:
+                        break
+                for i in needs[x]:
+                    p = pending[i] + step
+                    pending[i] = p
+                    if p < unit:  # every precondition reached: p is the sum of their costs
+                        nc = p + 1
+                        for e in add[i]:
+                            if nc < cost[e]:
+                                cost[e] = nc
+                                achiever[e] = i
+                                if nc in buckets:
+                                    buckets[nc].append(e)
+                                elif nc >= ceiling:
+                                    return _TOO_LARGE
+                                else:
+                                    buckets[nc] = [e]
+                                    heapq.heappush(order, nc)
+        return None if left else (cost, achiever)
+
+
+_UNIT = 1 << 20  # one unmet precondition in `pending`, while the costs stay below it
+_TOO_LARGE: tuple[list[int], list[int]] = ([], [])
+Explored = tuple[list[int], list[int]] | None
 
 
 KNOWN = 20_000  # estimates kept per relaxation before they are dropped
