@@ -101,27 +101,40 @@ class NumberedSteps:
         empty: Numbers = frozenset()
         self.pre = [empty if st is None else st.pre for st in self.steps]
         self.neg = [empty if st is None else st.neg for st in self.steps]
+        self.add = [empty if st is None else st.add for st in self.steps]
+        self.delete = [empty if st is None else st.delete for st in self.steps]
+        self.cost = [0 if st is None else st.cost for st in self.steps]
+        self.conditional = [st is not None and bool(st.effects) for st in self.steps]
+
+    def candidates(self, s: Numbers) -> list[int]:
+        """The steps indexed under an atom of `s` (or under none), in the order of the
+        steps: every step applicable in `s` is among them."""
+        found = [*self.unkeyed, *chain.from_iterable(map(self.keyed.__getitem__, s))]
+        found.sort()
+        return found
 
     def applicable(self, s: Numbers) -> list[int]:
         """The steps whose preconditions hold in `s`, in the order of the steps."""
-        candidates = [*self.unkeyed, *chain.from_iterable(map(self.keyed.__getitem__, s))]
-        candidates.sort()
         pre, neg = self.pre, self.neg
-        return [i for i in candidates if pre[i] <= s and (not neg[i] or neg[i].isdisjoint(s))]
+        return [
+            i for i in self.candidates(s) if pre[i] <= s and (not neg[i] or neg[i].isdisjoint(s))
+        ]
 
     def successors(self, s: Numbers) -> list[tuple[int, Numbers, int]]:
         """Each applicable step, the state it leads to and its cost, in the order of the
-        steps."""
-        out = []
-        steps = self.steps
-        for i in self.applicable(s):
-            st = steps[i]
-            assert st is not None  # an applicable step has a numbered form
-            if st.effects:
-                out.append((i, st.apply(s), st.cost))
-            else:
-                out.append((i, (s - st.delete) | st.add, st.cost))
-        return out
+        steps (one comprehension: it runs for every state the search expands)."""
+        pre, neg, add, delete, cost = self.pre, self.neg, self.add, self.delete, self.cost
+        conditional, steps = self.conditional, self.steps
+        return [
+            (i, _applied(steps[i], s) if conditional[i] else (s - delete[i]) | add[i], cost[i])
+            for i in self.candidates(s)
+            if pre[i] <= s and (not neg[i] or neg[i].isdisjoint(s))
+        ]
+
+
+def _applied(step: NumberedStep | None, s: Numbers) -> Numbers:
+    assert step is not None  # an applicable step has a numbered form
+    return step.apply(s)
 
 
 class Grounding:
