@@ -11,6 +11,7 @@ import heapq
 import threading
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
+from itertools import chain
 from weakref import WeakKeyDictionary
 
 from teachable.reasoning.search.grounding import Compiled
@@ -95,30 +96,31 @@ class Relaxation:
             explored = self.explore(now, missing, unit)
         if explored is None:
             return None
-        cost, achiever = explored
-        # The relaxed plan: the achievers of the missing atoms, and of their preconditions in
-        # turn; an atom taken is marked by its cost made negative, so that an action is
-        # applicable now when the costs of its preconditions are all 0.
-        pre = self.pre
+        cost, achiever, ready = explored
+        # The relaxed plan: the achievers of the missing atoms, then those of the atoms
+        # their preconditions need and that do not hold now, and so on, a layer at a time
+        # (set operations, in C); the helpful actions are those of it applicable now.
+        pre, at = self.pre, cost.__getitem__
         chosen: set[int] = set()
-        agenda = list(missing)
-        while agenda:
-            x = agenda.pop()
-            c = cost[x]
-            if c <= 0:
-                continue  # holds now, or taken already
-            cost[x] = -c
-            i = achiever[x]
-            if i not in chosen:
-                chosen.add(i)
-                agenda.extend(pre[i])
-        at = cost.__getitem__
-        helpful = frozenset(self.owner[i] for i in chosen if not any(map(at, pre[i])))
+        seen = set(missing)
+        layer: Iterable[int] = missing
+        while True:
+            actions = set(map(achiever.__getitem__, layer))
+            actions -= chosen
+            if not actions:
+                break
+            chosen |= actions
+            needed = set(chain.from_iterable(map(pre.__getitem__, actions)))
+            needed -= seen
+            seen |= needed
+            layer = list(filter(at, needed))
+        helpful = frozenset(map(self.owner.__getitem__, chosen.intersection(ready)))
         return Estimate(len(chosen) + negative_unmet, helpful)
 
     def explore(self, now: list[int], missing: list[int], unit: int) -> Explored:
         """The h_add cost of each atom and its achiever, the first relaxed action to reach
-        that cost, as far as the missing atoms; None when one cannot be reached.
+        that cost, as far as the missing atoms, and the actions applicable now; None when a
+        missing atom cannot be reached.
 
         Atoms are taken in the order (cost, number) and the actions that need one in their
         order, as a priority queue of (cost, atom, action) would take them; costs only grow
@@ -184,12 +186,12 @@ class Relaxation:
                                 else:
                                     buckets[nc] = [e]
                                     heapq.heappush(order, nc)
-        return None if left else (cost, achiever)
+        return None if left else (cost, achiever, ready)
 
 
 _UNIT = 1 << 20  # one unmet precondition in `pending`, while the costs stay below it
-_TOO_LARGE: tuple[list[int], list[int]] = ([], [])
-Explored = tuple[list[int], list[int]] | None
+_TOO_LARGE: tuple[list[int], list[int], list[int]] = ([], [], [])
+Explored = tuple[list[int], list[int], list[int]] | None
 
 
 KNOWN = 20_000  # estimates kept per relaxation before they are dropped
