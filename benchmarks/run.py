@@ -60,7 +60,7 @@ class Settings:
     response_sizes: tuple[int, ...] = (10, 100, 1000, 10_000)
     response_runs: dict[int, int] | None = None  # runs per size (default 3; 1 for 10,000)
     search_sizes: tuple[int, ...] = (10, 100, 1000)
-    gripper_balls: tuple[int, ...] = (10, 20, 40)
+    gripper_balls: tuple[int, ...] = (10, 20, 40, 60, 80)
     search_runs: int = 5
     timeout: float = 300.0  # seconds one planner run may take
     budget: float = 60.0  # seconds of runs per planner and problem before it stops repeating
