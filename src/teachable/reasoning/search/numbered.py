@@ -13,6 +13,7 @@ from collections import Counter
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from itertools import chain
+from typing import cast
 
 from teachable.reasoning.search.grounding import Compiled, Fluents, Grounded
 from teachable.world.atoms import Atom, State
@@ -22,7 +23,9 @@ Numbers = frozenset[int]  # a state of a search: the numbers of the fluents that
 
 def numbers(atoms: Iterable[Atom], ids: Mapping[Atom, int]) -> Numbers:
     """The numbers of the atoms that have one (an atom without one is in no state)."""
-    return frozenset(ids[a] for a in atoms if a in ids)
+    found: set[int | None] = set(map(ids.get, atoms))
+    found.discard(None)
+    return frozenset(cast("set[int]", found))
 
 
 @dataclass(frozen=True, slots=True)
@@ -58,17 +61,16 @@ class NumberedStep:
 def _step(c: Compiled, ids: Mapping[Atom, int]) -> NumberedStep | None:
     """The step over numbers; None when it needs an atom no state holds (never applicable).
     What it adds is always numbered: the numbering covers every atom a state can reach."""
-    if not all(a in ids for a in c.pre_pos):
+    pre = numbers(c.pre_pos, ids)
+    if len(pre) < len(c.pre_pos):
         return None
     effects = tuple(
-        NumberedEffect(
-            numbers(e.pos, ids), numbers(e.neg, ids), _all(e.add, ids), numbers(e.delete, ids)
-        )
+        NumberedEffect(pos, numbers(e.neg, ids), _all(e.add, ids), numbers(e.delete, ids))
         for e in c.effects
-        if all(a in ids for a in e.pos)
+        if len(pos := numbers(e.pos, ids)) == len(e.pos)
     )
     return NumberedStep(
-        numbers(c.pre_pos, ids),
+        pre,
         numbers(c.pre_neg, ids),
         _all(c.add, ids),
         numbers(c.delete, ids),
@@ -78,7 +80,7 @@ def _step(c: Compiled, ids: Mapping[Atom, int]) -> NumberedStep | None:
 
 
 def _all(atoms: Iterable[Atom], ids: Mapping[Atom, int]) -> Numbers:
-    return frozenset(ids[a] for a in atoms)
+    return frozenset(map(ids.__getitem__, atoms))
 
 
 class NumberedSteps:
