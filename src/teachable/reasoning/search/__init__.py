@@ -26,7 +26,13 @@ from collections.abc import Iterable, Sequence
 
 from teachable.reasoning.limits import AGENT_BUDGET, DEFAULT_DEPTH, NODE_LIMIT
 from teachable.reasoning.models import ActionModel
-from teachable.reasoning.search.best_first import STRATEGIES, SearchResult, Status, solve
+from teachable.reasoning.search.best_first import (
+    STRATEGIES,
+    SearchResult,
+    Status,
+    solve,
+    uncollected,
+)
 from teachable.reasoning.search.grounding import (
     fluent_predicates,
     goal_holds,
@@ -74,6 +80,18 @@ def search(
         raise ValueError(f"unknown search strategy {strategy!r}; use 'astar' or 'greedy'")
     if goal_holds(goal, state):
         return SearchResult(Status.FOUND)
+    with uncollected():  # grounding and every search below (see best_first.uncollected)
+        return _search(state, goal, models, max_depth, node_limit, strategy)
+
+
+def _search(
+    state: State,
+    goal: Sequence[Literal],
+    models: Iterable[ActionModel],
+    max_depth: int,
+    node_limit: int,
+    strategy: str,
+) -> SearchResult:
     changing = [m for m in models if m.has_effects]
     usable = relevant_models(goal, changing)
     # What the other models change is still no static fact: the state is split as it is for

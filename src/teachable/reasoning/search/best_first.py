@@ -21,10 +21,12 @@ Ties are broken first in, first out."""
 
 from __future__ import annotations
 
+import gc
 import heapq
 import itertools
 from abc import ABC, abstractmethod
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass
 from enum import Enum
 from typing import Any
@@ -274,7 +276,25 @@ def solve(
 ) -> Outcome:
     """The whole problem searched with the named strategy ("astar" or "greedy"); `fluent`
     names the predicates that are not static facts (by default those the models change)."""
-    p = Problem(state, goal, models, fluent)
-    if not p.possible:
-        return Outcome(Status.NO_PLAN)
-    return best_first(p, STRATEGIES[strategy](p, FF(p)), max_depth, node_limit)
+    with uncollected():
+        p = Problem(state, goal, models, fluent)
+        if not p.possible:
+            return Outcome(Status.NO_PLAN)
+        return best_first(p, STRATEGIES[strategy](p, FF(p)), max_depth, node_limit)
+
+
+@contextmanager
+def uncollected() -> Iterator[None]:
+    """Python's cycle collector paused while a search runs. A search makes tens of thousands
+    of states, queue entries and arrays and keeps many of them, so the collector runs over
+    and over through a heap that only grows (8% of gripper-40); yet a search makes no
+    reference cycles, so reference counting frees all it drops. The collector is turned
+    back on only if it was on (another thread's search may still run: it is then on again
+    for that one, which is harmless)."""
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if enabled:
+            gc.enable()

@@ -219,17 +219,16 @@ class FF:
                 )
         self.relaxed = relaxed
         self.positive = problem.positive
+        self.negative = bool(problem.negative or problem.matched)
 
     def __call__(self, s: Numbers) -> Estimate | None:
         r = self.relaxed
         known = r.known  # estimates are kept: searches to one goal meet states again
         if s in known:
             return known[s]
-        goal_table = r.goal_table
-        missing = [goal_table[x] for x in self.positive - s]
-        found = known[s] = r.estimate(
-            map(r.table.__getitem__, s), missing, self.problem.negative_unmet(s)
-        )
+        missing = list(map(r.goal_table.__getitem__, self.positive - s))
+        unmet = self.problem.negative_unmet(s) if self.negative else 0
+        found = known[s] = r.estimate(map(r.table.__getitem__, s), missing, unmet)
         if len(known) > KNOWN:
             known.clear()
         return found
