@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import heapq
 import threading
+from bisect import bisect_left
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from itertools import chain
@@ -162,14 +163,17 @@ class Relaxation:
             c = heapq.heappop(order)
             taken = buckets.pop(c)
             taken.sort()
+            # The goal atoms come first (they are numbered first). When the bucket holds
+            # every goal atom still missing, the costs and achievers the relaxed plan reads
+            # are all known: atoms of lower cost were taken, and what this bucket's atoms
+            # would reach costs more.
+            left -= sum(1 for x in taken[: bisect_left(taken, goals)] if cost[x] == c)
+            if not left:
+                break
             step = c - unit
             for x in taken:
                 if cost[x] != c:
                     continue  # reached more cheaply since
-                if x < goals:
-                    left -= 1
-                    if not left:
-                        break
                 for i in needs[x]:
                     p = pending[i] + step
                     pending[i] = p
