@@ -10,7 +10,10 @@ The package is laid out as pyperplan lays out its search:
   model changes); `replay`, a plan grounded again over a state.
 - `problem`: groundings shared by the states of a world with the same static facts, and one
   search problem over them.
-- `heuristic`: the FF heuristic over integer-indexed relaxed actions.
+- `numbered`: a grounding's fluents numbered once, so that the search's states are sets of
+  integers and its steps are compiled to them (hashed and compared in C, not through the
+  atoms' Python methods).
+- `heuristic`: the FF heuristic over integer-indexed relaxed actions, by buckets of costs.
 - `best_first`: the one best-first loop and its two strategies, A* and lazy greedy.
 - `relevance`: the models that can contribute to the goal (the others are not grounded),
   and the entities that matter, so that a problem over thousands of entities is solved over

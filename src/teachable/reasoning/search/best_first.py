@@ -79,8 +79,8 @@ class Node:
 
 # A successor on the frontier: its key (the strategy's priority, then the count, so that
 # ties go first in, first out), its state, the node it was reached from (None: the start)
-# and by which step, and its cost. It becomes a Node only when taken, so that the many
-# successors never taken cost no node and no plan.
+# and by which step, and the cost of the steps that reach it (g). It becomes a Node only
+# when taken, so that the many successors never taken cost no node and no plan.
 Entry = tuple[Any, ...]
 
 
