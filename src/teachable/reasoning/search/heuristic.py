@@ -12,7 +12,7 @@ import threading
 from bisect import bisect_left
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
-from itertools import chain
+from itertools import chain, repeat
 from weakref import WeakKeyDictionary
 
 from teachable.reasoning.search.grounding import Compiled
@@ -35,7 +35,7 @@ class Relaxation:
     conditional effect becomes a relaxed action of its own; `owner` maps a relaxed action
     back to its step (for preferred operators). Its atoms are numbered once, the goal's
     first, and `table` turns a state's numbers (`numbered`) into these; the atoms of no
-    relaxed action share one last number that nothing needs."""
+    relaxed action share one last number, `unread`, that nothing needs."""
 
     def __init__(
         self,
@@ -64,9 +64,9 @@ class Relaxation:
         self.free = [i for i, p in enumerate(self.pre) if not p]
         self.widest = max(1, *map(len, self.pre)) if self.pre else 1
         self.start: dict[int, tuple[list[int], list[int]]] = {}  # by unit (see `explore`)
-        self.table = [n] * len(ids)
-        for a, x in ids.items():
-            self.table[x] = self.ids.get(a, n)
+        found = ((ids.get(a), x) for a, x in self.ids.items())
+        self.table = {number: x for number, x in found if number is not None}
+        self.unread = n
         self.goal_table = {goal_ids[a]: x for a, x in self.ids.items() if x < self.goals}
         self.known: dict[Numbers, Estimate | None] = {}  # the estimates made, by state
 
@@ -232,7 +232,7 @@ class FF:
             return known[s]
         missing = list(map(r.goal_table.__getitem__, self.positive - s))
         unmet = self.problem.negative_unmet(s) if self.negative else 0
-        found = known[s] = r.estimate(map(r.table.__getitem__, s), missing, unmet)
+        found = known[s] = r.estimate(map(r.table.get, s, repeat(r.unread)), missing, unmet)
         if len(known) > KNOWN:
             known.clear()
         return found

@@ -12,7 +12,7 @@ from __future__ import annotations
 from collections import Counter
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
-from itertools import chain
+from itertools import chain, repeat
 from typing import cast
 
 from teachable.reasoning.search.grounding import Compiled, Fluents, Grounded
@@ -92,14 +92,14 @@ class NumberedSteps:
         self.steps = [_step(c, ids) for c in steps]
         usable = [(i, st) for i, st in enumerate(self.steps) if st is not None]
         shared = Counter(x for _, st in usable for x in st.pre)
-        keyed: list[list[int]] = [[] for _ in range(len(ids))]
+        keyed: dict[int, list[int]] = {}
         self.unkeyed: list[int] = []
         for i, st in usable:
             if st.pre:
-                keyed[min(st.pre, key=lambda x: (shared[x], x))].append(i)
+                keyed.setdefault(min(st.pre, key=lambda x: (shared[x], x)), []).append(i)
             else:
                 self.unkeyed.append(i)
-        self.keyed: list[tuple[int, ...]] = [tuple(k) for k in keyed]
+        self.keyed: dict[int, tuple[int, ...]] = {x: tuple(k) for x, k in keyed.items()}
         empty: Numbers = frozenset()
         self.pre = [empty if st is None else st.pre for st in self.steps]
         self.neg = [empty if st is None else st.neg for st in self.steps]
@@ -111,7 +111,7 @@ class NumberedSteps:
     def candidates(self, s: Numbers) -> list[int]:
         """The steps indexed under an atom of `s` (or under none), in the order of the
         steps: every step applicable in `s` is among them."""
-        found = [*self.unkeyed, *chain.from_iterable(map(self.keyed.__getitem__, s))]
+        found = [*self.unkeyed, *chain.from_iterable(map(self.keyed.get, s, repeat(())))]
         found.sort()
         return found
 
