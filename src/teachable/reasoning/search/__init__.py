@@ -10,7 +10,10 @@ The package is laid out as pyperplan lays out its search:
   model changes); `replay`, a plan grounded again over a state.
 - `problem`: groundings shared by the states of a world with the same static facts, and one
   search problem over them.
-- `heuristic`: the FF heuristic over integer-indexed relaxed actions.
+- `numbered`: a grounding's fluents numbered once, so that the search's states are sets of
+  integers and its steps are compiled to them (hashed and compared in C, not through the
+  atoms' Python methods).
+- `heuristic`: the FF heuristic over integer-indexed relaxed actions, by buckets of costs.
 - `best_first`: the one best-first loop and its two strategies, A* and lazy greedy.
 - `relevance`: the models that can contribute to the goal (the others are not grounded),
   and the entities that matter, so that a problem over thousands of entities is solved over
@@ -26,7 +29,13 @@ from collections.abc import Iterable, Sequence
 
 from teachable.reasoning.limits import AGENT_BUDGET, DEFAULT_DEPTH, NODE_LIMIT
 from teachable.reasoning.models import ActionModel
-from teachable.reasoning.search.best_first import STRATEGIES, SearchResult, Status, solve
+from teachable.reasoning.search.best_first import (
+    STRATEGIES,
+    SearchResult,
+    Status,
+    solve,
+    uncollected,
+)
 from teachable.reasoning.search.grounding import (
     fluent_predicates,
     goal_holds,
@@ -74,6 +83,18 @@ def search(
         raise ValueError(f"unknown search strategy {strategy!r}; use 'astar' or 'greedy'")
     if goal_holds(goal, state):
         return SearchResult(Status.FOUND)
+    with uncollected():  # grounding and every search below (see best_first.uncollected)
+        return _search(state, goal, models, max_depth, node_limit, strategy)
+
+
+def _search(
+    state: State,
+    goal: Sequence[Literal],
+    models: Iterable[ActionModel],
+    max_depth: int,
+    node_limit: int,
+    strategy: str,
+) -> SearchResult:
     changing = [m for m in models if m.has_effects]
     usable = relevant_models(goal, changing)
     # What the other models change is still no static fact: the state is split as it is for
