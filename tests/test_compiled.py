@@ -138,3 +138,29 @@ def test_english_words_agree_with_wordfreq(folder: Path) -> None:
         is_english.cache_clear()
         for word in ("discard", "Tidy", "MUG", "xyzzyq", "a", "naïve", "e-mail", "don't", "3d"):
             assert is_english(word) == (zipf_frequency(word, "en") >= ENGLISH_ZIPF), word
+
+
+def test_wordnet_kept_in_the_cache_folder_gives_what_the_file_gives(
+    folder: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from teachable.language import thesaurus
+
+    if thesaurus.source() is None:
+        pytest.skip("WordNet (Debian's wordnet-base) is not installed")
+    new = ["chuck", "toss", "ditch", "take", "move", "fetch", "grab", "carry", "tidy", "drop"]
+    known = ["discard", "deliver", "bring", "clean", "pick", "put", "go", "lead"]
+    pairs = [(a, b) for a in new for b in known]
+
+    def answers() -> list[bool]:
+        thesaurus._senses.cache_clear()
+        return [thesaurus.near(a, b) for a, b in pairs]
+
+    monkeypatch.setenv("TEACHABLE_CACHE", "")
+    from_file = answers()
+    monkeypatch.setenv("TEACHABLE_CACHE", str(folder))
+    assert answers() == from_file  # read and kept
+    assert len(list(folder.glob("wordnet-*.sqlite"))) == 3
+    thesaurus._read.cache_clear()
+    assert answers() == from_file  # asked of the kept files, the file not read
+    assert thesaurus._read.cache_info().currsize == 0
+    assert any(from_file) and not all(from_file)

@@ -17,15 +17,19 @@ verb when a sense of the one is related to a sense of the other by WordNet's own
 
 The links go one way only: two hops up from the new word, one from the task, so that a task
 is not offered for a verb as general as "move". Without WordNet no verbs are near, and only
-spelling is offered. The file is read once, on first use (about 0.15 s)."""
+spelling is offered. The file is read once, on first use, and kept in the cache folder
+(`wordlists.py`)."""
 
 from __future__ import annotations
 
 import functools
 import os
 from collections import defaultdict
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
+
+from teachable.language.wordlists import Links, kept_links
 
 DEBIAN = Path("/usr/share/wordnet/data.verb")
 HYPERNYM = "@"
@@ -43,15 +47,15 @@ def source() -> Path | None:
 class Senses:
     """WordNet's verbs: each word's senses, and each sense's links."""
 
-    of_word: dict[str, frozenset[str]]
-    kind_of: dict[str, frozenset[str]]  # sense -> the senses it is directly a kind of
-    group: dict[str, frozenset[str]]  # sense -> the senses of its verb group
+    of_word: Links
+    kind_of: Links  # sense -> the senses it is directly a kind of
+    group: Links  # sense -> the senses of its verb group
 
     def up(self, sense: str, steps: int) -> frozenset[str]:
         """The sense and what it is a kind of, at most `steps` kinds up."""
         seen, edge = {sense}, {sense}
         for _ in range(steps):
-            edge = {p for s in edge for p in self.kind_of.get(s, ())} - seen
+            edge = {p for s in edge for p in self.kind_of.get(s, frozenset())} - seen
             seen |= edge
         return frozenset(seen)
 
@@ -61,28 +65,45 @@ class Senses:
 
 @functools.cache
 def _senses() -> Senses:
+    """WordNet's verbs, from the cache folder once they have been read there (reading the
+    file takes about 70 ms, more than the rest of a process that meets a new verb)."""
     path = source()
+    if path is None:
+        return Senses({}, {}, {})
+
+    def part(n: int) -> Callable[[], dict[str, frozenset[str]]]:
+        return lambda: _read(path)[n]
+
+    return Senses(
+        kept_links("wordnet-senses", path, part(0)),
+        kept_links("wordnet-kinds", path, part(1)),
+        kept_links("wordnet-groups", path, part(2)),
+    )
+
+
+@functools.cache
+def _read(path: Path) -> tuple[dict[str, frozenset[str]], ...]:
+    """Each word's senses, each sense's kinds and each sense's verb group, from the file."""
     by_word: dict[str, set[str]] = defaultdict(set)
     links: dict[str, dict[str, set[str]]] = {s: defaultdict(set) for s in (HYPERNYM, VERB_GROUP)}
-    if path is not None:
-        with path.open(encoding="latin-1") as lines:
-            for line in lines:
-                if line.startswith("  "):
-                    continue  # the licence at the top
-                fields = line.split(" | ", 1)[0].split()
-                offset, count = fields[0], int(fields[3], 16)
-                for i in range(count):
-                    by_word[fields[4 + 2 * i].lower().replace("_", "-")].add(offset)
-                at = 4 + 2 * count
-                for i in range(int(fields[at])):
-                    symbol, target = fields[at + 1 + 4 * i], fields[at + 2 + 4 * i]
-                    if symbol in links:
-                        links[symbol][offset].add(target)
+    with path.open(encoding="latin-1") as lines:
+        for line in lines:
+            if line.startswith("  "):
+                continue  # the licence at the top
+            fields = line.split(" | ", 1)[0].split()
+            offset, count = fields[0], int(fields[3], 16)
+            for i in range(count):
+                by_word[fields[4 + 2 * i].lower().replace("_", "-")].add(offset)
+            at = 4 + 2 * count
+            for i in range(int(fields[at])):
+                symbol, target = fields[at + 1 + 4 * i], fields[at + 2 + 4 * i]
+                if symbol in links:
+                    links[symbol][offset].add(target)
 
     def frozen(d: dict[str, set[str]]) -> dict[str, frozenset[str]]:
         return {k: frozenset(v) for k, v in d.items()}
 
-    return Senses(frozen(by_word), frozen(links[HYPERNYM]), frozen(links[VERB_GROUP]))
+    return frozen(by_word), frozen(links[HYPERNYM]), frozen(links[VERB_GROUP])
 
 
 def near(word: str, other: str) -> bool:

@@ -16,7 +16,7 @@ import os
 import sqlite3
 import tempfile
 import threading
-from collections.abc import Callable, Container, Iterable
+from collections.abc import Callable, Container, Iterable, Mapping
 from contextlib import suppress
 from functools import cache
 from pathlib import Path
@@ -45,40 +45,96 @@ class KeptWords(Container[str]):
             return self.db.execute("SELECT 1 FROM words LIMIT 1").fetchone() is not None
 
 
+class KeptLinks:
+    """A relation from words to words (a verb's senses, a sense's kinds) in an SQLite
+    file, asked one word at a time: `get` as a dict of frozensets gives it."""
+
+    def __init__(self, db: sqlite3.Connection) -> None:
+        self.db = db
+        self.lock = threading.Lock()
+        self.asked: dict[str, frozenset[str]] = {}  # the answers so far: few words are asked
+
+    def get(self, key: str, default: frozenset[str] = frozenset()) -> frozenset[str]:
+        found = self.asked.get(key)
+        if found is None:
+            with self.lock:
+                rows = self.db.execute("SELECT value FROM links WHERE key = ?", (key,))
+                found = self.asked[key] = frozenset(r[0] for r in rows)
+        return found or default
+
+
 def kept_words(kind: str, source: Path, make: Callable[[], Iterable[str]]) -> Container[str]:
     """The words `make` gives from `source`, from the cache folder when it holds them."""
+    path = _kept_path(kind, source)
+    if path is None:
+        return frozenset(make())
+    db = _opened(path, "words")
+    if db is not None:
+        return KeptWords(db)
+    words = frozenset(make())
+    _keep(path, "words", ("word",), ((w,) for w in words))
+    return words
+
+
+Links = Mapping[str, frozenset[str]] | KeptLinks  # what `kept_links` gives
+
+
+def kept_links(kind: str, source: Path, make: Callable[[], Mapping[str, frozenset[str]]]) -> Links:
+    """The relation `make` gives from `source`, from the cache folder when it holds it."""
+    path = _kept_path(kind, source)
+    if path is None:
+        return make()
+    db = _opened(path, "links")
+    if db is not None:
+        return KeptLinks(db)
+    links = make()
+    rows = ((key, value) for key, values in links.items() for value in values)
+    _keep(path, "links", ("key", "value"), rows)
+    return links
+
+
+def _kept_path(kind: str, source: Path) -> Path | None:
+    """Where what is made from `source` is kept: named by the file's path, size and time;
+    None when there is no cache folder or no such file."""
     folder = cache_folder()
     try:
         stat = source.stat()
     except OSError:
-        folder = None
+        return None
     if folder is None:
-        return frozenset(make())
+        return None
     described = repr((FORMAT, kind, str(source), stat.st_size, stat.st_mtime_ns))
-    path = folder / f"{kind}-{hashlib.sha256(described.encode()).hexdigest()[:32]}.sqlite"
+    return folder / f"{kind}-{hashlib.sha256(described.encode()).hexdigest()[:32]}.sqlite"
+
+
+def _opened(path: Path, table: str) -> sqlite3.Connection | None:
     try:
         db = sqlite3.connect(f"{path.as_uri()}?mode=ro", uri=True, check_same_thread=False)
-        db.execute("SELECT 1 FROM words LIMIT 1")
-        return KeptWords(db)
+        db.execute(f"SELECT 1 FROM {table} LIMIT 1")
+        return db
     except sqlite3.Error:
-        pass
-    words = frozenset(make())
-    _keep(words, path)
-    return words
+        return None
 
 
-def _keep(words: Iterable[str], path: Path) -> None:
+def _keep(
+    path: Path, table: str, columns: tuple[str, ...], rows: Iterable[tuple[str, ...]]
+) -> None:
+    """Write the table (its columns its primary key) whole to a temporary name, then rename
+    it: all of it or nothing."""
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         fd, temporary = tempfile.mkstemp(prefix=path.name, suffix=".part", dir=path.parent)
         os.close(fd)
     except OSError:
         return
+    typed = ", ".join(f"{c} TEXT" for c in columns)
+    marks = ", ".join("?" for _ in columns)
     try:
         db = sqlite3.connect(temporary)
         with db:
-            db.execute("CREATE TABLE words (word TEXT PRIMARY KEY) WITHOUT ROWID")
-            db.executemany("INSERT OR IGNORE INTO words VALUES (?)", ((w,) for w in words))
+            key = ", ".join(columns)
+            db.execute(f"CREATE TABLE {table} ({typed}, PRIMARY KEY ({key})) WITHOUT ROWID")
+            db.executemany(f"INSERT OR IGNORE INTO {table} VALUES ({marks})", rows)
         db.close()
         os.replace(temporary, path)
     except (OSError, sqlite3.Error):
