@@ -3,8 +3,10 @@ one (atoms, literals), so that the database stays readable with the sqlite3 shel
 
 from __future__ import annotations
 
+import json
 from collections.abc import Iterable
 from dataclasses import replace
+from datetime import UTC, datetime
 from typing import Any
 
 from teachable.tasks.editing import Version
@@ -15,6 +17,16 @@ from teachable.world.atoms import Atom, Literal, parse_literal
 from teachable.world.calls import Arg, TaskCall
 
 JSON = dict[str, Any]
+
+
+def dump(data: object) -> str:
+    """The text a value is kept as: JSON, keys sorted, readable in the sqlite3 shell."""
+    return json.dumps(data, sort_keys=True, ensure_ascii=False)
+
+
+def now() -> str:
+    """When something is kept or changed, to the second, in UTC."""
+    return datetime.now(UTC).isoformat(timespec="seconds")
 
 
 def literals_out(lits: Iterable[Literal]) -> list[str]:

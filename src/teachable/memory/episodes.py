@@ -14,7 +14,6 @@ import json
 import sqlite3
 from collections.abc import Sequence
 from dataclasses import dataclass
-from datetime import UTC, datetime
 from typing import Any
 
 from teachable.memory import codec
@@ -49,10 +48,10 @@ def write(db: sqlite3.Connection, domain: str, episode: Episode, last: Link | No
         (
             domain,
             episode.task,
-            _dump(codec.call_out(episode.call)),
-            datetime.now(UTC).isoformat(timespec="seconds"),
-            _dump(kept),
-            _dump(codec.change_out(last_state(episode), episode.end_state)),
+            codec.dump(codec.call_out(episode.call)),
+            codec.now(),
+            codec.dump(kept),
+            codec.dump(codec.change_out(last_state(episode), episode.end_state)),
         ),
     )
     before = start  # each step's state is kept as what changed since
@@ -62,9 +61,9 @@ def write(db: sqlite3.Connection, domain: str, episode: Episode, last: Link | No
             (
                 cur.lastrowid,
                 seq,
-                _dump(codec.call_out(step.subtask)),
+                codec.dump(codec.call_out(step.subtask)),
                 step.subgoal,
-                _dump(codec.change_out(before, step.start_state)),
+                codec.dump(codec.change_out(before, step.start_state)),
                 int(step.instructed),
             ),
         )
@@ -142,7 +141,3 @@ def _end_of(db: sqlite3.Connection, eid: int, ends: dict[int, frozenset[Atom]]) 
 def last_state(episode: Episode) -> frozenset[Atom]:
     """The state the episode's end is kept against: that of its last step, or its start."""
     return episode.steps[-1].start_state if episode.steps else episode.start_state
-
-
-def _dump(data: Any) -> str:
-    return json.dumps(data, sort_keys=True, ensure_ascii=False)

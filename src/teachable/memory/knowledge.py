@@ -16,10 +16,10 @@ import enum
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from contextlib import suppress
 from dataclasses import dataclass, replace
-from datetime import UTC, datetime
 
 from teachable.errors import MemoryBusy, MemoryFileError
 from teachable.learning.hierarchy import task_model
+from teachable.memory import codec
 from teachable.memory.learned import LearnedTasks
 from teachable.memory.relevant import LearnedModels
 from teachable.memory.store import Memory
@@ -210,7 +210,7 @@ class Knowledge:
             self.synonyms.pop(word, None)
         self.synonyms.update(after.synonyms)
         self._forget_indexes()
-        kept, made = Kept.UNSAVED, replace(change, made=_now())
+        kept, made = Kept.UNSAVED, replace(change, made=codec.now())
         if not self.memory.read_only:
             try:
                 made = self.memory.change(self.domain, change, undoes.id if undoes else 0)
@@ -316,7 +316,3 @@ class Replacing:
     said: str
     kind: Kind = "reteach"
     fresh: bool = True
-
-
-def _now() -> str:
-    return datetime.now(UTC).isoformat(timespec="seconds")

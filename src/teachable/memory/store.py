@@ -12,7 +12,6 @@ import sqlite3
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from contextlib import contextmanager, suppress
 from dataclasses import replace
-from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any, TypeVar
 
@@ -193,7 +192,7 @@ class Memory:
         """Write a task's TCN, its new rules and its episode in one transaction."""
         tcn = lesson.tcn
         with self.transaction():
-            index.write(self.db, tcn.domain, tcn, _dump(codec.tcn_out(tcn)), _now())
+            index.write(self.db, tcn.domain, tcn, codec.dump(codec.tcn_out(tcn)), codec.now())
             for rule in lesson.policy:
                 self._add_rule(tcn.domain, rule.task, "policy", codec.policy_out(rule))
             for prop in lesson.proposals:
@@ -226,13 +225,13 @@ class Memory:
         """Make a change to a task in one transaction: what `before` holds leaves memory,
         what `after` holds takes its place, and the change is kept (marking the one it
         undoes, if any). Returns the change as kept, with its number and time."""
-        made = _now()
+        made = codec.now()
         with self.transaction():
             self._drop(domain, sorted(change.before.keys | change.after.keys))
             for word, _ in change.before.synonyms:
                 self.db.execute("DELETE FROM synonym WHERE domain=? AND word=?", (domain, word))
             for tcn in change.after.tcns:
-                index.write(self.db, domain, tcn, _dump(codec.tcn_out(tcn)), made)
+                index.write(self.db, domain, tcn, codec.dump(codec.tcn_out(tcn)), made)
             for rule in change.after.policy:
                 self._add_rule(domain, rule.task, "policy", codec.policy_out(rule))
             for prop in change.after.proposals:
@@ -251,8 +250,8 @@ class Memory:
                     change.said,
                     change.who,
                     made,
-                    _dump(codec.version_out(change.before)),
-                    _dump(codec.version_out(change.after)),
+                    codec.dump(codec.version_out(change.before)),
+                    codec.dump(codec.version_out(change.after)),
                 ),
             )
             if undoes:
@@ -297,7 +296,7 @@ class Memory:
         with self.transaction():
             self.db.execute(
                 "INSERT OR REPLACE INTO fact VALUES (?, ?, ?, ?)",
-                (domain, world, str(fact), _now()),
+                (domain, world, str(fact), codec.now()),
             )
 
     def forget_fact(self, domain: str, world: str, fact: Atom) -> None:
@@ -314,7 +313,7 @@ class Memory:
     def _add_rule(self, domain: str, task: str, kind: str, body: codec.JSON) -> None:
         self.db.execute(
             "INSERT OR IGNORE INTO rule (domain, task, kind, body) VALUES (?, ?, ?, ?)",
-            (domain, task, kind, _dump(body)),
+            (domain, task, kind, codec.dump(body)),
         )
 
     def _add_episode(self, domain: str, episode: Episode) -> None:
@@ -335,11 +334,3 @@ def _write_error(path: str, e: sqlite3.OperationalError) -> MemoryFileError:
 def _fault(e: Exception) -> str:
     text = str(e)
     return f"{type(e).__name__}: {text}" if text else type(e).__name__
-
-
-def _dump(data: object) -> str:
-    return json.dumps(data, sort_keys=True, ensure_ascii=False)
-
-
-def _now() -> str:
-    return datetime.now(UTC).isoformat(timespec="seconds")
