@@ -62,9 +62,9 @@ def index_of(state: State | StateIndex) -> StateIndex:
     again (the beliefs of a decision are matched against every rule and model)."""
     if isinstance(state, StateIndex):
         return state
-    for known, index in tuple(_INDEXED):
-        if known is state:
-            return index
+    kept = _kept(state)
+    if kept is not None:
+        return kept
     if _INDEXED:  # most states matched are a step away from the last (the beliefs, a plan's)
         return adopt(_INDEXED[0][1].changed(state))
     return adopt(StateIndex(state))
@@ -82,10 +82,13 @@ def facts(state: State | StateIndex, pred: str) -> list[Atom]:
     beliefs have), else by looking at every atom, without making an index to keep."""
     if isinstance(state, StateIndex):
         return state.facts(pred)
-    for known, index in tuple(_INDEXED):
-        if known is state:
-            return index.facts(pred)
-    return [a for a in state if a.pred == pred]
+    index = _kept(state)
+    return index.facts(pred) if index is not None else [a for a in state if a.pred == pred]
+
+
+def _kept(state: State) -> StateIndex | None:
+    """The kept index of this very state, if there is one."""
+    return next((index for known, index in tuple(_INDEXED) if known is state), None)
 
 
 def unify(pattern: Atom, ground: Atom, binding: Binding) -> dict[str, str] | None:
