@@ -20,15 +20,12 @@ from teachable.language.frames import (
     Clause,
     CommandFrame,
     DoneFrame,
-    FactFrame,
     Frame,
     FrameArg,
     GoalFrame,
     NounPhrase,
     Number,
-    QuestionFrame,
     Quoted,
-    StepsFrame,
     StopFrame,
 )
 from teachable.language.parser import parse, parse_noun_phrase
@@ -515,9 +512,7 @@ def test_parse_returns_a_frame_or_raises_parse_failure(text: str) -> None:
         assert failure.column is None or 1 <= failure.column <= len(text) + 1
         assert failure.word is None or failure.word in text
     else:
-        assert isinstance(
-            frame, CommandFrame | StepsFrame | GoalFrame | DoneFrame | QuestionFrame | FactFrame
-        )
+        assert isinstance(frame, Frame)  # any of the frames, "No." a correction among them
         assert frame.text == text.strip()
     try:
         phrase = parse_noun_phrase(text)
