@@ -3,7 +3,9 @@ when the grammar changed, the file is damaged, or the folder cannot be written."
 
 from __future__ import annotations
 
+import marshal
 from pathlib import Path
+from typing import Any
 
 import pytest
 
@@ -100,6 +102,40 @@ def test_the_sentence_parser_loaded_from_the_cache_reads_the_same(folder: Path) 
             assert _outcome(loaded, text, start) == _outcome(built, text, start), (text, start)
 
 
+def _fields(obj: Any) -> Any:
+    """An object of lark's as its class and every attribute, nested objects included."""
+    if isinstance(obj, list | tuple):
+        return [_fields(x) for x in obj]
+    names = [*getattr(type(obj), "__slots__", ()), *getattr(obj, "__dict__", {})]
+    if not names:
+        return obj
+    return type(obj).__name__, {n: _fields(getattr(obj, n)) for n in names if hasattr(obj, n)}
+
+
+def test_the_memo_kept_as_shared_nodes_is_lark_s_own() -> None:
+    """The terminals and rules decoded from the packed table are those lark decodes from its
+    own form, field by field; the grammar's many repeated symbols are written once."""
+    from lark import Lark
+    from lark.grammar import Rule
+    from lark.lexer import TerminalDef
+    from lark.utils import SerializeMemoizer
+
+    grammar = (Path(parser.__file__).parent / "grammar.lark").read_text(encoding="utf-8")
+    built = Lark(grammar, parser="lalr", start=["sentence", "noun_phrase"], maybe_placeholders=True)
+    _, memo = built.memo_serialize([TerminalDef, Rule])
+    packed = compiled._packed(memo)
+    assert "nodes" in packed and len(marshal.dumps(packed)) < len(marshal.dumps(memo)) / 2
+    lark_s = SerializeMemoizer.deserialize(memo, {"Rule": Rule, "TerminalDef": TerminalDef}, {})
+    ours = compiled._unpacked(marshal.loads(marshal.dumps(packed)))
+    assert ours.keys() == lark_s.keys()
+    assert all(_fields(ours[k]) == _fields(lark_s[k]) for k in lark_s)
+
+
+def test_a_memo_that_does_not_pack_is_kept_as_lark_wrote_it() -> None:
+    memo = {0: {"name": "A", "pattern": {"@": 3}, "priority": 0, "__type__": "TerminalDef"}}
+    assert compiled._packed(memo) is memo
+
+
 def test_a_kept_parser_of_another_format_is_built_again(
     folder: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
@@ -164,3 +200,45 @@ def test_wordnet_kept_in_the_cache_folder_gives_what_the_file_gives(
     assert answers() == from_file  # asked of the kept files, the file not read
     assert thesaurus._read.cache_info().currsize == 0
     assert any(from_file) and not all(from_file)
+
+
+# -- lark without `regex` ---------------------------------------------------------------------
+
+_BUILT_TABLES = """
+import hashlib, sys
+from pathlib import Path
+if sys.argv[1] == "with":
+    import regex, lark  # lark finds `regex`
+else:
+    import teachable.language  # lark is imported with `regex` hidden
+import lark.utils
+from lark import Lark
+import teachable.language.parser as parser
+grammar = (Path(parser.__file__).parent / "grammar.lark").read_text(encoding="utf-8")
+built = Lark(grammar, parser="lalr", lexer="contextual", maybe_placeholders=True,
+             start=["sentence", "statement", "noun_phrase", "fact"])
+terminals = sorted(
+    (t.name, type(t.pattern).__name__, t.pattern.value, sorted(t.pattern.flags),
+     t.pattern.max_width, t.pattern.min_width, t.priority)
+    for t in built.terminals
+)
+print(lark.utils._has_regex, hashlib.sha256(repr(terminals).encode()).hexdigest())
+"""
+
+
+def test_lark_imported_without_regex_builds_the_same_parser() -> None:
+    """Hiding `regex` from lark (language/__init__.py) changes nothing lark builds from
+    grammar.lark: `regex` only changes how the widths of the terminals' expressions are
+    found (lark's own build orders its states differently in each process, so the terminals
+    are what is compared); `regex` is still there for those that import it after."""
+    import subprocess
+    import sys
+
+    def built(how: str) -> list[str]:
+        run = [sys.executable, "-c", _BUILT_TABLES, how]
+        return subprocess.run(run, capture_output=True, text=True, check=True).stdout.split()
+
+    with_regex, without = built("with"), built("without")
+    assert with_regex[0] == "True" and without[0] == "False"
+    assert with_regex[1] == without[1]
+    import regex  # noqa: F401  (importable: the hiding is undone)
