@@ -242,3 +242,40 @@ def test_web_takes_allow_host_more_than_once_and_port_zero() -> None:
     args = parser().parse_args(["web", "--allow-host", "robot.lab", "--allow-host", "10.0.0.5"])
     assert args.allow_host == ["robot.lab", "10.0.0.5"] and args.port == 8000
     assert parser().parse_args(["web", "--port", "0"]).port == 0
+
+
+_CONSOLE = """
+import atexit, sys, threading, time
+atexit.register(lambda: print("exit handler ran"))
+if sys.argv[1] == "thread":
+    threading.Thread(target=lambda: (time.sleep(0.2), print("thread done"))).start()
+sys.argv = ["teachable", "run", sys.argv[2], "--memory", ":memory:"]
+from teachable.cli import console
+console()
+"""
+
+
+@pytest.mark.parametrize("with_thread", [False, True])
+def test_the_program_s_quick_exit_keeps_what_an_orderly_exit_does(
+    tmp_path: Path, with_thread: bool
+) -> None:
+    """`console` skips taking the interpreter apart, not the exit handlers, the output, the
+    exit status or another thread's end."""
+    script = tmp_path / "s.txt"
+    script.write_text("Say 'hello'\n", encoding="utf-8")
+    how = "thread" if with_thread else "alone"
+    done = subprocess.run(
+        [sys.executable, "-c", _CONSOLE, how, str(script)], capture_output=True, text=True
+    )
+    lines = done.stdout.splitlines()
+    assert done.returncode == 0, done.stderr
+    transcript = [line for line in lines if line.startswith((">", " "))]
+    assert transcript == ["> Say 'hello'", "  (I say 'hello')"]
+    assert lines[-1] == "exit handler ran"
+    assert ("thread done" in lines) == with_thread
+    missing = subprocess.run(
+        [sys.executable, "-c", _CONSOLE, how, str(tmp_path / "none.txt")],
+        capture_output=True,
+        text=True,
+    )
+    assert missing.returncode == 2 and "no such script file" in missing.stderr

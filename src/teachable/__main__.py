@@ -1,7 +1,5 @@
 """`python -m teachable` is the `teachable` command."""
 
-import sys
+from teachable.cli import console
 
-from teachable.cli import main
-
-sys.exit(main())
+console()

@@ -3,13 +3,17 @@
 from __future__ import annotations
 
 import argparse
+import atexit
+import contextlib
 import json
 import logging
 import os
 import re
 import sys
+import threading
 from collections.abc import Sequence
 from pathlib import Path
+from typing import NoReturn
 
 from teachable.agent import Agent
 from teachable.cli.files import (
@@ -207,6 +211,24 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 1
 
 
+def console() -> NoReturn:
+    """The `teachable` program: `main`, then an exit that does not take the interpreter
+    apart. Freeing every module and object one by one takes about 30 ms after a one-line
+    `teachable run`, a sixth of the whole process, and nothing of it is needed: what must
+    outlive the process is written by then (the memory commits each change as it is made,
+    as it must to survive a kill). What an orderly exit does besides is done here: the
+    `atexit` handlers (the log's flush, the chat's history), the flush of the output. With
+    another thread still running, the exit is Python's own, which waits for it."""
+    code = main()
+    if threading.active_count() > 1:
+        sys.exit(code)
+    atexit._run_exitfuncs()
+    for stream in (sys.stdout, sys.stderr):
+        with contextlib.suppress(OSError, ValueError):
+            stream.flush()
+    os._exit(code)
+
+
 def _main(argv: Sequence[str] | None) -> int:
     words = list(sys.argv[1:] if argv is None else argv)
     if not words or (words[0].startswith("-") and words[0] not in ("-h", "--help")):
@@ -231,4 +253,4 @@ def _main(argv: Sequence[str] | None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    console()
