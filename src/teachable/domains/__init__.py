@@ -8,11 +8,11 @@ from __future__ import annotations
 import functools
 import importlib
 import pkgutil
-import tomllib
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
+from teachable import kept
 from teachable.errors import DomainError, ModelError
 from teachable.language.lexicon import Lexicon, load_lexicon
 from teachable.reasoning.models import ActionModel, model_from_data
@@ -35,8 +35,8 @@ class Domain:
 
 def load_models(path: Path) -> tuple[ActionModel, ...]:
     try:
-        data = tomllib.loads(path.read_text(encoding="utf-8"))
-    except (OSError, tomllib.TOMLDecodeError) as e:
+        data = kept.toml(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError) as e:  # ValueError: tomllib's TOMLDecodeError, or not UTF-8
         raise ModelError(f"{path}: cannot read the action models: {e}") from e
     try:
         return tuple(model_from_data(name, table) for name, table in data.items())

@@ -37,21 +37,12 @@ from lark.grammar import Rule
 from lark.lexer import TerminalDef
 from lark.utils import SerializeMemoizer
 
+from teachable.kept import cache_folder
 from teachable.language.on_demand import PLUGINS
 
 FORMAT = 4  # bump when what is written changes
 MAGIC = b"teachable-lalr\n"
 SUFFIX = ".lalr"
-
-
-def cache_folder() -> Path | None:
-    """Where parsers are kept, or None when the cache is turned off."""
-    chosen = os.environ.get("TEACHABLE_CACHE")
-    if chosen is not None:
-        return Path(chosen) if chosen else None
-    from platformdirs import user_cache_dir
-
-    return Path(user_cache_dir("teachable", appauthor=False))
 
 
 def cache_key(grammar: str, options: dict[str, Any]) -> str:

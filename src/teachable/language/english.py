@@ -4,9 +4,10 @@ thanks, short forms, modal verbs. Read once, on first use."""
 from __future__ import annotations
 
 import functools
-import tomllib
 from dataclasses import dataclass
 from pathlib import Path
+
+from teachable import kept
 
 
 @dataclass(frozen=True)
@@ -68,7 +69,7 @@ class English:
 
 @functools.cache
 def english() -> English:
-    data = tomllib.loads(Path(__file__).with_name("english.toml").read_text(encoding="utf-8"))
+    data = kept.toml(Path(__file__).with_name("english.toml").read_text(encoding="utf-8"))
 
     def phrases(key: str) -> tuple[tuple[str, ...], ...]:
         split = {tuple(p.lower().split()) for p in data[key]}

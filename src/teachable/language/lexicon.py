@@ -3,13 +3,13 @@ relations of goal clauses. Read from the domain's lexicon.toml (see docs/domains
 
 from __future__ import annotations
 
-import tomllib
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from types import MappingProxyType
 from typing import Any
 
+from teachable import kept
 from teachable.errors import DomainError
 from teachable.language.frames import CommandFrame
 from teachable.world.calls import Arg
@@ -101,8 +101,8 @@ class Lexicon:
 
 def load_lexicon(path: Path) -> Lexicon:
     try:
-        data: dict[str, Any] = tomllib.loads(path.read_text(encoding="utf-8"))
-    except (OSError, tomllib.TOMLDecodeError) as e:
+        data: dict[str, Any] = kept.toml(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError) as e:  # ValueError: tomllib's TOMLDecodeError, or not UTF-8
         raise DomainError(f"{path}: cannot read the lexicon: {e}") from e
     verbs = []
     for i, raw in enumerate(data.get("verb", [])):

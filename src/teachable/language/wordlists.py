@@ -21,7 +21,7 @@ from contextlib import suppress
 from functools import cache
 from pathlib import Path
 
-from teachable.language.compiled import cache_folder
+from teachable.kept import cache_folder
 
 FORMAT = 1  # bump when what is written changes
 

@@ -28,9 +28,9 @@ of the messages. Shipped worlds are found by name in `teachable.domains.worlds`.
 
 from __future__ import annotations
 
-import tomllib
 from pathlib import Path
 
+from teachable import kept
 from teachable.errors import WorldFileError
 from teachable.world.entities import World
 from teachable.world.worldfile.layout import default_layout
@@ -82,8 +82,8 @@ def load_world(path: str | Path) -> World:
 def parse_world(text: str, source: str) -> World:
     """Check the text of a world file; `source` names it in messages and in `World.source`."""
     try:
-        doc = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as e:
+        doc = kept.toml(text)
+    except ValueError as e:  # tomllib's TOMLDecodeError
         raise WorldFileError(source, "", f"not valid TOML: {e}") from None
     except RecursionError:
         raise WorldFileError(source, "", "not valid TOML: nested too deeply") from None
