@@ -11,7 +11,7 @@ from dataclasses import dataclass, replace
 from typing import Any
 
 from teachable.errors import ModelError
-from teachable.reasoning.match import StateIndex, index_of, match
+from teachable.reasoning.match import StateIndex, index_of, match, unify
 from teachable.world.atoms import WILDCARD, Atom, Literal, State, parse_literal
 from teachable.world.calls import Arg, TaskCall
 
@@ -165,20 +165,32 @@ def _typed(params: Sequence[Param], binding: Mapping[str, str], state: StateInde
 
 
 def bindings(
-    model: ActionModel, state: State | StateIndex, relaxed: bool = False
+    model: ActionModel,
+    state: State | StateIndex,
+    relaxed: bool = False,
+    using: Mapping[str, Sequence[Atom]] | None = None,
 ) -> Iterator[dict[str, str]]:
     """Every binding of the model's variables under which its types and preconditions hold
-    (with `relaxed`, its positive preconditions only: what a relaxed search may reach)."""
+    (with `relaxed`, its positive preconditions only: what a relaxed search may reach).
+
+    With `using` (atoms of the state by predicate), only the bindings that need one of those
+    atoms, possibly more than once, and possibly others (all of them when a type or text
+    that is not matched as a literal is among them): a fixpoint that grounds again after
+    the state grew finds only what the new atoms allow (semi-naive evaluation)."""
     index = index_of(state)
     params = (*model.params, *model.extra)
     pre = [lit for lit in model.pre if lit.positive or not relaxed]
     literals = [*type_literals(params), *pre]
     bound_by_literals = {v for lit in literals if lit.positive for v in lit.atom.variables}
     seeds: list[dict[str, str]] = [{}]
+    apart: set[str] = set()  # predicates read other than by matching a literal
     for p in params:
+        if len(p.types) > 1:
+            apart.update(p.types)
         if p.kind == "text" and p.var not in bound_by_literals:
             # A text is any of those the state holds as texts (`text(t)`: what the task at
             # hand was given to say), for a search that chooses what to say.
+            apart.add(TEXT)
             seeds = [
                 {**seed, p.var: a.args[0]}
                 for seed in seeds
@@ -189,16 +201,43 @@ def bindings(
             continue
         if not p.types:
             return  # nothing says what the variable may be: the model cannot be grounded
+        apart.update(p.types)
         seeds = [
             {**seed, p.var: a.args[0]}
             for seed in seeds
             for t in p.types
             for a in index.candidates(Atom(t, ("?",)))
         ]
+    if using is not None and apart.isdisjoint(using):
+        yield from _bindings_using(literals, params, seeds, index, using)
+        return
     for seed in seeds:
         for b in match(literals, index, seed):
             if len(b) == len(params) and _typed(params, b, index):
                 yield b
+
+
+def _bindings_using(
+    literals: list[Literal],
+    params: Sequence[Param],
+    seeds: list[dict[str, str]],
+    index: StateIndex,
+    using: Mapping[str, Sequence[Atom]],
+) -> Iterator[dict[str, str]]:
+    """The bindings under which some positive literal is matched by an atom of `using`:
+    that literal is matched against those atoms alone, the others against the state."""
+    for i, lit in enumerate(literals):
+        if not lit.positive or lit.atom.pred not in using:
+            continue
+        rest = literals[:i] + literals[i + 1 :]
+        for seed in seeds:
+            for atom in using[lit.atom.pred]:
+                start = unify(lit.atom, atom, seed)
+                if start is None:
+                    continue
+                for b in match(rest, index, start):
+                    if len(b) == len(params) and _typed(params, b, index):
+                        yield b
 
 
 # -- reading models from data (a domain's models.toml) ------------------------------------

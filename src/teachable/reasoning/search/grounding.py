@@ -26,26 +26,52 @@ def goal_holds(goal: Sequence[Literal], state: State) -> bool:
     return all(lit.holds(state) for lit in goal)
 
 
-def ground_all(models: Iterable[ActionModel], state: State) -> list[Grounded]:
+Known = tuple[Sequence[Grounded], State]  # every step over a closed set, and that set
+
+
+def ground_all(
+    models: Iterable[ActionModel], state: State, before: Known | None = None
+) -> list[Grounded]:
     """Every step reachable when deletes and negative preconditions are ignored, with the
     model and binding it came from (a plan over a subset is grounded again from them).
 
     The steps come in the order of the pass that first reached them, then of the models as
     given, then of their bindings' values: never of the state's hashing, so that the same
-    problem gives the same plan in every process, whatever PYTHONHASHSEED is."""
+    problem gives the same plan in every process, whatever PYTHONHASHSEED is.
+
+    Each pass after the first finds only the bindings that need an atom the last one added
+    (semi-naive evaluation): the others were found before. `before` is what this function
+    gave for the same models and some state, with that state's closure, when the closure
+    lies within `state` (a universe grown by a few fluents): its steps are those of the
+    first pass that need none of the atoms outside it, so only the others are looked for
+    (conditional models are grounded whole in the first pass). The answer is the same."""
     usable = [m for m in models if m.has_effects]
     reachable: set[Atom] = set(state)
     steps: dict[object, Grounded] = {}
     order: dict[object, tuple[int, int, tuple[tuple[str, str], ...]]] = {}
-    grew: set[str] | None = None  # predicates that gained atoms in the last pass (None: all)
+    # what the last pass added, by predicate (None: the first pass, which matches everything)
+    fresh: dict[str, list[Atom]] | None = None
+    if before is not None and _distinct(usable) and before[1] <= state:
+        fresh = _by_pred(state - before[1])
+        ranks = {(m.name, m.signature): r for r, m in enumerate(usable)}
+        for model, binding, step in before[0]:
+            if not model.conditional:
+                values = tuple(sorted(binding.items()))
+                key = model.name, model.signature, values
+                steps[key] = (model, binding, step)
+                order[key] = (0, ranks[model.name, model.signature], values)
     passes = 0
-    while grew is None or grew:
+    while passes == 0 or fresh:
         index = StateIndex(frozenset(reachable))
         added: set[Atom] = set()
         for rank, model in enumerate(usable):
-            if grew is not None and grew.isdisjoint(read_predicates(model)):
+            # a conditional model is grounded whole again (its effects grow with the state),
+            # and whole in the first pass after `before` (whose steps of it are not kept)
+            whole = passes == 0 and model.conditional
+            if fresh is not None and not whole and fresh.keys().isdisjoint(read_predicates(model)):
                 continue  # nothing it matches changed: every binding and effect is known
-            for binding in bindings(model, index, relaxed=True):
+            using = None if model.conditional else fresh
+            for binding in bindings(model, index, relaxed=True, using=using):
                 values = tuple(sorted(binding.items()))
                 key = model.name, model.signature, values
                 known = steps.get(key)
@@ -60,9 +86,22 @@ def ground_all(models: Iterable[ActionModel], state: State) -> list[Grounded]:
                 if not new <= reachable:
                     added |= new - reachable
                     reachable |= new
-        grew = {a.pred for a in added}
+        fresh = _by_pred(added)
         passes += 1
     return [steps[key] for key in sorted(steps, key=order.__getitem__)]
+
+
+def _by_pred(atoms: Iterable[Atom]) -> dict[str, list[Atom]]:
+    out: dict[str, list[Atom]] = defaultdict(list)
+    for a in atoms:
+        out[a.pred].append(a)
+    return dict(out)
+
+
+def _distinct(models: Sequence[ActionModel]) -> bool:
+    """Whether no two models share a name and signature: the steps of two such models share
+    keys, and which one keeps a key depends on the pass each first reached it in."""
+    return len({(m.name, m.signature) for m in models}) == len(models)
 
 
 def read_predicates(model: ActionModel) -> set[str]:

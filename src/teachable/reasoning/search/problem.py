@@ -14,11 +14,12 @@ from collections import OrderedDict
 from collections.abc import Iterable, Sequence
 from dataclasses import replace
 
-from teachable.reasoning.models import ActionModel
+from teachable.reasoning.models import ActionModel, Step
 from teachable.reasoning.search.grounding import (
     Compiled,
     Fluents,
     Grounded,
+    Known,
     compile_step,
     fluent_predicates,
     ground_all,
@@ -45,18 +46,35 @@ class Universe:
     preconditions ignored, as `ground_all` grounds), so states that differ only in fluents
     share one grounding. Conditional effects are kept where their conditions are reachable."""
 
+    grounded: list[Grounded]
+    fluents: State
+
     def __init__(
         self,
         models: Sequence[ActionModel],
         static: State,
         fluents: State,
         fluent: frozenset[str] | None = None,
+        grown: Universe | None = None,
     ) -> None:
+        """`grown` is the universe of the same models and static facts that this one grows
+        (its fluents lie within `fluents`): its steps are not looked for again."""
         self.fluent = fluent_predicates(models) if fluent is None else fluent
         self.static = static
-        self.grounded, compiled = _compiled(
-            ground_all(models, static | fluents), self.fluent, static
-        )
+        before: Known | None = None
+        made: dict[int, tuple[Step, Compiled | None]] = {}
+        if grown is not None and grown.fluent == self.fluent and grown.static == static:
+            before, made = (grown.grounded, static | grown.fluents), grown.made
+        self.grounded = ground_all(models, static | fluents, before)
+        # each step compiled over fluents, before its patterns are expanded (by identity:
+        # a grown universe keeps the steps it had)
+        self.made: dict[int, tuple[Step, Compiled | None]] = {}
+        compiled: list[Compiled | None] = []
+        for _, _, step in self.grounded:
+            kept = made.get(id(step))
+            c = kept[1] if kept else compile_step(step, self.fluent, static)
+            self.made[id(step)] = step, c
+            compiled.append(c)
         reached = set(fluents)
         # The relaxed steps over numbered fluents: an entry is a step (effect -1) or one of
         # its conditional effects (its conditions and the step's preconditions).
@@ -210,7 +228,7 @@ def grounding(
         universe = _universes.get(key)
         if universe is None or not start <= universe.fluents:
             fluents = start | universe.fluents if universe is not None else start
-            universe = Universe(usable, static, fluents, fluent)
+            universe = Universe(usable, static, fluents, fluent, universe)
         _universes[key] = universe
         _universes.move_to_end(key)
         while len(_universes) > GROUNDINGS:

@@ -1,0 +1,146 @@
+"""Semi-naive grounding and grown universes give the steps the plain fixpoint gives, in its
+order (the order decides ties in search): compared here with the fixpoint as it was, which
+matched every model against the whole reachable set in each pass. The order of a step's
+conditional effects is that of matching over a set, which follows the hashing of strings
+(it differs between processes already): those are compared as sets."""
+
+from __future__ import annotations
+
+import random
+from collections.abc import Iterable, Sequence
+from dataclasses import replace
+
+import pytest
+
+from teachable.agent import Agent
+from teachable.domains.office.worldgen import generate_world, split_entities
+from teachable.domains.worlds import find_world
+from teachable.memory.store import Memory
+from teachable.reasoning.match import StateIndex
+from teachable.reasoning.models import ActionModel, bindings, ground
+from teachable.reasoning.search.grounding import Grounded, fluent_predicates, ground_all
+from teachable.reasoning.search.problem import Universe
+from teachable.reasoning.search.relevance import relevant_models
+from teachable.world.atoms import Atom, State, parse_literal
+from teachable.world.worldfile import load_world, parse_world
+
+
+def plain_ground_all(models: Iterable[ActionModel], state: State) -> list[Grounded]:
+    """`ground_all` before semi-naive evaluation: each pass matches the models whose
+    predicates grew against the whole reachable set."""
+    usable = [m for m in models if m.has_effects]
+    reachable: set[Atom] = set(state)
+    steps: dict[object, Grounded] = {}
+    order: dict[object, tuple[int, int, tuple[tuple[str, str], ...]]] = {}
+    grew: set[str] | None = None
+    passes = 0
+    while grew is None or grew:
+        index = StateIndex(frozenset(reachable))
+        added: set[Atom] = set()
+        for rank, model in enumerate(usable):
+            reads = {t for p in (*model.params, *model.extra) for t in p.types}
+            reads |= {lit.atom.pred for lit in model.pre}
+            reads |= {lit.atom.pred for e in model.conditional for lit in e.when}
+            if grew is not None and grew.isdisjoint(reads):
+                continue
+            for binding in bindings(model, index, relaxed=True):
+                values = tuple(sorted(binding.items()))
+                key = model.name, model.signature, values
+                known = steps.get(key)
+                if known is not None and not model.conditional:
+                    continue
+                step = ground(model, binding, index)
+                if known is not None and len(known[2].conditional) == len(step.conditional):
+                    continue
+                steps[key] = (model, binding, step)
+                order.setdefault(key, (passes, rank, values))
+                new = set(step.add).union(*(c_add for _, c_add, _ in step.conditional))
+                if not new <= reachable:
+                    added |= new - reachable
+                    reachable |= new
+        grew = {a.pred for a in added}
+        passes += 1
+    return [steps[key] for key in sorted(steps, key=order.__getitem__)]
+
+
+def same(steps: Iterable[Grounded]) -> list[Grounded]:
+    """The steps with their conditional effects in one order."""
+    return [
+        (m, b, replace(s, conditional=tuple(sorted(s.conditional, key=repr)))) for m, b, s in steps
+    ]
+
+
+def _agent(world_text: str | None = None) -> Agent:
+    world = load_world(find_world("office")) if world_text is None else None
+    world = world or parse_world(world_text or "", "generated.toml")
+    return Agent(world=world, memory=Memory())
+
+
+def _worlds() -> list[Agent]:
+    agents = [_agent()]
+    for size, seed in ((10, 1), (30, 2)):
+        rooms, objects, people = split_entities(size)
+        agents.append(_agent(generate_world(rooms, objects, people, seed)))
+    return agents
+
+
+AGENTS = _worlds()
+
+
+def _model_sets(agent: Agent, rng: random.Random) -> list[list[ActionModel]]:
+    models = [m for m in agent.library().models if m.has_effects]
+    sets = [models, [m for m in models if m.name != "pick-up"]]
+    sets += [rng.sample(models, rng.randint(1, len(models))) for _ in range(3)]
+    goals = ["in(soda, garbage)", "holding(david, package)", "closed(fridge)", "open(fridge)"]
+    sets += [relevant_models([parse_literal(g)], models) for g in goals]
+    return [s for s in sets if s]
+
+
+def _states(agent: Agent, models: Sequence[ActionModel], rng: random.Random) -> list[State]:
+    """The agent's beliefs, some with fluents taken away, some with fluents no model of the
+    set reaches (a person who moved, a thing held without the pick-up model)."""
+    beliefs = agent.beliefs
+    fluent = fluent_predicates(models)
+    start = sorted((a for a in beliefs if a.pred in fluent), key=str)
+    closure = {a for _, _, s in plain_ground_all(models, beliefs) for a in s.add}
+    unreached = sorted(
+        {a for _, _, s in plain_ground_all(agent.library().models, beliefs) for a in s.add}
+        - closure
+        - beliefs,
+        key=str,
+    )
+    states = [beliefs]
+    for _ in range(3):
+        dropped = set(rng.sample(start, rng.randint(0, len(start))))
+        extra = set(rng.sample(unreached, min(len(unreached), rng.randint(0, 4))))
+        states.append((beliefs - dropped) | extra)
+    return states
+
+
+@pytest.mark.parametrize("which", range(len(AGENTS)))
+def test_semi_naive_grounding_gives_the_plain_fixpoints_steps_in_its_order(which: int) -> None:
+    agent = AGENTS[which]
+    rng = random.Random(which)
+    for models in _model_sets(agent, rng):
+        for state in _states(agent, models, rng):
+            assert same(ground_all(models, state)) == same(plain_ground_all(models, state))
+
+
+@pytest.mark.parametrize("which", range(len(AGENTS)))
+def test_a_grown_universe_is_the_universe_made_whole(which: int) -> None:
+    agent = AGENTS[which]
+    rng = random.Random(100 + which)
+    for models in _model_sets(agent, rng):
+        fluent = fluent_predicates(agent.library().models)
+        states = _states(agent, models, rng)
+        static = frozenset(a for a in states[0] if a.pred not in fluent)
+        universe = Universe(models, static, states[0] - static, fluent)
+        for state in states[1:]:
+            start = state - static
+            fluents = start | universe.fluents
+            grown = Universe(models, static, fluents, fluent, universe)
+            assert same(grown.grounded) == same(plain_ground_all(models, static | fluents))
+            whole = Universe(models, static, fluents, fluent)
+            assert grown.fluents == whole.fluents
+            assert same(grown.ground(start).grounded) == same(whole.ground(start).grounded)
+            universe = grown
