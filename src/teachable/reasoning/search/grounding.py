@@ -242,9 +242,18 @@ class Fluents:
             self.by_pred[a.pred].append(a)
         # each fluent's number: a search's states are sets of these (see `numbered`)
         self.ids: dict[Atom, int] = {a: i for i, a in enumerate(atoms)}
+        # what each pattern matches, found once: the steps of a universe share a few patterns
+        # (every step that moves the robot deletes near(self, _))
+        self.matched: dict[Atom, tuple[Atom, ...]] = {}
 
     def matching(self, patterns: Iterable[Atom]) -> frozenset[Atom]:
-        return frozenset(a for p in patterns for a in self.by_pred.get(p.pred, ()) if p.matches(a))
+        return frozenset(a for p in patterns for a in self._matching(p))
+
+    def _matching(self, p: Atom) -> tuple[Atom, ...]:
+        found = self.matched.get(p)
+        if found is None:
+            found = self.matched[p] = tuple(a for a in self.by_pred.get(p.pred, ()) if p.matches(a))
+        return found
 
     def expand(self, c: Compiled) -> Compiled:
         """The step with its patterns replaced by the atoms they match."""
