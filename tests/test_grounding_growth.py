@@ -1,13 +1,14 @@
-"""Semi-naive grounding and grown universes give the steps the plain fixpoint gives, in its
-order (the order decides ties in search): compared here with the fixpoint as it was, which
-matched every model against the whole reachable set in each pass. The order of a step's
-conditional effects is that of matching over a set, which follows the hashing of strings
-(it differs between processes already): those are compared as sets."""
+"""Semi-naive grounding, its join and grown universes give the steps the plain fixpoint
+gives, in its order (the order decides ties in search): compared here with the fixpoint as
+it was, which matched every model against the whole reachable set in each pass, with
+`match`. The order of a step's conditional effects is that of matching over a set, which
+follows the hashing of strings (it differs between processes already): those are compared
+as sets."""
 
 from __future__ import annotations
 
 import random
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import replace
 
 import pytest
@@ -16,8 +17,8 @@ from teachable.agent import Agent
 from teachable.domains.office.worldgen import generate_world, split_entities
 from teachable.domains.worlds import find_world
 from teachable.memory.store import Memory
-from teachable.reasoning.match import StateIndex
-from teachable.reasoning.models import ActionModel, bindings, ground
+from teachable.reasoning.match import StateIndex, match
+from teachable.reasoning.models import TEXT, ActionModel, ground, type_literals
 from teachable.reasoning.search.grounding import Grounded, fluent_predicates, ground_all
 from teachable.reasoning.search.problem import Universe
 from teachable.reasoning.search.relevance import relevant_models
@@ -25,9 +26,36 @@ from teachable.world.atoms import Atom, State, parse_literal
 from teachable.world.worldfile import load_world, parse_world
 
 
+def plain_bindings(model: ActionModel, index: StateIndex) -> Iterator[dict[str, str]]:
+    """`bindings(model, index, relaxed=True)` as it was: `match` over every literal."""
+    params = (*model.params, *model.extra)
+    literals = [*type_literals(params), *(lit for lit in model.pre if lit.positive)]
+    bound = {v for lit in literals for v in lit.atom.variables}
+    seeds: list[dict[str, str]] = [{}]
+    for p in params:
+        if p.kind == "text" and p.var not in bound:
+            texts = index.candidates(Atom(TEXT, ("?",)))
+            seeds = [{**seed, p.var: a.args[0]} for seed in seeds for a in texts]
+            continue
+        if p.var in bound or p.kind != "entity":
+            continue
+        if not p.types:
+            return
+        typed = [a for t in p.types for a in index.candidates(Atom(t, ("?",)))]
+        seeds = [{**seed, p.var: a.args[0]} for seed in seeds for a in typed]
+    for seed in seeds:
+        for b in match(literals, index, seed):
+            if len(b) == len(params) and all(
+                any(Atom(t, (b[p.var],)) in index.state for t in p.types)
+                for p in params
+                if len(p.types) > 1
+            ):
+                yield b
+
+
 def plain_ground_all(models: Iterable[ActionModel], state: State) -> list[Grounded]:
-    """`ground_all` before semi-naive evaluation: each pass matches the models whose
-    predicates grew against the whole reachable set."""
+    """`ground_all` before semi-naive evaluation and its own join: each pass matches the
+    models whose predicates grew against the whole reachable set, with `match`."""
     usable = [m for m in models if m.has_effects]
     reachable: set[Atom] = set(state)
     steps: dict[object, Grounded] = {}
@@ -43,7 +71,7 @@ def plain_ground_all(models: Iterable[ActionModel], state: State) -> list[Ground
             reads |= {lit.atom.pred for e in model.conditional for lit in e.when}
             if grew is not None and grew.isdisjoint(reads):
                 continue
-            for binding in bindings(model, index, relaxed=True):
+            for binding in plain_bindings(model, index):
                 values = tuple(sorted(binding.items()))
                 key = model.name, model.signature, values
                 known = steps.get(key)

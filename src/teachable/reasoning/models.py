@@ -12,7 +12,7 @@ from typing import Any
 
 from teachable.errors import ModelError
 from teachable.reasoning.match import StateIndex, index_of, match, unify
-from teachable.world.atoms import WILDCARD, Atom, Literal, State, parse_literal
+from teachable.world.atoms import WILDCARD, Atom, Literal, State, is_variable, parse_literal
 from teachable.world.calls import Arg, TaskCall
 
 
@@ -212,9 +212,42 @@ def bindings(
         yield from _bindings_using(literals, params, seeds, index, using)
         return
     for seed in seeds:
-        for b in match(literals, index, seed):
+        for b in _matched(literals, index, seed):
             if len(b) == len(params) and _typed(params, b, index):
                 yield b
+
+
+def _matched(
+    literals: Sequence[Literal], index: StateIndex, binding: dict[str, str]
+) -> Iterator[dict[str, str]]:
+    """`match`, with a join of its own for positive literals (what relaxed grounding
+    matches): the same bindings, found with fewer candidates tried."""
+    if all(lit.positive for lit in literals):
+        return _join([lit.atom for lit in literals], index, binding)
+    return match(literals, index, binding)
+
+
+def _join(
+    atoms: list[Atom], index: StateIndex, binding: dict[str, str]
+) -> Iterator[dict[str, str]]:
+    """Every extension of `binding` under which all the atoms hold: the atoms ground under
+    it are tested first, then the one of the fewest candidates is matched (`match` takes
+    them in a fixed order, the relations first: near(self, ?d) before receptacle(?d))."""
+    open_: list[Atom] = []
+    for a in atoms:
+        if any(x == WILDCARD or (x not in binding and is_variable(x)) for x in a.args):
+            open_.append(a)
+        elif a.substitute(binding) not in index.state:
+            return
+    if not open_:
+        yield binding
+        return
+    chosen = min(open_, key=lambda a: len(index.candidates(a)))
+    rest = [a for a in open_ if a is not chosen]
+    for ground in index.candidates(chosen):
+        extended = unify(chosen, ground, binding)
+        if extended is not None:
+            yield from _join(rest, index, extended)
 
 
 def _bindings_using(
@@ -235,7 +268,7 @@ def _bindings_using(
                 start = unify(lit.atom, atom, seed)
                 if start is None:
                     continue
-                for b in match(rest, index, start):
+                for b in _matched(rest, index, start):
                     if len(b) == len(params) and _typed(params, b, index):
                         yield b
 

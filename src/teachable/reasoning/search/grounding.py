@@ -242,17 +242,38 @@ class Fluents:
             self.by_pred[a.pred].append(a)
         # each fluent's number: a search's states are sets of these (see `numbered`)
         self.ids: dict[Atom, int] = {a: i for i, a in enumerate(atoms)}
-        # what each pattern matches, found once: the steps of a universe share a few patterns
-        # (every step that moves the robot deletes near(self, _))
+        # what each pattern and each step's patterns match, found once: the steps of a
+        # universe share a few patterns (every step that moves the robot deletes
+        # near(self, _)), and a set kept is merged into others without hashing its atoms
         self.matched: dict[Atom, tuple[Atom, ...]] = {}
+        self.sets: dict[tuple[Atom, ...], frozenset[Atom]] = {}
+        self.arg_index: dict[tuple[str, int], dict[str, list[Atom]]] = {}
 
-    def matching(self, patterns: Iterable[Atom]) -> frozenset[Atom]:
-        return frozenset(a for p in patterns for a in self._matching(p))
+    def matching(self, patterns: Sequence[Atom]) -> frozenset[Atom]:
+        key = tuple(patterns)
+        found = self.sets.get(key)
+        if found is None:
+            found = self.sets[key] = frozenset(a for p in key for a in self._matching(p))
+        return found
 
     def _matching(self, p: Atom) -> tuple[Atom, ...]:
         found = self.matched.get(p)
         if found is None:
-            found = self.matched[p] = tuple(a for a in self.by_pred.get(p.pred, ()) if p.matches(a))
+            atoms: Sequence[Atom] = self.by_pred.get(p.pred, ())
+            at = next((i for i, x in enumerate(p.args) if x != WILDCARD), None)
+            if at is not None:  # only atoms with that argument there can match (in(soda, _))
+                atoms = self._by_arg(p.pred, at).get(p.args[at], ())
+            found = self.matched[p] = tuple(a for a in atoms if p.matches(a))
+        return found
+
+    def _by_arg(self, pred: str, at: int) -> dict[str, list[Atom]]:
+        """The atoms of a predicate by their argument at `at`, in their order."""
+        found = self.arg_index.get((pred, at))
+        if found is None:
+            found = self.arg_index[pred, at] = defaultdict(list)
+            for a in self.by_pred.get(pred, ()):
+                if len(a.args) > at:
+                    found[a.args[at]].append(a)
         return found
 
     def expand(self, c: Compiled) -> Compiled:
