@@ -18,7 +18,14 @@ from teachable.domains.office.worldgen import generate_world, split_entities
 from teachable.domains.worlds import find_world
 from teachable.memory.store import Memory
 from teachable.reasoning.match import StateIndex, match
-from teachable.reasoning.models import TEXT, ActionModel, ground, type_literals
+from teachable.reasoning.models import (
+    TEXT,
+    ActionModel,
+    ConditionalEffect,
+    Param,
+    ground,
+    type_literals,
+)
 from teachable.reasoning.search.grounding import Grounded, fluent_predicates, ground_all
 from teachable.reasoning.search.problem import Universe
 from teachable.reasoning.search.relevance import relevant_models
@@ -115,9 +122,24 @@ def _worlds() -> list[Agent]:
 AGENTS = _worlds()
 
 
+# a model whose effects shrink as the state grows: a negative condition on an effect
+LOOK_IN = ActionModel(
+    "look-in",
+    (Param("?x", types=("object",)),),
+    pre=(parse_literal("near(self, ?x)"),),
+    conditional=(
+        ConditionalEffect(
+            ("?y",),
+            (parse_literal("in(?y, ?x)"), parse_literal("not visible(?y)")),
+            add=(parse_literal("visible(?y)").atom,),
+        ),
+    ),
+)
+
+
 def _model_sets(agent: Agent, rng: random.Random) -> list[list[ActionModel]]:
     models = [m for m in agent.library().models if m.has_effects]
-    sets = [models, [m for m in models if m.name != "pick-up"]]
+    sets = [models, [m for m in models if m.name != "pick-up"], [*models, LOOK_IN]]
     sets += [rng.sample(models, rng.randint(1, len(models))) for _ in range(3)]
     goals = ["in(soda, garbage)", "holding(david, package)", "closed(fridge)", "open(fridge)"]
     sets += [relevant_models([parse_literal(g)], models) for g in goals]

@@ -14,6 +14,7 @@ from __future__ import annotations
 from collections import defaultdict
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, replace
+from itertools import chain
 
 from teachable.reasoning.match import StateIndex
 from teachable.reasoning.models import ActionModel, Step, bindings, ground
@@ -40,42 +41,55 @@ def ground_all(
     problem gives the same plan in every process, whatever PYTHONHASHSEED is.
 
     Each pass after the first finds only the bindings that need an atom the last one added
-    (semi-naive evaluation): the others were found before. `before` is what this function
-    gave for the same models and some state, with that state's closure, when the closure
-    lies within `state` (a universe grown by a few fluents): its steps are those of the
-    first pass that need none of the atoms outside it, so only the others are looked for
-    (conditional models are grounded whole in the first pass). The answer is the same."""
+    (semi-naive evaluation): the others were found before, and a conditional model's steps
+    are grounded again only when the predicates of its conditions gained atoms. `before`
+    is what this function gave for the same models and some state, with that state's
+    closure, when the closure lies within `state` (a universe grown by a few fluents): its
+    steps are those of the first pass that need none of the atoms outside it, so only the
+    others are looked for (those of a model with a negative condition on an effect, whose
+    effects may shrink as the state grows, are grounded whole). The answer is the same."""
     usable = [m for m in models if m.has_effects]
     reachable: set[Atom] = set(state)
     steps: dict[object, Grounded] = {}
     order: dict[object, tuple[int, int, tuple[tuple[str, str], ...]]] = {}
+    # every binding found of each conditional model, by rank: grounded again when the
+    # predicates of its conditions grow
+    found: dict[int, dict[tuple[tuple[str, str], ...], dict[str, str]]] = defaultdict(dict)
     # what the last pass added, by predicate (None: the first pass, which matches everything)
     fresh: dict[str, list[Atom]] | None = None
     if before is not None and _distinct(usable) and before[1] <= state:
         fresh = _by_pred(state - before[1])
         ranks = {(m.name, m.signature): r for r, m in enumerate(usable)}
         for model, binding, step in before[0]:
-            if not model.conditional:
+            if not _shrinks(model):
                 values = tuple(sorted(binding.items()))
                 key = model.name, model.signature, values
+                rank = ranks[model.name, model.signature]
                 steps[key] = (model, binding, step)
-                order[key] = (0, ranks[model.name, model.signature], values)
+                order[key] = (0, rank, values)
+                if model.conditional:
+                    found[rank][values] = binding
     passes = 0
     while passes == 0 or fresh:
         index = StateIndex(frozenset(reachable))
         added: set[Atom] = set()
+        grew = {} if fresh is None else fresh
         for rank, model in enumerate(usable):
-            # a conditional model is grounded whole again (its effects grow with the state),
-            # and whole in the first pass after `before` (whose steps of it are not kept)
-            whole = passes == 0 and model.conditional
-            if fresh is not None and not whole and fresh.keys().isdisjoint(read_predicates(model)):
+            whole = fresh is None or (passes == 0 and _shrinks(model))
+            if not whole and grew.keys().isdisjoint(read_predicates(model)):
                 continue  # nothing it matches changed: every binding and effect is known
-            using = None if model.conditional else fresh
-            for binding in bindings(model, index, relaxed=True, using=using):
+            candidates: Iterable[dict[str, str]] = bindings(
+                model, index, relaxed=True, using=None if whole else grew
+            )
+            if model.conditional and not whole and not grew.keys().isdisjoint(_conditions(model)):
+                candidates = chain(list(found[rank].values()), candidates)
+            for binding in candidates:
                 values = tuple(sorted(binding.items()))
                 key = model.name, model.signature, values
                 known = steps.get(key)
-                if known is not None and not model.conditional:
+                if model.conditional:
+                    found[rank].setdefault(values, binding)
+                elif known is not None:
                     continue  # grounded again it would be the same step
                 step = ground(model, binding, index)
                 if known is not None and len(known[2].conditional) == len(step.conditional):
@@ -89,6 +103,16 @@ def ground_all(
         fresh = _by_pred(added)
         passes += 1
     return [steps[key] for key in sorted(steps, key=order.__getitem__)]
+
+
+def _conditions(model: ActionModel) -> set[str]:
+    """The predicates of the conditions of a model's conditional effects."""
+    return {lit.atom.pred for eff in model.conditional for lit in eff.when}
+
+
+def _shrinks(model: ActionModel) -> bool:
+    """Whether some conditional effect of the model has a negative condition."""
+    return any(not lit.positive for eff in model.conditional for lit in eff.when)
 
 
 def _by_pred(atoms: Iterable[Atom]) -> dict[str, list[Atom]]:
