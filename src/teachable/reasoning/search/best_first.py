@@ -24,17 +24,20 @@ from __future__ import annotations
 import gc
 import heapq
 import itertools
+import threading
 from abc import ABC, abstractmethod
+from collections import OrderedDict
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass
 from enum import Enum
 from typing import Any
+from weakref import WeakKeyDictionary
 
 from teachable.reasoning.models import ActionModel, Step
 from teachable.reasoning.search.grounding import Grounded
 from teachable.reasoning.search.heuristic import FF, Estimate
-from teachable.reasoning.search.numbered import Numbers
+from teachable.reasoning.search.numbered import Grounding, Numbers
 from teachable.reasoning.search.problem import Problem
 from teachable.world.atoms import Literal, State
 
@@ -280,7 +283,27 @@ def solve(
         p = Problem(state, goal, models, fluent)
         if not p.possible:
             return Outcome(Status.NO_PLAN)
-        return best_first(p, STRATEGIES[strategy](p, FF(p)), max_depth, node_limit)
+        key = (p.goal, p.start, max_depth, node_limit, strategy)
+        with _lock:
+            kept = _outcomes.setdefault(p.grounding, OrderedDict())
+            found = kept.get(key)
+            if found is not None:
+                kept.move_to_end(key)
+                return found
+        found = best_first(p, STRATEGIES[strategy](p, FF(p)), max_depth, node_limit)
+        with _lock:
+            kept[key] = found
+            while len(kept) > OUTCOMES:
+                kept.popitem(last=False)
+        return found
+
+
+# What each search over a grounding found, by goal, start and bounds: a search is a pure
+# function of them, and the same search comes again (a task taught, then repeated from the
+# same state; retrospective learning explaining steps of a run it explained before).
+OUTCOMES = 256  # kept per grounding, the most recently used
+_outcomes: WeakKeyDictionary[Grounding, OrderedDict[object, Outcome]] = WeakKeyDictionary()
+_lock = threading.Lock()
 
 
 @contextmanager
