@@ -30,6 +30,7 @@ from teachable.world.atoms import WILDCARD, Atom, Literal, State
 
 GROUNDINGS = 16  # the universes kept, the most recently used
 PER_UNIVERSE = 64  # the groundings of states each universe keeps, the most recently used
+FIRED = 1024  # the starts whose relaxed closure each universe keeps, the first met first out
 
 
 def _compiled(
@@ -99,6 +100,9 @@ class Universe:
         self.within = Fluents(self.fluents)
         self.compiled = [None if c is None else self.within.expand(c) for c in compiled]
         self.groundings: OrderedDict[bytes, Grounding] = OrderedDict()
+        # which entries fire from each start met (searches from one state come again: a
+        # decision, then learning's explanation of the step before it)
+        self.fired: dict[State, bytes] = {}
 
     def _id(self, a: Atom, needs: list[list[int]]) -> int:
         found = self.ids.get(a)
@@ -151,7 +155,11 @@ class Universe:
 
     def ground(self, start: State) -> Grounding:
         """The grounding of the state with these static facts whose fluents are `start`."""
-        fired = bytes(self._reached(start))
+        fired = self.fired.get(start)
+        if fired is None:
+            fired = self.fired[start] = bytes(self._reached(start))
+            while len(self.fired) > FIRED:
+                del self.fired[next(iter(self.fired))]
         found = self.groundings.get(fired)
         if found is not None:
             self.groundings.move_to_end(fired)
