@@ -30,7 +30,9 @@ from teachable.world.atoms import WILDCARD, Atom, Literal, State
 
 GROUNDINGS = 16  # the universes kept, the most recently used
 PER_UNIVERSE = 64  # the groundings of states each universe keeps, the most recently used
-FIRED = 1024  # the starts whose relaxed closure each universe keeps, the first met first out
+# the starts whose relaxed closure each universe keeps, the first met first out, while they
+# hold this many atoms in all (a start of a world of 10,000 things holds thousands)
+FIRED_ATOMS = 100_000
 
 
 def _compiled(
@@ -103,6 +105,7 @@ class Universe:
         # which entries fire from each start met (searches from one state come again: a
         # decision, then learning's explanation of the step before it)
         self.fired: dict[State, bytes] = {}
+        self.fired_atoms = 0
 
     def _id(self, a: Atom, needs: list[list[int]]) -> int:
         found = self.ids.get(a)
@@ -158,7 +161,9 @@ class Universe:
         fired = self.fired.get(start)
         if fired is None:
             fired = self.fired[start] = bytes(self._reached(start))
-            while len(self.fired) > FIRED:
+            self.fired_atoms += len(start)
+            while self.fired_atoms > FIRED_ATOMS and len(self.fired) > 1:
+                self.fired_atoms -= len(next(iter(self.fired)))
                 del self.fired[next(iter(self.fired))]
         found = self.groundings.get(fired)
         if found is not None:
