@@ -17,6 +17,7 @@ from teachable.tasks.run import Act, Decision, Impasse, Satisfied, TaskRun
 from teachable.tasks.tcn import Signature, Subgoal
 from teachable.world.atoms import Atom, Literal, State
 from teachable.world.calls import TaskCall
+from teachable.world.layered import adding
 
 
 @dataclass(frozen=True, slots=True)
@@ -64,7 +65,7 @@ class Decider:
         """The next subtask for the current subgoal: by policy, then by search."""
         key = subgoal.key()
         texts = {Atom(TEXT, (run.binding[s.var],)) for s in run.tcn.slots if s.kind == "text"}
-        beliefs = beliefs | texts  # the texts it was given are things it may say
+        beliefs = adding(beliefs, texts)  # the texts it was given are things it may say
         if subgoal.perform is None:
             if run.holds(subgoal, beliefs):
                 return Satisfied()

@@ -15,6 +15,7 @@ from teachable.tasks.rules import PolicyRule, ProposalRule
 from teachable.tasks.tcn import NEXT, TCN, Condition, Slot, Subgoal
 from teachable.world.atoms import Atom, Literal, parse_literal
 from teachable.world.calls import Arg, TaskCall
+from teachable.world.layered import changes
 
 JSON = dict[str, Any]
 
@@ -47,7 +48,8 @@ def state_in(data: Iterable[str]) -> frozenset[Atom]:
 
 def change_out(before: frozenset[Atom], after: frozenset[Atom]) -> JSON:
     """A state as what changed since the state before it: the atoms added and removed."""
-    return {"added": state_out(after - before), "removed": state_out(before - after)}
+    added, removed = changes(before, after)  # of the small parts, when both are layered
+    return {"added": state_out(added), "removed": state_out(removed)}
 
 
 def state_after(before: frozenset[Atom], data: Any) -> frozenset[Atom]:

@@ -19,6 +19,7 @@ from typing import Any
 from teachable.memory import codec
 from teachable.tasks.episode import Episode, EpisodeStep
 from teachable.world.atoms import Atom
+from teachable.world.layered import changes
 
 CHAIN = 32  # episodes whose start is kept as a change, before one is kept whole again
 
@@ -77,7 +78,10 @@ def _usable(db: sqlite3.Connection, last: Link, start: frozenset[Atom]) -> bool:
     """Whether the start can be kept against the last episode: the chain is not too long,
     the two states share most of their atoms, and the episode is still in the file (a
     transaction rolled back takes it out)."""
-    if last.length + 1 >= CHAIN or len(start ^ last.end_state) > len(start) // 2:
+    if last.length + 1 >= CHAIN:
+        return False
+    added, removed = changes(last.end_state, start)
+    if len(added) + len(removed) > len(start) // 2:
         return False
     return db.execute("SELECT 1 FROM episode WHERE id=?", (last.episode,)).fetchone() is not None
 

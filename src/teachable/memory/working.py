@@ -18,6 +18,7 @@ from collections.abc import Iterable
 from teachable.reasoning.match import StateIndex, adopt
 from teachable.world.atoms import Atom, State
 from teachable.world.entities import SELF
+from teachable.world.layered import Layered, over
 
 PLACING = frozenset({"in", "on"})
 HELD = "holding"  # holding(person, thing): what the person holds is seen with the thing
@@ -53,7 +54,8 @@ class WorkingMemory:
         """The beliefs now: the perception, plus the memories it does not contradict."""
         # Perception holds every static fact of the world: only the rest is looked at, one
         # pass in Python over what changes rather than over the whole world.
-        dynamic = (perceived - self.static) | (self._looked & perceived)
+        own = over(perceived, self.static)  # what perception added, when it says so
+        dynamic = (perceived - self.static if own is None else own) | (self._looked & perceived)
         visible = {a.args[0] for a in dynamic if a.pred == "visible"}
         here = {a.args[1] for a in dynamic if a.pred == "at" and a.args[0] == SELF}
         closed = {a.args[0] for a in dynamic if a.pred == "closed"}
@@ -78,6 +80,8 @@ class WorkingMemory:
         self.told = (self.told & self.remembered) - fresh
         if self.remembered <= perceived and not self.known:
             return perceived
+        if own is not None:  # kept as the static facts and the rest, as perception is
+            return Layered(self.static, own.union(self.remembered, self.known))
         return perceived | self.remembered | self.known
 
     def tell(self, add: Iterable[Atom] = (), retract: Iterable[Atom] = ()) -> None:

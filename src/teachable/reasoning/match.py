@@ -6,6 +6,7 @@ from collections import defaultdict
 from collections.abc import Iterator, Mapping, Sequence
 
 from teachable.world.atoms import WILDCARD, Atom, Literal, State, is_variable
+from teachable.world.layered import changes
 
 Binding = Mapping[str, str]
 
@@ -36,7 +37,7 @@ class StateIndex:
             return self
         if abs(len(state) - len(self.state)) > len(state) // 4:  # not alike: made whole
             return StateIndex(state)
-        added, removed = state - self.state, self.state - state
+        added, removed = changes(self.state, state)
         if len(added) + len(removed) > len(state) // 4:
             return StateIndex(state)
         by_pred = dict(self.by_pred)

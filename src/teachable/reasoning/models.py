@@ -14,6 +14,7 @@ from teachable.errors import ModelError
 from teachable.reasoning.match import StateIndex, index_of, match, unify
 from teachable.world.atoms import WILDCARD, Atom, Literal, State, is_variable, parse_literal
 from teachable.world.calls import Arg, TaskCall
+from teachable.world.layered import Layered, predicates
 
 
 @dataclass(frozen=True, slots=True)
@@ -107,7 +108,18 @@ class Step:
 
     def apply(self, state: State) -> State:
         add, delete, _ = self.effects_in(state)
-        return remove_matching(state, delete) | add
+        return after(state, delete, add)
+
+
+def after(state: State, delete: frozenset[Atom], add: frozenset[Atom]) -> State:
+    """`remove_matching(state, delete) | add`; a layered state stays layered over its base
+    when the deletes touch none of the base (the world's static facts), and only its small
+    part is changed."""
+    if isinstance(state, Layered):
+        preds = predicates(state.base)
+        if not any(d.pred in preds if WILDCARD in d.args else d in state.base for d in delete):
+            return Layered(state.base, remove_matching(state.extra, delete) | add)
+    return remove_matching(state, delete) | add
 
 
 def remove_matching(state: State, delete: frozenset[Atom]) -> State:

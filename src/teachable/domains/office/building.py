@@ -39,13 +39,11 @@ class Building(FactSimulator):
         return self._first("at", SELF)
 
     def near(self) -> str | None:
-        return next((a.args[1] for a in self._state if a.pred == "near"), None)
+        return next((a.args[1] for a in self._facts("near")), None)
 
     def holder(self, x: str) -> str | None:
         """The person holding x, if any."""
-        return next(
-            (a.args[0] for a in self._state if a.pred == "holding" and a.args[1] == x), None
-        )
+        return next((a.args[0] for a in self._facts("holding") if a.args[1] == x), None)
 
     def place(self, x: str) -> tuple[str, tuple[str, ...]]:
         """The room x is in, following in/on, who holds it and the robot's arm, and the closed
@@ -165,7 +163,7 @@ class Building(FactSimulator):
             self._links_for = self._state
 
     def _first(self, pred: str, subject: str) -> str:
-        return next(a.args[1] for a in self._state if a.pred == pred and a.args[0] == subject)
+        return next(a.args[1] for a in self._facts(pred) if a.args[0] == subject)
 
     def _move_along(self, path: list[str]) -> None:
         if not path:

@@ -20,6 +20,7 @@ from teachable.world.atoms import WILDCARD, State, atom
 from teachable.world.calls import TaskCall
 from teachable.world.dynamics import OK, THING, WAITS, Primitive, dispatch, refuse, wait
 from teachable.world.entities import SELF, World
+from teachable.world.layered import Layered
 from teachable.world.simulator import Outcome, Pose
 
 # Facts computed from the others, never stored.
@@ -76,7 +77,7 @@ class OfficeSimulator(Appliances):
         # where each visible thing is, whether it is open, and what visible persons hold
         beliefs |= self._facts_about(seen, _SEEN_FACTS)
         beliefs |= {atom("visible", x) for x in seen} | self._empty(seen)
-        return self._static.union(beliefs, self.heard_of())
+        return Layered(self._static, beliefs.union(self.heard_of()))
 
     def execute(self, call: TaskCall) -> Outcome:
         return dispatch(self, PRIMITIVES, self.world, call, self.clock)

@@ -1,0 +1,86 @@
+"""A state as a large part many states share plus a small part of its own.
+
+The beliefs of a world of 10,000 things are its 32,000 static facts and the few dozen atoms
+perception and memory add to them. A `Layered` state is still a frozenset (every reader of
+a state reads it as before), and it keeps the two parts apart: `base`, shared by identity
+with the other states made over it (the world's static facts), and `extra`, the rest,
+disjoint from the base. What differs between two states over one base is then what differs
+between their extras, found without a pass over the shared facts; and what is kept of a base
+(its entities, its index) is made once for all the states over it."""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+from teachable.world.atoms import Atom, State
+
+
+class Layered(frozenset[Atom]):
+    """`base | extra` as a frozenset, with its two parts (`extra` shares no atom with
+    `base`). Set operations give plain frozensets; copies and pickles too."""
+
+    __slots__ = ("base", "extra")
+    base: State
+    extra: State
+
+    def __new__(cls, base: State, extra: Iterable[Atom] = ()) -> Layered:
+        own = frozenset(extra)
+        own = own - base if own else own  # a pass over the small part only
+        self = super().__new__(cls, base.union(own) if own else base)
+        self.base, self.extra = base, own
+        return self
+
+    def __reduce__(self) -> tuple[type[frozenset[Atom]], tuple[list[Atom]]]:
+        return frozenset, (list(self),)
+
+
+def layered(base: State, extra: Iterable[Atom] = ()) -> Layered:
+    return Layered(base, extra)
+
+
+def parts(state: State) -> tuple[State, State]:
+    """The shared part of a state and the rest: the base and extra of a layered one, and
+    for any other state nothing shared."""
+    if isinstance(state, Layered):
+        return state.base, state.extra
+    return frozenset(), state
+
+
+def changes(before: State, after: State) -> tuple[State, State]:
+    """What `after` added to `before` and what it removed: `after - before` and `before -
+    after`, looking only at the extras when both are layered over the same base."""
+    if after is before:
+        return frozenset(), frozenset()
+    if isinstance(before, Layered) and isinstance(after, Layered) and before.base is after.base:
+        return after.extra - before.extra, before.extra - after.extra
+    return after - before, before - after
+
+
+def over(state: State, base: State) -> State | None:
+    """What `state` holds beside `base` when it is layered over that very base, else None."""
+    if isinstance(state, Layered) and state.base is base:
+        return state.extra
+    return None
+
+
+def adding(state: State, atoms: Iterable[Atom]) -> State:
+    """`state | atoms`, layered as the state is (the state itself when nothing is new)."""
+    new = frozenset(atoms)
+    if not new or new <= state:
+        return state
+    if isinstance(state, Layered):
+        return Layered(state.base, state.extra | new)
+    return state | new
+
+
+_PREDICATES: list[tuple[State, frozenset[str]]] = []  # of the last bases asked
+
+
+def predicates(base: State) -> frozenset[str]:
+    """The predicates of a base's atoms, found once per base (by identity)."""
+    for known, preds in _PREDICATES:
+        if known is base:
+            return preds
+    preds = frozenset(a.pred for a in base)
+    _PREDICATES[:] = [(base, preds), *_PREDICATES[:1]]
+    return preds
