@@ -15,9 +15,9 @@ from collections.abc import Iterator, Mapping, Sequence
 
 from teachable.reasoning.models import ActionModel
 from teachable.reasoning.search.best_first import SearchResult, Status, solve
+from teachable.reasoning.search.entity_index import entity_index
 from teachable.reasoning.search.grounding import fluent_predicates, read_predicates, replay
 from teachable.world.atoms import WILDCARD, Atom, Literal, State, is_variable
-from teachable.world.entities import SELF
 
 RELEVANT_BUDGET = 120  # entities a relevance set may hold before rings are used instead
 RING_BUDGET = 400  # the largest ring of entities searched before the whole problem
@@ -44,11 +44,12 @@ def relevant_models(goal: Sequence[Literal], models: Sequence[ActionModel]) -> l
 
 
 def entities(state: State) -> set[str]:
-    return {x for a in state for x in a.args}
+    return entity_index(state).entities()
 
 
 def restrict(state: State, keep: set[str] | frozenset[str]) -> State:
-    return frozenset(a for a in state if all(x in keep for x in a.args))
+    """The atoms of the state over the entities kept."""
+    return entity_index(state).restrict(keep)
 
 
 Need = tuple[bool, str, tuple[str | None, ...]]  # sign, predicate, arguments (None: any)
@@ -65,10 +66,7 @@ class Relevance:
 
     def __init__(self, state: State, models: Sequence[ActionModel]) -> None:
         self.state = state
-        self.unary: dict[str, set[str]] = defaultdict(set)
-        for a in state:
-            if len(a.args) == 1:
-                self.unary[a.pred].add(a.args[0])
+        self.unary = entity_index(state).unary  # the entities of a one-argument predicate
         self.fluent = fluent_predicates(models)
         self.adders: dict[str, list[_Achiever]] = defaultdict(list)
         self.deleters: dict[str, list[_Achiever]] = defaultdict(list)
@@ -126,7 +124,7 @@ class Relevance:
         """Whether the types and static preconditions allow the binding, and no precondition
         is an atom that is false and that no model ever adds."""
         for p in (*model.params, *model.extra):
-            if p.var in b and p.types and not any(b[p.var] in self.unary[t] for t in p.types):
+            if p.var in b and p.types and not any(b[p.var] in self.unary(t) for t in p.types):
                 return False
         for lit in model.pre:
             if not all(v in b for v in lit.atom.variables) or WILDCARD in lit.atom.args:
@@ -146,13 +144,12 @@ class Relevance:
         options: set[str] | None = None
         for p in (*model.params, *model.extra):
             if p.var == var and p.types:
-                options = set().union(*(self.unary[t] for t in p.types))
+                options = set().union(*(self.unary(t) for t in p.types))
         for lit in model.pre:
             a = lit.atom
             if lit.positive and a.args == (var,) and a.pred not in self.fluent:
-                options = (
-                    set(self.unary[a.pred]) if options is None else options & self.unary[a.pred]
-                )
+                unary = self.unary(a.pred)
+                options = set(unary) if options is None else options & unary
         return options if options is not None else entities(self.state)
 
 
@@ -193,17 +190,13 @@ def _model_constants(model: ActionModel) -> set[str]:
 def rings(state: State, seeds: set[str], budget: int) -> Iterator[frozenset[str]]:
     """Growing sets of entities around the seeds: each adds those one relation away (in,
     on, at, connected ...), until the set would exceed the budget or stops growing."""
-    neighbours: dict[str, set[str]] = defaultdict(set)
-    for a in state:
-        if len(a.args) > 1:
-            for x in a.args:
-                neighbours[x].update(a.args)
+    neighbours = entity_index(state).neighbours
     ring = set(seeds)
     edge = deque(ring)
     while edge:
         nxt: set[str] = set()
         for x in edge:
-            nxt |= neighbours.get(x, set()) - ring
+            nxt |= neighbours(x) - ring
         if not nxt or len(ring) + len(nxt) > budget:
             return
         ring |= nxt
@@ -228,7 +221,7 @@ def focused(
     levels = [(keep, h >= max_depth) for keep, h in sets]
     seeds = {x for lit in goal for x in lit.atom.args if constant(x)}
     seeds |= sets[-1][0] if sets else set()
-    seeds |= {x for a in state for x in a.args if SELF in a.args}
+    seeds |= entity_index(state).selfish()
     levels += [(ring, False) for ring in rings(state, seeds, RING_BUDGET)]
     levels.sort(key=lambda level: (len(level[0]), not level[1]))
     expanded = 0
