@@ -76,3 +76,40 @@ def test_the_same_perception_gives_the_same_beliefs_until_something_is_told() ->
     assert told is not first and milk in told and index_of(told).state is told
     agent.tell("Go to the conference room.")
     assert agent.beliefs is not told and Atom("at", ("self", "conference-room")) in agent.beliefs
+
+
+@settings(max_examples=100, deadline=None)
+@given(
+    changes=st.lists(
+        st.tuples(
+            st.frozensets(ATOMS, max_size=4), st.frozensets(ATOMS, max_size=4), st.booleans()
+        ),
+        max_size=6,
+    )
+)
+def test_the_simulators_indexes_of_facts_follow_each_change(
+    changes: list[tuple[frozenset[Atom], frozenset[Atom], bool]],
+) -> None:
+    """`_change` indexes the dynamic facts from what it deleted and added; they are the
+    facts of each predicate and of each first argument of the state it made."""
+    from teachable.domains.office.dynamics import OfficeSimulator
+    from teachable.domains.worlds import find_world
+    from teachable.world.worldfile import load_world
+
+    sim = OfficeSimulator(load_world(find_world("office")))
+    for delete, add, wild in changes:
+        patterns = [Atom(d.pred, ("_",)) for d in delete] if wild else list(delete)
+        before = sim._state
+        sim._change(delete=patterns, add=add)
+        gone = {a for a in before if any(p.matches(a) for p in patterns)}
+        assert sim._state == (before - gone) | add
+        assert {p: set(v) for p, v in sim._by_pred.items()} == _grouped(sim._state, 0)
+        assert {x: set(v) for x, v in sim._about.items()} == _grouped(sim._state, 1)
+
+
+def _grouped(state: frozenset[Atom], by_subject: int) -> dict[str, set[Atom]]:
+    out: dict[str, set[Atom]] = {}
+    for a in state:
+        key = (a.args[0] if a.args else "") if by_subject else a.pred
+        out.setdefault(key, set()).add(a)
+    return out

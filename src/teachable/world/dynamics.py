@@ -101,7 +101,11 @@ class FactSimulator:
     def _state(self, state: State) -> None:
         """A new state, its facts indexed by predicate and by first argument from what
         changed: perception asks for a few facts of a world of thousands."""
-        gone, new = self._now - state, state - self._now
+        self._move(state, self._now - state, state - self._now)
+
+    def _move(self, state: State, gone: Iterable[Atom], new: Iterable[Atom]) -> None:
+        """The new state, with what it took from the last and added to it (known to the
+        caller: `_change`), indexed from those."""
         for index, key in ((self._by_pred, _pred), (self._about, _subject)):
             for a in gone:
                 facts = index[key(a)]
@@ -166,8 +170,9 @@ class FactSimulator:
         """state = (state - delete) | add; a delete may use the wildcard (near(self, _))."""
         patterns = list(delete)
         preds = {p.pred for p in patterns}  # only those atoms are matched: states are large
-        gone = [a for a in self._facts(*preds) if any(p.matches(a) for p in patterns)]
-        self._state = self._state.difference(gone) | frozenset(add)
+        gone = frozenset(a for a in self._facts(*preds) if any(p.matches(a) for p in patterns))
+        new = frozenset(add)
+        self._move(self._now.difference(gone) | new, gone - new, new - self._now)
 
     def _leave(self, o: str, relation: str, d: str) -> Outcome:
         """Let go of o, leaving it `relation` (in, on) d."""
