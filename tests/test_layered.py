@@ -10,6 +10,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from teachable import Agent
+from teachable.memory.codec import state_out
 from teachable.reasoning.models import Step, after, remove_matching
 from teachable.reasoning.search.entity_index import EntityIndex
 from teachable.reasoning.search.relevance import rings
@@ -51,6 +52,7 @@ def test_what_changed_between_layered_states_is_what_changed_between_the_sets(
     assert changes(a, b) == (b - a, a - b)
     assert changes(frozenset(a), b) == (b - a, a - b)
     assert changes(a, a) == (frozenset(), frozenset())
+    assert state_out(a) == state_out(frozenset(a)) and state_out(b) == state_out(frozenset(b))
     base, extra = parts(a)
     assert base is BASE and base | extra == a
     assert adding(a, second) == a | second and isinstance(adding(a, second), Layered)

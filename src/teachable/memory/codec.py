@@ -15,7 +15,7 @@ from teachable.tasks.rules import PolicyRule, ProposalRule
 from teachable.tasks.tcn import NEXT, TCN, Condition, Slot, Subgoal
 from teachable.world.atoms import Atom, Literal, parse_literal
 from teachable.world.calls import Arg, TaskCall
-from teachable.world.layered import changes
+from teachable.world.layered import Layered, changes
 
 JSON = dict[str, Any]
 
@@ -39,7 +39,21 @@ def literals_in(data: Iterable[str]) -> tuple[Literal, ...]:
 
 
 def state_out(state: Iterable[Atom]) -> list[str]:
+    """The atoms' texts, sorted. Of a layered state, the texts of its base are written once
+    per base and sorted with the few of its own (a world of 10,000 things has 32,000 static
+    facts, and each episode kept whole wrote every one of them again)."""
+    if isinstance(state, Layered):
+        return sorted([*_texts_of(state.base), *(str(a) for a in state.extra)])
     return sorted(str(a) for a in state)
+
+
+_TEXTS: list[tuple[frozenset[Atom], list[str]]] = []  # the sorted texts of the last base
+
+
+def _texts_of(base: frozenset[Atom]) -> list[str]:
+    if not _TEXTS or _TEXTS[0][0] is not base:
+        _TEXTS[:] = [(base, sorted(str(a) for a in base))]
+    return _TEXTS[0][1]
 
 
 def state_in(data: Iterable[str]) -> frozenset[Atom]:
