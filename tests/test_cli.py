@@ -279,3 +279,33 @@ def test_the_program_s_quick_exit_keeps_what_an_orderly_exit_does(
         text=True,
     )
     assert missing.returncode == 2 and "no such script file" in missing.stderr
+
+
+def test_run_and_chat_import_no_web_stack_and_no_regex(tmp_path: Path) -> None:
+    """The command line's start-up pays only for what it uses: `run` and `chat` import
+    nothing of the web page's stack, and lark is imported without `regex` (once the cache
+    folder holds the word lists, which the first run ever makes with wordfreq)."""
+    script = tmp_path / "s.txt"
+    script.write_text("Discard the soda.\nThe goal is that the soda is in the garbage.\n")
+    heavy = ("fastapi", "starlette", "uvicorn", "pydantic", "websockets", "regex", "wordfreq")
+    code = (
+        "import sys\n"
+        "from teachable.cli import main\n"
+        f"main(['run', {str(script)!r}, '--memory', ':memory:'])\n"
+        "main(['chat', '--memory', ':memory:'])\n"
+        f"print(sorted(m for m in {heavy!r} if m in sys.modules))\n"
+    )
+    env = {**os.environ, "TEACHABLE_CACHE": str(tmp_path / "cache")}
+    for _ in range(2):  # the first fills the cache folder
+        done = subprocess.run(
+            [sys.executable, "-c", code],
+            input="Go to the kitchen.\n",
+            capture_output=True,
+            text=True,
+            timeout=300,
+            check=True,
+            env=env,
+        )
+    assert "(I put the soda in the garbage.)" in done.stdout
+    assert "(I go to the kitchen.)" in done.stdout
+    assert done.stdout.splitlines()[-1] == "[]"
