@@ -38,6 +38,39 @@ def cache_folder() -> Path | None:
     return Path(user_cache_dir("teachable", appauthor=False))
 
 
+def framed(magic: bytes, payload: bytes) -> bytes:
+    """`payload` behind `magic` and its CRC, as every file kept in the folder is written."""
+    return magic + zlib.crc32(payload).to_bytes(4, "big") + payload
+
+
+def unframed(magic: bytes, kept: bytes) -> bytes:
+    """The payload `framed` wrote; ValueError for another kind of file or a damaged one."""
+    head = len(magic)
+    payload = kept[head + 4 :]
+    if kept[:head] != magic or zlib.crc32(payload).to_bytes(4, "big") != kept[head : head + 4]:
+        raise ValueError(f"not a kept {magic.decode().strip()} file, or a damaged one")
+    return payload
+
+
+def write_whole(path: Path, data: bytes) -> bool:
+    """Write `data` to `path` whole or not at all: to a temporary name, then renamed, so
+    that another process never reads half of it. False (and no file) on any failure."""
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, temporary = tempfile.mkstemp(prefix=path.name, suffix=".part", dir=path.parent)
+    except OSError:
+        return False
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
+        os.replace(temporary, path)
+        return True
+    except Exception:
+        with suppress(OSError):
+            os.unlink(temporary)
+        return False
+
+
 def toml(text: str) -> dict[str, Any]:
     """`tomllib.loads(text)`, read back from the cache folder when this text was parsed
     before. Raises what `tomllib.loads` raises (`TOMLDecodeError`, a `ValueError`)."""
@@ -56,11 +89,7 @@ def toml(text: str) -> dict[str, Any]:
 
 
 def _read(kept: bytes) -> dict[str, Any]:
-    head = len(MAGIC)
-    payload = kept[head + 4 :]
-    if kept[:head] != MAGIC or zlib.crc32(payload).to_bytes(4, "big") != kept[head : head + 4]:
-        raise ValueError("not a kept TOML document, or a damaged one")
-    doc = marshal.loads(payload)
+    doc = marshal.loads(unframed(MAGIC, kept))
     if not isinstance(doc, dict):
         raise ValueError("not a kept TOML document")
     return doc
@@ -73,18 +102,7 @@ def _keep(doc: dict[str, Any], path: Path) -> None:
         payload = marshal.dumps(doc)
     except ValueError:
         return
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, temporary = tempfile.mkstemp(prefix=path.name, suffix=".part", dir=path.parent)
-    except OSError:
-        return
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(MAGIC + zlib.crc32(payload).to_bytes(4, "big") + payload)
-        os.replace(temporary, path)
-    except Exception:
-        with suppress(OSError):
-            os.unlink(temporary)
+    if not write_whole(path, framed(MAGIC, payload)):
         return
     with suppress(OSError):
         kept = sorted(path.parent.glob("toml-*.marshal"), key=lambda p: p.stat().st_mtime_ns)

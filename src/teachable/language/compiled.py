@@ -23,10 +23,7 @@ from __future__ import annotations
 
 import hashlib
 import marshal
-import os
 import sys
-import tempfile
-import zlib
 from contextlib import suppress
 from pathlib import Path
 from typing import Any, cast
@@ -37,7 +34,7 @@ from lark.grammar import Rule
 from lark.lexer import TerminalDef
 from lark.utils import SerializeMemoizer
 
-from teachable.kept import cache_folder
+from teachable.kept import cache_folder, framed, unframed, write_whole
 from teachable.language.on_demand import PLUGINS
 
 FORMAT = 4  # bump when what is written changes
@@ -78,17 +75,12 @@ def _dump(parser: Lark) -> bytes:
     names = table["tokens"]
     table["accepts"] = {state: tuple(names[t] for t in acts) for state, acts in states.items()}
     table["states"] = {state: marshal.dumps(actions) for state, actions in states.items()}
-    payload = marshal.dumps({"data": data, "memo": _packed(memo)})
-    return MAGIC + zlib.crc32(payload).to_bytes(4, "big") + payload
+    return framed(MAGIC, marshal.dumps({"data": data, "memo": _packed(memo)}))
 
 
 def _load(kept: bytes) -> Lark:
     """The parser `_dump` wrote; ValueError for anything else."""
-    head = len(MAGIC)
-    payload = kept[head + 4 :]
-    if kept[:head] != MAGIC or zlib.crc32(payload).to_bytes(4, "big") != kept[head : head + 4]:
-        raise ValueError("not a kept parser, or a damaged one")
-    whole = marshal.loads(payload)
+    whole = marshal.loads(unframed(MAGIC, kept))
     # lark's own decoding of the memo passes objects through as they are
     memo = _unpacked(whole["memo"])
     loaded = Lark._load_from_dict(whole["data"], memo, _plugins=PLUGINS)  # type: ignore[no-untyped-call]
@@ -97,18 +89,8 @@ def _load(kept: bytes) -> Lark:
 
 def _keep(parser: Lark, path: Path) -> None:
     """Write the parser to `path` whole or not at all; any failure leaves no file behind."""
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, temporary = tempfile.mkstemp(prefix=path.name, suffix=".part", dir=path.parent)
-    except OSError:
-        return
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(_dump(parser))
-        os.replace(temporary, path)
-    except Exception:
-        with suppress(OSError):
-            os.unlink(temporary)
+    with suppress(Exception):  # a parser that cannot be written is built again next time
+        write_whole(path, _dump(parser))
 
 
 # -- the memo as shared nodes -----------------------------------------------------------------
