@@ -136,6 +136,28 @@ def test_a_memo_that_does_not_pack_is_kept_as_lark_wrote_it() -> None:
     assert compiled._packed(memo) is memo
 
 
+def test_which_keywords_a_word_terminal_swallows_is_kept_with_the_parser(folder: Path) -> None:
+    """The kept parser brings, for every regex and string terminal, whether the expression
+    matches the whole string, as the lexer would find it a pair at a time."""
+    import re
+
+    from lark.lexer import PatternRE, PatternStr
+
+    grammar = (Path(parser.__file__).parent / "grammar.lark").read_text(encoding="utf-8")
+    options = {"lexer": "contextual", "start": ["sentence", "noun_phrase"]}
+    compiled.lalr_parser(grammar, maybe_placeholders=True, **options)  # built and kept
+    loaded = compiled.lalr_parser(grammar, maybe_placeholders=True, **options)
+    terminals = loaded.terminals
+    regexes = [t for t in terminals if isinstance(t.pattern, PatternRE)]
+    strings = [t for t in terminals if isinstance(t.pattern, PatternStr)]
+    kept = loaded.parser.lexer.swallows  # type: ignore[attr-defined]
+    assert len(kept) == len(regexes) * len(strings) and any(kept.values())
+    for r in regexes:
+        for s in strings:
+            m = re.match(r.pattern.to_regexp(), s.pattern.value)
+            assert kept[r.name, s.name] == (bool(m) and m.group(0) == s.pattern.value)
+
+
 def test_a_kept_parser_of_another_format_is_built_again(
     folder: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:

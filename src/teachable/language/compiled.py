@@ -35,9 +35,9 @@ from lark.lexer import TerminalDef
 from lark.utils import SerializeMemoizer
 
 from teachable.kept import cache_folder, framed, unframed, write_whole
-from teachable.language.on_demand import PLUGINS
+from teachable.language.on_demand import PLUGINS, LexersOnDemand, swallowed
 
-FORMAT = 4  # bump when what is written changes
+FORMAT = 5  # bump when what is written changes
 MAGIC = b"teachable-lalr\n"
 SUFFIX = ".lalr"
 
@@ -75,7 +75,10 @@ def _dump(parser: Lark) -> bytes:
     names = table["tokens"]
     table["accepts"] = {state: tuple(names[t] for t in acts) for state, acts in states.items()}
     table["states"] = {state: marshal.dumps(actions) for state, actions in states.items()}
-    return framed(MAGIC, marshal.dumps({"data": data, "memo": _packed(memo)}))
+    conf = parser.lexer_conf
+    swallows = swallowed(conf.terminals, conf.g_regex_flags, conf.re_module)
+    kept = {"data": data, "memo": _packed(memo), "swallows": swallows}
+    return framed(MAGIC, marshal.dumps(kept))
 
 
 def _load(kept: bytes) -> Lark:
@@ -83,8 +86,11 @@ def _load(kept: bytes) -> Lark:
     whole = marshal.loads(unframed(MAGIC, kept))
     # lark's own decoding of the memo passes objects through as they are
     memo = _unpacked(whole["memo"])
-    loaded = Lark._load_from_dict(whole["data"], memo, _plugins=PLUGINS)  # type: ignore[no-untyped-call]
-    return cast(Lark, loaded)
+    loaded = cast(Lark, Lark._load_from_dict(whole["data"], memo, _plugins=PLUGINS))  # type: ignore[no-untyped-call]
+    lexer = getattr(loaded.parser, "lexer", None)
+    if isinstance(lexer, LexersOnDemand):
+        lexer.swallows.update(whole["swallows"])
+    return loaded
 
 
 def _keep(parser: Lark, path: Path) -> None:

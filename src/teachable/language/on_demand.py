@@ -193,6 +193,23 @@ class KeywordLexer(BasicLexer):
         return known
 
 
+def swallowed(
+    terminals: Collection[TerminalDef], flags: int, re_: Any
+) -> dict[tuple[str, str], bool]:
+    """For each regex terminal and string terminal, whether the expression matches the whole
+    string: what `KeywordLexer._swallows` asks a pair at a time (about 1 ms of the first
+    sentence of a process), all at once, for the kept parser to write beside its tables."""
+    strings = [t for t in terminals if isinstance(t.pattern, PatternStr)]
+    out: dict[tuple[str, str], bool] = {}
+    for retok in terminals:
+        if isinstance(retok.pattern, PatternRE):
+            pattern = re_.compile(retok.pattern.to_regexp(), flags)
+            for strtok in strings:
+                m = pattern.match(strtok.pattern.value)
+                out[retok.name, strtok.name] = bool(m) and m.group(0) == strtok.pattern.value
+    return out
+
+
 def _scanner(terminals: list[TerminalDef], flags: int, re_: Any, use_bytes: bool) -> Scanner:
     return Scanner(terminals, flags, re_, use_bytes)  # type: ignore[no-untyped-call]
 
