@@ -153,3 +153,21 @@ def test_a_malformed_atom_is_refused(text: str) -> None:
 
 def test_atom_helper() -> None:
     assert str(atom("in", "soda", "garbage")) == "in(soda,garbage)"
+
+
+def test_a_model_keeps_the_hash_a_frozen_dataclass_makes_of_its_fields() -> None:
+    """The hash is made once and kept outside the fields: the same value (so sets and dicts
+    of models iterate as before), unchanged by `replace` and pickling, and remade after a
+    pickle (another process has another hash seed)."""
+    import dataclasses
+    import pickle
+
+    learned = load_models(Path(office.__file__).resolve().parent / "models.toml")
+    for m in (*MODELS, *(dataclasses.replace(m, name="") for m in learned)):
+        fields = tuple(getattr(m, f.name) for f in dataclasses.fields(m))
+        assert hash(m) == hash(fields) == hash(m)
+        assert [f.name for f in dataclasses.fields(m)] == list(type(m).__slots__)
+        copy = pickle.loads(pickle.dumps(m))
+        assert copy == m and not hasattr(copy, "_hash") and hash(copy) == hash(m)
+        renamed = dataclasses.replace(m, name=m.name + "-again")
+        assert hash(renamed) == hash((renamed.name, *fields[1:]))

@@ -40,8 +40,17 @@ class Param:
     types: tuple[str, ...] = ()
 
 
+class _KeptHash:
+    """A slot for a value's hash, outside its dataclass fields (so not compared, copied by
+    `replace` or pickled: a pickle read by another process, under another hash seed, makes
+    it again)."""
+
+    __slots__ = ("_hash",)
+    _hash: int
+
+
 @dataclass(frozen=True, slots=True)
-class ActionModel:
+class ActionModel(_KeptHash):
     """Preconditions and effects of a task over its parameters (variables start with "?").
 
     `extra` are variables bound by the preconditions but absent from the command, such as
@@ -55,6 +64,18 @@ class ActionModel:
     conditional: tuple[ConditionalEffect, ...] = ()
     extra: tuple[Param, ...] = ()
     cost: int = 1  # what a plan pays for the step: a learned task costs its subtasks
+
+    def __hash__(self) -> int:
+        """The hash a frozen dataclass makes of its fields, made once: a model is hashed
+        each time it is looked up among kept groundings and library choices, and hashing
+        one goes down through all its literals and atoms."""
+        try:
+            return self._hash
+        except AttributeError:
+            fields = (self.name, self.params, self.pre, self.add, self.delete)
+            kept = hash((*fields, self.conditional, self.extra, self.cost))
+            object.__setattr__(self, "_hash", kept)
+            return kept
 
     @property
     def signature(self) -> tuple[str, tuple[tuple[str, str], ...]]:
