@@ -156,9 +156,9 @@ def test_atom_helper() -> None:
 
 
 def test_a_model_keeps_the_hash_a_frozen_dataclass_makes_of_its_fields() -> None:
-    """The hash is made once and kept outside the fields: the same value (so sets and dicts
-    of models iterate as before), unchanged by `replace` and pickling, and remade after a
-    pickle (another process has another hash seed)."""
+    """The hash (and the nameless copy) are made once and kept outside the fields: the same
+    hash value (so sets and dicts of models iterate as before), not carried by `replace` or
+    pickling, and remade after a pickle (another process has another hash seed)."""
     import dataclasses
     import pickle
 
@@ -171,3 +171,5 @@ def test_a_model_keeps_the_hash_a_frozen_dataclass_makes_of_its_fields() -> None
         assert copy == m and not hasattr(copy, "_hash") and hash(copy) == hash(m)
         renamed = dataclasses.replace(m, name=m.name + "-again")
         assert hash(renamed) == hash((renamed.name, *fields[1:]))
+        assert m.nameless() == dataclasses.replace(m, name="") and m.nameless() is m.nameless()
+        assert renamed.nameless() == m.nameless() and hash(renamed.nameless()) == hash(m.nameless())

@@ -12,7 +12,6 @@ is never chosen, and the search finds what it found over every model."""
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import replace
 from typing import cast
 
 from teachable.memory.index import Shape
@@ -113,9 +112,9 @@ class LearnedModels:
         chosen = {id(prims[i]) for i in chosen_prims}
         kept = [m for m in prim_planning if id(m) in chosen]
         if learned:  # as `ModelLibrary.planning` keeps them: the first of those alike
-            seen = {replace(m, name="") for m in kept}
+            seen = {m.nameless() for m in kept}
             for _, m in learned:
-                nameless = replace(m, name="")
+                nameless = m.nameless()
                 if nameless not in seen:
                     seen.add(nameless)
                     kept.append(m)

@@ -7,7 +7,7 @@ memory of thousands of learned tasks costs a decision only the tasks that can se
 from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass, field, fields, replace
+from dataclasses import dataclass, field, fields
 from functools import cached_property
 from typing import Protocol
 
@@ -76,7 +76,7 @@ class ModelLibrary:
             if parts in alike:
                 continue  # the same parts as a model before it: equal to it but for the name
             alike.add(parts)
-            nameless = replace(m, name="")
+            nameless = m.nameless()
             if m.has_effects and nameless not in seen:
                 seen.add(nameless)
                 out.append(m)

@@ -40,17 +40,18 @@ class Param:
     types: tuple[str, ...] = ()
 
 
-class _KeptHash:
-    """A slot for a value's hash, outside its dataclass fields (so not compared, copied by
-    `replace` or pickled: a pickle read by another process, under another hash seed, makes
-    it again)."""
+class _Kept:
+    """Slots for what a model makes of itself once (its hash, its nameless copy), outside
+    its dataclass fields: not compared, copied by `replace` or pickled (a pickle read by
+    another process, under another hash seed, makes its hash again)."""
 
-    __slots__ = ("_hash",)
+    __slots__ = ("_hash", "_nameless")
     _hash: int
+    _nameless: ActionModel
 
 
 @dataclass(frozen=True, slots=True)
-class ActionModel(_KeptHash):
+class ActionModel(_Kept):
     """Preconditions and effects of a task over its parameters (variables start with "?").
 
     `extra` are variables bound by the preconditions but absent from the command, such as
@@ -76,6 +77,16 @@ class ActionModel(_KeptHash):
             kept = hash((*fields, self.conditional, self.extra, self.cost))
             object.__setattr__(self, "_hash", kept)
             return kept
+
+    def nameless(self) -> ActionModel:
+        """The model under the empty name, made once: of models that differ only in their
+        names (learned tasks that do the same thing), a search keeps the first."""
+        try:
+            return self._nameless
+        except AttributeError:
+            made = replace(self, name="") if self.name else self
+            object.__setattr__(self, "_nameless", made)
+            return made
 
     @property
     def signature(self) -> tuple[str, tuple[tuple[str, str], ...]]:
