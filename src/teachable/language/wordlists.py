@@ -173,6 +173,9 @@ def english_words(min_zipf: float) -> Container[str] | None:
     return kept_words(f"english-{min_zipf}", source, make)
 
 
+@cache
 def verb_table() -> Path | None:
-    """lemminflect's table of English lemmas and their inflections."""
+    """lemminflect's table of English lemmas and their inflections (found once: `is_verb`
+    asks for it each time it is called, and finding a package's files is a search of the
+    import path, 0.2 ms)."""
     return _data("lemminflect", "resources", "lemma_lu.csv.gz")
