@@ -155,15 +155,16 @@ def test_atom_helper() -> None:
     assert str(atom("in", "soda", "garbage")) == "in(soda,garbage)"
 
 
-def test_a_model_keeps_the_hash_a_frozen_dataclass_makes_of_its_fields() -> None:
-    """The hash (and the nameless copy) are made once and kept outside the fields: the same
-    hash value (so sets and dicts of models iterate as before), not carried by `replace` or
-    pickling, and remade after a pickle (another process has another hash seed)."""
+def test_a_model_keeps_what_it_makes_of_itself_outside_its_fields() -> None:
+    """The hash, the nameless copy and the predicates changed and read are made once and
+    kept in slots outside the fields: the hash is the dataclass's (so sets and dicts of
+    models iterate as before), and `replace` and pickles carry none of them (a pickle read
+    by another process, under another hash seed, makes the hash again)."""
     import dataclasses
     import pickle
 
-    learned = load_models(Path(office.__file__).resolve().parent / "models.toml")
-    for m in (*MODELS, *(dataclasses.replace(m, name="") for m in learned)):
+    fresh = load_models(Path(office.__file__).resolve().parent / "models.toml")
+    for m in (*MODELS, *(dataclasses.replace(m, name="") for m in fresh)):
         fields = tuple(getattr(m, f.name) for f in dataclasses.fields(m))
         assert hash(m) == hash(fields) == hash(m)
         assert [f.name for f in dataclasses.fields(m)] == list(type(m).__slots__)
@@ -173,3 +174,8 @@ def test_a_model_keeps_the_hash_a_frozen_dataclass_makes_of_its_fields() -> None
         assert hash(renamed) == hash((renamed.name, *fields[1:]))
         assert m.nameless() == dataclasses.replace(m, name="") and m.nameless() is m.nameless()
         assert renamed.nameless() == m.nameless() and hash(renamed.nameless()) == hash(m.nameless())
+        effects = (*m.add, *m.delete, *(a for e in m.conditional for a in (*e.add, *e.delete)))
+        assert m.changes() == {a.pred for a in effects} and m.changes() is m.changes()
+        when = (lit for e in m.conditional for lit in e.when)
+        types = (t for p in (*m.params, *m.extra) for t in p.types)
+        assert m.reads() == {*types, *(lit.atom.pred for lit in (*m.pre, *when))}

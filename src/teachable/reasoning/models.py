@@ -6,15 +6,17 @@ incomplete while the world still works."""
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Mapping, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, replace
-from typing import Any
+from typing import Any, TypeVar
 
 from teachable.errors import ModelError
 from teachable.reasoning.match import StateIndex, index_of, match, unify
 from teachable.world.atoms import WILDCARD, Atom, Literal, State, is_variable, parse_literal
 from teachable.world.calls import Arg, TaskCall
 from teachable.world.layered import Layered, predicates
+
+_T = TypeVar("_T")
 
 
 @dataclass(frozen=True, slots=True)
@@ -41,13 +43,12 @@ class Param:
 
 
 class _Kept:
-    """Slots for what a model makes of itself once (its hash, its nameless copy), outside
-    its dataclass fields: not compared, copied by `replace` or pickled (a pickle read by
-    another process, under another hash seed, makes its hash again)."""
+    """Slots for what a model makes of itself once, outside its dataclass fields: not
+    compared, copied by `replace` or pickled (a pickle read by another process, under
+    another hash seed, makes its hash again)."""
 
-    __slots__ = ("_hash", "_nameless")
+    __slots__ = ("_changes", "_hash", "_nameless", "_reads")
     _hash: int
-    _nameless: ActionModel
 
 
 @dataclass(frozen=True, slots=True)
@@ -66,27 +67,37 @@ class ActionModel(_Kept):
     extra: tuple[Param, ...] = ()
     cost: int = 1  # what a plan pays for the step: a learned task costs its subtasks
 
+    def _once(self, slot: str, make: Callable[[ActionModel], _T]) -> _T:
+        try:
+            found: _T = getattr(self, slot)
+            return found
+        except AttributeError:
+            made = make(self)
+            object.__setattr__(self, slot, made)
+            return made
+
     def __hash__(self) -> int:
-        """The hash a frozen dataclass makes of its fields, made once: a model is hashed
-        each time it is looked up among kept groundings and library choices, and hashing
-        one goes down through all its literals and atoms."""
+        """The hash a frozen dataclass makes of its fields, made once: models are hashed
+        each time kept groundings and the library's choices are looked up, and hashing one
+        goes down through all its literals and atoms."""
         try:
             return self._hash
         except AttributeError:
-            fields = (self.name, self.params, self.pre, self.add, self.delete)
-            kept = hash((*fields, self.conditional, self.extra, self.cost))
-            object.__setattr__(self, "_hash", kept)
-            return kept
+            return self._once("_hash", lambda m: hash(tuple(getattr(m, f) for f in _FIELDS)))
 
     def nameless(self) -> ActionModel:
-        """The model under the empty name, made once: of models that differ only in their
-        names (learned tasks that do the same thing), a search keeps the first."""
-        try:
-            return self._nameless
-        except AttributeError:
-            made = replace(self, name="") if self.name else self
-            object.__setattr__(self, "_nameless", made)
-            return made
+        """The model under the empty name: of models that differ only in their names
+        (learned tasks that do the same thing), a search keeps the first."""
+        return self._once("_nameless", lambda m: replace(m, name="") if m.name else m)
+
+    def changes(self) -> frozenset[str]:
+        """The predicates the model adds or deletes, in its conditional effects too."""
+        return self._once("_changes", _changes)
+
+    def reads(self) -> frozenset[str]:
+        """The predicates grounding matches against the state: the types of its parameters,
+        its preconditions and the conditions of its conditional effects."""
+        return self._once("_reads", _reads)
 
     @property
     def signature(self) -> tuple[str, tuple[tuple[str, str], ...]]:
@@ -108,6 +119,20 @@ class ActionModel(_Kept):
 
     def call(self, binding: Mapping[str, str]) -> TaskCall:
         return TaskCall(self.name, tuple(Arg(p.role, binding[p.var], p.kind) for p in self.params))
+
+
+_FIELDS = ("name", "params", "pre", "add", "delete", "conditional", "extra", "cost")
+
+
+def _changes(m: ActionModel) -> frozenset[str]:
+    effects = (*m.add, *m.delete, *(a for e in m.conditional for a in (*e.add, *e.delete)))
+    return frozenset(a.pred for a in effects)
+
+
+def _reads(m: ActionModel) -> frozenset[str]:
+    types = (t for p in (*m.params, *m.extra) for t in p.types)
+    when = (lit for eff in m.conditional for lit in eff.when)
+    return frozenset((*types, *(lit.atom.pred for lit in (*m.pre, *when))))
 
 
 @dataclass(frozen=True, slots=True)

@@ -128,13 +128,10 @@ def _distinct(models: Sequence[ActionModel]) -> bool:
     return len({(m.name, m.signature) for m in models}) == len(models)
 
 
-def read_predicates(model: ActionModel) -> set[str]:
+def read_predicates(model: ActionModel) -> frozenset[str]:
     """The predicates grounding the model matches against the state: its types, its
     preconditions and the conditions of its conditional effects."""
-    preds = {t for p in (*model.params, *model.extra) for t in p.types}
-    preds |= {lit.atom.pred for lit in model.pre}
-    preds |= {lit.atom.pred for eff in model.conditional for lit in eff.when}
-    return preds
+    return model.reads()
 
 
 def ground_reachable(models: Iterable[ActionModel], state: State) -> list[Step]:
@@ -145,14 +142,10 @@ def ground_reachable(models: Iterable[ActionModel], state: State) -> list[Step]:
 
 def fluent_predicates(models: Iterable[ActionModel]) -> frozenset[str]:
     """Predicates some model adds or deletes; every other predicate never changes."""
-    out: set[str] = set()
-    for m in models:
-        for a in (*m.add, *m.delete):
-            out.add(a.pred)
-        for eff in m.conditional:
-            for a in (*eff.add, *eff.delete):
-                out.add(a.pred)
-    return frozenset(out)
+    changes = [m.changes() for m in models]
+    if len(changes) == 1:
+        return changes[0]
+    return frozenset().union(*changes)
 
 
 # -- steps compiled to sets over fluents ------------------------------------------------------
