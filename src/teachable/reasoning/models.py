@@ -7,7 +7,7 @@ incomplete while the world still works."""
 from __future__ import annotations
 
 from collections.abc import Callable, Iterator, Mapping, Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, fields, replace
 from typing import Any, TypeVar
 
 from teachable.errors import ModelError
@@ -121,7 +121,7 @@ class ActionModel(_Kept):
         return TaskCall(self.name, tuple(Arg(p.role, binding[p.var], p.kind) for p in self.params))
 
 
-_FIELDS = ("name", "params", "pre", "add", "delete", "conditional", "extra", "cost")
+_FIELDS = tuple(f.name for f in fields(ActionModel))  # what its hash is made of, in order
 
 
 def _changes(m: ActionModel) -> frozenset[str]:
