@@ -5,13 +5,14 @@ from __future__ import annotations
 import argparse
 import atexit
 import contextlib
+import gc
 import json
 import logging
 import os
 import re
 import sys
 import threading
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from pathlib import Path
 from typing import NoReturn
 
@@ -29,6 +30,7 @@ from teachable.cli.files import (
 from teachable.cli.options import parser
 from teachable.errors import TeachableError
 from teachable.events import Event
+from teachable.language.parser import load as load_parser
 from teachable.tasks.describe import describe
 from teachable.world.atoms import format_state, parse_literal
 
@@ -48,14 +50,32 @@ def render(event: Event) -> str:
 
 
 def _make_agent(args: argparse.Namespace) -> Agent:
-    memory = open_memory(memory_path(args), args.read_only)
-    return Agent(
-        world=args.world,
-        memory=memory,
-        without_models=args.without_model,
-        search_depth=args.search_depth,
-        search_budget=args.search_budget,
-    )
+    """The agent of `run` and `chat`, with its parser loaded before the first line."""
+    with _collector_paused():
+        memory = open_memory(memory_path(args), args.read_only)
+        agent = Agent(
+            world=args.world,
+            memory=memory,
+            without_models=args.without_model,
+            search_depth=args.search_depth,
+            search_budget=args.search_budget,
+        )
+        load_parser()
+    return agent
+
+
+@contextlib.contextmanager
+def _collector_paused() -> Iterator[None]:
+    """Python's cycle collector paused, then left as it was: what start-up makes (the
+    parser, the world, the memory's connection) lives as long as the agent, so collecting
+    meanwhile finds nothing (about 30 collections, several milliseconds)."""
+    collecting = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if collecting:
+            gc.enable()
 
 
 def cmd_run(args: argparse.Namespace) -> int:

@@ -1,11 +1,10 @@
-"""English sentences to semantic frames: syntax only, no grounding.
+"""English sentences to semantic frames: syntax only, no grounding (the forms are in
+grammar.lark, next to this file).
 
-`parse` turns one sentence into a CommandFrame, GoalFrame or DoneFrame, `parse_noun_phrase` a
-bare noun phrase ("the green one") into a NounPhrase. Both raise ParseFailure, and nothing else,
-for any text that matches no form; its `column` is 1-based and its `word` is the text of the
-token where parsing stopped (None at the end of the text). The sentence forms are in
-grammar.lark, next to this file.
-"""
+`parse` turns one sentence into a frame (frames.py), `parse_noun_phrase` a bare noun phrase
+("the green one") into a NounPhrase; both raise ParseFailure, and nothing else, for any text
+that matches no form, with the 1-based column and the word where parsing stopped (None at
+the end of the text). `load` loads the parser before a first sentence needs it."""
 
 from __future__ import annotations
 
@@ -63,12 +62,11 @@ _CURLY_APOSTROPHE = re.compile(r"(?<=\w)’(?=\w)")
 @functools.cache
 def _lark() -> Lark:
     grammar = Path(__file__).with_name("grammar.lark").read_text(encoding="utf-8")
-    return lalr_parser(  # built once per grammar text, then loaded from the user's cache
-        grammar,
-        lexer="contextual",
-        start=["sentence", "statement", "noun_phrase", "fact"],
-        maybe_placeholders=True,
-    )
+    start = ["sentence", "statement", "noun_phrase", "fact"]  # built once, then kept (compiled)
+    return lalr_parser(grammar, lexer="contextual", start=start, maybe_placeholders=True)
+
+
+load = _lark  # the parser, loaded now rather than by the first sentence (a front end starting)
 
 
 @v_args(inline=True)
