@@ -10,6 +10,7 @@ between their extras, found without a pass over the shared facts; and what is ke
 
 from __future__ import annotations
 
+import threading
 from collections.abc import Iterable
 
 from teachable.world.atoms import Atom, State
@@ -26,12 +27,36 @@ class Layered(frozenset[Atom]):
     def __new__(cls, base: State, extra: Iterable[Atom] = ()) -> Layered:
         own = frozenset(extra)
         own = own - base if own else own  # a pass over the small part only
-        self = super().__new__(cls, base.union(own) if own else base)
+        if not own:
+            self = super().__new__(cls, base)
+        else:  # one copy of the base, not two (`base | own`, then that into the subclass)
+            with _lock:
+                scratch = _scratch(base)
+                scratch |= own
+                try:
+                    self = super().__new__(cls, scratch)
+                finally:
+                    scratch -= own
         self.base, self.extra = base, own
         return self
 
     def __reduce__(self) -> tuple[type[frozenset[Atom]], tuple[list[Atom]]]:
         return frozenset, (list(self),)
+
+
+_SCRATCH: list[tuple[State, set[Atom]]] = []  # a mutable copy of each of the last bases
+_lock = threading.Lock()  # agents of the web server may run in several threads
+
+
+def _scratch(base: State) -> set[Atom]:
+    """A set equal to the base, that `Layered` adds a state's own atoms to and takes them
+    away from again: a frozenset is made from a set in one copy of its table."""
+    for known, scratch in _SCRATCH:
+        if known is base:
+            return scratch
+    scratch = set(base)
+    _SCRATCH[:] = [(base, scratch), *_SCRATCH[:1]]
+    return scratch
 
 
 def layered(base: State, extra: Iterable[Atom] = ()) -> Layered:
