@@ -3,6 +3,7 @@ one (atoms, literals), so that the database stays readable with the sqlite3 shel
 
 from __future__ import annotations
 
+import bisect
 import json
 from collections.abc import Iterable
 from dataclasses import replace
@@ -47,13 +48,38 @@ def state_out(state: Iterable[Atom]) -> list[str]:
     return sorted(str(a) for a in state)
 
 
+def state_text(state: Iterable[Atom]) -> str:
+    """`dump(state_out(state))`: of a layered state, from the JSON forms of its base's
+    texts, kept once per base, with the few of its own put in their places (an episode kept
+    whole in a world of 10,000 things wrote 32,000 texts in JSON each time, 4 ms)."""
+    if not isinstance(state, Layered):
+        return dump(state_out(state))
+    texts, written = _texts_of(state.base), _written_of(state.base)
+    pieces: list[str] = []
+    at = 0
+    for text in sorted(str(a) for a in state.extra):
+        i = bisect.bisect_right(texts, text, at)
+        pieces += written[at:i]
+        pieces.append(json.dumps(text, ensure_ascii=False))
+        at = i
+    pieces += written[at:]
+    return "[" + ", ".join(pieces) + "]"  # as json.dumps writes a list
+
+
 _TEXTS: list[tuple[frozenset[Atom], list[str]]] = []  # the sorted texts of the last base
+_WRITTEN: list[tuple[frozenset[Atom], list[str]]] = []  # and each of them in JSON
 
 
 def _texts_of(base: frozenset[Atom]) -> list[str]:
     if not _TEXTS or _TEXTS[0][0] is not base:
         _TEXTS[:] = [(base, sorted(str(a) for a in base))]
     return _TEXTS[0][1]
+
+
+def _written_of(base: frozenset[Atom]) -> list[str]:
+    if not _WRITTEN or _WRITTEN[0][0] is not base:
+        _WRITTEN[:] = [(base, [json.dumps(t, ensure_ascii=False) for t in _texts_of(base)])]
+    return _WRITTEN[0][1]
 
 
 def state_in(data: Iterable[str]) -> frozenset[Atom]:

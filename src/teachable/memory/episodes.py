@@ -14,7 +14,6 @@ import json
 import sqlite3
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any
 
 from teachable.memory import codec
 from teachable.tasks.episode import Episode, EpisodeStep
@@ -38,10 +37,10 @@ def write(db: sqlite3.Connection, domain: str, episode: Episode, last: Link | No
     next episode of the domain."""
     start = episode.start_state
     since = last if last is not None and _usable(db, last, start) else None
-    kept: Any = (
-        codec.state_out(start)
+    kept = (
+        codec.state_text(start)
         if since is None
-        else {"since": since.episode, **codec.change_out(since.end_state, start)}
+        else codec.dump({"since": since.episode, **codec.change_out(since.end_state, start)})
     )
     cur = db.execute(
         "INSERT INTO episode (domain, task, call, started, start_state, end_state) "
@@ -51,7 +50,7 @@ def write(db: sqlite3.Connection, domain: str, episode: Episode, last: Link | No
             episode.task,
             codec.dump(codec.call_out(episode.call)),
             codec.now(),
-            codec.dump(kept),
+            kept,
             codec.dump(codec.change_out(last_state(episode), episode.end_state)),
         ),
     )
