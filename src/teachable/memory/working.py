@@ -37,6 +37,7 @@ class WorkingMemory:
         self.events = frozenset(a.args[0] for a in static if a.pred == "event")
         self.index: StateIndex | None = None  # of the last beliefs, made from the one before
         self._perceived: State | None = None  # what they were believed from (None: told since)
+        self._about = Remembered()  # the memories by what they are about, for `_believed`
 
     def update(self, perceived: State) -> State:
         """The beliefs now, with their index (for matching, and for `facts`) made from the
@@ -76,7 +77,12 @@ class WorkingMemory:
             for a in dynamic
             if a not in self.static and a.pred != "visible" and SELF not in a.args and a.args
         }
-        self.remembered = frozenset(fresh | {a for a in self.remembered if still_believed(a)})
+        # only the memories about what is in view, or placed where it looks, may go: the
+        # rest stay (a robot that walked a building remembers thousands of things)
+        places = here | {p for p in visible if p not in closed}
+        doubted = self._about.doubted(self.remembered, self.events, visible, places)
+        gone = {a for a in doubted if not still_believed(a)}
+        self.remembered = self._about.changed(self.remembered, gone, fresh)
         self.told = (self.told & self.remembered) - fresh
         if self.remembered <= perceived and not self.known:
             return perceived
@@ -97,3 +103,84 @@ class WorkingMemory:
         """The told facts that last, believed from now on beside what is perceived."""
         self._perceived = None
         self.known = frozenset(facts)
+
+
+class Remembered:
+    """An index of a set of memories by what they are about: the thing itself (its first
+    argument), the thing held (of `holding`) and the place (of `in` and `on`). Made again
+    when the memories are other than those it was made for (`tell`), else kept up to date
+    from what changed."""
+
+    def __init__(self) -> None:
+        self._for: frozenset[Atom] = frozenset()
+        self._of: dict[str, set[Atom]] = {}  # by first argument
+        self._held: dict[str, set[Atom]] = {}  # holding(p, x), by x
+        self._placed: dict[str, set[Atom]] = {}  # in(x, y) and on(x, y), by y
+        self._bare: set[Atom] = set()  # atoms with no argument (none, in the shipped worlds)
+
+    def doubted(
+        self,
+        remembered: frozenset[Atom],
+        events: frozenset[str],
+        visible: set[str],
+        places: set[str],
+    ) -> set[Atom]:
+        """The memories `still_believed` may drop: those about an event, about a thing in
+        view, of what a thing in view holds, and of what is in or on a place looked at.
+        For every other memory it keeps it."""
+        if remembered is not self._for:
+            self._index(remembered)
+        out = set(self._bare)
+        subjects = events if len(events) < len(self._of) else self._of.keys() & events
+        for keys, index in ((subjects, self._of), (visible, self._of), (visible, self._held)):
+            for x in keys:
+                out.update(index.get(x, ()))
+        for place in places:
+            out.update(self._placed.get(place, ()))
+        return out
+
+    def changed(
+        self, remembered: frozenset[Atom], gone: set[Atom], fresh: set[Atom]
+    ) -> frozenset[Atom]:
+        """`(remembered - gone) | fresh`, with the index following."""
+        if remembered is not self._for:
+            self._index(remembered)
+        out = (remembered - gone) | fresh
+        for a in gone - fresh:
+            self._put(a, add=False)
+        for a in fresh - remembered:
+            self._put(a, add=True)
+        self._for = out
+        return out
+
+    def _index(self, remembered: frozenset[Atom]) -> None:
+        self._of, self._held, self._placed, self._bare = {}, {}, {}, set()
+        for a in remembered:
+            self._put(a, add=True)
+        self._for = remembered
+
+    def _put(self, a: Atom, add: bool) -> None:
+        if not a.args:
+            _file(self._bare, a, add)
+            return
+        _keyed(self._of, a.args[0], a, add)
+        if len(a.args) == 2 and a.pred == HELD:
+            _keyed(self._held, a.args[1], a, add)
+        if len(a.args) == 2 and a.pred in PLACING:
+            _keyed(self._placed, a.args[1], a, add)
+
+
+def _file(atoms: set[Atom], a: Atom, add: bool) -> None:
+    if add:
+        atoms.add(a)
+    else:
+        atoms.discard(a)
+
+
+def _keyed(index: dict[str, set[Atom]], key: str, a: Atom, add: bool) -> None:
+    if add:
+        index.setdefault(key, set()).add(a)
+    elif key in index:
+        index[key].discard(a)
+        if not index[key]:
+            del index[key]
