@@ -83,10 +83,10 @@ def _fits(entity: Entity, words: Collection[str]) -> bool:
 _WORD_INDEXES: list[tuple[Mapping[str, Entity], dict[str, list[Entity]]]] = []
 
 
-def _described_by(entities: Mapping[str, Entity], words: Collection[str]) -> list[Entity]:
-    """The entities (other than the robot) that every word describes, in the world's order:
-    found through an index of each word's entities, made once for a world's entities, so
-    that a phrase is grounded among thousands of things without testing each."""
+def word_index(entities: Mapping[str, Entity]) -> dict[str, list[Entity]]:
+    """The entities (other than the robot) of each word, in the world's order: made once
+    for a world's entities, by the interpreter when the agent is made (for 10,000 things it
+    takes milliseconds, which the first phrase grounded took before)."""
     index = next((i for known, i in _WORD_INDEXES if known is entities), None)
     if index is None:
         index = {}
@@ -95,6 +95,14 @@ def _described_by(entities: Mapping[str, Entity], words: Collection[str]) -> lis
                 for w in e.words:
                     index.setdefault(w, []).append(e)
         _WORD_INDEXES[:] = [(entities, index), *_WORD_INDEXES[:3]]
+    return index
+
+
+def _described_by(entities: Mapping[str, Entity], words: Collection[str]) -> list[Entity]:
+    """The entities (other than the robot) that every word describes, in the world's order:
+    found through the word index, so that a phrase is grounded among thousands of things
+    without testing each."""
+    index = word_index(entities)
     if not words:
         return [e for e in entities.values() if e.kind != "robot"]
     rarest = min((index.get(w, []) for w in words), key=len)

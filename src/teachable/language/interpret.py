@@ -34,6 +34,7 @@ from teachable.language.grounding import (
     distinguishing,
     ground_noun_phrase,
     is_english,
+    word_index,
 )
 from teachable.language.known import POSSESSIVE, Naming, owned, possessive, unowned
 from teachable.language.lexicon import Lexicon
@@ -99,7 +100,7 @@ class Interpreter:
         self.last_call: TaskCall | None = None
         self.named: set[str] = set()  # what the command being read names, for its pronouns
         self.naming = Naming(world.entities, told, self.arity)  # "The fork is a utensil."
-        self.naming.entities()  # the kinds told before are words from the start
+        word_index(self.naming.entities())  # the kinds told before are words from the start
 
     @property
     def entities(self) -> Mapping[str, Entity]:
