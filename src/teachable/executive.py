@@ -112,7 +112,9 @@ class Executive(Acting, Watching):
         was said of for each variable of the condition."""
         run = self.task_at_hand()
         when = general_condition(when, run.binding)
-        static, kinds = self.world.static_state() | self.working_memory.known, self.categories
+        static, kinds = self.world.static_state(), self.categories
+        if self.working_memory.known:  # a copy of every static fact, only when it adds some
+            static = static | self.working_memory.known
         simple = whole and when is None and not run.loops and not keep
         if simple and all(n.perform for n in run.tcn.subgoals):
             shaping.whole_goal(run, goal.literals, goal.phrases, static, kinds)
