@@ -156,3 +156,15 @@ def test_a_state_written_whole_is_the_json_of_its_sorted_texts(extra: frozenset[
     layered = Layered(STATIC, extra)
     assert state_text(layered) == dump(state_out(frozenset(layered)))
     assert state_text(STATIC | extra) == dump(state_out(STATIC | extra))
+
+
+@settings(max_examples=100, deadline=None)
+@given(extra=st.frozensets(DYNAMIC, max_size=10))
+def test_the_entities_a_state_names_are_counted_as_the_set_has_them(
+    extra: frozenset[Atom],
+) -> None:
+    from teachable.reasoning.search.entity_index import EntityIndex
+
+    for state in (Layered(STATIC, extra), STATIC | extra):
+        index = EntityIndex(state)
+        assert index.count() == len(index.entities()) == len({x for a in state for x in a.args})

@@ -43,7 +43,7 @@ from teachable.reasoning.search.grounding import (
     replay,
 )
 from teachable.reasoning.search.problem import forget_groundings
-from teachable.reasoning.search.relevance import entities, focused, relevant_models
+from teachable.reasoning.search.relevance import entity_count, focused, relevant_models
 from teachable.world.atoms import Literal, State
 
 __all__ = [
@@ -100,8 +100,8 @@ def _search(
     # What the other models change is still no static fact: the state is split as it is for
     # every goal, so that searches to different goals share the universe of the same facts.
     fluent = fluent_predicates(changing)
-    everyone = entities(state)
-    if len(everyone) > SMALL_PROBLEM:
+    everyone = entity_count(state)
+    if everyone > SMALL_PROBLEM:
         result = focused(state, goal, usable, everyone, max_depth, node_limit, strategy, fluent)
         if result is not None:
             return result

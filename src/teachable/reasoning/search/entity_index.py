@@ -78,6 +78,11 @@ class EntityIndex:
         """Every entity an atom of the state names."""
         return set(self._base.entities | self._own.entities)
 
+    def count(self) -> int:
+        """How many entities the state names: `len(entities())`, without making the set
+        (10,000 entities in a large world, for a search that asks only how many)."""
+        return len(self._base.entities) + len(self._own.entities - self._base.entities)
+
     def unary(self, pred: str) -> set[str] | frozenset[str]:
         """The entities of which the one-argument predicate holds (not to be changed)."""
         known = self._unary.get(pred)

@@ -47,6 +47,11 @@ def entities(state: State) -> set[str]:
     return entity_index(state).entities()
 
 
+def entity_count(state: State) -> int:
+    """How many entities the state names."""
+    return entity_index(state).count()
+
+
 def restrict(state: State, keep: set[str] | frozenset[str]) -> State:
     """The atoms of the state over the entities kept."""
     return entity_index(state).restrict(keep)
@@ -208,7 +213,7 @@ def focused(
     state: State,
     goal: Sequence[Literal],
     models: Sequence[ActionModel],
-    everyone: set[str],
+    everyone: int,
     max_depth: int,
     node_limit: int,
     strategy: str,
@@ -227,7 +232,7 @@ def focused(
     expanded = 0
     tried: set[frozenset[str]] = set()
     for keep, exact in levels:
-        if keep in tried or len(keep) >= len(everyone):
+        if keep in tried or len(keep) >= everyone:
             continue
         tried.add(keep)
         outcome = solve(
