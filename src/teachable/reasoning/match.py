@@ -46,8 +46,12 @@ class StateIndex:
             touched[a.pred].append(a)
         for a in removed:
             touched.setdefault(a.pred, [])
+        losing = {a.pred for a in removed}
         for pred, new in touched.items():
-            kept = [a for a in by_pred.get(pred, ()) if a not in removed]
+            old = by_pred.get(pred, ())
+            # a predicate that only gains atoms keeps its list (thousands of remembered
+            # things `in` others, in a large world) without a test of each
+            kept = [a for a in old if a not in removed] if pred in losing else list(old)
             if kept or new:
                 by_pred[pred] = kept + new
             else:
