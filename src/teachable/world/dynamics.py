@@ -89,6 +89,8 @@ class FactSimulator:
         self._now: State = frozenset()
         self._by_pred: dict[str, set[Atom]] = {}  # the dynamic facts of each predicate
         self._about: dict[str, set[Atom]] = {}  # ... and of each first argument
+        self._mirror: set[Atom] = set()  # a set equal to `_mirror_for`, changed in place
+        self._mirror_for: State | None = None
         self._state = frozenset(a for a in world.initial if a.pred not in derived)
         self.trail: list[str] = self._rooms()
         self.clock = Clock(world.clock)
@@ -172,7 +174,15 @@ class FactSimulator:
         preds = {p.pred for p in patterns}  # only those atoms are matched: states are large
         gone = frozenset(a for a in self._facts(*preds) if any(p.matches(a) for p in patterns))
         new = frozenset(add)
-        self._move(self._now.difference(gone) | new, gone - new, new - self._now)
+        # the new state in one copy of the facts, from a set kept equal to the last state
+        # (`difference` and then `|` made two of the 10,000 of a large world)
+        if self._mirror_for is not self._now:
+            self._mirror = set(self._now)
+        self._mirror -= gone
+        self._mirror |= new
+        state = frozenset(self._mirror)
+        self._mirror_for = state
+        self._move(state, gone - new, new - self._now)
 
     def _leave(self, o: str, relation: str, d: str) -> Outcome:
         """Let go of o, leaving it `relation` (in, on) d."""
