@@ -10,7 +10,7 @@ from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Generic, TypeVar
 
-from teachable.world.atoms import Atom, Literal, State, atom
+from teachable.world.atoms import WILDCARD, Atom, Literal, State, atom
 from teachable.world.calls import TaskCall
 from teachable.world.changes import changed
 from teachable.world.clock import Clock
@@ -171,8 +171,8 @@ class FactSimulator:
     def _change(self, *, delete: Iterable[Atom] = (), add: Iterable[Atom] = ()) -> None:
         """state = (state - delete) | add; a delete may use the wildcard (near(self, _))."""
         patterns = list(delete)
-        preds = {p.pred for p in patterns}  # only those atoms are matched: states are large
-        gone = frozenset(a for a in self._facts(*preds) if any(p.matches(a) for p in patterns))
+        # only the facts of each pattern's predicate, or of its first argument, are matched
+        gone = frozenset(a for p in patterns for a in self._candidates(p) if p.matches(a))
         new = frozenset(add)
         # the new state in one copy of the facts, from a set kept equal to the last state
         # (`difference` and then `|` made two of the 10,000 of a large world)
@@ -183,6 +183,14 @@ class FactSimulator:
         state = frozenset(self._mirror)
         self._mirror_for = state
         self._move(state, gone - new, new - self._now)
+
+    def _candidates(self, pattern: Atom) -> Iterable[Atom]:
+        """The dynamic facts a pattern may match: those about its first argument (`in(soda,
+        _)`: a few), or of its predicate when that is the wildcard (thousands, in a large
+        world)."""
+        if pattern.args and pattern.args[0] != WILDCARD:
+            return [a for a in self._about.get(pattern.args[0], ()) if a.pred == pattern.pred]
+        return self._by_pred.get(pattern.pred, ())
 
     def _leave(self, o: str, relation: str, d: str) -> Outcome:
         """Let go of o, leaving it `relation` (in, on) d."""
