@@ -168,3 +168,66 @@ def test_the_entities_a_state_names_are_counted_as_the_set_has_them(
     for state in (Layered(STATIC, extra), STATIC | extra):
         index = EntityIndex(state)
         assert index.count() == len(index.entities()) == len({x for a in state for x in a.args})
+
+
+OFFICE_THINGS = ["soda", "mug", "package", "stapler", "fridge", "table", "david", "kitchen"]
+PLACED = st.one_of(
+    st.builds(
+        Atom,
+        st.sampled_from(["in", "on", "holding"]),
+        st.tuples(st.sampled_from(OFFICE_THINGS), st.sampled_from(OFFICE_THINGS)),
+    ),
+    st.builds(Atom, st.just("grabbed"), st.tuples(st.sampled_from(OFFICE_THINGS))),
+)
+
+
+def _links_from_every_fact(state: State) -> dict[str, str]:
+    """Building._links as it is made from every fact of the state."""
+    links: dict[str, str] = {}
+    for a in state:
+        if a.pred == "holding":
+            links[a.args[1]] = a.args[0]
+    for a in state:
+        if a.pred in ("in", "on"):
+            links[a.args[0]] = a.args[1]
+    for a in state:
+        if a.pred == "grabbed":
+            links[a.args[0]] = SELF
+    return links
+
+
+@settings(max_examples=150, deadline=None)
+@given(
+    changes=st.lists(
+        st.tuples(
+            st.frozensets(PLACED, max_size=3), st.frozensets(PLACED, max_size=3), st.booleans()
+        ),
+        max_size=8,
+    )
+)
+def test_what_is_in_or_on_what_follows_each_change_as_if_found_again(
+    changes: list[tuple[frozenset[Atom], frozenset[Atom], bool]],
+) -> None:
+    from teachable.domains.office.dynamics import OfficeSimulator
+    from teachable.domains.worlds import find_world
+    from teachable.world.worldfile import load_world
+
+    sim = OfficeSimulator(load_world(find_world("office")))
+    for delete, add, wild in changes:
+        sim._links_below()  # made, so that the change follows it
+        patterns = [Atom(d.pred, (d.args[0], "_")) for d in delete] if wild else list(delete)
+        sim._change(delete=patterns, add=add)
+        state = sim._state
+        several = any(
+            len([a for a in state if a.pred in ("in", "on") and a.args[0] == x]) > 1
+            or len([a for a in state if a.pred == "holding" and a.args[1] == x]) > 1
+            for x in OFFICE_THINGS
+        )
+        links = sim._links()
+        if not several:  # else which one `_links` takes depends on the order of the facts
+            assert links == _links_from_every_fact(state)
+        below: dict[str, set[str]] = {}
+        for x, up in links.items():
+            if x != SELF:
+                below.setdefault(up, set()).add(x)
+        assert {k: set(v) for k, v in sim._links_below().items()} == below

@@ -179,7 +179,11 @@ def _file(atoms: set[Atom], a: Atom, add: bool) -> None:
 
 def _keyed(index: dict[str, set[Atom]], key: str, a: Atom, add: bool) -> None:
     if add:
-        index.setdefault(key, set()).add(a)
+        atoms = index.get(key)
+        if atoms is None:
+            index[key] = {a}
+        else:
+            atoms.add(a)
     elif key in index:
         index[key].discard(a)
         if not index[key]:

@@ -13,6 +13,17 @@ from teachable.world.entities import SELF, World
 from teachable.world.simulator import Pose
 
 _PLACED = frozenset({"in", "on", "holding", "grabbed"})  # the facts _links reads
+_SEVERAL = "?several"  # what _link_of finds of a thing in two places: never an entity
+
+
+def _placing(a: Atom) -> bool:
+    """Whether a placed fact has the arguments `_links` reads of it."""
+    return len(a.args) >= (1 if a.pred == "grabbed" else 2)
+
+
+def _placed(a: Atom) -> str:
+    """The thing a placed fact places: x of in(x, y), on(x, y), grabbed(x), holding(p, x)."""
+    return a.args[1] if a.pred == "holding" else a.args[0]
 
 
 class Building(FactSimulator):
@@ -20,15 +31,15 @@ class Building(FactSimulator):
     passed, in order, from its start."""
 
     def __init__(self, world: World, derived: frozenset[str]) -> None:
+        self._links_cache: dict[str, str] = {}  # made when first asked (`_move` reads it)
+        self._links_for: State | None = None
+        self._below: dict[str, list[str]] = {}  # _links the other way round
         super().__init__(world, derived)
         self._pose = Pose()
         self._neighbours: dict[str, list[str]] = {}
         for a, b in sorted(world.connections):
             self._neighbours.setdefault(a, []).append(b)
             self._neighbours.setdefault(b, []).append(a)
-        self._links_cache: dict[str, str] = {}
-        self._links_for: State | None = None
-        self._below: dict[str, list[str]] = {}  # _links the other way round
         self._visible_cache: frozenset[str] = frozenset()
         self._visible_for: State | None = None
         self.trail: list[str] = [self.room]
@@ -153,14 +164,51 @@ class Building(FactSimulator):
                     self._below.setdefault(up, []).append(x)
         return self._below
 
-    def _change(self, *, delete: Iterable[Atom] = (), add: Iterable[Atom] = ()) -> None:
-        """As FactSimulator's; the index of what is in or on what is kept when nothing
-        placed changes (the robot only moves: it walks a building of many rooms)."""
-        delete, add = list(delete), list(add)
-        kept = self._links_for is self._state and all(a.pred not in _PLACED for a in delete + add)
-        super()._change(delete=delete, add=add)
-        if kept:
-            self._links_for = self._state
+    def _move(self, state: State, gone: Iterable[Atom], new: Iterable[Atom]) -> None:
+        """As FactSimulator's; the index of what is in or on what follows the change: kept
+        when nothing placed changes (the robot only moves: it walks a building of many
+        rooms), and changed for the few things placed anew (it picks up the soda)."""
+        valid = self._links_for is not None and self._links_for is self._state
+        super()._move(state, gone, new)
+        if not valid:
+            return
+        placed = [a for a in (*gone, *new) if a.pred in _PLACED]
+        if all(_placing(a) for a in placed) and self._relink({_placed(a) for a in placed}):
+            self._links_for = state
+
+    def _relink(self, things: set[str]) -> bool:
+        """Change `_links` (and `_below`, when made) for these things, as `_links` would
+        find them from every fact; False, changing nothing, when that would depend on the
+        order of the facts (a thing in two places, or held by two persons)."""
+        found = {x: self._link_of(x) for x in things}
+        if any(link is _SEVERAL for link in found.values()):
+            return False
+        links = self._links_cache
+        for x, link in found.items():
+            old = links.pop(x, None)
+            if old is not None and x != SELF and self._below:
+                self._below[old].remove(x)
+                if not self._below[old]:
+                    del self._below[old]
+            if link is not None:
+                links[x] = link
+                if x != SELF and self._below:
+                    self._below.setdefault(link, []).append(x)
+        return True
+
+    def _link_of(self, x: str) -> str | None:
+        """What `_links` finds for x: the robot when grabbed, else what it is in or on, else
+        the person holding it (`_SEVERAL` when more than one)."""
+        about = self._about.get(x, ())
+        if any(a.pred == "grabbed" for a in about):
+            return SELF
+        placing = [a for a in about if a.pred in ("in", "on")]
+        if not placing:
+            placing = [a for a in self._by_pred.get("holding", ()) if x in a.args[1:2]]
+        if len(placing) > 1 or not all(_placing(a) for a in placing):
+            return _SEVERAL
+        places = [a.args[0] if a.pred == "holding" else a.args[1] for a in placing]
+        return places[0] if places else None
 
     def _first(self, pred: str, subject: str) -> str:
         return next(a.args[1] for a in self._facts(pred) if a.args[0] == subject)
