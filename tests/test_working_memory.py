@@ -231,3 +231,19 @@ def test_what_is_in_or_on_what_follows_each_change_as_if_found_again(
             if x != SELF:
                 below.setdefault(up, set()).add(x)
         assert {k: set(v) for k, v in sim._links_below().items()} == below
+
+
+def test_a_large_state_is_left_to_reference_counting_and_freed_by_it() -> None:
+    import gc
+    import sys
+
+    from teachable.world.layered import UNTRACKED_FROM
+
+    base = frozenset(Atom("object", (f"thing-{i}",)) for i in range(UNTRACKED_FROM))
+    mine = Atom("visible", ("thing-0",))
+    held = sys.getrefcount(mine)
+    state = Layered(base, [mine])
+    assert not gc.is_tracked(state) and gc.is_tracked(Layered(STATIC, [mine]))
+    assert state == base | {mine} and sys.getrefcount(mine) > held
+    del state
+    assert sys.getrefcount(mine) == held  # freed, though the collector never saw it

@@ -15,6 +15,7 @@ from teachable.world.calls import TaskCall
 from teachable.world.changes import changed
 from teachable.world.clock import Clock
 from teachable.world.entities import SELF, World
+from teachable.world.layered import untracked
 from teachable.world.simulator import Outcome
 
 Form = tuple[tuple[str, str], ...]  # the (role, kind) of each argument, as TaskCall.signature
@@ -180,7 +181,7 @@ class FactSimulator:
             self._mirror = set(self._now)
         self._mirror -= gone
         self._mirror |= new
-        state = frozenset(self._mirror)
+        state = untracked(frozenset(self._mirror))
         self._mirror_for = state
         self._move(state, gone - new, new - self._now)
 

@@ -11,7 +11,8 @@ between their extras, found without a pass over the shared facts; and what is ke
 from __future__ import annotations
 
 import threading
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
+from typing import TypeVar, cast
 
 from teachable.world.atoms import Atom, State
 
@@ -38,7 +39,7 @@ class Layered(frozenset[Atom]):
                 finally:
                     scratch -= own
         self.base, self.extra = base, own
-        return self
+        return untracked(self)
 
     def __reduce__(self) -> tuple[type[frozenset[Atom]], tuple[list[Atom]]]:
         return frozenset, (list(self),)
@@ -57,6 +58,41 @@ def _scratch(base: State) -> set[Atom]:
     scratch = set(base)
     _SCRATCH[:] = [(base, scratch), *_SCRATCH[:1]]
     return scratch
+
+
+UNTRACKED_FROM = 4096  # atoms of a state worth keeping out of the cyclic collector
+
+_States = TypeVar("_States", bound=frozenset[Atom])
+_untrack: Callable[[object], None] | None = None
+
+
+def untracked(state: _States) -> _States:
+    """The state itself, out of the cyclic garbage collector's care when it is large
+    (CPython's PyObject_GC_UnTrack). A set of atoms (strings, and tuples of them) can be in
+    no reference cycle, so counting references frees it; yet each collection of the young
+    objects while it lived visited every atom (0.7 ms for 32,000), and each perception of a
+    large world makes such states. CPython untracks tuples and dicts of atomic contents for
+    the same reason; it does not for sets."""
+    global _untrack
+    if len(state) >= UNTRACKED_FROM:
+        if _untrack is None:
+            _untrack = _gc_untrack()
+        _untrack(state)
+    return state
+
+
+def _gc_untrack() -> Callable[[object], None]:
+    """PyObject_GC_UnTrack through ctypes (imported only for a large world: 5 ms), or a
+    function that does nothing where there is none."""
+    try:
+        import ctypes
+
+        function = ctypes.pythonapi.PyObject_GC_UnTrack
+    except (ImportError, AttributeError):
+        return lambda state: None
+    function.argtypes = [ctypes.py_object]
+    function.restype = None
+    return cast(Callable[[object], None], function)
 
 
 def layered(base: State, extra: Iterable[Atom] = ()) -> Layered:
