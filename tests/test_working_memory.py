@@ -247,3 +247,38 @@ def test_a_large_state_is_left_to_reference_counting_and_freed_by_it() -> None:
     assert state == base | {mine} and sys.getrefcount(mine) > held
     del state
     assert sys.getrefcount(mine) == held  # freed, though the collector never saw it
+
+
+@settings(max_examples=300, deadline=None)
+@given(
+    extra=st.frozensets(DYNAMIC, max_size=8),
+    add=st.frozensets(st.one_of(DYNAMIC, st.sampled_from(sorted(STATIC))), max_size=3),
+    delete=st.frozensets(DYNAMIC, max_size=3),
+    static=st.frozensets(st.sampled_from(sorted(STATIC)), max_size=2),
+    wild=st.booleans(),
+    when=st.frozensets(DYNAMIC, max_size=1),
+)
+def test_whether_a_step_changes_a_state_is_whether_the_state_after_differs(
+    extra: frozenset[Atom],
+    add: frozenset[Atom],
+    delete: frozenset[Atom],
+    static: frozenset[Atom],
+    wild: bool,
+    when: frozenset[Atom],
+) -> None:
+    delete |= static  # deletes of the static facts too (of the base of a layered state)
+    from teachable.reasoning.models import Step
+    from teachable.world.atoms import Literal
+    from teachable.world.calls import TaskCall
+
+    if wild:  # patterns with the wildcard, as near(self, _)
+        delete = frozenset(
+            Atom(d.pred, (d.args[0], "_")) if len(d.args) == 2 else d for d in delete
+        )
+    conditional = ((tuple(Literal(a) for a in when), add, frozenset()),)
+    for step in (
+        Step(TaskCall("do", ()), (), add, delete),
+        Step(TaskCall("do", ()), (), frozenset(), delete, conditional),
+    ):
+        for state in (Layered(STATIC, extra), STATIC | extra):
+            assert step.changes(state) == (step.apply(state) != state)

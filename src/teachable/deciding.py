@@ -135,7 +135,7 @@ class Decider:
         step = library.step(call, beliefs)
         if step is None:
             return False
-        return not model.has_effects or step.apply(beliefs) != beliefs
+        return not model.has_effects or step.changes(beliefs)
 
     def _by_search(
         self,

@@ -11,10 +11,12 @@ from dataclasses import dataclass, fields, replace
 from typing import Any, TypeVar
 
 from teachable.errors import ModelError
+from teachable.reasoning.effects import after, changed_by, remove_matching
 from teachable.reasoning.match import StateIndex, index_of, match, unify
 from teachable.world.atoms import WILDCARD, Atom, Literal, State, is_variable, parse_literal
 from teachable.world.calls import Arg, TaskCall
-from teachable.world.layered import Layered, predicates
+
+__all__ = ["ActionModel", "Param", "Step", "after", "ground", "model_from_data", "remove_matching"]
 
 _T = TypeVar("_T")
 
@@ -167,29 +169,11 @@ class Step:
         add, delete, _ = self.effects_in(state)
         return after(state, delete, add)
 
-
-def after(state: State, delete: frozenset[Atom], add: frozenset[Atom]) -> State:
-    """`remove_matching(state, delete) | add`; a layered state stays layered over its base
-    when the deletes touch none of the base (the world's static facts), and only its small
-    part is changed."""
-    if isinstance(state, Layered):
-        preds = predicates(state.base)
-        if not any(d.pred in preds if WILDCARD in d.args else d in state.base for d in delete):
-            return Layered(state.base, remove_matching(state.extra, delete) | add)
-    return remove_matching(state, delete) | add
-
-
-def remove_matching(state: State, delete: frozenset[Atom]) -> State:
-    """state - delete, where a delete pattern may hold wildcards (near(self, _))."""
-    exact = {d for d in delete if WILDCARD not in d.args}
-    patterns = [d for d in delete if WILDCARD in d.args]
-    if not patterns:
-        return state - exact
-    # Only atoms of a pattern's predicate can match it: test those alone, since beliefs hold
-    # thousands of static atoms that no delete ever touches.
-    preds = {p.pred for p in patterns}
-    doomed = {a for a in state if a.pred in preds and any(p.matches(a) for p in patterns)}
-    return state - exact - doomed
+    def changes(self, state: State) -> bool:
+        """Whether `apply(state) != state`, without making the state after (the beliefs of
+        a large world are 32,000 atoms, copied and compared for each rule a decision tried)."""
+        add, delete, _ = self.effects_in(state)
+        return changed_by(state, delete, add)
 
 
 def ground(model: ActionModel, binding: Mapping[str, str], state: State | StateIndex) -> Step:
