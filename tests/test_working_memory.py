@@ -282,3 +282,14 @@ def test_whether_a_step_changes_a_state_is_whether_the_state_after_differs(
     ):
         for state in (Layered(STATIC, extra), STATIC | extra):
             assert step.changes(state) == (step.apply(state) != state)
+
+
+@settings(max_examples=100, deadline=None)
+@given(atoms=st.frozensets(st.one_of(DYNAMIC, st.sampled_from(sorted(STATIC))), max_size=12))
+def test_what_a_base_has_is_what_its_one_argument_atoms_say(atoms: frozenset[Atom]) -> None:
+    from teachable.world.layered import having
+
+    for pred in ("visible", "closed", "object", "in", "event", "nothing"):
+        assert having(atoms, pred) == {
+            a.args[0] for a in atoms if a.pred == pred and len(a.args) == 1
+        }

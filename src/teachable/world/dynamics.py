@@ -15,7 +15,7 @@ from teachable.world.calls import TaskCall
 from teachable.world.changes import changed
 from teachable.world.clock import Clock
 from teachable.world.entities import SELF, World
-from teachable.world.layered import untracked
+from teachable.world.layered import having, untracked
 from teachable.world.simulator import Outcome
 
 Form = tuple[tuple[str, str], ...]  # the (role, kind) of each argument, as TaskCall.signature
@@ -167,7 +167,7 @@ class FactSimulator:
 
     def _has(self, x: str, prop: str) -> bool:
         """Whether x has a static property (grabbable, openable, receptacle, ...)."""
-        return atom(prop, x) in self._static
+        return x in having(self._static, prop)
 
     def _change(self, *, delete: Iterable[Atom] = (), add: Iterable[Atom] = ()) -> None:
         """state = (state - delete) | add; a delete may use the wildcard (near(self, _))."""

@@ -145,3 +145,22 @@ def predicates(base: State) -> frozenset[str]:
     preds = frozenset(a.pred for a in base)
     _PREDICATES[:] = [(base, preds), *_PREDICATES[:1]]
     return preds
+
+
+_UNARY: list[tuple[State, dict[str, frozenset[str]]]] = []  # of the last bases asked
+
+
+def having(base: State, pred: str) -> frozenset[str]:
+    """The entities of which a one-argument predicate holds in a base: `atom(pred, x) in
+    base` for every x at once, found once per base (by identity). A simulator asks it of the
+    world's static facts some 50,000 times as it is made in a world of 10,000 things."""
+    for known, unary in _UNARY:
+        if known is base:
+            return unary.get(pred, frozenset())
+    found: dict[str, set[str]] = {}
+    for a in base:
+        if len(a.args) == 1:
+            found.setdefault(a.pred, set()).add(a.args[0])
+    unary = {p: frozenset(xs) for p, xs in found.items()}
+    _UNARY[:] = [(base, unary), *_UNARY[:1]]
+    return unary.get(pred, frozenset())
