@@ -101,3 +101,20 @@ def test_the_beliefs_are_the_static_facts_and_the_rest() -> None:
     static = agent.executive.world.static_state()
     assert isinstance(beliefs, Layered) and beliefs.base is static
     assert beliefs.extra == frozenset(beliefs) - static
+
+
+def test_what_is_made_of_an_object_is_kept_by_its_identity_for_the_last_few() -> None:
+    from teachable.world.layered import ByIdentity
+
+    made: list[frozenset[int]] = []
+
+    def make(key: frozenset[int]) -> int:
+        made.append(key)
+        return len(made)
+
+    kept = ByIdentity(make, size=2)
+    a, b, c = frozenset({1}), frozenset({1}), frozenset({2})  # a == b, yet not the same
+    assert [kept(a), kept(a), kept(b), kept(a)] == [1, 1, 2, 1]
+    assert kept(c) == 3 and kept(b) == 2  # b and c were the last two made
+    assert kept(a) == 4  # a was forgotten when c came
+    assert made == [a, b, c, a]

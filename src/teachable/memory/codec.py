@@ -16,7 +16,7 @@ from teachable.tasks.rules import PolicyRule, ProposalRule
 from teachable.tasks.tcn import NEXT, TCN, Condition, Slot, Subgoal
 from teachable.world.atoms import Atom, Literal, parse_literal
 from teachable.world.calls import Arg, TaskCall
-from teachable.world.layered import Layered, changes
+from teachable.world.layered import ByIdentity, Layered, changes
 
 JSON = dict[str, Any]
 
@@ -66,20 +66,16 @@ def state_text(state: Iterable[Atom]) -> str:
     return "[" + ", ".join(pieces) + "]"  # as json.dumps writes a list
 
 
-_TEXTS: list[tuple[frozenset[Atom], list[str]]] = []  # the sorted texts of the last base
-_WRITTEN: list[tuple[frozenset[Atom], list[str]]] = []  # and each of them in JSON
+def _sorted_texts(base: frozenset[Atom]) -> list[str]:
+    return sorted(str(a) for a in base)
 
 
-def _texts_of(base: frozenset[Atom]) -> list[str]:
-    if not _TEXTS or _TEXTS[0][0] is not base:
-        _TEXTS[:] = [(base, sorted(str(a) for a in base))]
-    return _TEXTS[0][1]
+def _written(base: frozenset[Atom]) -> list[str]:
+    return [json.dumps(t, ensure_ascii=False) for t in _texts_of(base)]
 
 
-def _written_of(base: frozenset[Atom]) -> list[str]:
-    if not _WRITTEN or _WRITTEN[0][0] is not base:
-        _WRITTEN[:] = [(base, [json.dumps(t, ensure_ascii=False) for t in _texts_of(base)])]
-    return _WRITTEN[0][1]
+_texts_of: ByIdentity[frozenset[Atom], list[str]] = ByIdentity(_sorted_texts, size=1)
+_written_of: ByIdentity[frozenset[Atom], list[str]] = ByIdentity(_written, size=1)  # in JSON
 
 
 def state_in(data: Iterable[str]) -> frozenset[Atom]:

@@ -12,9 +12,32 @@ from __future__ import annotations
 
 import threading
 from collections.abc import Callable, Iterable
-from typing import TypeVar, cast
+from typing import Generic, TypeVar, cast
 
 from teachable.world.atoms import Atom, State
+
+_K = TypeVar("_K")
+_V = TypeVar("_V")
+
+
+class ByIdentity(Generic[_K, _V]):
+    """What `make` made of each of the last `size` objects it was made for, found by identity:
+    what is worked out once of a base (the world's static facts, one object that every state
+    of the world shares) or of the state at hand. The entries are replaced whole, so that a
+    thread (the web server runs agents in several) reads either the old ones or the new."""
+
+    def __init__(self, make: Callable[[_K], _V], size: int = 2) -> None:
+        self._make, self._size = make, size
+        self._entries: tuple[tuple[_K, _V], ...] = ()
+
+    def __call__(self, key: _K) -> _V:
+        entries = self._entries
+        for known, made in entries:
+            if known is key:
+                return made
+        made = self._make(key)
+        self._entries = ((key, made), *entries[: self._size - 1])
+        return made
 
 
 class Layered(frozenset[Atom]):
@@ -45,19 +68,10 @@ class Layered(frozenset[Atom]):
         return frozenset, (list(self),)
 
 
-_SCRATCH: list[tuple[State, set[Atom]]] = []  # a mutable copy of each of the last bases
+_scratch: ByIdentity[State, set[Atom]] = ByIdentity(set)
+"""A set equal to the base, that `Layered` adds a state's own atoms to and takes them away
+from again (under `_lock`): a frozenset is made from a set in one copy of its table."""
 _lock = threading.Lock()  # agents of the web server may run in several threads
-
-
-def _scratch(base: State) -> set[Atom]:
-    """A set equal to the base, that `Layered` adds a state's own atoms to and takes them
-    away from again: a frozenset is made from a set in one copy of its table."""
-    for known, scratch in _SCRATCH:
-        if known is base:
-            return scratch
-    scratch = set(base)
-    _SCRATCH[:] = [(base, scratch), *_SCRATCH[:1]]
-    return scratch
 
 
 UNTRACKED_FROM = 4096  # atoms of a state worth keeping out of the cyclic collector
@@ -95,10 +109,6 @@ def _gc_untrack() -> Callable[[object], None]:
     return cast(Callable[[object], None], function)
 
 
-def layered(base: State, extra: Iterable[Atom] = ()) -> Layered:
-    return Layered(base, extra)
-
-
 def parts(state: State) -> tuple[State, State]:
     """The shared part of a state and the rest: the base and extra of a layered one, and
     for any other state nothing shared."""
@@ -134,33 +144,27 @@ def adding(state: State, atoms: Iterable[Atom]) -> State:
     return state | new
 
 
-_PREDICATES: list[tuple[State, frozenset[str]]] = []  # of the last bases asked
+def _predicates(base: State) -> frozenset[str]:
+    return frozenset(a.pred for a in base)
 
 
-def predicates(base: State) -> frozenset[str]:
-    """The predicates of a base's atoms, found once per base (by identity)."""
-    for known, preds in _PREDICATES:
-        if known is base:
-            return preds
-    preds = frozenset(a.pred for a in base)
-    _PREDICATES[:] = [(base, preds), *_PREDICATES[:1]]
-    return preds
+predicates: ByIdentity[State, frozenset[str]] = ByIdentity(_predicates)
+"""The predicates of a base's atoms, found once per base."""
 
 
-_UNARY: list[tuple[State, dict[str, frozenset[str]]]] = []  # of the last bases asked
-
-
-def having(base: State, pred: str) -> frozenset[str]:
-    """The entities of which a one-argument predicate holds in a base: `atom(pred, x) in
-    base` for every x at once, found once per base (by identity). A simulator asks it of the
-    world's static facts some 50,000 times as it is made in a world of 10,000 things."""
-    for known, unary in _UNARY:
-        if known is base:
-            return unary.get(pred, frozenset())
+def _unary(base: State) -> dict[str, frozenset[str]]:
     found: dict[str, set[str]] = {}
     for a in base:
         if len(a.args) == 1:
             found.setdefault(a.pred, set()).add(a.args[0])
-    unary = {p: frozenset(xs) for p, xs in found.items()}
-    _UNARY[:] = [(base, unary), *_UNARY[:1]]
-    return unary.get(pred, frozenset())
+    return {p: frozenset(xs) for p, xs in found.items()}
+
+
+_unary_of = ByIdentity(_unary)
+
+
+def having(base: State, pred: str) -> frozenset[str]:
+    """The entities of which a one-argument predicate holds in a base: `atom(pred, x) in
+    base` for every x at once, found once per base. A simulator asks it of the world's
+    static facts some 50,000 times as it is made in a world of 10,000 things."""
+    return _unary_of(base).get(pred, frozenset())

@@ -16,7 +16,7 @@ from collections.abc import Iterable
 
 from teachable.world.atoms import Atom, State
 from teachable.world.entities import SELF
-from teachable.world.layered import parts
+from teachable.world.layered import ByIdentity, parts
 
 
 class _Index:
@@ -42,16 +42,7 @@ class _Index:
         self.selfish = frozenset(x for a in self.about.get(SELF, ()) for x in a.args)
 
 
-_KEPT: list[tuple[State, _Index]] = []  # the indexes of the last bases (a world's static facts)
-
-
-def _of_base(base: State) -> _Index:
-    for known, index in _KEPT:
-        if known is base:
-            return index
-    index = _Index(base)
-    _KEPT[:] = [(base, index), *_KEPT[:1]]
-    return index
+_of_base: ByIdentity[State, _Index] = ByIdentity(_Index)  # the index of a base, made once
 
 
 _EMPTY = _Index(())
@@ -112,13 +103,6 @@ class EntityIndex:
         return frozenset(out)
 
 
-_LAST: list[EntityIndex] = []  # the index of the last state a search set up over
-
-
-def entity_index(state: State) -> EntityIndex:
-    """The state's index, the same one again while the same state is asked of (a search
-    asks for its entities, its relevance, its rings and its subsets)."""
-    if _LAST and _LAST[0].state is state:
-        return _LAST[0]
-    _LAST[:] = [EntityIndex(state)]
-    return _LAST[0]
+entity_index: ByIdentity[State, EntityIndex] = ByIdentity(EntityIndex, size=1)
+"""The state's index, the same one again while the same state is asked of (a search asks
+for its entities, its relevance, its rings and its subsets)."""
