@@ -16,7 +16,7 @@ MAX_LINES = 420  # "modules that stay under ~400 lines"
 # The rooms from the bottom up: a room may import only rooms below it. The front ends (cli,
 # web) and the domains, which plug robots in, sit on top.
 LAYERS = [
-    {"errors", "events", "kept"},
+    {"errors", "events", "kept", "collector"},
     {"world"},
     {"reasoning"},
     {"tasks"},

@@ -3,6 +3,7 @@ exit status and one-line messages for bad files."""
 
 from __future__ import annotations
 
+import gc
 import os
 import subprocess
 import sys
@@ -279,6 +280,46 @@ def test_the_program_s_quick_exit_keeps_what_an_orderly_exit_does(
         text=True,
     )
     assert missing.returncode == 2 and "no such script file" in missing.stderr
+
+
+_PROGRAM = """
+import atexit, gc, sys
+atexit.register(lambda: print("frozen:", gc.get_freeze_count() > 0, "collecting:", gc.isenabled()))
+sys.argv = ["teachable", "run", sys.argv[1], "--memory", ":memory:"]
+from teachable.__main__ import main
+main()
+"""
+
+
+def test_only_the_program_freezes_what_its_start_made(tmp_path: Path) -> None:
+    """The `teachable` program freezes what its start made out of the cycle collector's
+    sight and collects again after; `main` called in a process of its caller's (tests, a
+    library user) freezes nothing and leaves the collector as it was."""
+    script = tmp_path / "s.txt"
+    script.write_text("Say 'hello'\n", encoding="utf-8")
+    done = subprocess.run(
+        [sys.executable, "-c", _PROGRAM, str(script)], capture_output=True, text=True
+    )
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.splitlines()[-1] == "frozen: True collecting: True"
+    assert "(I say 'hello')" in done.stdout
+    from teachable.cli import main
+
+    before = gc.get_freeze_count()
+    assert main(["run", str(script), "--memory", ":memory:"]) == 0
+    assert gc.get_freeze_count() == before and gc.isenabled()
+
+
+def test_the_package_names_its_agent_and_event_and_nothing_else() -> None:
+    """`from teachable import Agent, Event` works though the package imports them only when
+    asked; a name it does not have is an AttributeError that says so."""
+    import teachable
+    from teachable.agent import Agent
+    from teachable.events import Event
+
+    assert teachable.Agent is Agent and teachable.Event is Event
+    with pytest.raises(AttributeError, match="has no attribute 'Agnet'"):
+        _ = teachable.Agnet  # type: ignore[attr-defined]
 
 
 def test_run_and_chat_import_no_web_stack_and_no_regex(tmp_path: Path) -> None:

@@ -2,19 +2,27 @@
 blended tasks from one dialog (after Mininger & Laird, "Interactively Learning a Blend of
 Goal-Based and Procedural Tasks")."""
 
-import gc
+from __future__ import annotations
 
-# Importing the package makes about 100 classes and the objects that live as long as the
-# process: the cycle collector, run some 50 times meanwhile, finds nothing to free. It is
-# paused while the package imports (a few milliseconds of every start) and left as it was.
-_collecting = gc.isenabled()
-gc.disable()
-try:
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
     from teachable.agent import Agent
     from teachable.events import Event
-finally:
-    if _collecting:
-        gc.enable()
 
 __all__ = ["Agent", "Event"]
 __version__ = "0.1.0"
+
+
+def __getattr__(name: str) -> object:
+    """`teachable.Agent` and `teachable.Event`, imported when first asked for (PEP 562), so
+    that the `teachable` program can import the agent its own way (see `collector`)."""
+    if name not in __all__:
+        raise AttributeError(f"module 'teachable' has no attribute {name!r}")
+    from teachable import collector
+
+    with collector.lasting():
+        from teachable.agent import Agent
+        from teachable.events import Event
+    found: object = {"Agent": Agent, "Event": Event}[name]
+    return found

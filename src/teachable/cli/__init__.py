@@ -5,17 +5,17 @@ from __future__ import annotations
 import argparse
 import atexit
 import contextlib
-import gc
 import json
 import logging
 import os
 import re
 import sys
 import threading
-from collections.abc import Iterator, Sequence
+from collections.abc import Sequence
 from pathlib import Path
 from typing import NoReturn
 
+from teachable import collector
 from teachable.agent import Agent
 from teachable.cli.files import (
     existing_memory,
@@ -50,8 +50,9 @@ def render(event: Event) -> str:
 
 
 def _make_agent(args: argparse.Namespace) -> Agent:
-    """The agent of `run` and `chat`, with its parser loaded before the first line."""
-    with _collector_paused():
+    """The agent of `run` and `chat`, with its parser loaded before the first line: all of it
+    lives as long as the process (see `collector`)."""
+    with collector.lasting():
         memory = open_memory(memory_path(args), args.read_only)
         agent = Agent(
             world=args.world,
@@ -62,20 +63,6 @@ def _make_agent(args: argparse.Namespace) -> Agent:
         )
         load_parser()
     return agent
-
-
-@contextlib.contextmanager
-def _collector_paused() -> Iterator[None]:
-    """Python's cycle collector paused, then left as it was: what start-up makes (the
-    parser, the world, the memory's connection) lives as long as the agent, so collecting
-    meanwhile finds nothing (about 30 collections, several milliseconds)."""
-    collecting = gc.isenabled()
-    gc.disable()
-    try:
-        yield
-    finally:
-        if collecting:
-            gc.enable()
 
 
 def cmd_run(args: argparse.Namespace) -> int:
