@@ -31,6 +31,7 @@ LAYERS = [
     {"explaining"},
     {"answers", "structure", "telling", "correcting", "revising"},
     {"recalling", "questioning", "lasting"},
+    {"adding"},
     {"conversation"},
     {"dialog"},
     {"domains"},

@@ -27,7 +27,6 @@ INTERNAL = "Something went wrong inside me"
         ("Pick up the table.", "I can't pick up the table: the table can't be picked up."),
         ("Close the fridge.", "I can't close the fridge: I am not near the fridge."),
         ("Find.", "I know how to find, but you did not say what to find."),
-        ("The goal is that the soda is in the garbage.", "There is no task to set a goal for."),
         ("the the the", "I don't understand 'the the the'"),
         ("Überraschung!", "I don't know the word 'überraschung'."),
     ],

@@ -91,9 +91,9 @@ def test_a_kept_goal_corrected_while_it_is_watched() -> None:
 
 def test_a_goal_that_cannot_be_or_no_task_at_hand() -> None:
     agent = Agent()
-    assert errors(agent.tell("Stop, the goal is that the soda is in the fridge.")) == [
-        "There is no task to set a goal for. Give me a command first."
-    ]
+    alone = agent.tell("Stop, the goal is that the soda is in the fridge.")  # reached, alone
+    assert errors(alone) == [] and holds(agent, "in(soda, fridge)") and not agent.stack
+    agent = Agent()
     tell_all(agent, DISCARD)
     refused = agent.tell("Stop, the goal is that the soda is in the sink.")
     assert errors(refused) == ["That can't be: the sink is not a container."]

@@ -10,6 +10,7 @@ import logging
 from collections.abc import Sequence
 from dataclasses import replace
 
+from teachable.adding import Adding, Heard
 from teachable.answers import Answerer
 from teachable.conversation import Conversation
 from teachable.correcting import Corrector
@@ -86,6 +87,7 @@ class Dialog(Conversation):
         saying = self.answerer.saying
         self.corrector = Corrector(executive, saying, interpreter.referents)  # "No."
         self.reviser = Reviser(executive, interpreter, saying)  # edits and their undoing
+        self.adding = Adding(executive, interpreter, self.teller, self.lasting)  # goals
 
     # -- hearing ------------------------------------------------------------------------------
 
@@ -96,6 +98,7 @@ class Dialog(Conversation):
         else:
             for sentence in sentences(text) or [text]:
                 self._hear(sentence)  # each as if said alone
+                self.adding.heard()
         if not (self.clarifying or self.confirming or self.pending in ("answer", "help")):
             woken = self.executive.wake()  # kept goals broken, triggers, waits
             if woken is not None:
@@ -113,6 +116,8 @@ class Dialog(Conversation):
             return None
         if self.confirming is not None and self._confirm(stripped):
             return None
+        if self.adding.asking is not None and (more := self.adding.answer(stripped)):
+            return self._said(more)  # "Is that one more goal of ...?" answered
         if self.teller.forgetting and (sure := self.teller.sure(stripped)) is not None:
             return self.emit(*sure)  # "Are you sure?" answered
         self.reviser.heard()
@@ -146,6 +151,8 @@ class Dialog(Conversation):
         if self.pending == "help" and not isinstance(frame, FactFrame | QuestionFrame | StopFrame):
             self.emit("error", self.mindful.help_hint())  # where is it, or "I don't know"?
             return self._repeat_question()
+        if isinstance(frame, GoalFrame):
+            frame = self.adding.marked(frame, stripped)  # "..., too."
         self.corrector.heard(frame, self.pending)
         self._dispatch(frame, {})
         return None
@@ -319,22 +326,17 @@ class Dialog(Conversation):
         self.emit("message", messages.say("stopped", phrase=phrase))
 
     def _hear_goal(self, frame: GoalFrame, overrides: Overrides) -> None:
-        finished = self.executive.finished
-        if not self.executive.stack and frame.turn and finished is not None:
-            self.executive.stack.append(shaping.reopened(finished))  # its next goal
-        self.lasting.kept_outside(frame)  # "Never leave the fridge open.": a task of its own
-        if not self.executive.stack:
-            self.emit("error", messages.say("goal_no_task"))
-            return
-        goal = self.interpreter.goal(frame, self.executive.beliefs, overrides)
-        if isinstance(goal, Problem | Which):
-            return self._problem(goal, frame, overrides)
-        why = self.teller.impossible(goal.literals)  # "the package is in the table"
-        if why is not None:
-            return self._problem(Problem(why), frame, overrides)
-        self.interpreter.note_entities(goal.phrases)
-        self._ask(self.executive.set_goal(goal, whole=not frame.turn, keep=frame.keep))
+        heard = self.adding.hear(frame, overrides)
+        if isinstance(heard, Problem | Which):
+            return self._problem(heard, frame, overrides)
+        self._said(heard)
         return None
+
+    def _said(self, heard: Heard) -> None:
+        for kind, text in heard.said:
+            self.emit(kind, text)
+        if not heard.said or heard.said[-1][0] != "question":
+            self._ask(heard.question)
 
     def _hear_fact(self, frame: FactFrame, overrides: Overrides) -> None:
         """ "The milk is in the fridge.": "Ok." or what is seen; a waiting task goes on."""

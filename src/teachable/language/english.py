@@ -45,6 +45,7 @@ class Explaining:
 class English:
     openers: tuple[tuple[str, ...], ...]  # longest first
     closers: tuple[tuple[str, ...], ...]
+    additions: tuple[tuple[str, ...], ...]  # "too", "also": one more goal of the last task
     contractions: dict[str, str]
     copula_s: frozenset[str]
     gerund_openers: tuple[tuple[str, ...], ...]
@@ -78,6 +79,7 @@ def english() -> English:
     return English(
         openers=phrases("openers"),
         closers=phrases("closers"),
+        additions=phrases("additions"),
         contractions={k.lower(): v for k, v in data["contractions"].items()},
         copula_s=frozenset(data["copula_s"]["followed_by"]),
         gerund_openers=phrases("gerund_openers"),

@@ -146,6 +146,7 @@ class GoalFrame:
     clauses: tuple[Clause, ...]
     only: bool = False
     turn: bool = False  # "The next goal is ...": one goal in turn, more may follow
+    more: bool = False  # "Another goal is ...", "... too": one more goal of the task just taught
 
     @property
     def keep(self) -> bool:

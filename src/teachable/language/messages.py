@@ -97,7 +97,10 @@ TEMPLATES = {
         "characters at a time."
     ),
     "no_task": "I am not doing a task right now. Give me a command such as '{task}'",
-    "goal_no_task": "There is no task to set a goal for. Give me a command first.",
+    "more_goal": "I take that as one more goal of {task}: {goal}.",
+    "more_goal_or_not": "Is that one more goal of {task}? Say 'yes' and I will learn it with "
+    "the others, or 'no' and I will only make it so now.",
+    "goal_holds": "That is so already: {goal}.",
     "no_such": "I don't know of any {what}, so I can't {phrase}.",
     "circles": "I have done {count} steps without reaching the goal.",
     "loop": "I am back where I was before, and the goal still does not hold.",

@@ -153,9 +153,8 @@ class _ToFrames(QuestionForms, TimingForms, CorrectionForms, StepForms):
 
     # goals: every clause rule gives one Clause per subject ("the soda and the mug are ...")
     def goal(self, *items: Clauses | bool | str | NounPhrase) -> GoalFrame:
-        return GoalFrame(
-            self.text.strip(), _flat(items), any(i is True for i in items), "turn" in items
-        )
+        only, turn, more = any(i is True for i in items), "turn" in items, "more" in items
+        return GoalFrame(self.text.strip(), _flat(items), only, turn, more)
 
     def verb_clause(self, subjects: tuple[NounPhrase, ...], *rest: Any) -> Clauses:
         verb, obj = rest[-2], rest[-1]  # "the mug contains water": the verb is the relation
@@ -169,6 +168,9 @@ class _ToFrames(QuestionForms, TimingForms, CorrectionForms, StepForms):
 
     def turn(self, *words: Token) -> str:
         return "turn"
+
+    def more(self, *words: Token) -> str:  # "Another goal is ...", "The goal is also ..."
+        return "more"
 
     def conditional(self, *items: Clauses | CommandFrame | GoalFrame) -> ConditionFrame:
         body = next(i for i in items if isinstance(i, CommandFrame | GoalFrame | StepsFrame))

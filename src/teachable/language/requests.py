@@ -58,6 +58,17 @@ def asked_whether(text: str) -> str:
     return f'{verb} {person} "{said[:1].upper()}{said[1:]}?"'
 
 
+def adds(text: str) -> bool:
+    """Whether the sentence says "also", "too" or the like outside quotes: a goal said so
+    is one more goal of the task just taught."""
+    low = tuple(_low(t.group(0)) for t in _TOKEN.finditer(text))
+    return any(
+        low[i : i + len(phrase)] == phrase
+        for phrase in english().additions
+        for i in range(len(low) - len(phrase) + 1)
+    )
+
+
 def plain_request(text: str) -> str:
     """The sentence without what only makes it polite, a question to put to someone said
     as the words to say (`asked_whether`)."""

@@ -63,6 +63,7 @@ class TaskRun:
     # of nodes asks what comes next instead of ending.
     open: bool = False
     anonymous: bool = False  # a structure said outside any task ("Turn right four times.")
+    lesson: bool = False  # a new task, taught in this run
     loops: list[int] = field(default_factory=list)  # heads of loops whose body is being taught
     closing: set[int] = field(default_factory=set)  # loops that close once their body is done
     entered: int | None = None  # the node whose condition held when it was reached

@@ -169,7 +169,7 @@ def started(
     derived = variant(tasks_named(tcns, call.name), call, relations)
     if new and derived is None:
         tcn, binding = new_tcn(call, domain)
-        return TaskRun(tcn, call, binding, beliefs, open=True)
+        return TaskRun(tcn, call, binding, beliefs, open=True, lesson=True)
     tcn = derived if new and derived else tcns[identity_of(call)]
     bound = elaborate(tcn, call, beliefs)
     return bound if isinstance(bound, Unbound) else TaskRun(tcn, call, bound, beliefs)
@@ -204,3 +204,21 @@ def reopened(run: TaskRun, branch: bool = False) -> TaskRun:
     run.tcn = replace(run.tcn, subgoals=nodes)
     run.open, run.index, run.entered = True, len(nodes), None
     return run
+
+
+def extended(
+    run: TaskRun, goal: tuple[Literal, ...], phrases: Phrases, static: State, kinds: Kinds
+) -> None:
+    """A task just taught, given one more goal ("The goal is also that ..."): a whole goal
+    becomes both together; a task with structure gets it as its last node, which ends it.
+    The run is ready to go on and reach it, to be learned again with every goal."""
+    if run.tcn.goal and not run.tcn.subgoals:
+        tcn, binding, general = goal_over_slots(run.tcn, run.binding, goal, phrases, static, kinds)
+        both = tuple(dict.fromkeys((*run.tcn.goal, *general)))
+        run.tcn, run.binding = tcn.with_goal(both, tcn.implicit_slots), binding
+        run.open, run.index, run.entered = False, 0, None
+        run.seen.clear()
+        return
+    reopened(run)
+    node = goal_node(run, goal, phrases, static, kinds)
+    teach(run, replace(node, goto=END), True)

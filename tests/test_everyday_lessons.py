@@ -1,0 +1,160 @@
+"""The flow of a lesson in everyday words: goals said one at a time (the task just taught
+keeps them all, after a restart too), a lesson ended or given up in other words, goals said
+with no task at hand (reached, nothing learned), and steps narrated ("You pick up the
+soda.", "Start by picking up the soda.")."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from conftest import actions, errors, questions, tell_all
+
+from teachable import Agent, Event
+from teachable.world.atoms import parse_atom
+
+PREPARE = ["Prepare the kitchen.", "The goal is that the soda is in the garbage."]
+SECOND = "the mug is in the fridge"
+
+
+def holds(agent: Agent, atom: str) -> bool:
+    return parse_atom(atom) in agent.state
+
+
+def said(events: list[Event]) -> list[str]:
+    return [e.text for e in events if e.type in ("message", "question", "error")]
+
+
+def _both_again(memory: Path) -> None:
+    """After a restart, the task reaches both goals with no question."""
+    again = Agent(memory=memory)
+    tell_all(again, ["! The soda is on the table.", "! The mug is on the table."])
+    events = again.tell("Prepare the kitchen.")
+    assert questions(events) == [] and errors(events) == []
+    assert holds(again, "in(soda, garbage)") and holds(again, "in(mug, fridge)")
+
+
+@pytest.mark.parametrize(
+    "more",
+    [
+        f"Another goal is that {SECOND}.",
+        f"The goal is also that {SECOND}.",
+        f"Also, {SECOND.replace(' is ', ' should be ')}.",
+        f"{SECOND.replace(' is ', ' should be ').capitalize()} too.",
+        f"{SECOND.replace(' is ', ' should also be ').capitalize()}.",
+        f"One more goal is that {SECOND}.",
+        "I want the mug in the fridge as well.",
+    ],
+)
+def test_one_more_goal_right_after_a_lesson_is_learned_with_the_first(
+    tmp_path: Path, more: str
+) -> None:
+    memory = tmp_path / "memory.sqlite"
+    agent = Agent(memory=memory)
+    tell_all(agent, PREPARE)
+    events = agent.tell(more)
+    assert said(events)[0] == f"I take that as one more goal of prepare the kitchen: {SECOND}."
+    assert said(events)[-1] == "I am ready for a new task." and not agent.stack
+    assert holds(agent, "in(soda, garbage)") and holds(agent, "in(mug, fridge)")
+    _both_again(memory)
+
+
+def test_a_third_goal_is_added_too_and_the_goal_is_told_whole(tmp_path: Path) -> None:
+    agent = Agent(memory=tmp_path / "memory.sqlite")
+    tell_all(agent, [*PREPARE, f"Another goal is that {SECOND}."])
+    tell_all(agent, ["The fridge should be closed too."])
+    goal = said(agent.tell("What is the goal of prepare?"))[0]
+    assert "the soda is in the garbage, the mug is in the fridge and the fridge is" in goal
+
+
+def test_the_goals_said_together_in_the_plural(tmp_path: Path) -> None:
+    memory = tmp_path / "memory.sqlite"
+    agent = Agent(memory=memory)
+    events = tell_all(
+        agent,
+        [
+            "Prepare the kitchen.",
+            f"The goals are that the soda is in the garbage and {SECOND}.",
+        ],
+    )
+    assert said(events)[-1] == "I am ready for a new task." and not agent.stack
+    _both_again(memory)
+
+
+def test_a_goal_said_plainly_after_a_lesson_asks_whether_it_is_one_more(tmp_path: Path) -> None:
+    memory = tmp_path / "memory.sqlite"
+    agent = Agent(memory=memory)
+    tell_all(agent, PREPARE)
+    asked = agent.tell(f"The goal is that {SECOND}.")
+    assert said(asked) == [
+        "Is that one more goal of prepare the kitchen? Say 'yes' and I will learn it with the "
+        "others, or 'no' and I will only make it so now."
+    ]
+    assert actions(asked) == []
+    assert said(agent.tell("Yes."))[0].startswith("I take that as one more goal")
+    _both_again(memory)
+
+
+def test_no_makes_it_so_without_learning_it(tmp_path: Path) -> None:
+    memory = tmp_path / "memory.sqlite"
+    agent = Agent(memory=memory)
+    tell_all(agent, [*PREPARE, "The mug should be in the fridge."])
+    events = agent.tell("No.")
+    assert holds(agent, "in(mug, fridge)") and said(events) == ["I am ready for a new task."]
+    again = Agent(memory=memory)
+    again.tell("! The soda is on the table.")
+    assert actions(again.tell("Prepare the kitchen.")) == [
+        "pick-up(soda)",
+        "approach(garbage)",
+        "put-down(soda,garbage)",
+    ]
+
+
+def test_another_sentence_drops_the_question(tmp_path: Path) -> None:
+    agent = Agent(memory=tmp_path / "memory.sqlite")
+    tell_all(agent, [*PREPARE, "The mug should be in the fridge."])
+    events = agent.tell("Go to the hallway.")
+    assert actions(events) == ["go-to(hallway)"] and not holds(agent, "in(mug, fridge)")
+
+
+def test_a_goal_long_after_a_lesson_is_not_taken_as_one_more_of_it() -> None:
+    agent = Agent()
+    tell_all(agent, [*PREPARE, "Go to the hallway."])
+    events = agent.tell("The mug should be in the fridge too.")
+    assert not any("one more goal" in s for s in said(events))
+    assert holds(agent, "in(mug, fridge)")
+
+
+@pytest.mark.parametrize(
+    "goal",
+    [
+        "The mug should be in the fridge.",
+        "I want the mug in the fridge.",
+        "I'd like the mug in the fridge.",
+        "Make sure the mug is in the fridge.",
+        "Can you make sure the mug is in the fridge?",
+        "The mug needs to be in the fridge.",
+        "The goal is that the mug is in the fridge.",
+    ],
+)
+def test_a_goal_with_no_task_is_reached_and_nothing_is_learned(goal: str) -> None:
+    agent = Agent()
+    events = agent.tell(goal)
+    assert errors(events) == [] and questions(events) == []
+    assert holds(agent, "in(mug, fridge)") and not agent.stack
+    assert "put-down(mug,fridge)" in actions(events)
+    assert said(events)[-1] == "I am ready for a new task."
+    assert agent.learned_tasks() == []
+
+
+def test_a_goal_that_holds_already_is_said_so() -> None:
+    agent = Agent()
+    agent.tell("The light should be on.")
+    events = agent.tell("The light needs to be on.")
+    assert said(events) == ["That is so already: the light is switched on."]
+
+
+def test_a_lasting_goal_with_no_task_is_still_kept() -> None:
+    agent = Agent()
+    events = agent.tell("Make sure the fridge is always closed.")
+    assert any(s.startswith("Now the fridge is closed. I will keep it so") for s in said(events))
