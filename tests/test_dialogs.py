@@ -248,8 +248,8 @@ def test_a_goal_that_already_holds_is_learned_and_used_later() -> None:
 def test_stop_gives_up_the_task_and_learns_nothing() -> None:
     agent = Agent()
     events = tell_all(agent, ["Clean the fridge.", "Open the fridge.", "Stop."])
-    assert events[-1].text == (
-        "I have stopped trying to clean the fridge. I am ready for a new task."
+    assert events[-1].text.startswith(
+        "I have stopped trying to clean the fridge, so I have learned nothing of it."
     )
     assert agent.learned_tasks() == []
     assert questions(agent.tell("Clean the fridge.")) == [GOAL_Q]
@@ -259,7 +259,7 @@ def test_stop_answers_a_which_question_too() -> None:
     agent = Agent()
     tell_all(agent, ["Discard the soda.", "Go to the room."])
     events = agent.tell("Never mind.")
-    assert events[-1].text.startswith("I have stopped trying to discard the soda.")
+    assert events[-1].text.startswith("I have stopped trying to discard the soda")
     assert agent.clarifying is None and not agent.stack
 
 

@@ -158,3 +158,57 @@ def test_a_lasting_goal_with_no_task_is_still_kept() -> None:
     agent = Agent()
     events = agent.tell("Make sure the fridge is always closed.")
     assert any(s.startswith("Now the fridge is closed. I will keep it so") for s in said(events))
+
+
+@pytest.mark.parametrize(
+    "end",
+    [
+        "We are done.",
+        "We're done.",
+        "You have finished.",
+        "You've finished the task.",
+        "The task is done.",
+        "The lesson is over.",
+        "Nothing else.",
+        "That's everything.",
+        "That's all for now.",
+        "That will be all.",
+        "I'm done.",
+        "That's the end of the lesson.",
+        "Okay, we're done here.",
+    ],
+)
+def test_a_lesson_ends_in_other_words(tmp_path: Path, end: str) -> None:
+    memory = tmp_path / "memory.sqlite"
+    agent = Agent(memory=memory)
+    events = tell_all(agent, ["Visit the copy room.", "Go to the copy room.", end])
+    assert said(events)[-1] == "I am ready for a new task." and not agent.stack
+    again = Agent(memory=memory)
+    repeated = again.tell("Visit the copy room.")
+    assert questions(repeated) == [] and actions(repeated) == ["go-to(copy-room)"]
+
+
+@pytest.mark.parametrize("stop", ["Stop.", "You can stop now."])
+def test_stop_in_a_lesson_says_nothing_was_learned_and_done_takes_it_up(
+    tmp_path: Path, stop: str
+) -> None:
+    memory = tmp_path / "memory.sqlite"
+    agent = Agent(memory=memory)
+    events = tell_all(agent, ["Visit the copy room.", "Go to the copy room.", stop])
+    assert said(events)[-1] == (
+        "I have stopped trying to visit the copy room, so I have learned nothing of it. If you "
+        "meant that the lesson is over, say 'You are done.' now, and I will learn what you "
+        "taught me."
+    )
+    assert agent.learned_tasks() == []
+    assert said(agent.tell("You are done."))[-1] == "I am ready for a new task."
+    repeated = Agent(memory=memory).tell("Visit the copy room.")
+    assert questions(repeated) == [] and actions(repeated) == ["go-to(copy-room)"]
+
+
+def test_done_only_takes_a_lesson_up_right_after_stop() -> None:
+    agent = Agent()
+    tell_all(agent, ["Visit the copy room.", "Go to the copy room.", "Stop.", "Go to the hallway."])
+    events = agent.tell("You are done.")
+    assert said(events)[0].startswith("I am not doing a task right now.")
+    assert agent.learned_tasks() == []

@@ -153,6 +153,8 @@ class Dialog(Conversation):
             return self._repeat_question()
         if isinstance(frame, GoalFrame):
             frame = self.adding.marked(frame, stripped)  # "..., too."
+        if not isinstance(frame, DoneFrame | StopFrame):
+            self.executive.given_up = []  # "You are done." takes it up only right after
         self.corrector.heard(frame, self.pending)
         self._dispatch(frame, {})
         return None
@@ -240,7 +242,7 @@ class Dialog(Conversation):
             self._hear_steps(frame.steps, overrides)
         elif isinstance(frame, StopFrame):
             self._stop()
-        elif isinstance(frame, DoneFrame) and not executive.stack:
+        elif isinstance(frame, DoneFrame) and not executive.taken_up():
             if executive.end_watch() is not None:  # the kept goal, or a wait
                 return self._ask(executive.done())
             self.emit("message", messages.say("no_task", **self.lexicon.examples))
@@ -323,7 +325,8 @@ class Dialog(Conversation):
         if call is None:
             return self.emit("message", messages.say("no_task", **self.lexicon.examples))
         phrase = self.executive.task_words(top) if top is not None else self.phrasing.phrase(call)
-        self.emit("message", messages.say("stopped", phrase=phrase))
+        lesson = "stopped_lesson" if self.executive.given_up else "stopped"
+        self.emit("message", messages.say(lesson, phrase=phrase))
 
     def _hear_goal(self, frame: GoalFrame, overrides: Overrides) -> None:
         heard = self.adding.hear(frame, overrides)

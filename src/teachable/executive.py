@@ -74,6 +74,7 @@ class Executive(Acting, Watching):
         self.categories = {e.id: e.categories for e in world.entities.values()}
         self.stack: list[TaskRun] = []
         self.finished: TaskRun | None = None  # the task that just ended: "The next goal is"
+        self.given_up: list[TaskRun] = []  # the lesson "Stop." gave up, for "You are done."
         self.beliefs: State = frozenset()
         self.decider = Decider(knowledge, search_depth, search_budget, self.primitive_signatures)
         self.mind = Mind(knowledge, phrasing.lexicon.values, phrasing.entity, emit)
@@ -215,6 +216,11 @@ class Executive(Acting, Watching):
         self.paused = resume if result == "help" else self.paused
         return "help" if result == "help" else "answer"
 
+    def taken_up(self) -> bool:
+        """ "Stop." then "You are done.": the lesson given up is taken up again, to end it."""
+        self.stack, self.given_up = self.stack or self.given_up, []
+        return bool(self.stack)
+
     def done(self) -> Question | None:
         """ "You are done.": the task on top ends now (or the body of the loop being taught)."""
         run = self.stack[-1]
@@ -225,8 +231,12 @@ class Executive(Acting, Watching):
         return self.advance()
 
     def stop(self) -> TaskRun | None:
-        """Give up every task at hand, learning nothing from them; the outermost is returned."""
+        """Give up every task at hand, learning nothing from them; the outermost is returned.
+        A lesson that taught something, given up, is kept aside for "You are done." said
+        next (`taken_up`)."""
         top, self.finished = (self.stack[0] if self.stack else None), None
+        taught = top is not None and top.lesson and bool(top.steps or top.tcn.subgoals)
+        self.given_up = list(self.stack) if taught else []
         self.stack.clear()
         self.finder.waiting, self.paused = None, None
         return top

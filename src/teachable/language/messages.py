@@ -77,6 +77,9 @@ TEMPLATES = {
     "then its steps, then 'Repeat.'",
     "ready": "I am ready for a new task.",
     "stopped": "I have stopped trying to {phrase}. I am ready for a new task.",
+    "stopped_lesson": "I have stopped trying to {phrase}, so I have learned nothing of it. If "
+    "you meant that the lesson is over, say 'You are done.' now, and I will learn what you "
+    "taught me.",
     "action": "I {phrase}.",
     "cannot": "I can't {phrase}: {reason}.",
     "unknown_word": "I don't know the word '{word}'.",
