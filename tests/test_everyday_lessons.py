@@ -212,3 +212,39 @@ def test_done_only_takes_a_lesson_up_right_after_stop() -> None:
     events = agent.tell("You are done.")
     assert said(events)[0].startswith("I am not doing a task right now.")
     assert agent.learned_tasks() == []
+
+
+@pytest.mark.parametrize(
+    "steps",
+    [
+        ["You pick up the soda.", "You put it in the garbage."],
+        ["First you pick up the soda, then you put it in the garbage."],
+        ["Pick up the soda first.", "Then you put it in the garbage."],
+        ["Step 1: pick up the soda.", "Step 2: put it in the garbage."],
+        ["1. Pick up the soda.", "2) Put it in the garbage."],
+        ["Start by picking up the soda.", "Next, you put it in the garbage."],
+        ["Here's how: pick up the soda and put it in the garbage."],
+    ],
+)
+def test_narrated_or_numbered_steps_are_the_steps(tmp_path: Path, steps: list[str]) -> None:
+    memory = tmp_path / "memory.sqlite"
+    agent = Agent(memory=memory)
+    events = tell_all(agent, ["Stash the soda.", *steps, "You are done."])
+    assert errors(events) == []
+    assert actions(events) == ["pick-up(soda)", "approach(garbage)", "put-down(soda,garbage)"]
+    assert [t.name for t in agent.learned_tasks()] == ["stash"]
+    again = Agent(memory=memory)
+    again.tell("! The mug is on the table.")
+    repeated = again.tell("Stash the mug.")
+    assert questions(repeated) == [] and holds(again, "in(mug, garbage)")
+
+
+@pytest.mark.parametrize(
+    "line",
+    ["You are done.", "You have finished.", "You need to go to the kitchen.", "You can stop now."],
+)
+def test_you_before_what_is_no_step_is_left_alone(line: str) -> None:
+    agent = Agent()
+    tell_all(agent, ["Stash the soda.", "Pick up the soda."])
+    events = agent.tell(line)
+    assert errors(events) == []

@@ -66,6 +66,7 @@ class English:
     explaining: Explaining
     durations: dict[str, int]  # a unit of time -> its seconds
     lasting: dict[str, frozenset[str]]  # "interrupt", "resume": their verbs
+    narrating: dict[str, frozenset[str]]  # "You pick up the soda.", "Step 1: ..."
 
 
 @functools.cache
@@ -100,6 +101,7 @@ def english() -> English:
         mind={k: frozenset(v) for k, v in data["mind"].items()},
         durations={k.lower(): int(v) for k, v in data["durations"].items()},
         lasting={k: frozenset(v) for k, v in data["lasting"].items()},
+        narrating={k: frozenset(v) for k, v in data["narrating"].items()},
         structure=Structure(
             **{k: frozenset(v) for k, v in data["structure"].items() if k != "counts"},
             counts={k: int(v) for k, v in data["structure"]["counts"].items()},

@@ -30,6 +30,8 @@ def sentences(text: str) -> list[str]:
         ends = token in (".", "!", "?") or (
             token.startswith(_QUOTE) and token[-2:-1] in (".", "!", "?") and rest[:1].isupper()
         )
+        if ends and _label_only(text[start : m.end()]):
+            continue  # "1. Pick up the soda.": the number is the step's, not a sentence
         if ends and rest and (rest[:1].isalpha() or rest[:1] in _QUOTE):
             out.append(text[start : m.end()].strip())
             start = m.end()
@@ -127,6 +129,8 @@ def _plain(text: str) -> str:
                     last -= 1
                 changed = True
                 break
+        if not changed and ((label := _label(low, first, last)) or _narrated(low, first, last)):
+            first, changed = first + (label or 1), True  # "Step 1:", "You pick up ..."
     if first >= last:
         return text
     if (
@@ -149,10 +153,10 @@ def _plain(text: str) -> str:
             out.append(verb)
             skip = n - 1
             continue
-        if skip:
-            skip -= 1
-            out.pop()  # the space before a word taken into a verb of several words
-            continue
+        if skip or (i and _narrated(kept_low, i, len(kept), kept_low[i - 1])):
+            skip = max(skip - 1, 0)
+            out.pop()  # the space before a word taken into a verb of several words, or
+            continue  # before "you" narrating a step ("..., then you put it in the garbage")
         if i == 0 and gerund:
             word = base_form(word) or word  # "picking up the mug" -> "pick up the mug"
         out.append(word)
@@ -188,6 +192,31 @@ _NOT_AFTER_LIGHT = frozenset(
         "around",
     ]
 )
+
+
+def _label(low: tuple[str, ...], first: int, last: int) -> int:
+    """How many words at `first` only number a step ("Step 1:", "2.", "Step two -"), or 0."""
+    said = english().narrating
+    at = first + (first < last and low[first] in said["labels"])
+    numbered = at + 1 < last and (low[at].isdigit() or low[at] in said["numbers"])
+    return at + 2 - first if numbered and low[at + 1] in said["marks"] else 0
+
+
+def _label_only(piece: str) -> bool:
+    low = tuple(_low(t.group(0)) for t in _TOKEN.finditer(piece))
+    return bool(low) and _label(low, 0, len(low)) == len(low)
+
+
+def _narrated(low: tuple[str, ...], at: int, last: int, before: str = "") -> bool:
+    """Whether word `at` is the subject of a step narrated ("You pick up the soda."), at the
+    start or after a joiner (`before`), with the step's verb after it."""
+    said, words = english().narrating, english()
+    if low[at] not in said["subjects"] or at + 1 >= last:
+        return False
+    if before and before not in said["joiners"]:
+        return False
+    verb = low[at + 1]
+    return is_verb(verb) and base_form(verb) not in words.clause_not and verb not in words.modals
 
 
 def _asks_seen(opener: tuple[str, ...], following: str) -> bool:
