@@ -125,6 +125,38 @@ def test_a_goal_long_after_a_lesson_is_not_taken_as_one_more_of_it() -> None:
     assert holds(agent, "in(mug, fridge)")
 
 
+def test_a_goal_that_cannot_hold_with_the_others_is_refused_and_the_task_kept(
+    tmp_path: Path,
+) -> None:
+    memory = tmp_path / "memory.sqlite"
+    agent = Agent(memory=memory)
+    tell_all(agent, PREPARE)
+    events = agent.tell("The soda should also be in the fridge.")
+    assert errors(events) == [
+        "But I can't make that so together with the other goals of prepare the kitchen, so it "
+        "keeps the goals it had."
+    ]
+    assert not agent.stack and questions(events) == []
+    asked = agent.tell("What is the goal of prepare?")  # a question: still right after
+    assert said(asked) == ["To prepare something, I make sure that the soda is in the garbage."]
+    tell_all(agent, [f"{SECOND.replace(' is ', ' should be ').capitalize()} too."])
+    _both_again(memory)
+
+
+def test_one_more_goal_after_which_one(tmp_path: Path) -> None:
+    agent = Agent(memory=tmp_path / "memory.sqlite")
+    tell_all(agent, ["Check the hallway.", "Go to the hallway.", "You are done."])
+    assert questions(agent.tell("The goal is also that the light is on.")) == [
+        "Which one do you mean: the light or the lamp?"
+    ]
+    events = agent.tell("The lamp.")
+    assert (
+        said(events)[0]
+        == "I take that as one more goal of check the hallway: the lamp is switched on."
+    )
+    assert holds(agent, "switched-on(lamp)") and not agent.stack
+
+
 @pytest.mark.parametrize(
     "goal",
     [

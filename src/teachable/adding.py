@@ -55,10 +55,16 @@ class Adding:
         self.lasting = lasting
         self.taught: TaskRun | None = None  # the lesson the sentence before ended
         self.asking: MoreGoal | None = None
+        self.asked = False  # the sentence was a question to the robot
         self._seen: TaskRun | None = None
 
-    def heard(self) -> None:
-        """After each sentence: the lesson it ended, if any ("right after" a lesson)."""
+    def heard(self, waiting: bool) -> None:
+        """After each sentence: the lesson it ended, if any ("right after" a lesson); kept
+        while a question about the sentence waits (`waiting`: "Which one do you mean?"), and
+        over a question to the robot, which changes nothing ("What is the goal of prepare?")."""
+        if waiting or self.asked:
+            self.asked = False
+            return
         finished = self.executive.finished
         ended = finished is not None and finished is not self._seen and finished.lesson
         self.taught = finished if ended and not self.executive.stack else None
@@ -107,14 +113,25 @@ class Adding:
         return self._extend(asking.run, asking.goal) if answer else self._alone(asking.goal)
 
     def _extend(self, run: TaskRun, goal: Goal) -> Heard:
+        """The task runs on to reach its new goal. When it can do nothing towards it (the
+        goals can't all hold: the soda in the garbage and in the fridge), it keeps those it
+        had, and says so."""
         ex = self.executive
         static = ex.world.static_state() | ex.working_memory.known
+        tcn, binding, steps = run.tcn, dict(run.binding), len(run.steps)
         shaping.extended(run, goal.literals, goal.phrases, static, ex.categories)
         ex.stack.append(run)
         self.taught, self._seen = None, None  # when it ends again, it ended a lesson again
         what = ex.saying.clauses([lit.substitute(run.binding) for lit in goal.literals])
-        ex.emit("message", messages.say("more_goal", task=ex.task_words(run), goal=what), None)
-        return Heard((), ex.advance())
+        task = ex.task_words(run)
+        ex.emit("message", messages.say("more_goal", task=task, goal=what), None)
+        question = ex.advance()
+        if question != "next" or len(run.steps) != steps or ex.stack[-1:] != [run]:
+            return Heard((), question)
+        ex.stack.pop()
+        run.tcn, run.binding, run.open = tcn, binding, False
+        self._seen = None  # it is still the task just taught
+        return Heard((("error", messages.say("more_goal_not", task=task)),))
 
     def _alone(self, goal: Goal) -> Heard:
         """A goal of its own: reached now by search, learned by no task."""

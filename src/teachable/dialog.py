@@ -98,7 +98,7 @@ class Dialog(Conversation):
         else:
             for sentence in sentences(text) or [text]:
                 self._hear(sentence)  # each as if said alone
-                self.adding.heard()
+                self.adding.heard(self.clarifying is not None)
         if not (self.clarifying or self.confirming or self.pending in ("answer", "help")):
             woken = self.executive.wake()  # kept goals broken, triggers, waits
             if woken is not None:
@@ -236,6 +236,7 @@ class Dialog(Conversation):
             self._repeat_question()
         elif isinstance(frame, QuestionFrame):
             text, answered = self.answerer.answer(frame, self.pending)
+            self.adding.asked = True  # changes nothing: a goal said next is still "right after"
             self.emit("message" if answered else "error", text)
             self._repeat_question()
         elif isinstance(frame, StepsFrame):

@@ -232,10 +232,11 @@ class Executive(Acting, Watching):
 
     def stop(self) -> TaskRun | None:
         """Give up every task at hand, learning nothing from them; the outermost is returned.
-        A lesson that taught something, given up, is kept aside for "You are done." said
-        next (`taken_up`)."""
+        A lesson of a new task that taught something, given up, is kept aside for "You are
+        done." said next (`taken_up`)."""
         top, self.finished = (self.stack[0] if self.stack else None), None
         taught = top is not None and top.lesson and bool(top.steps or top.tcn.subgoals)
+        taught = taught and top is not None and top.tcn.identity not in self.knowledge.tcns
         self.given_up = list(self.stack) if taught else []
         self.stack.clear()
         self.finder.waiting, self.paused = None, None

@@ -103,6 +103,8 @@ TEMPLATES = {
     "more_goal": "I take that as one more goal of {task}: {goal}.",
     "more_goal_or_not": "Is that one more goal of {task}? Say 'yes' and I will learn it with "
     "the others, or 'no' and I will only make it so now.",
+    "more_goal_not": "But I can't make that so together with the other goals of {task}, so "
+    "it keeps the goals it had.",
     "goal_holds": "That is so already: {goal}.",
     "no_such": "I don't know of any {what}, so I can't {phrase}.",
     "circles": "I have done {count} steps without reaching the goal.",

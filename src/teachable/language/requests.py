@@ -211,7 +211,7 @@ def _narrated(low: tuple[str, ...], at: int, last: int, before: str = "") -> boo
     """Whether word `at` is the subject of a step narrated ("You pick up the soda."), at the
     start or after a joiner (`before`), with the step's verb after it."""
     said, words = english().narrating, english()
-    if low[at] not in said["subjects"] or at + 1 >= last:
+    if at + 1 >= last or low[at] not in said["subjects"]:
         return False
     if before and before not in said["joiners"]:
         return False
