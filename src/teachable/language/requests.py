@@ -141,6 +141,7 @@ def _plain(text: str) -> str:
     ):
         first += 1  # "Go find the stapler." -> "find the stapler."
     kept, kept_low = tokens[first:last], low[first:last]
+    narrators = words.narrating["subjects"]
     out: list[str] = []
     skip = 0
     for i, m in enumerate(kept):
@@ -153,7 +154,10 @@ def _plain(text: str) -> str:
             out.append(verb)
             skip = n - 1
             continue
-        if skip or (i and _narrated(kept_low, i, len(kept), kept_low[i - 1])):
+        narrated = (
+            i and kept_low[i] in narrators and _narrated(kept_low, i, len(kept), kept_low[i - 1])
+        )
+        if skip or narrated:
             skip = max(skip - 1, 0)
             out.pop()  # the space before a word taken into a verb of several words, or
             continue  # before "you" narrating a step ("..., then you put it in the garbage")
@@ -203,6 +207,8 @@ def _label(low: tuple[str, ...], first: int, last: int) -> int:
 
 
 def _label_only(piece: str) -> bool:
+    if len(piece.split()) > 2:  # a label is "1." or "Step 1."
+        return False
     low = tuple(_low(t.group(0)) for t in _TOKEN.finditer(piece))
     return bool(low) and _label(low, 0, len(low)) == len(low)
 
