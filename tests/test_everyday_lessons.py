@@ -256,6 +256,8 @@ def test_done_only_takes_a_lesson_up_right_after_stop() -> None:
         ["1. Pick up the soda.", "2) Put it in the garbage."],
         ["Start by picking up the soda.", "Next, you put it in the garbage."],
         ["Here's how: pick up the soda and put it in the garbage."],
+        ["To begin, pick up the soda.", "The next step is to put it in the garbage."],
+        ["The first step is to pick up the soda.", "Step two: you put it in the garbage."],
     ],
 )
 def test_narrated_or_numbered_steps_are_the_steps(tmp_path: Path, steps: list[str]) -> None:
