@@ -208,6 +208,12 @@ def test_a_lasting_goal_with_no_task_is_still_kept() -> None:
         "I'm done.",
         "That's the end of the lesson.",
         "Okay, we're done here.",
+        "Task complete.",
+        "It's done.",
+        "That'll do.",
+        "That's enough.",
+        "You're all set.",
+        "Well done, that's it for this task.",
     ],
 )
 def test_a_lesson_ends_in_other_words(tmp_path: Path, end: str) -> None:
