@@ -43,6 +43,9 @@ def _both_again(memory: Path) -> None:
         f"{SECOND.replace(' is ', ' should be ').capitalize()} too.",
         f"{SECOND.replace(' is ', ' should also be ').capitalize()}.",
         f"One more goal is that {SECOND}.",
+        f"A second goal is that {SECOND}.",
+        f"Another goal: {SECOND.replace(' is ', ' ')}.",
+        "Additionally, the mug has to go in the fridge.",
         "I want the mug in the fridge as well.",
     ],
 )
