@@ -128,6 +128,26 @@ def test_a_goal_long_after_a_lesson_is_not_taken_as_one_more_of_it() -> None:
     assert holds(agent, "in(mug, fridge)")
 
 
+def test_another_goal_in_a_lesson_is_joined_to_the_goal_said_before(tmp_path: Path) -> None:
+    """The first goal not reached yet (a short search): "Another goal is ..." does not
+    replace it."""
+    memory = tmp_path / "memory.sqlite"
+    agent = Agent(memory=memory, search_depth=1)
+    steps = ["Pick up the mug.", "Open the fridge.", "Put the mug in the fridge."]
+    events = tell_all(
+        agent,
+        [
+            "Prepare the kitchen.",
+            f"The goal is that {SECOND}.",
+            "Another goal is that the light is on.",
+            *steps,
+        ],
+    )
+    assert said(events)[-1] == "I am ready for a new task."
+    goal = said(agent.tell("What is the goal of prepare?"))[0]
+    assert goal.startswith(f"To prepare something, I make sure that {SECOND} and the light is")
+
+
 def test_a_goal_that_cannot_hold_with_the_others_is_refused_and_the_task_kept(
     tmp_path: Path,
 ) -> None:

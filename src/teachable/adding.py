@@ -91,7 +91,12 @@ class Adding:
         if why is not None:
             return Problem(why)
         self.interpreter.note_entities(goal.phrases)
-        if ex.stack:
+        run = ex.stack[-1] if ex.stack else None
+        if run is not None and frame.more and run.tcn.goal and not run.tcn.subgoals:
+            static = ex.world.static_state() | ex.working_memory.known  # "Another goal is ..."
+            shaping.extended(run, goal.literals, goal.phrases, static, ex.categories)
+            return Heard((), ex.advance())  # the whole goal said before, and this one
+        if run is not None:
             return Heard((), ex.set_goal(goal, whole=not frame.turn, keep=frame.keep))
         taught = self.taught
         if taught is not None and frame.more:
