@@ -286,6 +286,8 @@ def test_done_only_takes_a_lesson_up_right_after_stop() -> None:
         ["Start by picking up the soda.", "Next, you put it in the garbage."],
         ["Here's how: pick up the soda and put it in the garbage."],
         ["To begin, pick up the soda.", "The next step is to put it in the garbage."],
+        ["Pick up the soda first, then put it in the garbage."],
+        ["You first pick up the soda.", "You then put it in the garbage."],
         ["The first step is to pick up the soda.", "Step two: you put it in the garbage."],
     ],
 )

@@ -222,6 +222,8 @@ def _narrated(low: tuple[str, ...], at: int, last: int, before: str = "") -> boo
     if before and before not in said["joiners"]:
         return False
     verb = low[at + 1]
+    if verb in said["adverbs"]:  # "You first pick up the soda.": the opener goes next
+        return at + 2 < last and is_verb(low[at + 2])
     return is_verb(verb) and base_form(verb) not in words.clause_not and verb not in words.modals
 
 
