@@ -30,7 +30,7 @@ LAYERS = [
     {"executive"},
     {"explaining"},
     {"answers", "structure", "telling", "correcting", "revising"},
-    {"recalling", "questioning", "lasting"},
+    {"recalling", "questioning", "lasting", "instead"},
     {"adding"},
     {"conversation"},
     {"dialog"},

@@ -91,6 +91,6 @@ def test_nothing_to_take_back_and_a_task_already_learned_say_what_to_do() -> Non
 def test_a_correction_that_cannot_be_taken_takes_nothing_back() -> None:
     agent = Agent()
     tell_all(agent, ["Tidy the kitchen.", "Pick up the mug.", "Put the mug in the garbage."])
-    refused = agent.tell("No, on the table.")
-    assert errors(refused) and actions(refused) == []
+    refused = agent.tell("No, put it on the shelf.")  # no shelf here: the step stands
+    assert errors(refused) == ["I don't see a shelf."] and actions(refused) == []
     assert atom("in", "mug", "garbage") in agent.state  # the step stands

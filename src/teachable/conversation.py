@@ -1,5 +1,6 @@
 """The conversation's bookkeeping: the utterance in, its events out (and to listeners), the
-last guard against a bug, the question waiting for its answer, and asking it again.
+last guard against a bug, the question waiting for its answer, and asking it again; a turn
+taken back ("No, put it on the table.").
 
 `Conversation` is the half of the `Dialog` (dialog.py) that keeps the turns; the other half
 hears what each sentence means."""
@@ -8,13 +9,15 @@ from __future__ import annotations
 
 import abc
 import logging
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 
 from teachable.acting import Question
+from teachable.correcting import Corrector
 from teachable.events import Event
 from teachable.executive import Executive
+from teachable.instead import Instead
 from teachable.language import messages
-from teachable.language.frames import CommandFrame, Frame
+from teachable.language.frames import CommandFrame, CorrectionFrame, Frame, StepsFrame
 from teachable.language.interpret import Overrides, Problem, Which
 from teachable.language.lexicon import Lexicon
 from teachable.language.utterance import valid_text
@@ -27,6 +30,9 @@ log = logging.getLogger("teachable.dialog")
 
 class Conversation(abc.ABC):
     """The turns of one conversation with the instructor, over one executive."""
+
+    corrector: Corrector  # checkpoints of the dialog, to take a step back
+    instead: Instead  # what is said in the place of a step taken back
 
     def __init__(self, executive: Executive, lexicon: Lexicon) -> None:
         self.executive = executive
@@ -41,6 +47,10 @@ class Conversation(abc.ABC):
     @abc.abstractmethod
     def _utterance(self, text: str) -> None:
         """Hear a line that is valid text: a `!` change of the world, or sentences."""
+
+    @abc.abstractmethod
+    def _hear_steps(self, steps: Sequence[CommandFrame], overrides: Overrides) -> None:
+        """Each command of a sentence in order, as if said alone."""
 
     @property
     def waiting(self) -> bool:
@@ -121,3 +131,22 @@ class Conversation(abc.ABC):
         else:
             self.emit("error", outcome.text)
             self._repeat_question()
+
+    # -- a turn taken back ----------------------------------------------------------------
+
+    def _correct(self, frame: CorrectionFrame) -> None:
+        """ "No, put it on the table.": the last step taken back, and the one said instead;
+        nothing is taken back when what is said instead can't be taken ("No, put it on the
+        shelf.", with no shelf); "No, the soda.": the step again with the soda in it."""
+        said = self.instead.said(frame, self.executive.beliefs)
+        if isinstance(said, Problem):
+            return self._problem(said, frame, {})
+        steps, overrides = said
+        undone = self.instead.undo(self.executive.beliefs)
+        for kind, text in undone.said:
+            self.emit(kind, text)
+        self.pending = undone.pending if undone.ok else self.pending
+        if not (undone.ok and steps):
+            return self._repeat_question()
+        self.corrector.heard(StepsFrame(frame.text, steps), self.pending)
+        return self._hear_steps(steps, overrides)

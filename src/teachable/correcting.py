@@ -49,12 +49,13 @@ class Checkpoint:
     copy of each as it was), the beliefs, and the question asked."""
 
     said: str
+    frame: Frame  # the instruction, to be said again otherwise ("No, the soda.")
     runs: tuple[TaskRun, ...]
     copies: tuple[TaskRun, ...]
     beliefs: State
     pending: Question | None
     last: Entry | None  # the journal's last subtask: what was done after it is taken back
-    named: dict[str, list[str]]  # what "it", "there" referred to
+    named: dict[str, list[str]]  # what "it", "there" referred to, for the step said again
 
     def unchanged(self, stack: list[TaskRun], beliefs: State) -> bool:
         """Whether nothing happened since: the same runs, nodes, steps and beliefs."""
@@ -120,6 +121,7 @@ class Corrector:
         self.checkpoints.append(
             Checkpoint(
                 frame.text.strip().rstrip("."),
+                frame,
                 runs,
                 tuple(copied(r) for r in runs),
                 ex.beliefs,
@@ -129,6 +131,18 @@ class Corrector:
             )
         )
         del self.checkpoints[:-KEPT]
+
+    def latest(self) -> Checkpoint | None:
+        """The checkpoint a correction would go back to: the last one something happened after."""
+        ex = self.executive
+        changed = (p for p in reversed(self.checkpoints) if not p.unchanged(ex.stack, ex.beliefs))
+        return next(changed, None)
+
+    def changed(self) -> frozenset[str]:
+        """The things the step a correction would take back changed (by the models)."""
+        point = self.latest()
+        target = self._target(point.beliefs, point.last) if point is not None else None
+        return frozenset(arg for lit in target or () for arg in lit.atom.args)
 
     def undo(self) -> Undone:
         """Take back the last instruction that did something."""
@@ -150,7 +164,6 @@ class Corrector:
         ex.stack[:] = list(point.runs)
         for run, copy in zip(point.runs, point.copies, strict=True):
             restore(run, copy)
-        self.referents.last = {k: list(v) for k, v in point.named.items()}  # "it", as then
         ex.decider.plan = None  # the plan being followed, if any, is no longer
         ex.paused = None
         ex.unsee()

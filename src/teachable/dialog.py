@@ -16,6 +16,7 @@ from teachable.conversation import Conversation
 from teachable.correcting import Corrector
 from teachable.errors import ParseFailure
 from teachable.executive import Executive
+from teachable.instead import Instead
 from teachable.language import messages
 from teachable.language.frames import (
     AgainFrame,
@@ -44,6 +45,7 @@ from teachable.language.lexicon import Lexicon
 from teachable.language.parser import MAX_LENGTH, parse, parse_noun_phrase
 from teachable.language.phrasing import Phrasing
 from teachable.language.requests import plain_request, sentences
+from teachable.language.taking_back import taken_back
 from teachable.language.utterance import (
     asks,
     asks_what,
@@ -88,6 +90,7 @@ class Dialog(Conversation):
         self.corrector = Corrector(executive, saying, interpreter.referents)  # "No."
         self.reviser = Reviser(executive, interpreter, saying)  # edits and their undoing
         self.adding = Adding(executive, interpreter, self.teller, self.lasting)  # goals
+        self.instead = Instead(self.corrector, interpreter, phrasing)  # "No, the soda."
 
     # -- hearing ------------------------------------------------------------------------------
 
@@ -128,7 +131,7 @@ class Dialog(Conversation):
             if isinstance(reply, Asked):
                 return self._ask(None if reply.question == "refused" else reply.question)
             stripped = reply  # where the thing it could not find is: a fact, heard as one
-        plain = plain_request(stripped)
+        plain = taken_back(plain_request(stripped))  # "That's not right.": "No."
         try:
             frame = parse(plain)
         except ParseFailure as e:
@@ -301,22 +304,6 @@ class Dialog(Conversation):
             return self._structure(frame, Asked(self.executive.instruct(outcome.new)), overrides)
         return self._problem(outcome, frame, overrides)
 
-    def _correct(self, frame: CorrectionFrame) -> None:
-        """ "No, put it on the table.": the last step taken back, and the one said instead;
-        nothing is taken back when what is said instead can't be taken ("No, on the table.")."""
-        for step in frame.steps:
-            meant = self.interpreter.command(step, self.executive.beliefs, {})
-            if isinstance(meant, Problem):
-                return self._problem(meant, frame, {})
-        undone = self.corrector.undo()
-        for kind, text in undone.said:
-            self.emit(kind, text)
-        self.pending = undone.pending if undone.ok else self.pending
-        if not (undone.ok and frame.steps):
-            return self._repeat_question()
-        self.corrector.heard(StepsFrame(frame.text, frame.steps), self.pending)
-        return self._hear_steps(frame.steps, {})
-
     def _stop(self) -> None:
         if not self.executive.stack:
             self.executive.end_watch(say=False)  # "Stop." ends a kept goal, or a wait
@@ -394,6 +381,9 @@ class Dialog(Conversation):
         if isinstance(command, Problem | Which):
             self._problem(command, frame, overrides, rest)
             return False
+        if isinstance(command, Command) and (back := self.instead.put_back(frame, command)):
+            self._correct(back)  # "Put it back.": the last step taken back
+            return not back.refused
         if isinstance(command, Offer):
             self.confirming = Confirmation(command, rest)
             self.emit("question", messages.say("do_you_mean", **offer_words(command)))

@@ -15,6 +15,7 @@ from teachable.language.frames import (
     CommandFrame,
     CorrectionFrame,
     EditFrame,
+    FrameArg,
     GoalFrame,
     NounPhrase,
     RegoalFrame,
@@ -58,7 +59,26 @@ class CorrectionForms(Transformer[Token, object]):
                 steps = (item,)
             elif isinstance(item, StepsFrame):
                 steps = item.steps
+            elif isinstance(item, CorrectionFrame):
+                return item
         return CorrectionFrame(self.text.strip(), steps)
+
+    def meant_object(self, det: Token, *words: Token) -> CorrectionFrame:
+        """ "No, the soda.": a thing in place of one the last step named."""
+        *modifiers, head = (w.lower() for w in words)
+        text = self.text[det.start_pos : words[-1].end_pos]
+        phrase = NounPhrase(text, head, tuple(modifiers), det.lower())
+        return CorrectionFrame(self.text.strip(), meant=FrameArg("", phrase))
+
+    def meant_place(self, prep: Token, value: ArgValue) -> CorrectionFrame:
+        """ "No, on the table.": a place in place of the one the last step named."""
+        return CorrectionFrame(self.text.strip(), meant=FrameArg(prep.lower(), value))
+
+    def said_meant(self, *args: FrameArg) -> CorrectionFrame:
+        """ "I meant the soda.", "Not the mug, the soda."."""
+        said = [a for a in args if isinstance(a, FrameArg)]
+        old = said[0] if len(said) > 1 else None
+        return CorrectionFrame(self.text.strip(), meant=said[-1], instead_of=old)
 
     def forget_step(self, ordinal: str, task: NounPhrase) -> EditFrame:
         return EditFrame(self.text.strip(), task, add=False, place=ordinal)

@@ -67,6 +67,7 @@ class English:
     durations: dict[str, int]  # a unit of time -> its seconds
     lasting: dict[str, frozenset[str]]  # "interrupt", "resume": their verbs
     narrating: dict[str, frozenset[str]]  # "You pick up the soda.", "Step 1: ..."
+    taking_back: dict[str, tuple[str, ...]]  # "That's not right.": read as "No."
 
 
 @functools.cache
@@ -102,6 +103,7 @@ def english() -> English:
         durations={k.lower(): int(v) for k, v in data["durations"].items()},
         lasting={k: frozenset(v) for k, v in data["lasting"].items()},
         narrating={k: frozenset(v) for k, v in data["narrating"].items()},
+        taking_back={k: tuple(p.lower() for p in v) for k, v in data["taking_back"].items()},
         structure=Structure(
             **{k: frozenset(v) for k, v in data["structure"].items() if k != "counts"},
             counts={k: int(v) for k, v in data["structure"]["counts"].items()},

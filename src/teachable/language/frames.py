@@ -304,10 +304,14 @@ class ClockFrame:
 @dataclass(frozen=True, slots=True)
 class CorrectionFrame:
     """ "No, put it on the table.", "Undo that.": the last step taken back, and `steps`
-    said instead (none: only taken back)."""
+    said instead (none: only taken back). "No, not the mug, the soda.": the last step done
+    again with `meant` in place of what it named (`instead_of`, else the like of `meant`)."""
 
     text: str
     steps: tuple[CommandFrame, ...] = ()
+    meant: FrameArg | None = None
+    instead_of: FrameArg | None = None
+    refused: str = ""  # why it cannot be taken ("Put the soda back.", when it was not moved)
 
 
 @dataclass(frozen=True, slots=True)

@@ -290,6 +290,12 @@ TEMPLATES = {
     "undone_world": 'Ok, I have taken back "{said}" and put things back as they were.',
     "undo_cannot": 'I have taken back "{said}", but I can\'t put things back as they were: '
     "nothing I can do makes it so again that {what}.",
+    "not_put_back": "My last step did not move {what}, so I don't know where to put it back. "
+    "Say where it goes, as in 'Put it on the table.', or 'No.' to take back my last step.",
+    "meant_no_step": "I can only put something in the place of what a step named, and there "
+    "is no step to take back. Say the step as you mean it, as in 'Pick up the soda.'",
+    "meant_not_named": "My last step did not name {what}, so I don't know what to change. "
+    "Say the step again as you mean it, as in 'No, pick up the soda.'",
     "undo_nothing": "There is nothing to take back: I have done no step since you began "
     "teaching me. Say a step, or 'Stop.' to give up the task.",
     "undo_over": "That was part of a task I have finished and learned ({task}), so there is "

@@ -18,6 +18,7 @@ _TOKEN = re.compile(
     r"""["“”][^"“”]*["“”]|['‘’](?:[^'‘’]|['‘’](?=\w))*['‘’](?!\w)|\d+(?:\.\d+)?|[\w'’-]+|[^\w\s]"""
 )
 _QUOTE = tuple("\"“”'‘’")
+TOKEN = _TOKEN  # a word, a number, a quoted text or a mark: for other readers of the words
 
 
 def sentences(text: str) -> list[str]:
@@ -248,6 +249,9 @@ def _split(said: str) -> tuple[str, ...]:
 
 def _low(token: str) -> str:
     return token.lower().replace("’", "'")
+
+
+low_word = _low  # a word as phrases are matched against it
 
 
 def _written_out(token: str, following: str) -> str:

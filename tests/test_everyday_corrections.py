@@ -1,0 +1,134 @@
+"""Corrections, conditions and loops in everyday words: "That's not right.", "Oops, I meant
+the soda.", "Put it back."; "it" after a step taken back; a condition the agent cannot know
+yet; "While C, do X."; a patrol that waits for what it cannot see."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from conftest import actions, errors, questions, tell_all
+
+from teachable import Agent
+from teachable.world.atoms import atom
+
+
+@pytest.mark.parametrize(
+    "said",
+    [
+        "No, that's wrong.",
+        "That's not right.",
+        "That isn't right!",
+        "No, don't do that.",
+        "Don't do that.",
+        "Cancel that.",
+        "Take that back.",
+        "Scratch that.",
+        "Oops.",
+        "Whoops!",
+        "My mistake.",
+        "That's not what I meant.",
+        "Actually, no.",
+    ],
+)
+def test_a_step_is_taken_back_in_everyday_words(said: str) -> None:
+    agent = Agent()
+    tell_all(agent, ["Tidy up the kitchen.", "Pick up the package."])
+    undone = agent.tell(said)
+    assert errors(undone) == []
+    assert actions(undone) == ["approach(table)", "put-down(package,table)"]
+    assert 'taken back "Pick up the package"' in undone[-2].text
+    tell_all(agent, ["Pick up the soda.", "Put it in the garbage.", "You are done."])
+    shown = agent.show("tidy-up") or ""
+    assert "package" not in shown  # the wrong step is not in the lesson
+
+
+def test_a_step_said_in_the_wrong_ones_place_in_other_words(tmp_path: Path) -> None:
+    memory = tmp_path / "memory.sqlite"
+    agent = Agent(memory=memory)
+    tell_all(agent, ["Tidy up the kitchen.", "Pick up the soda.", "Put it in the pantry."])
+    fixed = agent.tell("Actually, put it in the garbage instead.")
+    assert errors(fixed) == []
+    assert actions(fixed)[-1] == "put-down(soda,garbage)"
+    oops = agent.tell("Oops, that's wrong, put it on the table.")  # several markers, a step
+    assert actions(oops)[-1] == "put-down(soda,table)"
+    tell_all(agent, ["You are done."])
+    again = Agent(memory=memory)
+    mug = again.tell("Tidy up the kitchen.")
+    assert questions(mug) == []
+    assert actions(mug)[-1] == "put-down(soda,table)"
+
+
+def test_it_is_what_the_step_taken_back_acted_on() -> None:
+    agent = Agent()
+    tell_all(agent, ["Tidy up the kitchen.", "Pick up the mug."])
+    fixed = agent.tell("No, put it on the table.")
+    assert errors(fixed) == []
+    assert actions(fixed)[-1] == "put-down(mug,table)"
+    tell_all(agent, ["Pick up the soda.", "Put it in the garbage."])
+    again = agent.tell("No, put it in the fridge.")  # "it" is the soda, not the garbage
+    assert errors(again) == []
+    assert actions(again)[-1] == "put-down(soda,fridge)"
+
+
+def test_it_is_what_was_undone_outside_a_lesson_too() -> None:
+    agent = Agent()
+    tell_all(agent, ["Pick up the mug.", "Undo that."])
+    down = agent.tell("Pick it up and put it in the garbage.")
+    assert errors(down) == []
+    assert actions(down) == ["pick-up(mug)", "approach(garbage)", "put-down(mug,garbage)"]
+
+
+def test_i_meant_another_thing_says_the_step_again_with_it() -> None:
+    agent = Agent()
+    tell_all(agent, ["Tidy up the kitchen.", "Pick up the mug."])
+    meant = agent.tell("Oops, I meant the soda.")
+    assert errors(meant) == []
+    assert actions(meant) == ["put-down(mug)", "pick-up(soda)"]
+    tell_all(agent, ["Put it in the garbage."])
+    place = agent.tell("No, the table.")  # the place, by what is like it, with its preposition
+    assert actions(place)[-1] == "put-down(soda,table)"
+    fridge = agent.tell("No, in the fridge.")
+    assert errors(fridge) == []
+    assert actions(fridge)[-1] == "put-down(soda,fridge)"
+    tell_all(agent, ["You are done."])
+    assert atom("in", "soda", "fridge") in agent.state
+
+
+def test_not_one_thing_but_another() -> None:
+    agent = Agent()
+    tell_all(agent, ["Tidy up the kitchen.", "Pick up the mug and put it in the garbage."])
+    fixed = agent.tell("No, not the mug, the soda.")
+    assert errors(fixed) == []
+    assert actions(fixed)[-2:] == ["pick-up(soda)", "put-down(soda,garbage)"]
+    assert atom("in", "mug", "garbage") not in agent.state
+    wrong = agent.tell("Not the package, the mug.")  # the step did not name the package
+    assert errors(wrong) and "did not name the package" in errors(wrong)[0]
+    assert actions(wrong) == []
+
+
+def test_put_it_back_takes_back_the_step_that_moved_it() -> None:
+    agent = Agent()
+    tell_all(agent, ["Tidy up the kitchen.", "Pick up the package."])
+    back = agent.tell("Put it back.")
+    assert errors(back) == []
+    assert actions(back) == ["approach(table)", "put-down(package,table)"]
+    assert questions(back) == ["What is the goal or first subtask?"]  # no lesson "put back"
+    tell_all(agent, ["Pick up the mug."])
+    assert errors(agent.tell("Put the mug back where it was.")) == []
+    tell_all(agent, ["Open the fridge."])
+    other = agent.tell("Put the soda back.")  # the last step did not move the soda
+    assert "did not move the soda" in errors(other)[0]
+    assert questions(other) == ["What do I do next?"]
+    assert atom("closed", "fridge") not in agent.state  # the step stands
+
+
+def test_that_is_not_right_answers_no_to_is_that_right() -> None:
+    agent = Agent()
+    tell_all(agent, ["Lead a tour.", "Go to the main office.", "Go to the kitchen."])
+    tell_all(agent, ["You are done."])
+    proposed = agent.tell("In the tour, say 'Welcome.' first.")
+    assert "Is that right?" in proposed[-1].text
+    answer = agent.tell("That's not right.")
+    assert errors(answer) == []
+    assert questions(agent.tell("Lead a tour.")) == []
