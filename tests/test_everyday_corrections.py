@@ -132,3 +132,59 @@ def test_that_is_not_right_answers_no_to_is_that_right() -> None:
     answer = agent.tell("That's not right.")
     assert errors(answer) == []
     assert questions(agent.tell("Lead a tour.")) == []
+
+
+def test_a_condition_about_what_was_not_seen_is_looked_at_not_taken_as_false(
+    tmp_path: Path,
+) -> None:
+    memory = tmp_path / "memory.sqlite"
+    agent = Agent(memory=memory)
+    tell_all(agent, ["Welcome David."])  # David is in the main office, the robot in the kitchen
+    branch = agent.tell("If David is in the main office then say 'Good morning, David.' to David.")
+    assert "I don't know yet whether David is in the main office: I go and see." in [
+        e.text for e in branch
+    ]
+    assert actions(branch) == ["say(Good morning, David.,david)"]
+    tell_all(agent, ["Otherwise say 'David is out.'", "You are done."])
+    again = Agent(memory=memory)  # nothing seen after a restart: it looks again
+    welcome = again.tell("Welcome David.")
+    assert questions(welcome) == []
+    assert "say(David is out.)" not in actions(welcome)
+    assert actions(welcome)[-1] == "say(Good morning, David.,david)"
+
+
+def test_a_negated_condition_is_looked_at_too() -> None:
+    agent = Agent()
+    tell_all(agent, ["Check on David."])
+    checked = agent.tell("If David is not in the main office then go to the kitchen.")
+    assert actions(checked) == []  # he is there: no step
+    assert atom("at", "self", "main-office") in agent.state  # it went to see
+    looked = agent.tell("If the stapler is in the copy room then say 'Found it.'")
+    assert actions(looked) == ["say(Found it.)"]
+
+
+def test_a_condition_on_a_kind_is_known_without_looking() -> None:
+    agent = Agent()
+    tell_all(agent, ["Greet David."])
+    said = agent.tell("If David is a person then say 'Hello.'")
+    assert [e.text for e in said if "go and see" in e.text] == []
+    assert actions(said) == ["say(Hello.)"]
+
+
+def test_a_patrol_waiting_for_what_it_cannot_see_goes_and_looks_when_something_happens() -> None:
+    agent = Agent()
+    tell_all(
+        agent,
+        [
+            "Patrol the office until David is in the hallway.",
+            "Go to the main office.",
+            "Go to the copy room.",
+            "Go to the conference room.",
+        ],
+    )
+    done = agent.tell("You are done.")
+    waiting = done[-1].text
+    assert "I can't see that from here" in waiting and "'You are done.'" in waiting
+    ended = agent.tell("! David is in the hallway.")
+    assert "I am ready for a new task." in [e.text for e in ended]
+    assert not agent.stack

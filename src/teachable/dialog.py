@@ -103,7 +103,7 @@ class Dialog(Conversation):
                 self._hear(sentence)  # each as if said alone
                 self.adding.heard(self.clarifying is not None)
         if not (self.clarifying or self.confirming or self.pending in ("answer", "help")):
-            woken = self.executive.wake()  # kept goals broken, triggers, waits
+            woken = self.executive.wake(text.lstrip().startswith(CHANGE))  # waits, triggers
             if woken is not None:
                 self._ask(woken)
 

@@ -34,7 +34,7 @@ from teachable.tasks.run import Impasse, Satisfied, TaskRun
 from teachable.tasks.tcn import END, NEXT, Condition, Signature, Subgoal
 from teachable.tasks.teaching import Unbound
 from teachable.watching import Parked, Trigger, Watching
-from teachable.world.atoms import State
+from teachable.world.atoms import Literal, State
 from teachable.world.entities import World
 from teachable.world.simulator import Simulator
 
@@ -124,8 +124,26 @@ class Executive(Acting, Watching):
             node = replace(node, when=when, goto=END if whole else NEXT, keep=keep)
             if keep and whole and when is None and run.tcn.goal is None:  # its postcondition
                 run.tcn = replace(run.tcn, goal=node.atoms)
+            self.see_to(run, when)
             shaping.teach(run, node, shaping.entered_now(run, when, self.beliefs))
         return self.advance()
+
+    def see_to(self, run: TaskRun, when: Condition | None) -> None:
+        """A condition about what the agent has not seen is not taken as false: it goes and
+        sees first, and says so ("If David is in the main office ...", David not seen)."""
+        if when is None or when.timed or when.times or not when.literals:
+            return
+        literals = [lit.substitute(run.binding) for lit in when.literals]
+        unknown = self.finder.unknown(literals, self.beliefs)
+        if not unknown:
+            return
+        said = [Literal(lit.atom) for lit in unknown]  # "whether David is in the kitchen"
+        self.emit("message", messages.say("go_see", what=self.saying.clauses(said)), None)
+        self.finder.look(unknown, self.beliefs)
+        self.perceive()
+        for lit in self.finder.unknown(said, self.beliefs, again=True):
+            what = self.saying.clause(lit)
+            self.emit("message", messages.say("not_seen_so", what=what), None)
 
     def task_at_hand(self) -> TaskRun:
         """The run on top of the stack (a task of its own, not learned, if there is none)."""
@@ -169,6 +187,7 @@ class Executive(Acting, Watching):
                 run.reached[run.loops[-1]] = self.now
         if when is not None and when.wait and when.timed:  # "At 8:15, ...": wait for it
             self.wait_until(run.due(Subgoal(when=when), self.now))
+        self.see_to(run, when)
         now = shaping.entered_now(run, when, self.beliefs, self.now)
         general = general_call(command.call, {**(witness or {}), **run.binding})
         taught = shaping.teach(run, Subgoal(perform=general, when=when), now)
@@ -286,6 +305,7 @@ class Executive(Acting, Watching):
                 if node.empty and self._idle(run, node, beliefs):
                     return None  # a pass changed nothing: it waits for the world
                 self._waits(run, owner)
+                self.see_to(run, owner.when)
                 if not run.passes(owner, self.beliefs, self.now):
                     run.heads.pop(owner.id, None)
                     run.index = at

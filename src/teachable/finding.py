@@ -23,7 +23,7 @@ shows on the map (the simulator's trail)."""
 from __future__ import annotations
 
 from collections import deque
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterable, Iterator
 
 from teachable.memory.working import HELD, PLACING
 from teachable.reasoning.library import ModelLibrary
@@ -50,6 +50,8 @@ class Finder:
         self.perceive = perceive  # look, and return the beliefs
         self.lost: dict[str, bool] = {}  # "I don't know" where: whether the refusal was said
         self.waiting: str | None = None  # the thing it asked help to find
+        self.looked: set[str] = set()  # what it went to see for a condition, and did not
+        self._changing = frozenset(p for m in self.models for p in m.changes())
         self.beliefs: State = frozenset()
         self._library = ModelLibrary(())
 
@@ -74,12 +76,69 @@ class Finder:
     def forget_lost(self) -> None:
         """Something new was learned: what could not be found is looked for again."""
         self.lost.clear()
+        self.looked.clear()
 
     def answered(self, known: bool) -> None:
         """The help question is answered: told where (`known`), or "I don't know"."""
         if not known and self.waiting is not None:
             self.lost[self.waiting] = False
         self.waiting = None
+
+    # -- what a condition needs seen ---------------------------------------------------------
+
+    def unknown(
+        self, literals: Iterable[Literal], beliefs: State, again: bool = False
+    ) -> tuple[Literal, ...]:
+        """The literals whose truth the beliefs cannot say: of a thing or person never seen,
+        nor told where it is ("If David is in the main office ...", David not seen); not
+        those it went to see and did not find, unless `again`."""
+        return tuple(
+            lit
+            for lit in literals
+            if lit.atom.pred in self._changing  # "Bethany is a person" is known unseen
+            and not any(_in_view(e, beliefs) for e in lit.atom.args)
+            and any(
+                _unplaced(e, beliefs) and (again or e not in self.looked) for e in lit.atom.args
+            )
+        )
+
+    def out_of_view(self, literals: Iterable[Literal], beliefs: State) -> tuple[Literal, ...]:
+        """The literals about the world that the agent cannot see from where it stands, so
+        that they may come to hold unseen: no place they name is in view, and a thing or
+        person they name is not ("David is in the hallway", from the conference room)."""
+        return tuple(
+            lit
+            for lit in literals
+            if lit.atom.pred in self._changing
+            and not any(_in_view(e, beliefs) for e in lit.atom.args)
+            and any(_movable(e, beliefs) and not _seen(e, beliefs) for e in lit.atom.args)
+        )
+
+    def look(self, literals: Iterable[Literal], beliefs: State) -> list[str]:
+        """Go and see what each literal says: a room it names, the inside of a closed
+        container it names, else wherever the thing may be, as a find looks for it. The
+        rooms passed, in order; what is seen is perceived on the way."""
+        self.beliefs = beliefs
+        self._library = ModelLibrary(self.models)
+        path: list[str] = []
+        for lit in literals:
+            args = lit.atom.args
+            seen = self.beliefs
+            thing = next((e for e in args if _movable(e, seen) and not _seen(e, seen)), None)
+            if thing is None or any(_in_view(e, self.beliefs) for e in args):
+                continue  # seen on the way to another
+            self.looked.add(thing)
+            rooms = [e for e in args if atom("location", e) in self.beliefs]
+            containers = [e for e in args if atom("closed", e) in self.beliefs]
+            where = believed_place(containers[0], self.beliefs) if containers else None
+            if rooms:
+                self._reach(Literal(atom("at", SELF, rooms[0])), path)
+            elif where is not None and self._reach(Literal(atom("at", SELF, where[0])), path):
+                for container in (*where[1], containers[0]):
+                    self._reach(Literal(atom("closed", container), False), path)
+            else:
+                path.extend(self._look_for(thing))
+        return path
 
     # -- the search ---------------------------------------------------------------------------
 
@@ -214,3 +273,30 @@ def _nearest(start: str, links: dict[str, list[str]]) -> Iterator[str]:
             if room not in seen:
                 seen.add(room)
                 queue.append(room)
+
+
+def _unplaced(entity: str, beliefs: State) -> bool:
+    """Whether the entity is a thing or person the agent has not seen and does not
+    believe to be anywhere."""
+    if not _movable(entity, beliefs) or _seen(entity, beliefs):
+        return False
+    return believed_place(entity, beliefs) is None
+
+
+def _movable(entity: str, beliefs: State) -> bool:
+    """A thing or person (not the robot, not a room)."""
+    return entity != SELF and (
+        atom("object", entity) in beliefs or atom("person", entity) in beliefs
+    )
+
+
+def _seen(entity: str, beliefs: State) -> bool:
+    return atom("visible", entity) in beliefs
+
+
+def _in_view(place: str, beliefs: State) -> bool:
+    """Whether the place is one the agent sees all of: the room it is in, or an open
+    container or a surface in view (what is not in it there is nowhere in it)."""
+    if atom("location", place) in beliefs:
+        return place == _room(beliefs)
+    return atom("visible", place) in beliefs and atom("closed", place) not in beliefs

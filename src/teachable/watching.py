@@ -19,6 +19,7 @@ import typing
 from dataclasses import dataclass, field, replace
 
 from teachable.acting import Emit, Question
+from teachable.finding import Finder
 from teachable.language import messages
 from teachable.language.saying import Saying
 from teachable.reasoning.match import match
@@ -75,6 +76,7 @@ class Watching(abc.ABC):
     stack: list[TaskRun]
     parked: list[Parked]
     triggers: list[Trigger]
+    finder: Finder
     floor: int  # runs below it are not the advance's own: a woken run parks only its own
     slot: int | None  # where the runs being woken were parked: they go back there
 
@@ -122,8 +124,11 @@ class Watching(abc.ABC):
         if when.timed:
             self.wait_until(run.due(head, self.now))
             return False
-        said = self.saying.condition(when) if when.literals else ""
-        self.emit("message", messages.say("waiting_for", condition=said), None)
+        literals = _literals(run, head)  # of the run's arguments: "the table is clear"
+        said = self.saying.condition(replace(when, literals=tuple(literals))) if literals else ""
+        unseen = self.finder.out_of_view(literals, beliefs)  # "in the hallway", unseen
+        key = "waiting_unseen" if unseen else "waiting_for"
+        self.emit("message", messages.say(key, condition=said), None)
         self.park("world")
         return True
 
@@ -172,12 +177,21 @@ class Watching(abc.ABC):
         run.keeping = True
         self.park("keep")
 
-    def wake(self) -> Question | None:
+    def wake(self, happened: bool = False) -> Question | None:
         """After each line the instructor says: fire the triggers that now fit, and go on
-        with each parked run the world (or the clock) has changed for."""
+        with each parked run the world (or the clock) has changed for. When something
+        `happened` in the world, it first goes to see what a wait is for where it cannot
+        see it from here ("until David is in the hallway")."""
         if not self.triggers and not any(p.reason != "interrupted" for p in self.parked):
             return None
         self.perceive()
+        for parked in self.parked if happened else ():
+            node = parked.runs[-1].current()
+            if parked.reason == "world" and node is not None:
+                unseen = self.finder.out_of_view(_literals(parked.runs[-1], node), self.beliefs)
+                if unseen:
+                    self.finder.look(unseen, self.beliefs)
+                    self.perceive()
         self.floor = len(self.stack)
         question: Question | None = None
         if self._fire():
@@ -312,3 +326,9 @@ def _names(run: TaskRun) -> set[str]:
     ("the tour" of "lead a tour")."""
     words = {run.tcn.name, *(a.value for a in run.call.args if a.kind == "concept")}
     return {w for w in words if w}
+
+
+def _literals(run: TaskRun, node: Subgoal) -> list[Literal]:
+    """The literals of the node's condition, of the run's arguments."""
+    when = node.when
+    return [lit.substitute(run.binding) for lit in when.literals] if when is not None else []

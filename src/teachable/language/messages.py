@@ -18,6 +18,9 @@ TEMPLATES = {
     "waiting": "I wait until {time}.",
     "waiting_for": "Nothing I do changes whether {condition}: I will wait, and go on when "
     "something changes. Say 'You are done.' to end it.",
+    "waiting_unseen": "Nothing I do changes whether {condition}, and I can't see that from "
+    "here: I will wait, and go and look each time something happens ('! ...'). Say 'You are "
+    "done.' to end it.",
     "keeping": "Now {goal}. I will keep it so: each time it is not, I will make it so again. "
     "Say 'You are done.' when I can stop.",
     "fired": 'As you told me: "{rule}"',
@@ -296,6 +299,9 @@ TEMPLATES = {
     "is no step to take back. Say the step as you mean it, as in 'Pick up the soda.'",
     "meant_not_named": "My last step did not name {what}, so I don't know what to change. "
     "Say the step again as you mean it, as in 'No, pick up the soda.'",
+    "go_see": "I don't know yet whether {what}: I go and see.",
+    "not_seen_so": "I have looked, and I have not seen whether {what}, so I go on as if it "
+    "were not so.",
     "undo_nothing": "There is nothing to take back: I have done no step since you began "
     "teaching me. Say a step, or 'Stop.' to give up the task.",
     "undo_over": "That was part of a task I have finished and learned ({task}), so there is "
