@@ -188,3 +188,81 @@ def test_a_patrol_waiting_for_what_it_cannot_see_goes_and_looks_when_something_h
     ended = agent.tell("! David is in the hallway.")
     assert "I am ready for a new task." in [e.text for e in ended]
     assert not agent.stack
+
+
+def test_while_said_first_loops_over_one_step_or_several(tmp_path: Path) -> None:
+    memory = tmp_path / "memory.sqlite"
+    agent = Agent(memory=memory)
+    tell_all(agent, ["Empty the table."])
+    loop = agent.tell(
+        "While the package is on the table, pick up the package and put it in the garbage."
+    )
+    assert errors(loop) == []
+    assert actions(loop) == ["pick-up(package)", "approach(garbage)", "put-down(package,garbage)"]
+    tell_all(agent, ["You are done."])
+    opened = agent.tell("While the fridge is closed, open it.")  # "it": what the condition names
+    assert errors(opened) == [] and actions(opened)[-1] == "open(fridge)"
+
+
+def test_while_something_is_on_the_table_takes_a_new_thing_each_pass() -> None:
+    agent = Agent()
+    tell_all(agent, ["Put the mug on the table.", "Put the soda on the table."])
+    cleared = agent.tell("While something is on the table, pick it up and put it in the garbage.")
+    assert errors(cleared) == []
+    assert atom("in", "mug", "garbage") in agent.state
+    assert atom("in", "soda", "garbage") in agent.state
+    assert atom("in", "package", "garbage") in agent.state  # it was on the table too
+
+
+def test_until_the_table_is_clear_in_the_office() -> None:
+    agent = Agent()
+    tell_all(agent, ["Clear the table."])
+    loop = agent.tell("Put the package in the garbage until the table is clear.")
+    assert errors(loop) == [] and actions(loop)[-1] == "put-down(package,garbage)"
+    assert questions(agent.tell("You are done.")) == []
+    assert agent.tell("Is the table clear?")[-1].text == "Yes: the table is clear."
+
+
+@pytest.mark.parametrize(
+    "said",
+    [
+        "If David is not in the main office say 'David is not here.'",
+        "If David is not in the main office then say 'David is not here.'",
+        "If David is not in the main office, say 'David is not here.'",
+    ],
+)
+def test_a_condition_said_first_needs_no_comma(said: str) -> None:
+    agent = Agent()
+    tell_all(agent, ["Check on David.", "Go to the kitchen."])
+    heard = agent.tell(said)
+    assert errors(heard) == []
+    assert actions(heard) == []  # he is in the main office: it went to see
+    tell_all(agent, ["You are done.", "! David is in the kitchen."])
+    assert actions(agent.tell("Check on David.")) == ["go-to(kitchen)", "say(David is not here.)"]
+
+
+def test_no_comma_after_a_condition_with_a_step_of_several_words() -> None:
+    agent = Agent()
+    opened = agent.tell("If the fridge is closed open the fridge.")
+    assert errors(opened) == [] and actions(opened)[-1] == "open(fridge)"
+    closed = agent.tell("While the fridge is open close it.")
+    assert errors(closed) == [] and actions(closed) == ["close(fridge)"]
+
+
+@pytest.mark.parametrize(
+    "said",
+    ["Sorry, I meant the soda.", "Actually, not the mug, the soda.", "No, I said the soda!"],
+)
+def test_the_thing_meant_after_a_hedge(said: str) -> None:
+    agent = Agent()
+    tell_all(agent, ["Tidy up the kitchen.", "Pick up the mug."])
+    meant = agent.tell(said)
+    assert errors(meant) == [] and actions(meant) == ["put-down(mug)", "pick-up(soda)"]
+
+
+def test_words_that_only_look_like_a_correction_are_not_one() -> None:
+    agent = Agent()
+    tell_all(agent, ["Tidy up the kitchen.", "Pick up the mug."])
+    said = agent.tell("Say 'No, that is wrong.'")  # quoted: words to say
+    assert actions(said) == ["say(No, that is wrong.)"]
+    assert atom("grabbed", "mug") in agent.state

@@ -18,6 +18,7 @@ from teachable.errors import ParseFailure
 from teachable.executive import Executive
 from teachable.instead import Instead
 from teachable.language import messages
+from teachable.language.commas import comma_after_condition
 from teachable.language.frames import (
     AgainFrame,
     CommandFrame,
@@ -131,7 +132,7 @@ class Dialog(Conversation):
             if isinstance(reply, Asked):
                 return self._ask(None if reply.question == "refused" else reply.question)
             stripped = reply  # where the thing it could not find is: a fact, heard as one
-        plain = taken_back(plain_request(stripped))  # "That's not right.": "No."
+        plain = comma_after_condition(taken_back(plain_request(stripped)))  # "No.", "If C, X"
         try:
             frame = parse(plain)
         except ParseFailure as e:

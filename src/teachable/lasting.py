@@ -122,7 +122,7 @@ class Lasting:
         """ "Wait until 9:00.", "Patrol until 5 pm.", "Repeat the following tasks until
         9:00.": the loop ends once the time has come."""
         repeat = Condition(clock=frame.clock, negated=True)
-        if frame.body is None:  # its steps are said next
+        if not isinstance(frame.body, CommandFrame):  # its steps are said next
             shaping.begin_loop(self.executive.task_at_hand(), repeat)
             return Asked(self.executive.advance())
         command = self.interpreter.command(frame.body, self.executive.beliefs, overrides)

@@ -178,21 +178,50 @@ class Structures:
         """ "Repeat the following tasks three times.", "Turn right four times.", "... until
         the table is clear."."""
         ex = self.executive
+        reading = Reading()
         if frame.clauses:
             read = read_condition(self.interpreter, frame.clauses, ex.beliefs, overrides)
             if not isinstance(read, Reading):
                 return read
-            test = Condition(read.literals, negated=frame.until)
+            reading, test = read, Condition(read.literals, negated=frame.until)
         else:
             test = Condition(times=frame.times or 1)
         if frame.body is None:
             shaping.begin_loop(ex.task_at_hand(), test)
             return Asked(ex.advance())
+        if isinstance(frame.body, StepsFrame):
+            return self._loop_of_steps(frame.body, test, reading, overrides)
+        if frame.first:  # "While the fridge is closed, open it.": the fridge
+            overrides = {**overrides, **self._standing(frame.body, reading)}
         command = self.interpreter.command(frame.body, ex.beliefs, overrides)
         if not isinstance(command, Command):
             return command
         self.interpreter.note(command.call)
-        return Asked(ex.instruct(command, repeat=test))
+        return Asked(ex.instruct(command, repeat=test, witness=reading.witness or None))
+
+    def _loop_of_steps(
+        self, steps: StepsFrame, test: Condition, reading: Reading, overrides: Overrides
+    ) -> Outcome:
+        """ "While the fridge is closed, open it and say 'Open.'": the loop's body is the
+        steps, each read before any is done ("it" is what the condition names), then closed
+        as "Repeat." closes it."""
+        ex = self.executive
+        commands: list[Command] = []
+        for step in steps.steps:
+            told = {**overrides, **self._standing(step, reading)} if not commands else {}
+            command = self.interpreter.command(step, ex.beliefs, told)
+            if not isinstance(command, Command):
+                return command
+            self.interpreter.note(command.call)  # "it" in the next step
+            commands.append(command)
+        run = ex.task_at_hand()
+        shaping.begin_loop(run, test, reading.witness)
+        for command in commands:
+            asked = ex.instruct(command, witness=reading.witness)
+            if asked == "refused" or not ex.stack or ex.stack[-1] is not run:
+                return Asked(asked)  # a step that cannot be taken, or a task to teach first
+        shaping.end_loop(run)
+        return Asked(ex.advance())
 
     def quantified(self, frame: CommandFrame, overrides: Overrides) -> Outcome | None:
         """A command over every member of a set ("Discard every can in the kitchen."), or,

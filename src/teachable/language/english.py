@@ -68,6 +68,7 @@ class English:
     lasting: dict[str, frozenset[str]]  # "interrupt", "resume": their verbs
     narrating: dict[str, frozenset[str]]  # "You pick up the soda.", "Step 1: ..."
     taking_back: dict[str, tuple[str, ...]]  # "That's not right.": read as "No."
+    condition_openers: frozenset[str]  # "if", "while": a condition said before its step
 
 
 @functools.cache
@@ -104,6 +105,7 @@ def english() -> English:
         lasting={k: frozenset(v) for k, v in data["lasting"].items()},
         narrating={k: frozenset(v) for k, v in data["narrating"].items()},
         taking_back={k: tuple(p.lower() for p in v) for k, v in data["taking_back"].items()},
+        condition_openers=frozenset(data["conditions"]["openers"]),
         structure=Structure(
             **{k: frozenset(v) for k, v in data["structure"].items() if k != "counts"},
             counts={k: int(v) for k, v in data["structure"]["counts"].items()},

@@ -250,11 +250,12 @@ class LoopFrame:
     ends once they hold; else it goes on while they hold)."""
 
     text: str
-    body: CommandFrame | None
+    body: CommandFrame | StepsFrame | None  # steps: "While C, pick it up and ..."
     times: int = 0
     clauses: tuple[Clause, ...] = ()
     until: bool = False
     clock: int = -1  # "until 9:00": seconds since midnight
+    first: bool = False  # the condition said first: "While C, open it." ("it" is of C)
 
 
 @dataclass(frozen=True, slots=True)

@@ -23,7 +23,9 @@ from teachable.language.frames import (
 def structured(frame: Frame) -> Frame:
     """The frame, or the loop a command says."""
     if isinstance(frame, LoopFrame) and frame.body is not None:
-        if _the_following(frame.body):  # "Repeat the following tasks until ..."
+        if isinstance(frame.body, CommandFrame) and _the_following(
+            frame.body
+        ):  # "Repeat the following tasks until ..."
             return replace(frame, body=None)
         return frame
     if not isinstance(frame, CommandFrame):

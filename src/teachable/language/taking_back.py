@@ -48,6 +48,8 @@ def taken_back(text: str) -> str:
         last, wrong = last - 1, True  # "Put it in the fridge instead."
         while last > first and low[last - 1] in _SEPARATORS:
             last -= 1
+    if first and any(tuple(low[first : first + len(p)]) == p for p in _phrases("meant")):
+        wrong = True  # "Sorry, I meant the soda.": a correction's own words after a hedge
     if not wrong:
         return text if last == whole else _span(text, spans, 0, last) + end
     if first >= last:

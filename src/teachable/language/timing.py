@@ -1,8 +1,9 @@
 """The transformer methods of time and lasting goals (grammar.lark's `timed`, `trigger`,
 `unwatch`, `lasting` rules and the clock's `!` lines): "At 8:15, ...", "After five
 minutes, ...", "... until 9:00", "Whenever you see ..., ...", "the soda is always in the
-fridge", "Never leave the fridge open.", "! It is 9:00.", "! Ten minutes pass."
-parser.py's transformer takes them over."""
+fridge", "Never leave the fridge open.", "! It is 9:00.", "! Ten minutes pass."; and loops
+whose condition is said first ("While the fridge is closed, open it."). parser.py's
+transformer takes them over."""
 
 from __future__ import annotations
 
@@ -78,6 +79,12 @@ class TimingForms(Transformer[Token, object]):
 
     def repeated_until_time(self, body: CommandFrame, seconds: int) -> LoopFrame:
         return LoopFrame(self.text.strip(), body, 0, (), True, clock=seconds)
+
+    def repeated_first(self, test: str, *items: Any) -> LoopFrame:
+        """ "While the package is on the table, pick it up and put it in the garbage."."""
+        body = next(i for i in items if isinstance(i, CommandFrame | StepsFrame))
+        clauses = tuple(c for item in items if isinstance(item, tuple) for c in item)
+        return LoopFrame(self.text.strip(), body, 0, clauses, test == "until", first=True)
 
     def trigger(self, *items: Any) -> TriggerFrame:
         clauses = tuple(c for item in items if isinstance(item, tuple) for c in item)

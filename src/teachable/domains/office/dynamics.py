@@ -3,20 +3,22 @@
 The simulator keeps the world's dynamic facts (at, in, on, open, closed, holding, grabbed,
 near; contains, switched-on, switched-off, heard) as a frozenset of atoms, changed
 immutably: `(state - delete) | add`, with the helpers of `teachable.world.dynamics
-.FactSimulator`. Visibility, a free arm and empty vessels are derived from them. The agent
-sees only what `perceive` gives it. Where things are is building.py's business; liquids and
-devices (press, switch-on, switch-off, pour, fill) are appliances.py's.
+.FactSimulator`. Visibility, a free arm, empty vessels and clear surfaces (nothing on them)
+are derived from them. The agent sees only what `perceive` gives it. Where things are is
+building.py's business; liquids and devices (press, switch-on, switch-off, pour, fill) are
+appliances.py's.
 
 Refusals are Outcomes with a short reason in the robot's voice ("I don't see the soda");
 `execute` never raises."""
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Mapping
 
 from teachable.domains.office.appliances import Appliances
-from teachable.world.atoms import WILDCARD, State, atom
+from teachable.world.atoms import WILDCARD, Atom, State, atom
 from teachable.world.calls import TaskCall
 from teachable.world.dynamics import OK, THING, WAITS, Primitive, dispatch, refuse, wait
 from teachable.world.entities import SELF, World
@@ -24,7 +26,7 @@ from teachable.world.layered import Layered
 from teachable.world.simulator import Outcome, Pose
 
 # Facts computed from the others, never stored.
-DERIVED = frozenset({"visible", "arm-free", "empty"})
+DERIVED = frozenset({"visible", "arm-free", "empty", "clear"})
 TURNS: Mapping[str, float] = {"left": 90.0, "right": -90.0, "around": 180.0}
 HEADINGS: Mapping[str, float] = {"east": 0.0, "north": 90.0, "west": 180.0, "south": 270.0}
 DRIVES: Mapping[str, float] = {"forward": 1.0, "backward": -1.0}
@@ -56,7 +58,7 @@ class OfficeSimulator(Appliances):
         return frozenset(PRIMITIVES)
 
     def true_state(self) -> State:
-        derived = {atom("visible", x) for x in self.visible()} | self._empty()
+        derived = {atom("visible", x) for x in self.visible()} | self._empty() | self._clear()
         if self.grabbed() is None:
             derived.add(atom("arm-free", SELF))
         return self._static | self._state | derived
@@ -76,11 +78,24 @@ class OfficeSimulator(Appliances):
             beliefs.add(atom("arm-free", SELF))
         # where each visible thing is, whether it is open, and what visible persons hold
         beliefs |= self._facts_about(seen, _SEEN_FACTS)
-        beliefs |= {atom("visible", x) for x in seen} | self._empty(seen)
+        beliefs |= {atom("visible", x) for x in seen} | self._empty(seen) | self._clear(seen)
         return Layered(self._static, beliefs.union(self.heard_of()))
 
     def execute(self, call: TaskCall) -> Outcome:
         return dispatch(self, PRIMITIVES, self.world, call, self.clock)
+
+    @functools.cached_property
+    def _surfaces(self) -> tuple[str, ...]:
+        return tuple(x for x in self.world.entities if self._has(x, "surface"))
+
+    def _clear(self, among: frozenset[str] | None = None) -> set[Atom]:
+        """clear(s) for each surface (of `among`, if given) that has nothing on it."""
+        covered = {a.args[1] for a in self._facts("on")}
+        return {
+            atom("clear", s)
+            for s in self._surfaces
+            if s not in covered and (among is None or s in among)
+        }
 
     # -- the primitives: one function each --------------------------------------------------
 
