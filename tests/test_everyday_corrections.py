@@ -52,6 +52,10 @@ def test_a_step_said_in_the_wrong_ones_place_in_other_words(tmp_path: Path) -> N
     assert actions(fixed)[-1] == "put-down(soda,garbage)"
     oops = agent.tell("Oops, that's wrong, put it on the table.")  # several markers, a step
     assert actions(oops)[-1] == "put-down(soda,table)"
+    joined = agent.tell("Undo that and put it in the fridge.")
+    assert actions(joined)[-1] == "put-down(soda,fridge)"
+    wait = agent.tell("No wait, put it on the table.")
+    assert actions(wait)[-1] == "put-down(soda,table)"
     tell_all(agent, ["You are done."])
     again = Agent(memory=memory)
     mug = again.tell("Tidy up the kitchen.")
@@ -266,3 +270,12 @@ def test_words_that_only_look_like_a_correction_are_not_one() -> None:
     said = agent.tell("Say 'No, that is wrong.'")  # quoted: words to say
     assert actions(said) == ["say(No, that is wrong.)"]
     assert atom("grabbed", "mug") in agent.state
+
+
+def test_several_steps_under_a_false_condition_said_with_no_task_are_not_done() -> None:
+    agent = Agent()
+    said = agent.tell("If the soda is on the table, pick it up and put it in the garbage.")
+    assert actions(said) == []  # the soda is not on the table
+    assert atom("in", "soda", "garbage") not in agent.state
+    done = agent.tell("If the soda is in the kitchen, pick it up and put it in the garbage.")
+    assert actions(done)[-1] == "put-down(soda,garbage)"

@@ -135,6 +135,8 @@ class Structures:
             shaping.joined(run, first, i == len(commands) - 1)
             if asked == "refused" or (ex.stack and ex.stack[-1] is not run):
                 break  # a step that cannot be taken, or a task to teach first, ends it
+            if not entered and run not in ex.stack:
+                break  # said with no task, its condition false: the task of it is over
         return Asked(asked)
 
     def _held(self, clauses: tuple[Clause, ...], overrides: Overrides) -> Condition | None:

@@ -12,7 +12,7 @@ import re
 from teachable.language.english import english
 from teachable.language.requests import TOKEN, low_word
 
-_SEPARATORS = frozenset({",", ";", "-", ":", "!", "."})
+_SEPARATORS = frozenset({",", ";", "-", ":", "!", ".", "and", "then"})  # "Undo that and ..."
 _END = frozenset({".", "!", "?"})
 
 
