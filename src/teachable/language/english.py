@@ -42,6 +42,26 @@ class Explaining:
 
 
 @dataclass(frozen=True)
+class Asking:
+    """The first words that make a sentence a question to the robot: a question word, or
+    an auxiliary verb with who it asks about after it ("Do you ...", "Shall we ...")."""
+
+    wh: frozenset[str]
+    auxiliaries: frozenset[str]
+    never_commands: frozenset[str]  # "is", "did": no command starts with these
+    subjects: frozenset[str]
+
+
+@dataclass(frozen=True)
+class Social:
+    """Phrases said to be friendly ("Thank you.", "Hi", "Good job."), by kind, the kind to
+    reply to first when several are said; and the names for the robot said beside them."""
+
+    kinds: tuple[tuple[str, tuple[tuple[str, ...], ...]], ...]  # kind -> its phrases, longest first
+    names: tuple[tuple[str, ...], ...]
+
+
+@dataclass(frozen=True)
 class English:
     openers: tuple[tuple[str, ...], ...]  # longest first
     closers: tuple[tuple[str, ...], ...]
@@ -69,15 +89,19 @@ class English:
     narrating: dict[str, frozenset[str]]  # "You pick up the soda.", "Step 1: ..."
     taking_back: dict[str, tuple[str, ...]]  # "That's not right.": read as "No."
     condition_openers: frozenset[str]  # "if", "while": a condition said before its step
+    asking: Asking
+    social: Social
 
 
 @functools.cache
 def english() -> English:
     data = kept.toml(Path(__file__).with_name("english.toml").read_text(encoding="utf-8"))
 
-    def phrases(key: str) -> tuple[tuple[str, ...], ...]:
-        split = {tuple(p.lower().split()) for p in data[key]}
+    def phrases(key: str, table: dict[str, list[str]] = data) -> tuple[tuple[str, ...], ...]:
+        split = {tuple(p.lower().split()) for p in table[key]}
         return tuple(sorted(split, key=lambda p: (-len(p), p)))
+
+    social = data["social"]
 
     return English(
         openers=phrases("openers"),
@@ -106,6 +130,11 @@ def english() -> English:
         narrating={k: frozenset(v) for k, v in data["narrating"].items()},
         taking_back={k: tuple(p.lower() for p in v) for k, v in data["taking_back"].items()},
         condition_openers=frozenset(data["conditions"]["openers"]),
+        asking=Asking(**{k: frozenset(v) for k, v in data["asking"].items()}),
+        social=Social(
+            kinds=tuple((kind, phrases(kind, social)) for kind in social),
+            names=phrases("names", data["social_names"]),
+        ),
         structure=Structure(
             **{k: frozenset(v) for k, v in data["structure"].items() if k != "counts"},
             counts={k: int(v) for k, v in data["structure"]["counts"].items()},

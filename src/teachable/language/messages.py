@@ -133,6 +133,14 @@ TEMPLATES = {
         "'Why did you ...?'"
     ),
     "no_idea": "I don't know what {what} is.",
+    # friendly words (english.toml's [social]): a short reply, and nothing changes
+    "social_thanks": "You're welcome.",
+    "social_apology": "No problem.",
+    "social_farewell": "Goodbye! I keep what you taught me for next time.",
+    "social_greeting": "Hello! Tell me what to do, as in '{command}', or ask me 'What can "
+    "you do?'",
+    "social_praise": "Thank you!",
+    "social_acknowledgement": "Ok.",
     "can_do": "I can do these from the start: {examples}.",
     "learned": "You have taught me these: {examples}.",
     "teach_me": "To teach me a new task, tell me to do it, as in '{task}'",

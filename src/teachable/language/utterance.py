@@ -49,47 +49,56 @@ def said(frame: CommandFrame) -> str:
 def asks_what(text: str) -> bool:
     """Whether the sentence opens with a question word ("what", "where", ...)."""
     words = text.split(maxsplit=1)
-    return bool(words) and words[0].lower() in WH_WORDS
-
-
-WH_WORDS = frozenset(["what", "where", "who", "whom", "whose", "which", "why", "how", "when"])
+    return bool(words) and _low(words[0]) in english().asking.wh
 
 
 def asks(text: str) -> bool:
     """Whether a sentence that could not be read looks like a question to the robot."""
-    first = text.split(maxsplit=1)[0].lower() if text.split() else ""
-    return text.rstrip().endswith("?") or first in QUESTION_WORDS
+    first = _low(text.split(maxsplit=1)[0]) if text.split() else ""
+    asking = english().asking
+    return text.rstrip().endswith("?") or first in asking.wh or first in asking.auxiliaries
 
 
-QUESTION_WORDS = frozenset(
-    [
-        "what",
-        "where",
-        "who",
-        "whom",
-        "whose",
-        "which",
-        "why",
-        "how",
-        "when",
-        "is",
-        "are",
-        "am",
-        "do",
-        "does",
-        "did",
-        "can",
-        "could",
-        "will",
-        "would",
-        "should",
-        "shall",
-        "may",
-        "might",
-        "have",
-        "has",
-    ]
-)
+def asks_by_verb(text: str) -> bool:
+    """Whether the sentence is a question by its first words, an auxiliary verb that asks
+    and who it asks about ("Do you know David?", "Shall we start?", "Is there ...?"): never
+    a command, whatever the grammar reads in it ("Do the dishes." is one)."""
+    words = [_low(w) for w in _WORD.findall(text)[:2]]
+    asking = english().asking
+    if not words or words[0] not in asking.auxiliaries:
+        return False
+    return words[0] in asking.never_commands or (len(words) > 1 and words[1] in asking.subjects)
+
+
+def social(text: str) -> tuple[str, ...]:
+    """The kinds of the friendly phrases the line is made of, in the order english.toml
+    lists them, the one to reply to first ("Great, thanks!" -> thanks, praise); empty when
+    it says anything else. A name for the robot may be said beside them ("Hello robot")."""
+    words = tuple(_low(w) for w in _WORD.findall(text))
+    table = english().social
+    kinds: list[str] = []
+    i = 0
+    while i < len(words):
+        found = next(
+            ((kind, len(p)) for kind, ps in table.kinds for p in ps if words[i : i + len(p)] == p),
+            None,
+        )
+        name = next((len(p) for p in table.names if words[i : i + len(p)] == p), None)
+        if found is None and name is None:
+            return ()
+        if found is not None and (name is None or found[1] >= name):
+            kinds.append(found[0])
+            i += found[1]
+        else:
+            i += name or 1
+    return tuple(kind for kind, _ in table.kinds if kind in kinds)
+
+
+_WORD = re.compile(r"[\w'’-]+")
+
+
+def _low(word: str) -> str:
+    return word.lower().replace("’", "'")
 
 
 def valid_text(text: str) -> str:
