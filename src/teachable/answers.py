@@ -5,21 +5,27 @@ changes the world, the beliefs or what was learned."""
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from teachable.acting import Question
 from teachable.executive import Executive
+from teachable.explaining import things
 from teachable.explaining.describing import Describer
+from teachable.explaining.recounting import Recounting
 from teachable.explaining.rehearsal import Rehearsal
 from teachable.explaining.why import Explainer
 from teachable.explaining.why_not import WhyNot
 from teachable.language import messages
+from teachable.language.conditions import is_indefinite
 from teachable.language.english import english
-from teachable.language.frames import Clause, GoalFrame, QuestionFrame
+from teachable.language.frames import Clause, GoalFrame, NounPhrase, QuestionFrame
 from teachable.language.grounding import Grounded
 from teachable.language.interpret import Interpreter, Problem, Which
 from teachable.language.lexicon import Lexicon
 from teachable.language.phrasing import Phrasing
 from teachable.language.saying import Saying, general_call
 from teachable.language.verbs import base_form
+from teachable.mind import held_values
 from teachable.reasoning.match import facts
 from teachable.tasks.tcn import TCN
 from teachable.watching import Standing
@@ -29,7 +35,10 @@ from teachable.world.entities import SELF, World
 
 PLACING = ("in", "on")
 # the kinds of question that name no thing
-UNGROUNDED = ("abilities", "doing", "holding", "task", "goal", "time", "visible", "where_speaker")
+UNGROUNDED = (
+    *("abilities", "doing", "holding", "task", "goal", "time", "visible", "where_speaker"),
+    *("finished", "learned", "did_what", "did_last", "been", "remembered", "count", "whether"),
+)
 
 
 class Answerer:
@@ -45,6 +54,7 @@ class Answerer:
         self.describer = Describer(executive, self.saying)
         self.why_not = WhyNot(self.explainer)
         self.rehearsal = Rehearsal(self.explainer)
+        self.recounting = Recounting(executive, self.explainer, self.saying)
 
     @property
     def world(self) -> World:
@@ -58,15 +68,26 @@ class Answerer:
             return self.why_not.answer(q.command)
         if q.kind == "would" and q.command is not None:
             return self.rehearsal.answer(q.command)
+        if _finished(q):
+            q = replace(q, kind="finished")  # "Are you done?"
+        if q.kind == "did" and q.command is not None:
+            return self.recounting.did(q.command)
+        if q.kind == "whether" and q.subject is not None and not is_indefinite(q.subject):
+            q_subject = q.subject  # "Is anything in the garbage?" names no one thing
+            grounded = self.interpreter.ground(q_subject, self.executive.beliefs, {})
+            if not isinstance(grounded, Grounded):
+                return self._not_grounded(q_subject, grounded), False
         if q.subject is not None and q.kind not in UNGROUNDED:
             grounded = self.interpreter.ground(q.subject, self.executive.beliefs, {})
             if not isinstance(grounded, Grounded):
-                problem = self.interpreter.problem_of(grounded)
-                if isinstance(problem, Which):
-                    return problem.question, False
-                text = problem.text if problem else messages.say("no_idea", what=q.subject.text)
-                return text, False
+                return self._not_grounded(q.subject, grounded), False
         return self._answer(q, pending), True
+
+    def _not_grounded(self, np: NounPhrase, grounded: object) -> str:
+        problem = self.interpreter.problem_of(grounded)  # type: ignore[arg-type]
+        if isinstance(problem, Which):
+            return problem.question
+        return problem.text if problem else messages.say("no_idea", what=np.text)
 
     def _answer(self, q: QuestionFrame, pending: Question | None) -> str:
         beliefs = self.executive.beliefs
@@ -85,6 +106,23 @@ class Answerer:
             return f"I am holding {self._name(held[0])}." if held else "I am holding nothing."
         if q.kind in ("task", "goal") and q.task is not None:
             return self.task(q.task, "goal" if q.kind == "goal" else "how")
+        if q.kind in ("did_what", "did_last"):
+            return self.recounting.did_what(last=q.kind == "did_last")
+        if q.kind == "been":
+            return self.recounting.been(self._name)
+        if q.kind == "learned":
+            learned = self.executive.knowledge.learned_tasks()
+            return self.recounting.learned([self._example(t) for t in learned])
+        if q.kind == "remembered":
+            return self.recounting.remembered(self.held())
+        if q.kind == "finished":
+            if not self.executive.stack:
+                return messages.say("finished_yes")
+            return messages.say("finished_no", doing=self.doing(pending))
+        if q.kind == "count" and q.subject is not None:
+            return things.count(self.interpreter, self.saying, q.subject, beliefs)
+        if q.kind == "whether" and q.relation is not None:
+            return self.whether(q, beliefs)
         if q.subject is None:
             return messages.say("cannot_answer")
         grounded = self.interpreter.ground(q.subject, beliefs, {})
@@ -96,12 +134,17 @@ class Answerer:
                 return problem.text
             return messages.say("no_idea", what=q.subject.text)
         entity = grounded.entity
+        if q.kind == "known":
+            return self.known(entity, beliefs)
+        if q.kind == "where_put":
+            if self.recounting.moved(entity):
+                return self.where(entity, beliefs)
+            phrase = f"{q.task} {self._name(entity)}"
+            return messages.say("did_not", phrase=phrase) + " " + self.where(entity, beliefs)
         if q.kind == "where":
             return self.where(entity, beliefs)
         if q.kind in ("contents", "who"):
             return self.contents(entity, q.relation or "in", q.kind == "who", beliefs)
-        if q.kind == "whether" and q.relation is not None:
-            return self.whether(q, beliefs)
         return messages.say("cannot_answer")
 
     # -- what the robot can do and is doing ------------------------------------------------
@@ -255,8 +298,10 @@ class Answerer:
 
     def whether(self, q: QuestionFrame, beliefs: State) -> str:
         assert q.subject is not None and q.relation is not None
-        frame = GoalFrame(q.text, (Clause(q.subject, q.relation, q.object, q.negated),))
-        goal = self.interpreter.goal(frame, beliefs, {})
+        clause = Clause(q.subject, q.relation, q.object, q.negated)
+        if is_indefinite(q.subject) or (q.object is not None and is_indefinite(q.object)):
+            return things.whether_any(self.interpreter, self.saying, clause, beliefs)
+        goal = self.interpreter.goal(GoalFrame(q.text, (clause,)), beliefs, {})
         if isinstance(goal, Problem):
             return goal.text
         if isinstance(goal, Which):
@@ -271,6 +316,24 @@ class Answerer:
             return self._not_seen(subject)
         return "No, as far as I know." if heard else "No, as far as I can see."
 
+    def known(self, entity: str, beliefs: State) -> str:
+        """ "Who is David?", "What is the mug?": its kind, what it is like, where it is."""
+        thing = self.world.entities[entity]
+        if thing.kind == "location":
+            return self.where(entity, beliefs)
+        properties = things.properties(self.world, entity, beliefs)
+        said = messages.say(
+            "known_is",
+            thing=_capital(self._name(entity)),
+            kind=messages.indefinite([thing.kind]),
+            properties=f" ({', '.join(properties)})" if properties else "",
+        )
+        return f"{said} {self.where(entity, beliefs)}"
+
+    def held(self) -> dict[str, str]:
+        stack = self.executive.stack
+        return held_values(stack[-1] if stack else None, english().mind["texts"])
+
     # -- how it does a task ----------------------------------------------------------------
 
     def task(self, verb: str, aspect: str = "how") -> str:
@@ -282,6 +345,10 @@ class Answerer:
         if not named:
             if any(v.task in (verb, base) or base in v.words for v in self.lexicon.verbs):
                 return messages.say("primitive", verb=base)
+            beliefs = self.executive.beliefs
+            thing = self.interpreter.ground(NounPhrase(verb, verb), beliefs, {})
+            if isinstance(thing, Grounded):  # "What do you know about David?"
+                return self.known(thing.entity, beliefs)
             return messages.say("unknown_task", verb=base)
         say = self.describer.goal if aspect == "goal" else self.describer.how
         return " ".join(say(t) for t in named)
@@ -294,6 +361,13 @@ class Answerer:
             return "I"
         known = self.world.entities.get(entity)
         return known.describe() if known is not None else entity
+
+
+def _finished(q: QuestionFrame) -> bool:
+    """Whether the question asks if the task at hand is over: "Are you done?"."""
+    asking = english().asking
+    you = q.subject is not None and q.subject.head in asking.subjects and not q.subject.modifiers
+    return q.kind == "whether" and you and q.relation in asking.finished
 
 
 def _value(beliefs: State, pred: str, first: str) -> str | None:

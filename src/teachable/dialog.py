@@ -49,12 +49,11 @@ from teachable.language.requests import plain_request, sentences
 from teachable.language.taking_back import taken_back
 from teachable.language.utterance import (
     asks,
-    asks_by_verb,
-    asks_what,
     is_stop,
     offer_words,
     said,
     social,
+    unanswerable,
     yes_or_no,
 )
 from teachable.lasting import Lasting
@@ -134,8 +133,7 @@ class Dialog(Conversation):
             if isinstance(reply, Asked):
                 return self._ask(None if reply.question == "refused" else reply.question)
             stripped = reply  # where the thing it could not find is: a fact, heard as one
-        friendly = social(stripped)  # "Thank you.", "Hi", "Good job.": no command
-        if friendly:
+        if friendly := social(stripped):  # "Thank you.", "Hi", "Good job.": no command
             self.emit("message", messages.say(f"social_{friendly[0]}", **self.lexicon.examples))
             return self._repeat_question()
         plain = comma_after_condition(taken_back(plain_request(stripped)))  # "No.", "If C, X"
@@ -154,7 +152,7 @@ class Dialog(Conversation):
                 text = messages.say("not_understood", text=shown, **self.lexicon.examples)
             self.emit("error", text)
             return self._repeat_question()
-        if not isinstance(frame, QuestionFrame) and _unanswerable(frame, plain):
+        if unanswerable(frame, plain):
             self.emit("error", messages.say("cannot_answer"))  # "What is the meaning of ...?"
             return self._repeat_question()
         self.clarifying = None
@@ -411,13 +409,3 @@ class Dialog(Conversation):
         else:
             self._ask(asked)
         return True
-
-
-def _unanswerable(frame: Frame, plain: str) -> bool:
-    """Whether a sentence read as something else is a question the agent has no form for:
-    one that opens with a question word and reads as a command or a fact ("Who is
-    David?"), or with an auxiliary that asks ("Did you close the fridge?"), which is never
-    a command."""
-    if isinstance(frame, CommandFrame | StepsFrame | FactFrame) and asks_what(plain):
-        return True
-    return asks_by_verb(plain)

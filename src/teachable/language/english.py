@@ -21,6 +21,7 @@ class Structure:
     times: frozenset[str]
     counts: dict[str, int]
     indefinite: frozenset[str]
+    people: frozenset[str]  # of `indefinite`, those that stand for a person
     things: frozenset[str]
 
 
@@ -50,6 +51,9 @@ class Asking:
     auxiliaries: frozenset[str]
     never_commands: frozenset[str]  # "is", "did": no command starts with these
     subjects: frozenset[str]
+    finished: frozenset[str]  # "Are you done?"
+    existential: frozenset[str]  # "Is there a mug ...?" is "Is a mug ...?"
+    copulas: frozenset[str]
 
 
 @dataclass(frozen=True)

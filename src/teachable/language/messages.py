@@ -137,8 +137,7 @@ TEMPLATES = {
     "social_thanks": "You're welcome.",
     "social_apology": "No problem.",
     "social_farewell": "Goodbye! I keep what you taught me for next time.",
-    "social_greeting": "Hello! Tell me what to do, as in '{command}', or ask me 'What can "
-    "you do?'",
+    "social_greeting": "Hello! Tell me what to do, as in '{command}', or ask me 'What can you do?'",
     "social_praise": "Thank you!",
     "social_acknowledgement": "Ok.",
     "can_do": "I can do these from the start: {examples}.",
@@ -229,6 +228,25 @@ TEMPLATES = {
     "goal_basis_since": "the goal of {task}, since {condition}, is that {goal}",
     "goal_basis_one": "one goal of {task} is that {goal}",
     "did_not": "As far as I remember, I did not {phrase}.",
+    # what it did, where it has been, what it learned and remembers (recounting.py)
+    "did_yes": "Yes, I did {phrase}.",
+    "did_these": "What I have done so far, first to last: {done}.",
+    "did_before": "Before those I did {count} more.",
+    "did_last": "The last thing I did was to {done}.",
+    "did_by": "{task} (by these steps: {steps})",
+    "been_nowhere": "I don't know where I have been.",
+    "been_here": "I have been in {place} all along.",
+    "been": "I have been in {places}; now I am in {place}.",
+    "learned_nothing": "You have not taught me any task yet. To teach me one, tell me to do "
+    "it, as in '{task}'",
+    "held": "For the task at hand, the {name} is {value}.",
+    "remember_nothing": "I don't remember anything yet besides what I see and the tasks you "
+    "taught me.",
+    "finished_yes": "Yes: I have no task at hand, and I am ready for a new one.",
+    "finished_no": "No. {doing}",
+    "counted": "I know of {count} {kinds}: {things}.",
+    "counted_none": "I don't know of any {kinds}.",
+    "known_is": "{thing} is {kind}{properties}.",
     # why a subtask was not done (why_not.py)
     "why_not_did": "But I did {phrase}.",
     "why_not_already": "Because {state}.",

@@ -10,6 +10,8 @@ from lark import Token, Transformer, v_args
 
 from teachable.language.frames import CommandFrame, NounPhrase, QuestionFrame
 
+YOU = NounPhrase("you", "you")  # the robot asked about
+
 SEEN = "seen"  # as in "Is the soda seen?": the lexicon names its predicate (visible)
 
 
@@ -52,13 +54,69 @@ class QuestionForms(Transformer[Token, object]):
         """ "Where am I?": the instructor is no thing of the world."""
         return QuestionFrame(self.text.strip(), "where_speaker")
 
+    def ask_where_in(self, kind: Token, subject: NounPhrase, relation: str) -> QuestionFrame:
+        """ "What room is David in?": where it is."""
+        return QuestionFrame(self.text.strip(), "where", subject)
+
+    def ask_where_self(self, *words: Token) -> QuestionFrame:
+        """ "Where are we?": where the robot is, the instructor beside it."""
+        return QuestionFrame(self.text.strip(), "where", YOU)
+
+    def ask_known(self, subject: NounPhrase) -> QuestionFrame:
+        """ "Who is David?", "What is the mug?", "Do you know David?": what it knows of it."""
+        return QuestionFrame(self.text.strip(), "known", subject)
+
+    def ask_has(self, thing: NounPhrase) -> QuestionFrame:
+        """ "Do you have the mug?", "Do you have anything?": whether it holds it."""
+        return QuestionFrame(self.text.strip(), "whether", YOU, "has", thing)
+
+    def ask_finished(self, *words: Token) -> QuestionFrame:
+        """ "Have you finished?", "Are you done?": whether the task at hand is over."""
+        return QuestionFrame(self.text.strip(), "finished")
+
+    def ask_count(self, *words: Token) -> QuestionFrame:
+        """ "How many rooms are there?": the things of a kind it knows of."""
+        named = [w for w in words if w.type == "WORD"]
+        *modifiers, head = (w.lower() for w in named)
+        text = self.text[named[0].start_pos : named[-1].end_pos]
+        return QuestionFrame(self.text.strip(), "count", NounPhrase(text, head, tuple(modifiers)))
+
+    def ask_learned(self, *words: Token) -> QuestionFrame:
+        """ "What did you learn?", "What have you learned?": the tasks taught."""
+        return QuestionFrame(self.text.strip(), "learned")
+
+    def ask_did_what(self, *words: Token) -> QuestionFrame:
+        """ "What did you do?", "What have you done so far?": the session's tasks and steps."""
+        return QuestionFrame(self.text.strip(), "did_what")
+
+    def ask_did_last(self, *words: Token) -> QuestionFrame:
+        """ "What did you just do?": the last task or command, and its steps."""
+        return QuestionFrame(self.text.strip(), "did_last")
+
+    def ask_been(self, *words: Token) -> QuestionFrame:
+        """ "Where have you been?": the places it went to in this session."""
+        return QuestionFrame(self.text.strip(), "been")
+
+    def ask_where_put(self, verb: Token, thing: NounPhrase) -> QuestionFrame:
+        """ "Where did you put the soda?": where it is now, if a step of this session moved
+        it."""
+        return QuestionFrame(self.text.strip(), "where_put", thing, task=verb.lower())
+
+    def ask_did(self, command: CommandFrame) -> QuestionFrame:
+        """ "Did you close the fridge?": whether a step of this session did that."""
+        return QuestionFrame(self.text.strip(), "did", command=command)
+
+    def ask_remembered(self, *words: Token) -> QuestionFrame:
+        """ "What do you remember?": the values it keeps in its memory and holds for the task."""
+        return QuestionFrame(self.text.strip(), "remembered")
+
     def ask_task(self, name: str, *rest: Any) -> QuestionFrame:
         """ "How do you discard something?", "What do you know about discarding?"."""
         return QuestionFrame(self.text.strip(), "task", task=name)
 
-    def ask_goal(self, name: str) -> QuestionFrame:
-        """ "What is the goal of deliver?"."""
-        return QuestionFrame(self.text.strip(), "goal", task=name)
+    def ask_goal(self, *items: Token | str) -> QuestionFrame:
+        """ "What is the goal of deliver?" (after its determiner)."""
+        return QuestionFrame(self.text.strip(), "goal", task=str(items[-1]))
 
     def task_name(self, word: Token) -> str:
         return word.lower()

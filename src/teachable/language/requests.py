@@ -75,7 +75,22 @@ def adds(text: str) -> bool:
 def plain_request(text: str) -> str:
     """The sentence without what only makes it polite, a question to put to someone said
     as the words to say (`asked_whether`)."""
-    return asked_whether(_in_turn(text, in_order(_plain(text))))
+    return _existential(asked_whether(_in_turn(text, in_order(_plain(text)))))
+
+
+_EXISTENTIAL = re.compile(r"^(\w+)\s+(\w+)\s+(?=\w)")
+
+
+def _existential(text: str) -> str:
+    """ "Is there a mug on the table?" -> "Is a mug on the table?": a question of being
+    somewhere, read as the question whether the thing is there."""
+    found = _EXISTENTIAL.match(text)
+    asking = english().asking
+    if found is None or found.group(1).lower() not in asking.copulas:
+        return text
+    if found.group(2).lower() not in asking.existential:
+        return text
+    return found.group(1) + " " + text[found.end() :]
 
 
 _TURN = re.compile(r"^\W*(first|then|next|after that|and then|afterwards|second|secondly)\b", re.I)

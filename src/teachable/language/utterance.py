@@ -7,7 +7,16 @@ import re
 
 from teachable.errors import ParseFailure
 from teachable.language.english import english
-from teachable.language.frames import CommandFrame, NounPhrase, Quoted, StopFrame
+from teachable.language.frames import (
+    CommandFrame,
+    FactFrame,
+    Frame,
+    NounPhrase,
+    QuestionFrame,
+    Quoted,
+    StepsFrame,
+    StopFrame,
+)
 from teachable.language.meanings import Offer
 from teachable.language.parser import parse
 
@@ -68,6 +77,18 @@ def asks_by_verb(text: str) -> bool:
     if not words or words[0] not in asking.auxiliaries:
         return False
     return words[0] in asking.never_commands or (len(words) > 1 and words[1] in asking.subjects)
+
+
+def unanswerable(frame: Frame, plain: str) -> bool:
+    """Whether a sentence read as something else is a question the agent has no form for:
+    one that opens with a question word and reads as a command or a fact ("Who is
+    David?" read as a fact), or with an auxiliary that asks ("Shall we start?"), which is
+    never a command."""
+    if isinstance(frame, QuestionFrame):
+        return False
+    if isinstance(frame, CommandFrame | StepsFrame | FactFrame) and asks_what(plain):
+        return True
+    return asks_by_verb(plain)
 
 
 def social(text: str) -> tuple[str, ...]:

@@ -1,0 +1,144 @@
+"""Answers about this session: what the agent did ("What did you do?", "What did you just
+do?", "Did you close the fridge?"), where it has been, what it has learned and what it
+remembers. They come from the decider's journal (tasks/reasons.py: every subtask done in
+this session, with the tasks it was part of and the beliefs when it was chosen), the
+learned tasks and semantic memory; answering changes nothing."""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+from teachable.executive import Executive
+from teachable.explaining.why import Explainer
+from teachable.language import messages
+from teachable.language.frames import CommandFrame
+from teachable.language.saying import Saying
+from teachable.reasoning.match import facts
+from teachable.tasks.reasons import Entry
+from teachable.world.atoms import Atom, Literal
+from teachable.world.calls import TaskCall
+from teachable.world.entities import SELF
+
+SHOWN = 8  # the tasks and commands of the session "What did you do?" says at most
+
+
+@dataclass(frozen=True)
+class Done:
+    """One thing the instructor had the agent do: the task or command, and the steps it
+    took for it (none for a primitive said alone)."""
+
+    call: TaskCall
+    steps: tuple[TaskCall, ...]
+
+
+class Recounting:
+    def __init__(self, executive: Executive, explainer: Explainer, saying: Saying) -> None:
+        self.executive = executive
+        self.explainer = explainer
+        self.saying = saying
+
+    def done(self) -> list[Done]:
+        """The session's tasks and commands, first to last, each with the steps done for it."""
+        out: list[Done] = []
+        for entry in self.executive.decider.journal:
+            top = _top(entry)
+            if top is None:
+                out.append(Done(entry.call, ()))
+            elif out and out[-1].call == top:
+                out[-1] = Done(top, (*out[-1].steps, entry.call))
+            else:
+                out.append(Done(top, (entry.call,)))
+        return out
+
+    def did_what(self, last: bool = False) -> str:
+        """ "What did you do?": the session's tasks, first to last; with `last`, only the
+        last one ("What did you just do?")."""
+        done = self.done()
+        if not done:
+            return messages.say("why_nothing")
+        if last:
+            return messages.say("did_last", done=self._done(done[-1]))
+        shown = [self._done(d) for d in done[-SHOWN:]]
+        text = messages.say("did_these", done="; ".join(shown))
+        if len(done) > SHOWN:
+            text += " " + messages.say("did_before", count=len(done) - SHOWN)
+        return text
+
+    def _done(self, done: Done) -> str:
+        said = self.saying.call(done.call)
+        if not done.steps:
+            return said
+        steps = messages.alternatives([self.saying.call(s) for s in done.steps], "and")
+        return messages.say("did_by", task=said, steps=steps)
+
+    def did(self, frame: CommandFrame) -> tuple[str, bool]:
+        """ "Did you close the fridge?": whether a subtask of this session did that."""
+        call = self.explainer.called(frame)
+        if isinstance(call, str):
+            return call, False
+        if self.executive.decider.journal.find(call) is None:
+            return messages.say("did_not", phrase=self.saying.call(call)), True
+        return messages.say("did_yes", phrase=self.saying.call(call)), True
+
+    def moved(self, entity: str) -> bool:
+        """Whether a subtask of this session was done to the thing."""
+        return any(
+            any(a.value == entity for a in e.call.args) for e in self.executive.decider.journal
+        )
+
+    def been(self, name: Callable[[str], str]) -> str:
+        """ "Where have you been?": the rooms it was in this session, first to last."""
+        rooms: list[str] = []
+        states = [e.before for e in self.executive.decider.journal]
+        for state in (*states, self.executive.beliefs):
+            room = next((a.args[1] for a in facts(state, "at") if a.args[0] == SELF), None)
+            if room is not None and (not rooms or rooms[-1] != room):
+                rooms.append(room)
+        if not rooms:
+            return messages.say("been_nowhere")
+        if len(rooms) == 1:
+            return messages.say("been_here", place=name(rooms[0]))
+        places = messages.alternatives([name(r) for r in dict.fromkeys(rooms[:-1])], "and")
+        return messages.say("been", places=places, place=name(rooms[-1]))
+
+    def learned(self, examples: Sequence[str]) -> str:
+        """ "What did you learn?": the tasks it was taught."""
+        if not examples:
+            return messages.say("learned_nothing", task=self.saying.lexicon.examples["task"])
+        return messages.say("learned", examples=messages.alternatives(list(examples), "and"))
+
+    def remembered(self, held: dict[str, str]) -> str:
+        """ "What do you remember?": the values kept in semantic memory, and those held for
+        the task at hand."""
+        said = [
+            messages.say(
+                "recalled",
+                name=a.pred.replace("-", " "),
+                owner=self.saying.name(a.args[0]),
+                value=self.saying.name(a.args[1]),
+            )
+            if len(a.args) == 2 and a.pred not in self.saying.lexicon.relations.values()
+            else _capital(self.saying.clause(Literal(a))) + "."
+            for a in sorted(self.executive.knowledge.facts, key=_order)
+        ]
+        said += [
+            messages.say("held", name=k.replace("-", " "), value=self.saying.name(v))
+            for k, v in sorted(held.items())
+        ]
+        return " ".join(said) if said else messages.say("remember_nothing")
+
+
+def _top(entry: Entry) -> TaskCall | None:
+    """The task said to the agent that the subtask was done for; None for one said itself
+    (or one that makes such possible)."""
+    named = [f for f in entry.within if not f.anonymous]
+    return named[0].call if named else None
+
+
+def _order(atom: Atom) -> tuple[str, tuple[str, ...]]:
+    return atom.pred, atom.args
+
+
+def _capital(text: str) -> str:
+    return text[:1].upper() + text[1:]

@@ -1,0 +1,63 @@
+"""What the agent knows of the things around it, for questions that name no one thing or
+ask what a thing is: "Is anything in the garbage?", "Are you holding anything?", "How many
+rooms are there?", "What is the mug?". From the beliefs alone; answering changes nothing."""
+
+from __future__ import annotations
+
+from teachable.language import messages
+from teachable.language.conditions import Reading, describe, read_condition
+from teachable.language.english import english
+from teachable.language.frames import Clause, NounPhrase
+from teachable.language.interpret import Interpreter, Problem, Which
+from teachable.language.saying import Saying
+from teachable.reasoning.match import match
+from teachable.world.atoms import State
+from teachable.world.entities import World
+
+
+def whether_any(interpreter: Interpreter, saying: Saying, clause: Clause, beliefs: State) -> str:
+    """ "Are you holding anything?", "Is a mug on the table?": whether something makes the
+    clause so, and what."""
+    read = read_condition(interpreter, (clause,), beliefs, {})
+    if not isinstance(read, Reading):
+        return read.question if isinstance(read, Which) else read.text
+    world = interpreter.world
+    found = next((m for m in match(read.literals, beliefs) if _fits(world, read, m)), None)
+    if found is None:
+        return "No, as far as I can see."
+    return f"Yes: {saying.clause(read.literals[-1].substitute(found))}."
+
+
+def _fits(world: World, read: Reading, binding: dict[str, str]) -> bool:
+    """Whether "anyone" stands for a person, and "anything" for a thing that is none."""
+    words = english().structure
+    for var, head in read.words.items():
+        if head not in words.indefinite:
+            continue
+        kind = world.entities[binding[var]].kind
+        if (kind == "person") != (head in words.people) or kind in ("location", "robot"):
+            return False
+    return True
+
+
+def count(interpreter: Interpreter, saying: Saying, np: NounPhrase, beliefs: State) -> str:
+    """ "How many rooms are there?": the things of the kind it knows of."""
+    kind = describe(interpreter, np, "?x")
+    if isinstance(kind, Problem):
+        return kind.text
+    found = sorted({m["?x"] for m in match(kind, beliefs)} if kind else ())
+    kinds = " ".join(np.words)
+    if not found:
+        return messages.say("counted_none", kinds=kinds)
+    named = messages.alternatives([saying.name(e) for e in found], "and")
+    return messages.say("counted", count=len(found), kinds=kinds, things=named)
+
+
+def properties(world: World, entity: str, beliefs: State) -> list[str]:
+    """What the beliefs say a thing is like ("green", "open"), its kinds aside."""
+    kinds = {k for e in world.entities.values() for k in (e.kind, *e.categories)}
+    thing = world.entities[entity]
+    own = {*thing.names, "visible", *kinds}
+    return sorted(
+        a.pred.replace("-", " ") for a in beliefs if a.args == (entity,) and a.pred not in own
+    )
