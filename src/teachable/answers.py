@@ -20,7 +20,7 @@ from teachable.language.conditions import is_indefinite
 from teachable.language.english import english
 from teachable.language.frames import Clause, GoalFrame, NounPhrase, QuestionFrame
 from teachable.language.grounding import Grounded
-from teachable.language.interpret import Interpreter, Problem, Which
+from teachable.language.interpret import Interpreter, Overrides, Problem, Which
 from teachable.language.lexicon import Lexicon
 from teachable.language.phrasing import Phrasing
 from teachable.language.saying import Saying, general_call
@@ -55,13 +55,18 @@ class Answerer:
         self.why_not = WhyNot(self.explainer)
         self.rehearsal = Rehearsal(self.explainer)
         self.recounting = Recounting(executive, self.explainer, self.saying)
+        self.told: Overrides = {}  # the values the question's phrases name
 
     @property
     def world(self) -> World:
         return self.executive.world
 
-    def answer(self, q: QuestionFrame, pending: Question | None) -> tuple[str, bool]:
-        """The answer, and whether it is one (False: why the question cannot be answered)."""
+    def answer(
+        self, q: QuestionFrame, pending: Question | None, told: Overrides | None = None
+    ) -> tuple[str, bool]:
+        """The answer, and whether it is one (False: why the question cannot be answered);
+        `told` grounds the phrases that name values held ("the tool")."""
+        self.told = told or {}
         if q.kind == "why":
             return self.explainer.why(q.command)
         if q.kind == "why_not" and q.command is not None:
@@ -74,11 +79,11 @@ class Answerer:
             return self.recounting.did(q.command)
         if q.kind == "whether" and q.subject is not None and not is_indefinite(q.subject):
             q_subject = q.subject  # "Is anything in the garbage?" names no one thing
-            grounded = self.interpreter.ground(q_subject, self.executive.beliefs, {})
+            grounded = self.interpreter.ground(q_subject, self.executive.beliefs, self.told)
             if not isinstance(grounded, Grounded):
                 return self._not_grounded(q_subject, grounded), False
         if q.subject is not None and q.kind not in UNGROUNDED:
-            grounded = self.interpreter.ground(q.subject, self.executive.beliefs, {})
+            grounded = self.interpreter.ground(q.subject, self.executive.beliefs, self.told)
             if not isinstance(grounded, Grounded):
                 return self._not_grounded(q.subject, grounded), False
         return self._answer(q, pending), True
@@ -125,7 +130,7 @@ class Answerer:
             return self.whether(q, beliefs)
         if q.subject is None:
             return messages.say("cannot_answer")
-        grounded = self.interpreter.ground(q.subject, beliefs, {})
+        grounded = self.interpreter.ground(q.subject, beliefs, self.told)
         if not isinstance(grounded, Grounded):
             problem = self.interpreter.problem_of(grounded)
             if isinstance(problem, Which):
@@ -301,7 +306,7 @@ class Answerer:
         clause = Clause(q.subject, q.relation, q.object, q.negated)
         if is_indefinite(q.subject) or (q.object is not None and is_indefinite(q.object)):
             return things.whether_any(self.interpreter, self.saying, clause, beliefs)
-        goal = self.interpreter.goal(GoalFrame(q.text, (clause,)), beliefs, {})
+        goal = self.interpreter.goal(GoalFrame(q.text, (clause,)), beliefs, self.told)
         if isinstance(goal, Problem):
             return goal.text
         if isinstance(goal, Which):
@@ -321,6 +326,8 @@ class Answerer:
         thing = self.world.entities[entity]
         if thing.kind == "location":
             return self.where(entity, beliefs)
+        if entity == SELF:
+            return f"{messages.say('known_self')} {self.where(entity, beliefs)}"
         properties = things.properties(self.world, entity, beliefs)
         said = messages.say(
             "known_is",
@@ -332,7 +339,8 @@ class Answerer:
 
     def held(self) -> dict[str, str]:
         stack = self.executive.stack
-        return held_values(stack[-1] if stack else None, english().mind["texts"])
+        held = held_values(stack[-1] if stack else None, english().mind["texts"])
+        return {**self.executive.mind.session, **held}
 
     # -- how it does a task ----------------------------------------------------------------
 

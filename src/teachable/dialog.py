@@ -243,7 +243,7 @@ class Dialog(Conversation):
             self.emit(*self.teller.synonym(frame.word, frame.task))
             self._repeat_question()
         elif isinstance(frame, QuestionFrame):
-            text, answered = self.answerer.answer(frame, self.pending)
+            text, answered = self.answerer.answer(frame, self.pending, overrides)
             self.adding.asked = True  # changes nothing: a goal said next is still "right after"
             self.emit("message" if answered else "error", text)
             self._repeat_question()

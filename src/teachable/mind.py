@@ -40,6 +40,7 @@ class Mind:
         self.emit = emit
         self.asked: str | None = None  # the question waiting for its answer
         self.asking: TaskCall | None = None  # the ask step that put it
+        self.session: dict[str, str] = {}  # remembered with no task at hand: for the session
 
     def knows(self, call: TaskCall) -> bool:
         return call.name in KINDS
@@ -60,6 +61,8 @@ class Mind:
         name, words = args["as"].value, _words(args["as"])
         if call.name == "remember" or "of" not in args:
             run.binding[f"?{name}"] = value
+            if run.anonymous:  # "Remember the stapler as the tool.", said alone
+                self.session[name] = value
             said = messages.say("remembered", value=self.name(value), name=words)
         else:
             owner = self.value(run, args["of"], beliefs) or args["of"].value

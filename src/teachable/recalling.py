@@ -17,6 +17,7 @@ from teachable.language.frames import (
     GoalFrame,
     LoopFrame,
     NounPhrase,
+    QuestionFrame,
     StepsFrame,
 )
 from teachable.language.grounding import Grounded
@@ -41,7 +42,8 @@ class MindHearing:
     def held(self) -> dict[str, str]:
         """The values held in the task at hand, by name: starting-location -> kitchen."""
         ex = self.executive
-        return held_values(ex.stack[-1] if ex.stack else None, english().mind["texts"])
+        held = held_values(ex.stack[-1] if ex.stack else None, english().mind["texts"])
+        return {**ex.mind.session, **held}  # "Remember ... as ..." said alone lasts
 
     def command(self, frame: CommandFrame, overrides: Overrides) -> Outcome | None:
         """A mental step, or None if the command is none."""
@@ -150,6 +152,8 @@ def _phrases(frame: Frame) -> list[NounPhrase]:
         return out
     if isinstance(frame, ConditionFrame):
         return _phrases(frame.body) + _phrases(GoalFrame("", frame.clauses))
+    if isinstance(frame, QuestionFrame):  # "Where is the tool?"
+        return [np for np in (frame.subject, frame.object) if np is not None]
     if isinstance(frame, LoopFrame):
         return (_phrases(frame.body) if frame.body else []) + _phrases(GoalFrame("", frame.clauses))
     return []

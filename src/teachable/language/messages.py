@@ -136,7 +136,7 @@ TEMPLATES = {
     # friendly words (english.toml's [social]): a short reply, and nothing changes
     "social_thanks": "You're welcome.",
     "social_apology": "No problem.",
-    "social_farewell": "Goodbye! I keep what you taught me for next time.",
+    "social_farewell": "Goodbye!",
     "social_greeting": "Hello! Tell me what to do, as in '{command}', or ask me 'What can you do?'",
     "social_praise": "Thank you!",
     "social_acknowledgement": "Ok.",
@@ -239,7 +239,7 @@ TEMPLATES = {
     "been": "I have been in {places}; now I am in {place}.",
     "learned_nothing": "You have not taught me any task yet. To teach me one, tell me to do "
     "it, as in '{task}'",
-    "held": "For the task at hand, the {name} is {value}.",
+    "held": "I remember {value} as the {name}.",
     "remember_nothing": "I don't remember anything yet besides what I see and the tasks you "
     "taught me.",
     "finished_yes": "Yes: I have no task at hand, and I am ready for a new one.",
@@ -247,6 +247,7 @@ TEMPLATES = {
     "counted": "I know of {count} {kinds}: {things}.",
     "counted_none": "I don't know of any {kinds}.",
     "known_is": "{thing} is {kind}{properties}.",
+    "known_self": "I am a robot: you can teach me new tasks by telling me what to do.",
     # why a subtask was not done (why_not.py)
     "why_not_did": "But I did {phrase}.",
     "why_not_already": "Because {state}.",
