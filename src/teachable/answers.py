@@ -84,6 +84,11 @@ class Answerer:
                 return self._not_grounded(q_subject, grounded), False
         if q.subject is not None and q.kind not in UNGROUNDED:
             grounded = self.interpreter.ground(q.subject, self.executive.beliefs, self.told)
+            if not isinstance(grounded, Grounded) and q.kind == "known":  # "What is open?"
+                beliefs = self.executive.beliefs
+                state = things.which(self.interpreter, self.saying, q.subject, beliefs)
+                if state is not None:
+                    return state, True
             if not isinstance(grounded, Grounded):
                 return self._not_grounded(q.subject, grounded), False
         return self._answer(q, pending), True

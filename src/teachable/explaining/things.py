@@ -28,6 +28,24 @@ def whether_any(interpreter: Interpreter, saying: Saying, clause: Clause, belief
     return f"Yes: {saying.clause(read.literals[-1].substitute(found))}."
 
 
+def which(interpreter: Interpreter, saying: Saying, np: NounPhrase, beliefs: State) -> str | None:
+    """ "What is open?": the things in the state the word says; None when the phrase says
+    no state."""
+    if np.determiner is not None or np.modifiers or np.where:
+        return None
+    something = NounPhrase("something", "something")
+    read = read_condition(interpreter, (Clause(something, np.head),), beliefs, {})
+    if not isinstance(read, Reading) or len(read.literals) != 1:
+        return None
+    world = interpreter.world
+    found = sorted({m[v] for m in match(read.literals, beliefs) for v in read.words})
+    found = [e for e in found if world.entities[e].kind not in ("location", "robot")]
+    if not found:
+        return messages.say("nothing_is", state=np.head)
+    named = messages.alternatives([saying.name(e) for e in found], "and")
+    return f"{named[:1].upper()}{named[1:]} {'is' if len(found) == 1 else 'are'} {np.head}."
+
+
 def _fits(world: World, read: Reading, binding: dict[str, str]) -> bool:
     """Whether "anyone" stands for a person, and "anything" for a thing that is none."""
     words = english().structure

@@ -244,6 +244,7 @@ TEMPLATES = {
     "taught me.",
     "finished_yes": "Yes: I have no task at hand, and I am ready for a new one.",
     "finished_no": "No. {doing}",
+    "nothing_is": "Nothing is {state}, as far as I can see.",
     "counted": "I know of {count} {kinds}: {things}.",
     "counted_none": "I don't know of any {kinds}.",
     "known_is": "{thing} is {kind}{properties}.",
