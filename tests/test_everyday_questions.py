@@ -109,6 +109,15 @@ def test_what_it_has_seen_and_holds() -> None:
     assert answer(agent, "Have you seen the stapler?") == "The stapler is in the copy room."
 
 
+def test_whether_someone_holds_something() -> None:
+    agent = Agent()
+    assert answer(agent, "Have you got the mug?") == "No, as far as I can see."
+    assert answer(agent, "Did you see the soda?") == "The soda is in the kitchen."
+    assert answer(agent, "Does David have the package?") == (
+        "I don't know where David is: I have not seen them."
+    )
+
+
 def test_whether_anything_is_somewhere() -> None:
     agent = Agent()
     assert answer(agent, "Is there anything in the garbage?") == "No, as far as I can see."
@@ -182,6 +191,8 @@ def test_whether_it_is_done() -> None:
         ("Ok", "Ok."),
         ("Alright.", "Ok."),
         ("Goodbye.", "Goodbye!"),
+        ("How are you?", "I am fine, thank you! Tell me what to do, as in 'Pick up the soda.'"),
+        ("What's up?", "I am fine, thank you! Tell me what to do, as in 'Pick up the soda.'"),
     ],
 )
 def test_friendly_phrases_get_a_short_reply_and_change_nothing(text: str, reply: str) -> None:
@@ -230,6 +241,7 @@ def test_what_a_thing_or_a_person_is() -> None:
 def test_where_the_robot_and_others_are() -> None:
     agent = Agent()
     assert answer(agent, "Where are we?") == "I am in the kitchen."
+    assert answer(agent, "Where're you?") == "I am in the kitchen."
     assert answer(agent, "What room are you in?") == "I am in the kitchen."
     assert answer(agent, "Which room is the soda in?") == "The soda is in the kitchen."
     assert answer(agent, "Which room is David in?") == (
@@ -275,7 +287,7 @@ def test_what_it_did_in_this_session() -> None:
         "discard the soda (by these steps: pick up the soda, approach the garbage and put "
         "the soda in the garbage); approach the fridge; open the fridge; go to the hallway"
     )
-    for text in ("What did you do?", "What have you done so far?"):
+    for text in ("What did you do?", "What have you done so far?", "What have you been doing?"):
         assert answer(agent, text) == f"What I have done so far, first to last: {done}."
     assert answer(agent, "What did you just do?") == (
         "The last thing I did was to go to the hallway."

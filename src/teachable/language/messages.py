@@ -137,6 +137,7 @@ TEMPLATES = {
     "social_thanks": "You're welcome.",
     "social_apology": "No problem.",
     "social_farewell": "Goodbye!",
+    "social_wellbeing": "I am fine, thank you! Tell me what to do, as in '{command}'",
     "social_greeting": "Hello! Tell me what to do, as in '{command}', or ask me 'What can you do?'",
     "social_praise": "Thank you!",
     "social_acknowledgement": "Ok.",

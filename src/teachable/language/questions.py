@@ -70,6 +70,10 @@ class QuestionForms(Transformer[Token, object]):
         """ "Do you have the mug?", "Do you have anything?": whether it holds it."""
         return QuestionFrame(self.text.strip(), "whether", YOU, "has", thing)
 
+    def ask_has_of(self, holder: NounPhrase, thing: NounPhrase) -> QuestionFrame:
+        """ "Does David have the package?"."""
+        return QuestionFrame(self.text.strip(), "whether", holder, "has", thing)
+
     def ask_finished(self, *words: Token) -> QuestionFrame:
         """ "Have you finished?", "Are you done?": whether the task at hand is over."""
         return QuestionFrame(self.text.strip(), "finished")
