@@ -64,6 +64,17 @@ class Social:
     kinds: tuple[tuple[str, tuple[tuple[str, ...], ...]], ...]  # kind -> its phrases, longest first
     names: tuple[tuple[str, ...], ...]
 
+    @functools.cached_property
+    def by_first(self) -> dict[str, list[tuple[str, tuple[str, ...]]]]:
+        """The phrases (with their kinds) by their first word, longest first."""
+        out: dict[str, list[tuple[str, tuple[str, ...]]]] = {}
+        for kind, phrases in self.kinds:
+            for phrase in phrases:
+                out.setdefault(phrase[0], []).append((kind, phrase))
+        for found in out.values():
+            found.sort(key=lambda kp: -len(kp[1]))
+        return out
+
 
 @dataclass(frozen=True)
 class English:

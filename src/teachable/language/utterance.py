@@ -100,10 +100,8 @@ def social(text: str) -> tuple[str, ...]:
     kinds: list[str] = []
     i = 0
     while i < len(words):
-        found = next(
-            ((kind, len(p)) for kind, ps in table.kinds for p in ps if words[i : i + len(p)] == p),
-            None,
-        )
+        phrases = table.by_first.get(words[i], ())
+        found = next(((k, len(p)) for k, p in phrases if words[i : i + len(p)] == p), None)
         name = next((len(p) for p in table.names if words[i : i + len(p)] == p), None)
         if found is None and name is None:
             return ()
