@@ -334,10 +334,32 @@ def test_a_value_remembered_with_no_task_lasts_for_the_session() -> None:
     assert actions(agent.tell("Pick up the tool.")) == ["pick-up(stapler)"]
 
 
-def test_what_it_remembers_for_good() -> None:
-    agent = Agent()
+def test_what_it_remembers_for_good(tmp_path: Path) -> None:
+    memory = str(tmp_path / "m.sqlite")
+    agent = Agent(memory=memory)
     assert answer(agent, "What do you remember?").startswith("I don't remember anything yet")
-    agent.tell("Permanently remember the pantry as the storage location of the mug.")
-    assert answer(agent, "What do you remember?") == (
-        "The storage location of the mug is the pantry."
+    assert answer(agent, "What is the storage location of the mug?") == (
+        "I don't know the storage location of the mug."
     )
+    agent.tell("Permanently remember the pantry as the storage location of the mug.")
+    again = Agent(memory=memory)
+    for text in (
+        "What do you remember?",
+        "What is the storage location of the mug?",
+        "What's the storage location of the mug?",
+        "Do you know the storage location of the mug?",
+    ):
+        assert answer(again, text) == "The storage location of the mug is the pantry."
+    assert answer(again, "What is the preferred drink of David?") == (
+        "I don't know the preferred drink of David."
+    )
+
+
+def test_asking_for_a_value_inside_a_lesson_adds_no_step() -> None:
+    agent = Agent()
+    agent.tell("Permanently remember the pantry as the storage location of the mug.")
+    agent.tell("Stow the mug.")
+    events = unchanged(agent, "What is the storage location of the mug?")
+    assert said(events) == ["The storage location of the mug is the pantry.", GOAL_Q]
+    (run,) = agent.stack
+    assert run.steps == [] and run.tcn.subgoals == ()

@@ -73,10 +73,14 @@ class Answerer:
             return self.why_not.answer(q.command)
         if q.kind == "would" and q.command is not None:
             return self.rehearsal.answer(q.command)
-        if _finished(q):
+        if things.finished(q):
             q = replace(q, kind="finished")  # "Are you done?"
         if q.kind == "did" and q.command is not None:
             return self.recounting.did(q.command)
+        if q.kind == "known" and q.subject is not None and q.subject.part is not None:
+            value = self.recounting.value_of(q.subject, self._entity)  # "the X of Y"
+            if value is not None:
+                return value, True
         if q.kind == "whether" and q.subject is not None and not is_indefinite(q.subject):
             q_subject = q.subject  # "Is anything in the garbage?" names no one thing
             grounded = self.interpreter.ground(q_subject, self.executive.beliefs, self.told)
@@ -92,6 +96,16 @@ class Answerer:
             if not isinstance(grounded, Grounded):
                 return self._not_grounded(q.subject, grounded), False
         return self._answer(q, pending), True
+
+    def unparsed(self, text: str) -> tuple[str, bool]:
+        """A question no form reads: a value kept of a thing, or that it can't answer yet."""
+        self.told = {}
+        value = self.recounting.asked_value(text, self._entity)
+        return (value, True) if value else (messages.say("cannot_answer"), False)
+
+    def _entity(self, np: NounPhrase) -> str | None:
+        grounded = self.interpreter.ground(np, self.executive.beliefs, self.told)
+        return grounded.entity if isinstance(grounded, Grounded) else None
 
     def _not_grounded(self, np: NounPhrase, grounded: object) -> str:
         problem = self.interpreter.problem_of(grounded)  # type: ignore[arg-type]
@@ -328,19 +342,10 @@ class Answerer:
 
     def known(self, entity: str, beliefs: State) -> str:
         """ "Who is David?", "What is the mug?": its kind, what it is like, where it is."""
-        thing = self.world.entities[entity]
-        if thing.kind == "location":
-            return self.where(entity, beliefs)
-        if entity == SELF:
-            return f"{messages.say('known_self')} {self.where(entity, beliefs)}"
-        properties = things.properties(self.world, entity, beliefs)
-        said = messages.say(
-            "known_is",
-            thing=_capital(self._name(entity)),
-            kind=messages.indefinite([thing.kind]),
-            properties=f" ({', '.join(properties)})" if properties else "",
-        )
-        return f"{said} {self.where(entity, beliefs)}"
+        where = self.where(entity, beliefs)
+        if self.world.entities[entity].kind == "location":
+            return where
+        return f"{things.what(self.world, self.saying, entity, beliefs)} {where}"
 
     def held(self) -> dict[str, str]:
         stack = self.executive.stack
@@ -374,13 +379,6 @@ class Answerer:
             return "I"
         known = self.world.entities.get(entity)
         return known.describe() if known is not None else entity
-
-
-def _finished(q: QuestionFrame) -> bool:
-    """Whether the question asks if the task at hand is over: "Are you done?"."""
-    asking = english().asking
-    you = q.subject is not None and q.subject.head in asking.subjects and not q.subject.modifiers
-    return q.kind == "whether" and you and q.relation in asking.finished
 
 
 def _value(beliefs: State, pred: str, first: str) -> str | None:

@@ -12,6 +12,7 @@ import logging
 from collections.abc import Callable, Sequence
 
 from teachable.acting import Question
+from teachable.answers import Answerer
 from teachable.correcting import Corrector
 from teachable.events import Event
 from teachable.executive import Executive
@@ -20,7 +21,7 @@ from teachable.language import messages
 from teachable.language.frames import CommandFrame, CorrectionFrame, Frame, StepsFrame
 from teachable.language.interpret import Overrides, Problem, Which
 from teachable.language.lexicon import Lexicon
-from teachable.language.utterance import valid_text
+from teachable.language.utterance import social, valid_text
 from teachable.memory.knowledge import Kept
 from teachable.questioning import Clarification, Confirmation
 from teachable.world.calls import TaskCall
@@ -98,6 +99,24 @@ class Conversation(abc.ABC):
         self._events.append(event)
         for listener in self.listeners:
             listener(event)
+
+    answerer: Answerer  # the dialog's
+
+    def _friendly(self, text: str) -> bool:
+        """A line of friendly words only ("Thank you.", "Hi", "Good job."): a short reply,
+        nothing done, and the question waiting asked again. False for any other line."""
+        kinds = social(text)
+        if kinds:
+            self.emit("message", messages.say(f"social_{kinds[0]}", **self.lexicon.examples))
+            self._repeat_question()
+        return bool(kinds)
+
+    def _unanswered(self, plain: str) -> None:
+        """A question no form reads: a value kept ("What is the storage location of the
+        mug?"), or that it can't answer that yet."""
+        text, answered = self.answerer.unparsed(plain)
+        self.emit("message" if answered else "error", text)
+        self._repeat_question()
 
     def _repeat_question(self) -> None:
         if self.clarifying is not None:

@@ -52,7 +52,6 @@ from teachable.language.utterance import (
     is_stop,
     offer_words,
     said,
-    social,
     unanswerable,
     yes_or_no,
 )
@@ -133,17 +132,15 @@ class Dialog(Conversation):
             if isinstance(reply, Asked):
                 return self._ask(None if reply.question == "refused" else reply.question)
             stripped = reply  # where the thing it could not find is: a fact, heard as one
-        if friendly := social(stripped):  # "Thank you.", "Hi", "Good job.": no command
-            self.emit("message", messages.say(f"social_{friendly[0]}", **self.lexicon.examples))
-            return self._repeat_question()
+        if self._friendly(stripped):  # "Thank you.", "Hi", "Good job.": no command
+            return None
         plain = comma_after_condition(taken_back(plain_request(stripped)))  # "No.", "If C, X"
         try:
             frame = parse(plain)
         except ParseFailure as e:
             shown = stripped if len(stripped) <= 80 else stripped[:77] + "..."
             if asks(plain):
-                self.emit("error", messages.say("cannot_answer"))
-                return self._repeat_question()
+                return self._unanswered(plain)
             if e.word:
                 text = messages.say(
                     "not_understood_at", text=shown, word=e.word, **self.lexicon.examples
@@ -152,9 +149,8 @@ class Dialog(Conversation):
                 text = messages.say("not_understood", text=shown, **self.lexicon.examples)
             self.emit("error", text)
             return self._repeat_question()
-        if unanswerable(frame, plain):
-            self.emit("error", messages.say("cannot_answer"))  # "What is the meaning of ...?"
-            return self._repeat_question()
+        if unanswerable(frame, plain):  # "What is the meaning of ...?"
+            return self._unanswered(plain)
         self.clarifying = None
         if self.pending == "help" and not isinstance(frame, FactFrame | QuestionFrame | StopFrame):
             self.emit("error", self.mindful.help_hint())  # where is it, or "I don't know"?

@@ -7,12 +7,16 @@ learned tasks and semantic memory; answering changes nothing."""
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
+from teachable.errors import ParseFailure
 from teachable.executive import Executive
 from teachable.explaining.why import Explainer
 from teachable.language import messages
-from teachable.language.frames import CommandFrame
+from teachable.language.english import english
+from teachable.language.frames import CommandFrame, NounPhrase
+from teachable.language.mental import name_of
+from teachable.language.parser import parse_noun_phrase
 from teachable.language.saying import Saying
 from teachable.reasoning.match import facts
 from teachable.tasks.reasons import Entry
@@ -127,6 +131,36 @@ class Recounting:
             for k, v in sorted(held.items())
         ]
         return " ".join(said) if said else messages.say("remember_nothing")
+
+    def asked_value(self, text: str, ground: Callable[[NounPhrase], str | None]) -> str | None:
+        """ "What is the storage location of the mug?": the value kept of the thing, when
+        the words after the question's opening name one ("the X of Y"); else None."""
+        words = text.rstrip(" ?.!").split()
+        opening = next(
+            (p for p in english().asking.values if tuple(w.lower() for w in words[: len(p)]) == p),
+            None,
+        )
+        try:
+            np = parse_noun_phrase(" ".join(words[len(opening) :])) if opening else None
+        except ParseFailure:
+            return None
+        return self.value_of(np, ground) if np is not None else None
+
+    def value_of(self, np: NounPhrase, ground: Callable[[NounPhrase], str | None]) -> str | None:
+        """The value kept of a thing that "the X of Y" names; None when X names no value."""
+        if np.part is None:
+            return None
+        name, facts = name_of(np.part), self.executive.knowledge.facts
+        if np.part.head not in english().mind["values"] and not any(a.pred == name for a in facts):
+            return None
+        owner = ground(replace(np, part=None))
+        if owner is None:
+            return None
+        found = sorted(a.args[1] for a in facts if a.pred == name and a.args[:1] == (owner,))
+        said = {"name": " ".join(np.part.words), "owner": self.saying.name(owner)}
+        if not found:
+            return messages.say("not_recalled", **said)
+        return messages.say("recalled", value=self.saying.name(found[0]), **said)
 
 
 def _top(entry: Entry) -> TaskCall | None:

@@ -7,12 +7,12 @@ from __future__ import annotations
 from teachable.language import messages
 from teachable.language.conditions import Reading, describe, read_condition
 from teachable.language.english import english
-from teachable.language.frames import Clause, NounPhrase
+from teachable.language.frames import Clause, NounPhrase, QuestionFrame
 from teachable.language.interpret import Interpreter, Problem, Which
 from teachable.language.saying import Saying
 from teachable.reasoning.match import match
 from teachable.world.atoms import State
-from teachable.world.entities import World
+from teachable.world.entities import SELF, World
 
 
 def whether_any(interpreter: Interpreter, saying: Saying, clause: Clause, beliefs: State) -> str:
@@ -79,3 +79,24 @@ def properties(world: World, entity: str, beliefs: State) -> list[str]:
     return sorted(
         a.pred.replace("-", " ") for a in beliefs if a.args == (entity,) and a.pred not in own
     )
+
+
+def what(world: World, saying: Saying, entity: str, beliefs: State) -> str:
+    """ "David is a person.", "The mug is an object (green, ...).", "I am a robot: ..."."""
+    if entity == SELF:
+        return messages.say("known_self")
+    said = saying.name(entity)
+    found = properties(world, entity, beliefs)
+    return messages.say(
+        "known_is",
+        thing=said[:1].upper() + said[1:],
+        kind=messages.indefinite([world.entities[entity].kind]),
+        properties=f" ({', '.join(found)})" if found else "",
+    )
+
+
+def finished(q: QuestionFrame) -> bool:
+    """Whether the question asks if the task at hand is over: "Are you done?"."""
+    asking = english().asking
+    you = q.subject is not None and q.subject.head in asking.subjects and not q.subject.modifiers
+    return q.kind == "whether" and you and q.relation in asking.finished

@@ -54,6 +54,7 @@ class Asking:
     finished: frozenset[str]  # "Are you done?"
     existential: frozenset[str]  # "Is there a mug ...?" is "Is a mug ...?"
     copulas: frozenset[str]
+    values: tuple[tuple[str, ...], ...]  # "What is the storage location of ...?"
 
 
 @dataclass(frozen=True)
@@ -145,7 +146,10 @@ def english() -> English:
         narrating={k: frozenset(v) for k, v in data["narrating"].items()},
         taking_back={k: tuple(p.lower() for p in v) for k, v in data["taking_back"].items()},
         condition_openers=frozenset(data["conditions"]["openers"]),
-        asking=Asking(**{k: frozenset(v) for k, v in data["asking"].items()}),
+        asking=Asking(
+            **{k: frozenset(v) for k, v in data["asking"].items() if k != "values"},
+            values=phrases("values", data["asking"]),
+        ),
         social=Social(
             kinds=tuple((kind, phrases(kind, social)) for kind in social),
             names=phrases("names", data["social_names"]),
