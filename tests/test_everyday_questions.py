@@ -190,6 +190,7 @@ def test_whether_it_is_done() -> None:
         ("Sorry about that.", "No problem."),
         ("Ok", "Ok."),
         ("Alright.", "Ok."),
+        ("No problem.", "Ok."),
         ("Goodbye.", "Goodbye!"),
         ("How are you?", "I am fine, thank you! Tell me what to do, as in 'Pick up the soda.'"),
         ("What's up?", "I am fine, thank you! Tell me what to do, as in 'Pick up the soda.'"),
