@@ -120,14 +120,17 @@ def test_whether_someone_holds_something() -> None:
 
 def test_whether_anything_is_somewhere() -> None:
     agent = Agent()
-    assert answer(agent, "Is there anything in the garbage?") == "No, as far as I can see."
+    assert answer(agent, "Is there anything in the garbage?") == "I see nothing in the garbage."
+    assert answer(agent, "Is there anything in the fridge?") == (
+        "I can't see inside the fridge: it is closed."
+    )
     tell_all(agent, DISCARD)
     assert answer(agent, "Is there anything in the garbage?") == (
         "Yes: the soda is in the garbage."
     )
     assert answer(agent, "Is anything in the garbage?") == "Yes: the soda is in the garbage."
     assert answer(agent, "Is there a soda in the garbage?") == "Yes: the soda is in the garbage."
-    assert answer(agent, "Is there anyone in the kitchen?") == "No, as far as I can see."
+    assert answer(agent, "Is there anyone in the kitchen?") == "I see nobody in the kitchen."
     assert answer(agent, "Are there any mugs in the garbage?") == "No, as far as I can see."
 
 

@@ -324,7 +324,12 @@ class Answerer:
         assert q.subject is not None and q.relation is not None
         clause = Clause(q.subject, q.relation, q.object, q.negated)
         if is_indefinite(q.subject) or (q.object is not None and is_indefinite(q.object)):
-            return things.whether_any(self.interpreter, self.saying, clause, beliefs)
+            found = things.whether_any(self.interpreter, self.saying, clause, beliefs)
+            place = self._entity(q.object) if q.object and q.relation in PLACING else None
+            if found is None and place is not None and q.subject.determiner is None:
+                people = q.subject.head in english().structure.people  # "anyone in ...?"
+                return self.contents(place, q.relation, people, beliefs)  # closed, unseen
+            return found or "No, as far as I can see."
         goal = self.interpreter.goal(GoalFrame(q.text, (clause,)), beliefs, self.told)
         if isinstance(goal, Problem):
             return goal.text

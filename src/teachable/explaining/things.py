@@ -15,16 +15,18 @@ from teachable.world.atoms import State
 from teachable.world.entities import SELF, World
 
 
-def whether_any(interpreter: Interpreter, saying: Saying, clause: Clause, beliefs: State) -> str:
-    """ "Are you holding anything?", "Is a mug on the table?": whether something makes the
-    clause so, and what."""
+def whether_any(
+    interpreter: Interpreter, saying: Saying, clause: Clause, beliefs: State
+) -> str | None:
+    """ "Are you holding anything?", "Is a mug on the table?": what makes the clause so;
+    None when nothing does, as far as the beliefs say."""
     read = read_condition(interpreter, (clause,), beliefs, {})
     if not isinstance(read, Reading):
         return read.question if isinstance(read, Which) else read.text
     world = interpreter.world
     found = next((m for m in match(read.literals, beliefs) if _fits(world, read, m)), None)
     if found is None:
-        return "No, as far as I can see."
+        return None
     return f"Yes: {saying.clause(read.literals[-1].substitute(found))}."
 
 
