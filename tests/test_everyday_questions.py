@@ -160,6 +160,46 @@ def test_whether_it_did_a_step() -> None:
     )
 
 
+def test_a_step_asked_about_in_the_present_perfect() -> None:
+    agent = Agent()
+    tell_all(agent, ["Open the fridge."])
+    assert answer(agent, "Have you opened the fridge?") == "Yes, I did open the fridge."
+    assert answer(agent, "Have you picked up the soda?") == (
+        "As far as I remember, I did not pick up the soda."
+    )
+    assert answer(agent, "Have you been to the kitchen?") == "Yes, I have been in the kitchen."
+    assert answer(agent, "Have you been to the hallway?") == (
+        "As far as I remember, I have not been in the hallway."
+    )
+
+
+@pytest.mark.parametrize(
+    ("text", "same_as"),
+    [
+        ("Tell me where the soda is.", "Where is the soda?"),
+        ("Can you tell me where the soda is?", "Where is the soda?"),
+        ("Could you tell me what is in the fridge?", "What is in the fridge?"),
+        ("Tell me what you did.", "What did you do?"),
+        ("Could you tell me what you did?", "What did you do?"),
+        ("Do you know what you did?", "What did you do?"),
+        ("Tell me what you have done.", "What have you done?"),
+        ("Tell me where you have been.", "Where have you been?"),
+        ("I wonder where David is.", "Where is David?"),
+        ("Tell me which room the soda is in.", "Which room is the soda in?"),
+        ("Do you know what time it is?", "What time is it?"),
+        ("Tell me what you are doing.", "What are you doing?"),
+        ("Do you know how to discard?", "How do you discard?"),
+        ("Tell me how to discard something.", "How do you discard something?"),
+    ],
+)
+def test_a_question_said_inside_a_sentence_is_that_question(text: str, same_as: str) -> None:
+    agent, other = Agent(), Agent()
+    tell_all(agent, ["Open the fridge."])
+    tell_all(other, ["Open the fridge."])
+    assert said(unchanged(agent, text)) == said(other.tell(same_as))
+    assert agent.learned_tasks() == [] and not agent.stack
+
+
 def test_whether_it_is_done() -> None:
     agent = Agent()
     for text in ("Are you done?", "Have you finished?", "Are we done?"):

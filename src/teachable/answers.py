@@ -160,6 +160,8 @@ class Answerer:
         entity = grounded.entity
         if q.kind == "known":
             return self.known(entity, beliefs)
+        if q.kind == "been_to":
+            return self.recounting.been_to(entity, self._name)
         if q.kind == "where_put":
             if self.recounting.moved(entity):
                 return self.where(entity, beliefs)

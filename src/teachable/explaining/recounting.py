@@ -93,18 +93,28 @@ class Recounting:
 
     def been(self, name: Callable[[str], str]) -> str:
         """ "Where have you been?": the rooms it was in this session, first to last."""
-        rooms: list[str] = []
-        states = [e.before for e in self.executive.decider.journal]
-        for state in (*states, self.executive.beliefs):
-            room = next((a.args[1] for a in facts(state, "at") if a.args[0] == SELF), None)
-            if room is not None and (not rooms or rooms[-1] != room):
-                rooms.append(room)
+        rooms = self.rooms()
         if not rooms:
             return messages.say("been_nowhere")
         if len(rooms) == 1:
             return messages.say("been_here", place=name(rooms[0]))
         places = messages.alternatives([name(r) for r in dict.fromkeys(rooms[:-1])], "and")
         return messages.say("been", places=places, place=name(rooms[-1]))
+
+    def rooms(self) -> list[str]:
+        """The rooms the robot was in this session, first to last, each once in a row."""
+        rooms: list[str] = []
+        states = [e.before for e in self.executive.decider.journal]
+        for state in (*states, self.executive.beliefs):
+            room = next((a.args[1] for a in facts(state, "at") if a.args[0] == SELF), None)
+            if room is not None and (not rooms or rooms[-1] != room):
+                rooms.append(room)
+        return rooms
+
+    def been_to(self, place: str, name: Callable[[str], str]) -> str:
+        """ "Have you been to the kitchen?"."""
+        key = "been_yes" if place in self.rooms() else "been_not"
+        return messages.say(key, place=name(place))
 
     def learned(self, examples: Sequence[str]) -> str:
         """ "What did you learn?": the tasks it was taught."""

@@ -55,6 +55,8 @@ class Asking:
     existential: frozenset[str]  # "Is there a mug ...?" is "Is a mug ...?"
     copulas: frozenset[str]
     values: tuple[tuple[str, ...], ...]  # "What is the storage location of ...?"
+    embedding: tuple[tuple[str, ...], ...]  # "Tell me where the soda is."
+    infinitive: frozenset[str]  # "how to ...", after those
 
 
 @dataclass(frozen=True)
@@ -147,8 +149,13 @@ def english() -> English:
         taking_back={k: tuple(p.lower() for p in v) for k, v in data["taking_back"].items()},
         condition_openers=frozenset(data["conditions"]["openers"]),
         asking=Asking(
-            **{k: frozenset(v) for k, v in data["asking"].items() if k != "values"},
+            **{
+                k: frozenset(v)
+                for k, v in data["asking"].items()
+                if k not in ("values", "embedding")
+            },
             values=phrases("values", data["asking"]),
+            embedding=phrases("embedding", data["asking"]),
         ),
         social=Social(
             kinds=tuple((kind, phrases(kind, social)) for kind in social),

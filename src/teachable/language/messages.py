@@ -236,6 +236,8 @@ TEMPLATES = {
     "did_last": "The last thing I did was to {done}.",
     "did_by": "{task} (by these steps: {steps})",
     "been_nowhere": "I don't know where I have been.",
+    "been_yes": "Yes, I have been in {place}.",
+    "been_not": "As far as I remember, I have not been in {place}.",
     "been_here": "I have been in {place} all along.",
     "been": "I have been in {places}; now I am in {place}.",
     "learned_nothing": "You have not taught me any task yet. To teach me one, tell me to do "

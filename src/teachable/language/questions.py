@@ -4,11 +4,13 @@ or did not do something. parser.py's transformer takes them over."""
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import Any
 
 from lark import Token, Transformer, v_args
 
 from teachable.language.frames import CommandFrame, NounPhrase, QuestionFrame
+from teachable.language.verbs import base_form
 
 YOU = NounPhrase("you", "you")  # the robot asked about
 
@@ -109,6 +111,15 @@ class QuestionForms(Transformer[Token, object]):
     def ask_did(self, command: CommandFrame) -> QuestionFrame:
         """ "Did you close the fridge?": whether a step of this session did that."""
         return QuestionFrame(self.text.strip(), "did", command=command)
+
+    def ask_did_perfect(self, command: CommandFrame) -> QuestionFrame:
+        """ "Have you opened the fridge?": "Did you open the fridge?"."""
+        verb = base_form(command.verb) or command.verb
+        return QuestionFrame(self.text.strip(), "did", command=replace(command, verb=verb))
+
+    def ask_been_to(self, relation: str, place: NounPhrase) -> QuestionFrame:
+        """ "Have you been to the kitchen?": whether it was there in this session."""
+        return QuestionFrame(self.text.strip(), "been_to", place, relation)
 
     def ask_remembered(self, *words: Token) -> QuestionFrame:
         """ "What do you remember?": the values it keeps in its memory and holds for the task."""

@@ -10,8 +10,11 @@ from __future__ import annotations
 import functools
 import re
 
+from teachable.errors import ParseFailure
 from teachable.language.clauses import in_order
 from teachable.language.english import english
+from teachable.language.frames import QuestionFrame
+from teachable.language.parser import parse
 from teachable.language.verbs import base_form, is_verb
 
 _TOKEN = re.compile(
@@ -75,7 +78,45 @@ def adds(text: str) -> bool:
 def plain_request(text: str) -> str:
     """The sentence without what only makes it polite, a question to put to someone said
     as the words to say (`asked_whether`)."""
-    return _existential(asked_whether(_in_turn(text, in_order(_plain(text)))))
+    return _existential(_embedded(asked_whether(_in_turn(text, in_order(_plain(text))))))
+
+
+def _embedded(text: str) -> str:
+    """ "Tell me where the soda is." -> "where is the soda?", "tell me what you did" ->
+    "what did you do": a question said inside a sentence, as a question."""
+    words = _QUESTION_WORD.findall(text)
+    asking = english().asking
+    low = tuple(_low(w) for w in words)
+    opening = next((p for p in asking.embedding if low[: len(p)] == p), None)
+    if opening is None or len(low) <= len(opening) + 1 or low[len(opening)] not in asking.wh:
+        return text
+    wh, rest = words[len(opening)], words[len(opening) + 1 :]
+    end = "?"
+    if rest and _low(rest[0]) in asking.infinitive:  # "how to discard"
+        rest = ["do", "you", *rest[1:]]
+    elif copula := [j for j, w in enumerate(rest) if j and _low(w) in asking.copulas]:
+        j = copula[-1]  # "where the soda is", "which room David is in": "is" goes first
+        said = [[*rest[:i], rest[j], *rest[i:j], *rest[j + 1 :]] for i in range(j)]
+        rest = next((r for r in said if _asks(" ".join([wh, *r, end]))), said[0])
+    elif len(rest) > 1 and _low(rest[0]) in asking.subjects:  # "what you did"
+        verb = _low(rest[1])
+        if verb in asking.auxiliaries:  # "what you have done"; "what you did": do
+            rest = [rest[1], rest[0], *(rest[2:] or [base_form(verb) or verb])]
+        else:
+            base = base_form(verb) or verb
+            rest = ["did" if base != verb else "do", rest[0], base, *rest[2:]]
+    return " ".join([wh, *rest]) + end
+
+
+def _asks(text: str) -> bool:
+    """Whether the text reads as a question to the robot ("what time is it?")."""
+    try:
+        return isinstance(parse(text), QuestionFrame)
+    except ParseFailure:
+        return False
+
+
+_QUESTION_WORD = re.compile(r"[\w'’-]+")
 
 
 _EXISTENTIAL = re.compile(r"^(\w+)\s+(\w+)\s+(?=\w)")

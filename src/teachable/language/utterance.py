@@ -57,13 +57,13 @@ def said(frame: CommandFrame) -> str:
 
 def asks_what(text: str) -> bool:
     """Whether the sentence opens with a question word ("what", "where", ...)."""
-    words = text.split(maxsplit=1)
+    words = _WORD.findall(text)[:1]  # "What?" opens with "what"
     return bool(words) and _low(words[0]) in english().asking.wh
 
 
 def asks(text: str) -> bool:
     """Whether a sentence that could not be read looks like a question to the robot."""
-    first = _low(text.split(maxsplit=1)[0]) if text.split() else ""
+    first = next((_low(w) for w in _WORD.findall(text)[:1]), "")
     asking = english().asking
     return text.rstrip().endswith("?") or first in asking.wh or first in asking.auxiliaries
 
