@@ -264,6 +264,10 @@ def test_a_friendly_word_with_a_command_is_the_command() -> None:
     agent = Agent()
     assert actions(agent.tell("Thanks, now pick up the mug.")) == ["pick-up(mug)"]
     assert actions(agent.tell("Great, put it down.")) == ["put-down(mug)"]
+    assert actions(agent.tell("Hello, pick up the soda.")) == ["pick-up(soda)"]
+    assert actions(agent.tell("Good job, now put it down.")) == ["put-down(soda)"]
+    assert actions(agent.tell("Good morning, pick up the mug.")) == ["pick-up(mug)"]
+    assert agent.learned_tasks() == []
 
 
 # -- 3. wh-questions outside the fixed forms -----------------------------------------------
