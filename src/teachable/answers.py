@@ -19,7 +19,7 @@ from teachable.language import messages
 from teachable.language.conditions import is_indefinite
 from teachable.language.english import english
 from teachable.language.frames import Clause, GoalFrame, NounPhrase, QuestionFrame
-from teachable.language.grounding import Grounded
+from teachable.language.grounding import Grounded, Grounding
 from teachable.language.interpret import Interpreter, Overrides, Problem, Which
 from teachable.language.lexicon import Lexicon
 from teachable.language.phrasing import Phrasing
@@ -82,10 +82,9 @@ class Answerer:
             if value is not None:
                 return value, True
         if q.kind == "whether" and q.subject is not None and not is_indefinite(q.subject):
-            q_subject = q.subject  # "Is anything in the garbage?" names no one thing
-            grounded = self.interpreter.ground(q_subject, self.executive.beliefs, self.told)
-            if not isinstance(grounded, Grounded):
-                return self._not_grounded(q_subject, grounded), False
+            grounded = self.interpreter.ground(q.subject, self.executive.beliefs, self.told)
+            if not isinstance(grounded, Grounded):  # "Is anything in ...?" names no one thing
+                return self._not_grounded(q.subject, grounded), False
         if q.subject is not None and q.kind not in UNGROUNDED:
             grounded = self.interpreter.ground(q.subject, self.executive.beliefs, self.told)
             if not isinstance(grounded, Grounded) and q.kind == "known":  # "What is open?"
@@ -107,8 +106,8 @@ class Answerer:
         grounded = self.interpreter.ground(np, self.executive.beliefs, self.told)
         return grounded.entity if isinstance(grounded, Grounded) else None
 
-    def _not_grounded(self, np: NounPhrase, grounded: object) -> str:
-        problem = self.interpreter.problem_of(grounded)  # type: ignore[arg-type]
+    def _not_grounded(self, np: NounPhrase, grounded: Grounding) -> str:
+        problem = self.interpreter.problem_of(grounded)
         if isinstance(problem, Which):
             return problem.question
         return problem.text if problem else messages.say("no_idea", what=np.text)

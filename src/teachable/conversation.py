@@ -34,6 +34,7 @@ class Conversation(abc.ABC):
 
     corrector: Corrector  # checkpoints of the dialog, to take a step back
     instead: Instead  # what is said in the place of a step taken back
+    answerer: Answerer  # made by the dialog: answers to the questions no form reads
 
     def __init__(self, executive: Executive, lexicon: Lexicon) -> None:
         self.executive = executive
@@ -99,8 +100,6 @@ class Conversation(abc.ABC):
         self._events.append(event)
         for listener in self.listeners:
             listener(event)
-
-    answerer: Answerer  # the dialog's
 
     def _friendly(self, text: str) -> bool:
         """A line of friendly words only ("Thank you.", "Hi", "Good job."): a short reply,
