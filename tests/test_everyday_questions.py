@@ -60,6 +60,8 @@ def unchanged(agent: Agent, text: str) -> list[Event]:
         "Does the fridge contain anything?",
         "Could I help?",
         "May I ask a question?",
+        "Would you like a soda?",
+        "Can I help you?",
     ],
 )
 def test_a_yes_no_question_never_starts_a_lesson(text: str) -> None:
@@ -92,6 +94,7 @@ def test_a_request_with_can_you_is_still_a_command() -> None:
     agent.tell("Go to the copy room.")
     assert actions(agent.tell("Can you pick up the stapler?")) == ["pick-up(stapler)"]
     assert actions(agent.tell("Could you put down the stapler?")) == ["put-down(stapler)"]
+    assert actions(agent.tell("Would you like to pick up the stapler?")) == ["pick-up(stapler)"]
 
 
 def test_what_it_has_seen_and_holds() -> None:
@@ -306,12 +309,20 @@ def test_what_is_in_a_state() -> None:
     assert answer(agent, "What is blorp?") == "I don't know what blorp is."
 
 
+def test_who_and_what_is_here() -> None:
+    agent = Agent()
+    assert answer(agent, "Who is here?") == "I see nobody in the kitchen."
+    assert answer(agent, "What is here?").startswith("In the kitchen there are the coffee machine")
+
+
 def test_how_many_of_a_kind() -> None:
     agent = Agent()
     assert answer(agent, "How many people are there?") == "I know of 2 people: Bethany and David."
     assert answer(agent, "How many people do you know?") == (
         "I know of 2 people: Bethany and David."
     )
+    assert answer(agent, "Which people do you know?") == "I know of 2 people: Bethany and David."
+    assert answer(agent, "What people are there?") == "I know of 2 people: Bethany and David."
 
 
 @pytest.mark.parametrize(
@@ -339,6 +350,20 @@ def test_what_it_did_in_this_session() -> None:
         assert answer(agent, text) == f"What I have done so far, first to last: {done}."
     assert answer(agent, "What did you just do?") == (
         "The last thing I did was to go to the hallway."
+    )
+
+
+def test_what_it_did_to_things() -> None:
+    agent = Agent()
+    assert answer(agent, "What did you pick up?") == (
+        "As far as I remember, I did not pick up anything."
+    )
+    tell_all(agent, [*DISCARD, "Pick up the mug."])
+    assert answer(agent, "What did you pick up?") == (
+        "What I have done so far, first to last: pick up the soda; pick up the mug."
+    )
+    assert answer(agent, "What did you discard?") == (
+        "What I have done so far, first to last: discard the soda."
     )
 
 

@@ -38,6 +38,7 @@ PLACING = ("in", "on")
 UNGROUNDED = (
     *("abilities", "doing", "holding", "task", "goal", "time", "visible", "where_speaker"),
     *("finished", "learned", "did_what", "did_last", "been", "remembered", "count", "whether"),
+    "did_thing",
 )
 
 
@@ -86,6 +87,12 @@ class Answerer:
             if not isinstance(grounded, Grounded):  # "Is anything in ...?" names no one thing
                 return self._not_grounded(q.subject, grounded), False
         if q.subject is not None and q.kind not in UNGROUNDED:
+            if q.kind == "known" and self.interpreter.is_place_pronoun(q.subject.head):
+                room = _value(self.executive.beliefs, "at", SELF)  # "Who is here?"
+                if room is not None:
+                    return self.contents(
+                        room, "in", q.relation == "who", self.executive.beliefs
+                    ), True
             grounded = self.interpreter.ground(q.subject, self.executive.beliefs, self.told)
             if not isinstance(grounded, Grounded) and q.kind == "known":  # "What is open?"
                 beliefs = self.executive.beliefs
@@ -131,6 +138,8 @@ class Answerer:
             return self.task(q.task, "goal" if q.kind == "goal" else "how")
         if q.kind in ("did_what", "did_last"):
             return self.recounting.did_what(last=q.kind == "did_last")
+        if q.kind == "did_thing" and q.task is not None:
+            return self.recounting.did_thing(q.task)
         if q.kind == "been":
             return self.recounting.been(self._name)
         if q.kind == "learned":

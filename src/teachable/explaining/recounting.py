@@ -69,6 +69,14 @@ class Recounting:
             text += " " + messages.say("did_before", count=len(done) - SHOWN)
         return text
 
+    def did_thing(self, verb: str) -> str:
+        """ "What did you pick up?": the session's steps said with that verb, first to last."""
+        said = [self.saying.call(e.call) for e in self.executive.decider.journal]
+        found = list(dict.fromkeys(s for s in said if s.startswith(verb + " ")))
+        if not found:
+            return messages.say("did_not", phrase=f"{verb} anything")
+        return messages.say("did_these", done="; ".join(found))
+
     def _done(self, done: Done) -> str:
         said = self.saying.call(done.call)
         if not done.steps:

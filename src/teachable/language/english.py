@@ -96,6 +96,7 @@ class English:
     speaker: frozenset[str]
     sources: frozenset[str]
     perceiving: frozenset[str]
+    wishes: frozenset[str]  # "Would you like a soda?" asks
     dative: str
     clauses: dict[tuple[str, ...], bool]  # the word opening a clause -> its step is first
     clause_not: frozenset[str]  # verbs of clauses that say no step
@@ -137,6 +138,7 @@ def english() -> English:
         speaker=frozenset(data["speaker"]),
         sources=frozenset(data["sources"]),
         perceiving=frozenset(data["perceiving"]),
+        wishes=frozenset(data["wishes"]),
         dative=str(data["dative"]),
         clauses={
             tuple(k.split()): bool(v) for k, v in data["clauses"].items() if isinstance(v, bool)

@@ -68,6 +68,14 @@ class QuestionForms(Transformer[Token, object]):
         """ "Who is David?", "What is the mug?", "Do you know David?": what it knows of it."""
         return QuestionFrame(self.text.strip(), "known", subject)
 
+    def ask_known_who(self, subject: NounPhrase) -> QuestionFrame:
+        """ "Who is David?", "Who is here?": as "What is ...?", of people."""
+        return QuestionFrame(self.text.strip(), "known", subject, "who")
+
+    def ask_did_thing(self, *words: Token | str) -> QuestionFrame:
+        """ "What did you pick up?": the things the session's steps of that verb were done to."""
+        return QuestionFrame(self.text.strip(), "did_thing", task=" ".join(map(str, words)).lower())
+
     def ask_has(self, thing: NounPhrase) -> QuestionFrame:
         """ "Do you have the mug?", "Do you have anything?": whether it holds it."""
         return QuestionFrame(self.text.strip(), "whether", YOU, "has", thing)

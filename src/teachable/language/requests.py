@@ -177,8 +177,8 @@ def _plain(text: str) -> str:
                 break
         for phrase in words.openers:
             if last - first > len(phrase) and low[first : first + len(phrase)] == phrase:
-                if _asks_seen(phrase, tokens[first + len(phrase)].group(0)):
-                    continue  # "Can you see the soda?"
+                if _asks_seen(phrase, low[first + len(phrase) : first + len(phrase) + 2]):
+                    continue  # "Can you see the soda?", "Would you like a soda?"
                 first += len(phrase)
                 while first < last and tokens[first].group(0) in (",", ":", "-"):
                     first += 1
@@ -289,8 +289,16 @@ def _narrated(low: tuple[str, ...], at: int, last: int, before: str = "") -> boo
     return is_verb(verb) and base_form(verb) not in words.clause_not and verb not in words.modals
 
 
-def _asks_seen(opener: tuple[str, ...], following: str) -> bool:
-    return opener[-1] == "you" and _low(following) in english().perceiving
+def _asks_seen(opener: tuple[str, ...], following: tuple[str, ...]) -> bool:
+    """Whether the words after a request's opener make it a question: what the robot
+    perceives ("Can you see the soda?") or wants ("Would you like a soda?", not "Would you
+    like to ...")."""
+    words = english()
+    if opener[-1] != "you" or not following:
+        return False
+    if following[0] in words.perceiving:
+        return True
+    return following[0] in words.wishes and following[1:2] != ("to",)
 
 
 def _phrasal(low: tuple[str, ...], i: int) -> tuple[str, int] | None:
