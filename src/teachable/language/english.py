@@ -66,6 +66,7 @@ class Social:
 
     kinds: tuple[tuple[str, tuple[tuple[str, ...], ...]], ...]  # kind -> its phrases, longest first
     names: tuple[tuple[str, ...], ...]
+    before_commands: frozenset[str]  # the kinds that may open a command ("Hello, ...")
 
     @functools.cached_property
     def by_first(self) -> dict[str, list[tuple[str, tuple[str, ...]]]]:
@@ -161,7 +162,8 @@ def english() -> English:
         ),
         social=Social(
             kinds=tuple((kind, phrases(kind, social)) for kind in social),
-            names=phrases("names", data["social_names"]),
+            names=phrases("names", data["social_use"]),
+            before_commands=frozenset(data["social_use"]["before_commands"]),
         ),
         structure=Structure(
             **{k: frozenset(v) for k, v in data["structure"].items() if k != "counts"},

@@ -170,8 +170,10 @@ def _plain(text: str) -> str:
                 after = first + len(phrase) + (tokens[first + len(phrase)].group(0) == ",")
                 if after < last and not is_verb(tokens[after].group(0)):
                     first, changed = after, True
-        for _, phrase in words.social.by_first.get(low[first] if first < last else "", ()):
+        for kind, phrase in words.social.by_first.get(low[first] if first < last else "", ()):
             after = first + len(phrase)  # "Good job, now ...", "Hello, ..."
+            if kind not in words.social.before_commands:
+                continue
             if last - after > 1 and low[first:after] == phrase and low[after] == ",":
                 first, changed = after + 1, True
                 break
