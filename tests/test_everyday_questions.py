@@ -18,6 +18,11 @@ CANNOT = "I can't answer that yet."
 GOAL_Q = "What is the goal or first subtask?"
 
 
+def fresh() -> Agent:
+    """An agent with a memory of its own: what other tests taught changes no answer here."""
+    return Agent(memory=":memory:")
+
+
 def said(events: list[Event]) -> list[str]:
     """What the agent said back: messages, errors and questions."""
     return [e.text for e in events if e.type in ("message", "error", "question")]
@@ -65,7 +70,7 @@ def unchanged(agent: Agent, text: str) -> list[Event]:
     ],
 )
 def test_a_yes_no_question_never_starts_a_lesson(text: str) -> None:
-    agent = Agent()
+    agent = fresh()
     events = unchanged(agent, text)
     assert questions(events) == [] and not agent.stack
 
@@ -75,7 +80,7 @@ def test_a_yes_no_question_never_starts_a_lesson(text: str) -> None:
     ["Have you seen the stapler?", "Do you know David?", "Shall we start?", "Thank you."],
 )
 def test_inside_a_lesson_a_question_is_answered_and_the_lesson_goes_on(text: str) -> None:
-    agent = Agent()
+    agent = fresh()
     agent.tell("Clean the kitchen.")
     events = unchanged(agent, text)
     assert questions(events) == [GOAL_Q]
@@ -83,14 +88,14 @@ def test_inside_a_lesson_a_question_is_answered_and_the_lesson_goes_on(text: str
 
 
 def test_questions_it_has_no_answer_for_say_so_and_what_it_can_answer() -> None:
-    agent = Agent()
+    agent = fresh()
     for text in ("Can I ask you something?", "Shall we start?", "Do you want a soda?"):
         (error,) = errors(agent.tell(text))
         assert error.startswith(CANNOT) and "'Where is ...?'" in error
 
 
 def test_a_request_with_can_you_is_still_a_command() -> None:
-    agent = Agent()
+    agent = fresh()
     agent.tell("Go to the copy room.")
     assert actions(agent.tell("Can you pick up the stapler?")) == ["pick-up(stapler)"]
     assert actions(agent.tell("Could you put down the stapler?")) == ["put-down(stapler)"]
@@ -98,7 +103,7 @@ def test_a_request_with_can_you_is_still_a_command() -> None:
 
 
 def test_what_it_has_seen_and_holds() -> None:
-    agent = Agent()
+    agent = fresh()
     assert answer(agent, "Have you seen the stapler?") == (
         "I don't know where the stapler is: I have not seen it."
     )
@@ -113,7 +118,7 @@ def test_what_it_has_seen_and_holds() -> None:
 
 
 def test_whether_someone_holds_something() -> None:
-    agent = Agent()
+    agent = fresh()
     assert answer(agent, "Have you got the mug?") == "No, as far as I can see."
     assert answer(agent, "Did you see the soda?") == "The soda is in the kitchen."
     assert answer(agent, "Does David have the package?") == (
@@ -122,7 +127,7 @@ def test_whether_someone_holds_something() -> None:
 
 
 def test_whether_anything_is_somewhere() -> None:
-    agent = Agent()
+    agent = fresh()
     assert answer(agent, "Is there anything in the garbage?") == "I see nothing in the garbage."
     assert answer(agent, "Is there anything in the fridge?") == (
         "I can't see inside the fridge: it is closed."
@@ -138,7 +143,7 @@ def test_whether_anything_is_somewhere() -> None:
 
 
 def test_whether_it_knows_a_task_or_a_thing() -> None:
-    agent = Agent()
+    agent = fresh()
     assert answer(agent, "Do you know how to discard?").startswith(
         "I don't know how to discard yet."
     )
@@ -152,7 +157,7 @@ def test_whether_it_knows_a_task_or_a_thing() -> None:
 
 
 def test_whether_it_did_a_step() -> None:
-    agent = Agent()
+    agent = fresh()
     assert answer(agent, "Did you open the fridge?") == (
         "As far as I remember, I did not open the fridge."
     )
@@ -164,7 +169,7 @@ def test_whether_it_did_a_step() -> None:
 
 
 def test_a_step_asked_about_in_the_present_perfect() -> None:
-    agent = Agent()
+    agent = fresh()
     tell_all(agent, ["Open the fridge."])
     assert answer(agent, "Have you opened the fridge?") == "Yes, I did open the fridge."
     assert answer(agent, "Have you picked up the soda?") == (
@@ -196,7 +201,7 @@ def test_a_step_asked_about_in_the_present_perfect() -> None:
     ],
 )
 def test_a_question_said_inside_a_sentence_is_that_question(text: str, same_as: str) -> None:
-    agent, other = Agent(), Agent()
+    agent, other = fresh(), fresh()
     tell_all(agent, ["Open the fridge."])
     tell_all(other, ["Open the fridge."])
     assert said(unchanged(agent, text)) == said(other.tell(same_as))
@@ -204,7 +209,7 @@ def test_a_question_said_inside_a_sentence_is_that_question(text: str, same_as: 
 
 
 def test_whether_it_is_done() -> None:
-    agent = Agent()
+    agent = fresh()
     for text in ("Are you done?", "Have you finished?", "Are we done?"):
         assert answer(agent, text) == ("Yes: I have no task at hand, and I am ready for a new one.")
     agent.tell("Clean the kitchen.")
@@ -243,20 +248,20 @@ def test_whether_it_is_done() -> None:
     ],
 )
 def test_friendly_phrases_get_a_short_reply_and_change_nothing(text: str, reply: str) -> None:
-    agent = Agent()
+    agent = fresh()
     tell_all(agent, DISCARD)
     assert said(unchanged(agent, text)) == [reply]
 
 
 @pytest.mark.parametrize("text", ["Hi", "Hello robot", "Good morning", "Hey there!"])
 def test_a_greeting_says_what_to_do(text: str) -> None:
-    agent = Agent()
+    agent = fresh()
     (reply,) = said(unchanged(agent, text))
     assert reply.startswith("Hello! Tell me what to do, as in")
 
 
 def test_thanks_after_a_task_is_no_lesson_and_the_next_task_runs() -> None:
-    agent = Agent()
+    agent = fresh()
     tell_all(agent, DISCARD)
     assert said(agent.tell("Thank you.")) == ["You're welcome."]
     assert [t.name for t in agent.learned_tasks()] == ["discard"]
@@ -264,7 +269,7 @@ def test_thanks_after_a_task_is_no_lesson_and_the_next_task_runs() -> None:
 
 
 def test_a_friendly_word_with_a_command_is_the_command() -> None:
-    agent = Agent()
+    agent = fresh()
     assert actions(agent.tell("Thanks, now pick up the mug.")) == ["pick-up(mug)"]
     assert actions(agent.tell("Great, put it down.")) == ["put-down(mug)"]
     assert actions(agent.tell("Hello, pick up the soda.")) == ["pick-up(soda)"]
@@ -277,7 +282,7 @@ def test_a_friendly_word_with_a_command_is_the_command() -> None:
 
 
 def test_what_a_thing_or_a_person_is() -> None:
-    agent = Agent()
+    agent = fresh()
     assert answer(agent, "Who is David?") == (
         "David is a person. I don't know where David is: I have not seen them."
     )
@@ -290,7 +295,7 @@ def test_what_a_thing_or_a_person_is() -> None:
 
 
 def test_where_the_robot_and_others_are() -> None:
-    agent = Agent()
+    agent = fresh()
     assert answer(agent, "Where are we?") == "I am in the kitchen."
     assert answer(agent, "Where're you?") == "I am in the kitchen."
     assert answer(agent, "What room are you in?") == "I am in the kitchen."
@@ -301,7 +306,7 @@ def test_where_the_robot_and_others_are() -> None:
 
 
 def test_what_is_in_a_state() -> None:
-    agent = Agent()
+    agent = fresh()
     assert answer(agent, "What is closed?") == "The fridge and the pantry are closed."
     assert answer(agent, "What is open?") == "Nothing is open, as far as I can see."
     tell_all(agent, ["Open the fridge."])
@@ -310,13 +315,13 @@ def test_what_is_in_a_state() -> None:
 
 
 def test_who_and_what_is_here() -> None:
-    agent = Agent()
+    agent = fresh()
     assert answer(agent, "Who is here?") == "I see nobody in the kitchen."
     assert answer(agent, "What is here?").startswith("In the kitchen there are the coffee machine")
 
 
 def test_how_many_of_a_kind() -> None:
-    agent = Agent()
+    agent = fresh()
     assert answer(agent, "How many people are there?") == "I know of 2 people: Bethany and David."
     assert answer(agent, "How many people do you know?") == (
         "I know of 2 people: Bethany and David."
@@ -329,7 +334,7 @@ def test_how_many_of_a_kind() -> None:
     "text", ["What color is the mug?", "Whose mug is this?", "When is lunch?", "Why is it?"]
 )
 def test_other_wh_questions_are_refused_plainly(text: str) -> None:
-    agent = Agent()
+    agent = fresh()
     (error,) = errors(unchanged(agent, text))
     assert error.startswith(CANNOT)
     assert "any what" not in error and "any who" not in error
@@ -339,12 +344,14 @@ def test_other_wh_questions_are_refused_plainly(text: str) -> None:
 
 
 def test_what_it_did_in_this_session() -> None:
-    agent = Agent()
+    agent = fresh()
     assert answer(agent, "What did you do?") == "I have not done anything yet."
-    tell_all(agent, [*DISCARD, "Open the fridge.", "Go to the hallway."])
+    taught = tell_all(agent, DISCARD)
+    *steps, last = [e.text[2:-1] for e in taught if e.type == "action"]  # "I pick up ...."
+    tell_all(agent, ["Open the fridge.", "Go to the hallway."])
     done = (
-        "discard the soda (by these steps: pick up the soda, approach the garbage and put "
-        "the soda in the garbage); approach the fridge; open the fridge; go to the hallway"
+        f"discard the soda (by these steps: {', '.join(steps)} and {last}); approach the "
+        "fridge; open the fridge; go to the hallway"
     )
     for text in ("What did you do?", "What have you done so far?", "What have you been doing?"):
         assert answer(agent, text) == f"What I have done so far, first to last: {done}."
@@ -354,7 +361,7 @@ def test_what_it_did_in_this_session() -> None:
 
 
 def test_what_it_did_to_things() -> None:
-    agent = Agent()
+    agent = fresh()
     assert answer(agent, "What did you pick up?") == (
         "As far as I remember, I did not pick up anything."
     )
@@ -368,7 +375,7 @@ def test_what_it_did_to_things() -> None:
 
 
 def test_where_it_has_been_and_put_things() -> None:
-    agent = Agent()
+    agent = fresh()
     assert answer(agent, "Where have you been?") == "I have been in the kitchen all along."
     tell_all(agent, [*DISCARD, "Go to the hallway.", "Go to the copy room."])
     assert answer(agent, "Where have you been?") == (
@@ -400,7 +407,7 @@ def test_what_it_learned(tmp_path: Path) -> None:
 
 
 def test_a_value_remembered_with_no_task_lasts_for_the_session() -> None:
-    agent = Agent()
+    agent = fresh()
     tell_all(agent, ["Go to the copy room.", "Remember the stapler as the tool."])
     assert answer(agent, "Where is the tool?") == "The stapler is in the copy room."
     assert answer(agent, "What do you remember?") == "I remember the stapler as the tool."
@@ -429,7 +436,7 @@ def test_what_it_remembers_for_good(tmp_path: Path) -> None:
 
 
 def test_asking_for_a_value_inside_a_lesson_adds_no_step() -> None:
-    agent = Agent()
+    agent = fresh()
     agent.tell("Permanently remember the pantry as the storage location of the mug.")
     agent.tell("Stow the mug.")
     events = unchanged(agent, "What is the storage location of the mug?")

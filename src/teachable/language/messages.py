@@ -8,6 +8,7 @@ from collections.abc import Sequence
 from functools import cache
 from typing import TYPE_CHECKING
 
+from teachable.language.replies import REPLIES
 from teachable.memory.knowledge import Kept
 
 if TYPE_CHECKING:
@@ -133,14 +134,6 @@ TEMPLATES = {
         "'Why did you ...?'"
     ),
     "no_idea": "I don't know what {what} is.",
-    # friendly words (english.toml's [social]): a short reply, and nothing changes
-    "social_thanks": "You're welcome.",
-    "social_apology": "No problem.",
-    "social_farewell": "Goodbye!",
-    "social_wellbeing": "I am fine, thank you! Tell me what to do, as in '{command}'",
-    "social_greeting": "Hello! Tell me what to do, as in '{command}', or ask me 'What can you do?'",
-    "social_praise": "Thank you!",
-    "social_acknowledgement": "Ok.",
     "can_do": "I can do these from the start: {examples}.",
     "learned": "You have taught me these: {examples}.",
     "teach_me": "To teach me a new task, tell me to do it, as in '{task}'",
@@ -229,29 +222,6 @@ TEMPLATES = {
     "goal_basis_since": "the goal of {task}, since {condition}, is that {goal}",
     "goal_basis_one": "one goal of {task} is that {goal}",
     "did_not": "As far as I remember, I did not {phrase}.",
-    # what it did, where it has been, what it learned and remembers (recounting.py)
-    "did_yes": "Yes, I did {phrase}.",
-    "did_these": "What I have done so far, first to last: {done}.",
-    "did_before": "Before those I did {count} more.",
-    "did_last": "The last thing I did was to {done}.",
-    "did_by": "{task} (by these steps: {steps})",
-    "been_nowhere": "I don't know where I have been.",
-    "been_yes": "Yes, I have been in {place}.",
-    "been_not": "As far as I remember, I have not been in {place}.",
-    "been_here": "I have been in {place} all along.",
-    "been": "I have been in {places}; now I am in {place}.",
-    "learned_nothing": "You have not taught me any task yet. To teach me one, tell me to do "
-    "it, as in '{task}'",
-    "held": "I remember {value} as the {name}.",
-    "remember_nothing": "I don't remember anything yet besides what I see and the tasks you "
-    "taught me.",
-    "finished_yes": "Yes: I have no task at hand, and I am ready for a new one.",
-    "finished_no": "No. {doing}",
-    "nothing_is": "Nothing is {state}, as far as I can see.",
-    "counted": "I know of {count} {kinds}: {things}.",
-    "counted_none": "I don't know of any {kinds}.",
-    "known_is": "{thing} is {kind}{properties}.",
-    "known_self": "I am a robot: you can teach me new tasks by telling me what to do.",
     # why a subtask was not done (why_not.py)
     "why_not_did": "But I did {phrase}.",
     "why_not_already": "Because {state}.",
@@ -384,6 +354,9 @@ TEMPLATES = {
         "ignored it. Please type it again."
     ),
 }
+
+
+TEMPLATES.update(REPLIES)
 
 
 def say(key: str, **values: object) -> str:
