@@ -112,6 +112,26 @@ class English:
     asking: Asking
     social: Social
 
+    @functools.cached_property
+    def opening(self) -> dict[str, tuple[tuple[str, ...], ...]]:
+        """The openers by their first word, longest first: a sentence is matched against the
+        few that can open it."""
+        return _by_word(self.openers, 0)
+
+    @functools.cached_property
+    def closing(self) -> dict[str, tuple[tuple[str, ...], ...]]:
+        """The closers by their last word, longest first."""
+        return _by_word(self.closers, -1)
+
+
+def _by_word(
+    phrases: tuple[tuple[str, ...], ...], at: int
+) -> dict[str, tuple[tuple[str, ...], ...]]:
+    out: dict[str, list[tuple[str, ...]]] = {}
+    for phrase in phrases:  # longest first, and so they stay
+        out.setdefault(phrase[at], []).append(phrase)
+    return {word: tuple(found) for word, found in out.items()}
+
 
 @functools.cache
 def english() -> English:

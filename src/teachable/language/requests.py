@@ -84,6 +84,9 @@ def plain_request(text: str) -> str:
 def _embedded(text: str) -> str:
     """ "Tell me where the soda is." -> "where is the soda?", "tell me what you did" ->
     "what did you do": a question said inside a sentence, as a question."""
+    head = _QUESTION_WORD.match(text)
+    if head is None or _low(head.group(0)) not in _embedding_starts():
+        return text  # most sentences: no question inside
     words = _QUESTION_WORD.findall(text)
     asking = english().asking
     low = tuple(_low(w) for w in words)
@@ -106,6 +109,11 @@ def _embedded(text: str) -> str:
             base = base_form(verb) or verb
             rest = ["did" if base != verb else "do", rest[0], base, *rest[2:]]
     return " ".join([wh, *rest]) + end
+
+
+@functools.cache
+def _embedding_starts() -> frozenset[str]:
+    return frozenset(phrase[0] for phrase in english().asking.embedding)
 
 
 def _asks(text: str) -> bool:
@@ -177,7 +185,7 @@ def _plain(text: str) -> str:
             if last - after > 1 and low[first:after] == phrase and low[after] == ",":
                 first, changed = after + 1, True
                 break
-        for phrase in words.openers:
+        for phrase in words.opening.get(low[first] if first < last else "", ()):
             if last - first > len(phrase) and low[first : first + len(phrase)] == phrase:
                 if _asks_seen(phrase, low[first + len(phrase) : first + len(phrase) + 2]):
                     continue  # "Can you see the soda?", "Would you like a soda?"
@@ -186,7 +194,7 @@ def _plain(text: str) -> str:
                     first += 1
                 changed = True
                 break
-        for phrase in words.closers:
+        for phrase in words.closing.get(low[last - 1] if last > first else "", ()):
             if last - first > len(phrase) and low[last - len(phrase) : last] == phrase:
                 last -= len(phrase)
                 while last > first and tokens[last - 1].group(0) in (",", "-"):
