@@ -7,6 +7,9 @@ import os
 import subprocess
 import sys
 
+from teachable import Agent
+from teachable.reasoning.search.problem import forget_groundings
+
 DIALOG = """
 from teachable import Agent
 from teachable.cli import render
@@ -37,3 +40,29 @@ def test_transcripts_do_not_depend_on_the_hash_seed() -> None:
         assert done.returncode == 0, done.stderr
         seen.add(done.stdout)
     assert len(seen) == 1
+
+
+def _actions(agent: Agent, line: str) -> list[str]:
+    return [e.text for e in agent.tell(line) if e.type == "action"]
+
+
+def test_a_plan_does_not_depend_on_what_the_process_searched_before() -> None:
+    """The groundings a process keeps are shared by every agent in it (the web server's
+    sessions, a test suite), so a task must plan the same whatever was searched before:
+    here after another agent's searches grew the shared groundings, and with none kept."""
+
+    def taught_then_run() -> list[str]:
+        agent = Agent()
+        for line in ("Prepare the kitchen.", "The goal is that the soda is in the garbage."):
+            agent.tell(line)
+        again = Agent(memory=agent.memory)
+        again.tell("! The soda is on the table.")
+        return _actions(again, "Prepare the kitchen.")
+
+    forget_groundings()
+    alone = taught_then_run()
+    forget_groundings()
+    other = Agent()
+    for line in ("Tidy up the kitchen.", "Pick up the mug and put it in the garbage."):
+        other.tell(line)
+    assert taught_then_run() == alone

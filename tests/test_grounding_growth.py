@@ -194,3 +194,29 @@ def test_a_grown_universe_is_the_universe_made_whole(which: int) -> None:
             assert grown.fluents == whole.fluents
             assert same(grown.ground(start).grounded) == same(whole.ground(start).grounded)
             universe = grown
+
+
+def _keys(steps: Iterable[Grounded]) -> list[tuple[str, tuple[tuple[str, str], ...]]]:
+    return [(m.name, tuple(sorted(b.items()))) for m, b, _ in steps]
+
+
+@pytest.mark.parametrize("which", range(len(AGENTS)))
+def test_a_states_grounding_is_its_own_whatever_the_universe_grew_from(which: int) -> None:
+    """A state's grounding has its steps in the order `ground_all` gives them from that
+    state (the order decides ties in search), whichever states its universe grew from: a
+    plan does not depend on what was searched before in the process."""
+    agent = AGENTS[which]
+    rng = random.Random(200 + which)
+    fluent = fluent_predicates(agent.library().models)
+    for models in _model_sets(agent, rng):
+        states = _states(agent, models, rng)
+        static = frozenset(a for a in states[0] if a.pred not in fluent)
+        universe = Universe(models, static, states[0] - static, fluent)
+        for state in [*states[1:], states[0]]:
+            start = state - static
+            universe = Universe(models, static, start | universe.fluents, fluent, universe)
+            mine = _keys(universe.ground(start).grounded)
+            alone = _keys(Universe(models, static, start, fluent).ground(start).grounded)
+            assert mine == alone
+            kept = set(mine)
+            assert [k for k in _keys(ground_all(models, static | start)) if k in kept] == mine

@@ -3,8 +3,9 @@ grounding of each state in it, and a state, a goal and those steps as a `Problem
 
 States of one world with the same static facts share one `Universe` (the models grounded
 over the static facts and every fluent reached so far); the grounding of a state is the part
-of the universe reachable from its fluents, and states that reach the same part share one
-`Grounding` (each decision of a task run, each step retrospective learning explains), with
+of the universe reachable from its fluents, in the order that state gives its steps (never the
+universe's, which depends on the states it grew from), and states that reach the same part
+in the same passes share one `Grounding` (each decision of a task run, each step retrospective learning explains), with
 what is worked out from it once: its index, its relaxations for the FF estimate."""
 
 from __future__ import annotations
@@ -69,6 +70,8 @@ class Universe:
         if grown is not None and grown.fluent == self.fluent and grown.static == static:
             before, made = (grown.grounded, static | grown.fluents), grown.made
         self.grounded = ground_all(models, static | fluents, before)
+        rank = {id(m): r for r, m in enumerate(models)}
+        self.ranked = [(rank[id(m)], tuple(sorted(b.items()))) for m, b, _ in self.grounded]
         # each step compiled over fluents, before its patterns are expanded (by identity:
         # a grown universe keeps the steps it had)
         self.made: dict[int, tuple[Step, Compiled | None]] = {}
@@ -125,15 +128,17 @@ class Universe:
         self.unsat0.append(len(ids))
         self.adds.append(tuple(self._id(a, needs) for a in add))
 
-    def _reached(self, start: State) -> bytearray:
-        """Which entries fire from `start` in the relaxed closure: a step fires when its
-        fluent preconditions are reachable, a conditional effect when its conditions are
-        too (counters of unmet preconditions, each atom taken once)."""
+    def _reached(self, start: State) -> bytes:
+        """The pass of the relaxed closure from `start` in which each entry fires, plus one
+        (0: never; capped at 255): a step fires when its fluent preconditions are reached,
+        a conditional effect when its conditions are too, and what fires in one pass is
+        reached for the next, as `ground_all` grounds (counters of unmet preconditions,
+        each atom taken once)."""
         ids, needs, adds = self.ids, self.needs, self.adds
         unsat = self.unsat0[:]
         fired = bytearray(len(self.entries))
         done = bytearray(len(ids))
-        agenda = [e for e, n in enumerate(unsat) if n == 0]
+        ready = [e for e, n in enumerate(unsat) if n == 0]
         for a in start:
             x = ids.get(a)
             if x is not None and not done[x]:
@@ -141,26 +146,31 @@ class Universe:
                 for e in needs[x]:
                     unsat[e] -= 1
                     if unsat[e] == 0:
-                        agenda.append(e)
-        while agenda:
-            e = agenda.pop()
-            if fired[e]:
-                continue
-            fired[e] = 1
-            for x in adds[e]:
-                if not done[x]:
-                    done[x] = 1
-                    for f in needs[x]:
-                        unsat[f] -= 1
-                        if unsat[f] == 0:
-                            agenda.append(f)
-        return fired
+                        ready.append(e)
+        passed = 1
+        while ready:
+            reached: list[int] = []
+            for e in ready:
+                if not fired[e]:
+                    fired[e] = passed
+                    for x in adds[e]:
+                        if not done[x]:
+                            done[x] = 1
+                            reached.append(x)
+            ready = []
+            for x in reached:
+                for f in needs[x]:
+                    unsat[f] -= 1
+                    if unsat[f] == 0:
+                        ready.append(f)
+            passed = min(passed + 1, 255)
+        return bytes(fired)
 
     def ground(self, start: State) -> Grounding:
         """The grounding of the state with these static facts whose fluents are `start`."""
         fired = self.fired.get(start)
         if fired is None:
-            fired = self.fired[start] = bytes(self._reached(start))
+            fired = self.fired[start] = self._reached(start)
             self.fired_atoms += len(start)
             while self.fired_atoms > FIRED_ATOMS and len(self.fired) > 1:
                 self.fired_atoms -= len(next(iter(self.fired)))
@@ -169,15 +179,18 @@ class Universe:
         if found is not None:
             self.groundings.move_to_end(fired)
             return found
-        grounded: list[Grounded] = []
-        steps: list[Compiled] = []
+        # The steps in the order `ground_all` gives them from this start: by the pass that
+        # first reaches them, then by model and binding. Never the universe's own order,
+        # which depends on the states it grew from: the same problem gives the same plan
+        # whatever was searched before in the process.
+        chosen: list[tuple[tuple[int, int, tuple[tuple[str, str], ...]], Grounded, Compiled]] = []
         step_entry = 0
         for i, g in enumerate(self.grounded):
             mine = self.effects[i]
-            if not fired[step_entry]:
-                step_entry += 1 + len(mine)
-                continue
+            first = fired[step_entry]
             step_entry += 1 + len(mine)
+            if not first:
+                continue
             c = self.compiled[i]
             if not all(fired[e] for e in mine):
                 kept = tuple(e for e, k in zip(g[2].conditional, mine, strict=True) if fired[k])
@@ -185,8 +198,10 @@ class Universe:
                 c = compile_step(g[2], self.fluent, self.static)
                 c = None if c is None else self.within.expand(c)
             if c is not None:
-                grounded.append(g)
-                steps.append(c)
+                chosen.append(((first, *self.ranked[i]), g, c))
+        chosen.sort(key=lambda entry: entry[0])
+        grounded = [g for _, g, _ in chosen]
+        steps = [c for _, _, c in chosen]
         found = Grounding(self.fluent, self.static, grounded, steps, self.within)
         self.groundings[fired] = found
         while len(self.groundings) > PER_UNIVERSE:
