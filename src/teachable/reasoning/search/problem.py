@@ -5,8 +5,9 @@ States of one world with the same static facts share one `Universe` (the models 
 over the static facts and every fluent reached so far); the grounding of a state is the part
 of the universe reachable from its fluents, in the order that state gives its steps (never the
 universe's, which depends on the states it grew from), and states that reach the same part
-in the same passes share one `Grounding` (each decision of a task run, each step retrospective learning explains), with
-what is worked out from it once: its index, its relaxations for the FF estimate."""
+in the same passes share one `Grounding` (each decision of a task run, each step
+retrospective learning explains), with what is worked out from it once: its index, its
+relaxations for the FF estimate."""
 
 from __future__ import annotations
 
