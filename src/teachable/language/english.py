@@ -111,6 +111,8 @@ class English:
     condition_openers: frozenset[str]  # "if", "while": a condition said before its step
     asking: Asking
     social: Social
+    back: frozenset[str] = frozenset()  # "back" in "Turn it back on": left out
+    back_before: frozenset[str] = frozenset()  # the words after which it is
 
     @functools.cached_property
     def opening(self) -> dict[str, tuple[tuple[str, ...], ...]]:
@@ -185,6 +187,8 @@ def english() -> English:
             names=phrases("names", data["social_use"]),
             before_commands=frozenset(data["social_use"]["before_commands"]),
         ),
+        back=frozenset(data["back"]["words"]),
+        back_before=frozenset(data["back"]["before"]),
         structure=Structure(
             **{k: frozenset(v) for k, v in data["structure"].items() if k != "counts"},
             counts={k: int(v) for k, v in data["structure"]["counts"].items()},

@@ -229,10 +229,10 @@ def _plain(text: str) -> str:
         narrated = (
             i and kept_low[i] in narrators and _narrated(kept_low, i, len(kept), kept_low[i - 1])
         )
-        if skip or narrated:
+        if skip or narrated or (i and _back(kept_low, i)):
             skip = max(skip - 1, 0)
             out.pop()  # the space before a word taken into a verb of several words, or
-            continue  # before "you" narrating a step ("..., then you put it in the garbage")
+            continue  # before "you" narrating a step, or "back" in "Turn it back on"
         if i == 0 and gerund:
             word = base_form(word) or word  # "picking up the mug" -> "pick up the mug"
         out.append(word)
@@ -297,6 +297,13 @@ def _narrated(low: tuple[str, ...], at: int, last: int, before: str = "") -> boo
     if verb in said["adverbs"]:  # "You first pick up the soda.": the opener goes next
         return at + 2 < last and is_verb(low[at + 2])
     return is_verb(verb) and base_form(verb) not in words.clause_not and verb not in words.modals
+
+
+def _back(low: tuple[str, ...], i: int) -> bool:
+    """Whether word i is "back" before a particle or a place ("Turn it back on."): the
+    command reaches the same without it."""
+    words = english()
+    return low[i] in words.back and i + 1 < len(low) and low[i + 1] in words.back_before
 
 
 def _asks_seen(opener: tuple[str, ...], following: tuple[str, ...]) -> bool:
