@@ -34,3 +34,56 @@ def test_back_before_a_place_puts_the_thing_there() -> None:
     events = tell_all(agent, ["Pick up the mug.", "Put the mug back on the table."])
     assert actions(events)[-1] == "put-down(mug,table)"
     assert questions(events) == []
+
+
+# -- an object's state as a goal -------------------------------------------------------------
+
+KEEPING = "I will keep it so"
+
+
+def test_keep_a_thing_in_a_state_is_a_kept_goal() -> None:
+    agent = Agent()
+    events = tell_all(agent, ["Open the fridge.", "Keep the fridge closed."])
+    assert actions(events)[-1] == "close(fridge)"
+    assert KEEPING in events[-1].text
+    assert questions(events) == []
+    events = agent.tell("! The fridge is open.")
+    assert actions(events) == ["close(fridge)"]
+
+
+def test_leave_a_thing_in_a_state_is_the_goal_of_the_task_taught() -> None:
+    agent = Agent()
+    events = tell_all(agent, ["Air the fridge.", "Leave the fridge open."])
+    assert "open(fridge)" in actions(events)
+    assert "put-down" not in " ".join(actions(events))
+    assert events[-1].text == "I am ready for a new task."
+    assert agent.learned_tasks()[0].goal is not None
+
+
+def test_a_state_word_that_is_no_state_leaves_the_command_as_it_was() -> None:
+    events = Agent().tell("Keep the mug.")
+    assert questions(events) == [GOAL_Q]  # a task to learn, as before
+    events = Agent().tell("Leave the mug in the kitchen.")
+    assert "I am not holding the mug" in " ".join(errors(events))  # put-down, as before
+
+
+# -- negative commands ---------------------------------------------------------------------
+
+
+def test_dont_leave_a_thing_in_a_state_is_a_goal_never_to_be_so() -> None:
+    agent = Agent()
+    events = tell_all(agent, ["Open the fridge.", "Don't leave the fridge open."])
+    assert actions(events)[-1] == "close(fridge)"
+    assert KEEPING in events[-1].text
+
+
+def test_other_negative_commands_are_refused_with_what_to_say_instead() -> None:
+    for said in ("Don't open the fridge.", "Please don't touch the mug.", "Never open it."):
+        agent = Agent()
+        events = agent.tell(said)
+        assert actions(events) == [] and questions(events) == [], said
+        assert "Never leave the fridge open." in errors(events)[0], said
+        assert agent.learned_tasks() == []
+    agent = Agent()
+    events = tell_all(agent, ["Discard the soda.", "Don't open the fridge."])
+    assert questions(events) == [GOAL_Q, GOAL_Q]  # the lesson's question again

@@ -43,6 +43,7 @@ from teachable.language.frames import (
 from teachable.language.grounding import Grounded, distinguishing
 from teachable.language.interpret import Command, Interpreter, Offer, Overrides, Problem, Which
 from teachable.language.lexicon import Lexicon
+from teachable.language.object_states import stated
 from teachable.language.parser import MAX_LENGTH, parse, parse_noun_phrase
 from teachable.language.phrasing import Phrasing
 from teachable.language.requests import plain_request, sentences
@@ -148,6 +149,10 @@ class Dialog(Conversation):
             else:
                 text = messages.say("not_understood", text=shown, **self.lexicon.examples)
             self.emit("error", text)
+            return self._repeat_question()
+        frame = stated(frame, self.lexicon, self.interpreter.arity)  # "Keep the fridge closed."
+        if isinstance(frame, Problem):
+            self.emit("error", frame.text)
             return self._repeat_question()
         if unanswerable(frame, plain):  # "What is the meaning of ...?"
             return self._unanswered(plain)

@@ -69,6 +69,7 @@ class CommandFrame:
     particle: str | None
     args: tuple[FrameArg, ...]
     also: bool = False  # "and the stapler": the verb before it again, on another thing
+    negated: bool = False  # "Don't open the fridge.": not to be done (object_states.py)
 
     @property
     def verb_phrase(self) -> str:

@@ -163,6 +163,10 @@ TEMPLATES = {
         "I don't understand '{text}': '{verb}' is not a verb, so it cannot name a task to "
         "learn. Tell me what to do, as in 'Pick up the soda.'"
     ),
+    "not_negative": (
+        "I can't take a command not to do something: I only take what to do. Tell me what "
+        "should never be so, as in 'Never leave the fridge open.', or what to do instead."
+    ),
     "do_you_mean": "I don't know how to {word}. Do you mean {task}?",
     "synonym_kept": "Now '{word}' means {task} to me.",
     "synonym_for_now": "Now '{word}' means {task} to me, until I stop: the memory is read-only.",

@@ -1,7 +1,8 @@
 """The transformer methods of several steps in one sentence (grammar.lark's `steps`): "Pick
 up the papers and put them on the table.", "Go to the hallway and then to the main office"
-(the verb left out), "Grab the papers and the stapler." (another thing for the same verb).
-parser.py's transformer takes them over."""
+(the verb left out), "Grab the papers and the stapler." (another thing for the same verb);
+and a command not to be done ("Don't open the fridge."). parser.py's transformer takes them
+over."""
 
 from __future__ import annotations
 
@@ -40,6 +41,12 @@ class StepForms(Transformer[Token, object]):
             elif isinstance(item, tuple) and out:
                 out.append(CommandFrame(out[-1].text, out[-1].verb, out[-1].particle, item))
         return StepsFrame(self.text.strip(), tuple(out))
+
+    def negated(self, *items: Token | CommandFrame) -> CommandFrame:
+        """ "Don't open the fridge.": the command, not to be done (object_states.py)."""
+        command = items[-1]
+        assert isinstance(command, CommandFrame)
+        return replace(command, text=self.text.strip(), negated=True)
 
     def elided(self, *args: FrameArg) -> tuple[FrameArg, ...]:
         return args
