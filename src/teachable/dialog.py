@@ -150,10 +150,11 @@ class Dialog(Conversation):
                 text = messages.say("not_understood", text=shown, **self.lexicon.examples)
             self.emit("error", text)
             return self._repeat_question()
-        frame = stated(frame, self.lexicon, self.interpreter.arity)  # "Keep the fridge closed."
-        if isinstance(frame, Problem):
-            self.emit("error", frame.text)
+        meant = stated(frame, self.lexicon, self.interpreter.arity)  # "Keep the fridge closed."
+        if isinstance(meant, Problem):
+            self.emit("error", meant.text)
             return self._repeat_question()
+        frame = meant
         if unanswerable(frame, plain):  # "What is the meaning of ...?"
             return self._unanswered(plain)
         self.clarifying = None
