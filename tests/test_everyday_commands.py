@@ -87,3 +87,38 @@ def test_other_negative_commands_are_refused_with_what_to_say_instead() -> None:
     agent = Agent()
     events = tell_all(agent, ["Discard the soda.", "Don't open the fridge."])
     assert questions(events) == [GOAL_Q, GOAL_Q]  # the lesson's question again
+
+
+# -- "here" and "there" after a verb that takes no place -----------------------------------
+
+
+def test_wait_here_waits_where_the_robot_is() -> None:
+    for said in ("Wait here.", "Stay here.", "Wait there."):
+        agent = Agent()
+        events = tell_all(agent, ["Open the fridge.", said])
+        assert actions(events)[-1] == "wait()", said
+        assert questions(events) == [] and errors(events) == [], said
+
+
+def test_wait_there_after_going_there_waits() -> None:
+    events = Agent().tell("Go to the copy room and wait there.")
+    assert actions(events) == ["go-to(copy-room)", "wait()"]
+    assert questions(events) == []
+
+
+def test_come_here_names_the_room_the_robot_is_in() -> None:
+    events = Agent().tell("Come here.")
+    assert errors(events) == [] and questions(events) == []
+    assert actions(events) == ["go-to(kitchen)"]
+
+
+def test_a_time_without_for_is_how_long_to_wait() -> None:
+    events = Agent().tell("Wait a minute.")
+    assert actions(events) == ["wait(60)"]
+    assert questions(events) == []
+
+
+def test_put_it_down_here_puts_it_down_where_the_robot_is() -> None:
+    agent = Agent()
+    events = tell_all(agent, ["Open the fridge.", "Pick up the soda.", "Put it down here."])
+    assert actions(events)[-1] == "put-down(soda)"

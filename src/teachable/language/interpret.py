@@ -9,7 +9,7 @@ from __future__ import annotations
 from collections.abc import Callable, Collection, Mapping, Sequence
 from dataclasses import replace
 
-from teachable.language import messages
+from teachable.language import messages, places
 from teachable.language.english import english, seconds_in, seconds_of
 from teachable.language.fitting import Primitives
 from teachable.language.frames import (
@@ -48,7 +48,7 @@ from teachable.language.meanings import (
     Which,
 )
 from teachable.language.offers import dative, offered, said_again, undoing
-from teachable.language.places import current_location, particle_before_place, without_here
+from teachable.language.places import current_location, here_is, where_it_is, without_here
 from teachable.language.referents import Referents
 from teachable.language.restrictions import holding_up, is_locative, narrow, placing
 from teachable.language.verbs import is_verb
@@ -189,6 +189,9 @@ class Interpreter:
         known = self.entities.get(entity)
         return known is not None and known.kind == "person"
 
+    def is_place_np(self, np: NounPhrase) -> bool:
+        return self.referents.pronoun(np) == "place"
+
     def is_place_pronoun(self, word: str) -> bool:
         return self.referents.pronoun(NounPhrase(word, word)) == "place"
 
@@ -240,7 +243,7 @@ class Interpreter:
         unknown = not is_english(frame.verb) and frame.verb not in self.vocabulary
         if not self._known_verb(frame) and not unknown and not is_verb(frame.verb):
             return Problem(messages.say("not_a_verb", text=frame.text, verb=frame.verb))
-        frame = particle_before_place(frame, lambda np: self.referents.pronoun(np) == "place")
+        frame = places.particle_before_place(frame, self.is_place_np)
         args = self._args(frame, beliefs, overrides)
         if isinstance(args, Which) and self.lexicon.senses(frame.verb_phrase):
             narrowed = self._as_restriction(frame)  # "the block on the table": not "which?"
@@ -252,8 +255,12 @@ class Interpreter:
         fitted, near_miss = self.primitives.fit(phrase, args)
         reading = self.lexicon.particle_reading(frame, args) if fitted is None else None
         fitted = self.primitives.fit(*reading)[0] if reading is not None else fitted  # "turn on"
-        here = without_here(args, current_location(self.lexicon.values, beliefs))
+        room = current_location(self.lexicon.values, beliefs)
+        here = without_here(args, room)
         if fitted is None and here is not None:  # "Put it down there", in the room it is in
+            fitted = self.primitives.fit(phrase, here)[0]
+        here = where_it_is(frame, args, room, self.is_place_np, self.entities)
+        if fitted is None and here is not None:  # "Wait here.", "Stay there."
             fitted = self.primitives.fit(phrase, here)[0]
         if fitted is not None:  # "and the stapler": not when it undoes the step before it
             why = undoing(self.models, self.last_call, fitted, beliefs) if frame.also else None
@@ -385,7 +392,12 @@ class Interpreter:
             return Arg(role, f"{seconds_of(value.value, value.unit) or value.value:g}", "number")
         if time := seconds_in(value.determiner, (*value.modifiers, value.head)):
             return Arg(role, str(time), "number")  # "for a minute"
-        g = self.ground(value, beliefs, overrides)
+        here = (
+            None
+            if fa.role or not self.is_place_np(value)
+            else here_is(value, self.lexicon.values, beliefs)
+        )
+        g = here or self.ground(value, beliefs, overrides)  # "Wait here.": where it is
         if isinstance(g, Grounded):
             return Arg(role, g.entity, "entity")
         if isinstance(g, Concept):

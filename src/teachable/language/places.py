@@ -10,9 +10,11 @@ from dataclasses import replace
 
 from teachable.language.english import english
 from teachable.language.frames import CommandFrame, NounPhrase
+from teachable.language.grounding import Grounded, Grounding, Unresolved
 from teachable.reasoning.match import match
 from teachable.world.atoms import State, parse_literal
 from teachable.world.calls import Arg
+from teachable.world.entities import Entity
 
 CURRENT = "current-location"
 
@@ -33,9 +35,41 @@ def particle_before_place(
     return frame
 
 
-def current_location(values: Mapping[str, str], beliefs: State) -> str | None:
-    """Where the robot is, by the domain's pattern for it; None when it has none."""
-    pattern = values.get(CURRENT)
+def where_it_is(
+    frame: CommandFrame,
+    args: list[Arg],
+    here: str | None,
+    is_place: Callable[[NounPhrase], bool],
+    entities: Mapping[str, Entity],
+) -> list[Arg] | None:
+    """The arguments without a place said as "here" or "there" with no preposition ("Wait
+    here.", "Stay there."), when it names where the robot is: the room it is in, or a thing
+    it was just at (not a room elsewhere: "wait there" is no wait here). None when no such
+    place is said."""
+    kept = [
+        a
+        for fa, a in zip(frame.args, args, strict=True)
+        if fa.role
+        or not isinstance(fa.value, NounPhrase)
+        or not is_place(fa.value)
+        or (a.value != here and a.value in entities and entities[a.value].kind == "location")
+    ]
+    return kept if len(kept) < len(args) else None
+
+
+def here_is(np: NounPhrase, values: Mapping[str, str], beliefs: State) -> Grounding | None:
+    """What "here" names: the room the robot is in, by the domain's value of that word
+    (None for "there" and any other word without one)."""
+    if np.head not in values:
+        return None
+    room = current_location(values, beliefs, np.head)
+    return Grounded(room) if room is not None else Unresolved(np.text)
+
+
+def current_location(values: Mapping[str, str], beliefs: State, name: str = CURRENT) -> str | None:
+    """Where the robot is, by the domain's pattern for it (or the value `name`: "here");
+    None when it has none."""
+    pattern = values.get(name)
     if pattern is None:
         return None
     lit = parse_literal(pattern)
