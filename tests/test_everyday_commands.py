@@ -122,3 +122,69 @@ def test_put_it_down_here_puts_it_down_where_the_robot_is() -> None:
     agent = Agent()
     events = tell_all(agent, ["Open the fridge.", "Pick up the soda.", "Put it down here."])
     assert actions(events)[-1] == "put-down(soda)"
+
+
+# -- several things, one destination -------------------------------------------------------
+
+
+def test_several_things_go_to_the_place_said_after_the_last() -> None:
+    for verb in ("Put", "Throw"):
+        agent = Agent()
+        events = agent.tell(f"{verb} the soda and the mug in the garbage.")
+        done = actions(events)
+        assert "put-down(soda,garbage)" in done and "put-down(mug,garbage)" in done, verb
+        assert errors(events) == [] and questions(events) == [], verb
+
+
+def test_each_thing_goes_to_its_own_place() -> None:
+    events = Agent().tell("Put the soda in the garbage and the mug on the table.")
+    done = actions(events)
+    assert "put-down(soda,garbage)" in done and "put-down(mug,table)" in done
+    assert errors(events) == []
+
+
+def test_a_learned_task_is_done_on_several_things_with_one_destination() -> None:
+    agent = Agent()
+    tell_all(agent, ["Deliver the soda to David.", "The goal is that David is holding the soda."])
+    events = agent.tell("Deliver the package and the mug to David.")
+    done = actions(events)
+    assert "give(package,david)" in done and "give(mug,david)" in done
+    assert questions(events) == []
+
+
+# -- sets ----------------------------------------------------------------------------------
+
+DISCARD = ["Discard the soda.", "The goal is that the soda is in the garbage."]
+
+
+def test_everything_and_all_objects_on_a_thing_are_its_set() -> None:
+    for said in ("Discard everything on the table.", "Discard all objects on the table."):
+        agent = Agent()
+        tell_all(agent, DISCARD)
+        events = agent.tell(said)
+        assert "put-down(package,garbage)" in actions(events), said
+        assert questions(events) == [] and errors(events) == [], said
+
+
+def test_all_the_papers_names_the_papers() -> None:
+    agent = Agent()
+    tell_all(agent, DISCARD)
+    events = agent.tell("Discard all the papers.")
+    assert "put-down(papers,garbage)" in actions(events)
+    assert errors(events) == []
+
+
+def test_pick_up_everything_on_the_table_takes_only_what_is_on_it() -> None:
+    events = Agent().tell("Pick up everything on the table.")
+    assert actions(events) == ["pick-up(package)"]
+    assert errors(events) == []
+
+
+# -- "from" a place: where to look -----------------------------------------------------------
+
+
+def test_a_place_the_thing_comes_from_is_where_to_look_not_a_filter() -> None:
+    for said in ("Get the milk from the fridge.", "Take the milk from the fridge."):
+        events = Agent().tell(said)
+        assert questions(events) == [Agent().tell("Pick up the milk.")[-1].text], said
+        assert not any("I don't see" in e for e in errors(events)), said

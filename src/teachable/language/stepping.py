@@ -14,10 +14,12 @@ from teachable.language.frames import CommandFrame, FrameArg, NounPhrase, StepsF
 
 
 class _Also:
-    """ "and the stapler": the thing the command before it is done to next."""
+    """ "and the stapler": the thing the command before it is done to next; "and the mug
+    in the garbage": with where it goes."""
 
-    def __init__(self, np: NounPhrase) -> None:
+    def __init__(self, np: NounPhrase, places: tuple[FrameArg, ...]) -> None:
         self.np = np
+        self.places = places
 
 
 @v_args(inline=True)
@@ -36,6 +38,9 @@ class StepForms(Transformer[Token, object]):
             elif isinstance(item, _Also) and out and out[-1].args:
                 before = out[-1]
                 first, *rest = before.args
+                if item.places:  # its own place, and the place of those said without one
+                    rest = list(item.places)
+                    _shared(out, before, item.places)
                 args = (replace(first, value=item.np), *rest)
                 out.append(replace(before, args=args, also=True))
             elif isinstance(item, tuple) and out:
@@ -51,5 +56,19 @@ class StepForms(Transformer[Token, object]):
     def elided(self, *args: FrameArg) -> tuple[FrameArg, ...]:
         return args
 
-    def also_object(self, np: NounPhrase) -> _Also:
-        return _Also(np)
+    def also_object(self, np: NounPhrase, *places: FrameArg) -> _Also:
+        return _Also(np, places)
+
+
+def _shared(out: list[CommandFrame], last: CommandFrame, places: tuple[FrameArg, ...]) -> None:
+    """ "Put the soda and the mug in the garbage": the commands of the same verb just before,
+    each of one thing and no place, take the place said after the last thing."""
+    for i in range(len(out) - 1, -1, -1):
+        command = out[i]
+        if command.verb_phrase != last.verb_phrase or len(command.args) != 1:
+            return
+        if command.args[0].role:
+            return
+        out[i] = replace(command, args=(*command.args, *places))
+        if not command.also:
+            return
