@@ -278,7 +278,8 @@ class Structures:
         bare = replace(frame, args=tuple(a for a in frame.args if a not in places))
         whole = self.interpreter.command(frame, ex.beliefs, told)
         without = self.interpreter.command(bare, ex.beliefs, told)
-        if isinstance(whole, Command) and whole.kind != "new":
+        same = isinstance(without, Command) and whole == without  # "Pick up every thing on
+        if isinstance(whole, Command) and whole.kind != "new" and not same:  # the table."
             return frame, np
         if not isinstance(without, Command) or without.kind == "new":
             return frame, np

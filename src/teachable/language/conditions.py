@@ -11,7 +11,7 @@ sentence is read about it and then kept over the variable."""
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from teachable.language import messages
 from teachable.language.english import english
@@ -98,6 +98,8 @@ def describe(reader: Reader, np: NounPhrase, var: str) -> tuple[Literal, ...] | 
     head = singular if isinstance(singular, str) and singular else np.head
     kind = NounPhrase(np.text, head, np.modifiers, np.determiner)
     found = category(reader, var, kind, False)
+    if isinstance(found, Problem) and head != np.head:  # "all the papers": a plural name
+        found = category(reader, var, replace(kind, head=np.head), False)
     if isinstance(found, Problem):
         return Problem(messages.say("unknown_word", word=" ".join(np.words)))
     said = [Literal(Atom(m, (var,))) for m in np.modifiers if reader.arity.get(m) == 1]
