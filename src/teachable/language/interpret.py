@@ -50,7 +50,7 @@ from teachable.language.meanings import (
 from teachable.language.offers import dative, offered, said_again, undoing
 from teachable.language.places import current_location, here_is, where_it_is, without_here
 from teachable.language.referents import Referents
-from teachable.language.restrictions import holding_up, is_locative, narrow, placing
+from teachable.language.restrictions import hinted, holding_up, is_locative, narrow, placing
 from teachable.language.verbs import is_verb
 from teachable.reasoning.match import facts
 from teachable.reasoning.models import ActionModel
@@ -161,7 +161,8 @@ class Interpreter:
                 continue
             relation = placing(r.relation, self.lexicon.relations)
             room = self.world.entities[place.entity].kind == "location"
-            candidates = narrow(candidates, place.entity, relation, beliefs, through=room)
+            narrowed = narrow(candidates, place.entity, relation, beliefs, through=room)
+            candidates = hinted(candidates, narrowed, r.relation, beliefs)  # "from the fridge"
         if len(candidates) == 1:
             return Grounded(candidates[0])
         return Ambiguous(np, tuple(candidates)) if candidates else Unseen(np)

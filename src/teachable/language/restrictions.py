@@ -7,6 +7,7 @@ from __future__ import annotations
 
 from collections.abc import Collection, Mapping
 
+from teachable.language.english import english
 from teachable.world.atoms import State
 
 PLACING = ("in", "on")
@@ -62,6 +63,17 @@ def narrow(
 ) -> list[str]:
     """The candidates that are where the phrase says."""
     return sorted(c for c in candidates if located(c, place, relation, beliefs, through))
+
+
+def hinted(
+    candidates: Collection[str], narrowed: list[str], word: str, beliefs: State
+) -> list[str]:
+    """ "the milk from the fridge", none believed there: the one thing the words name, when
+    nothing is believed of where it is, for a place it comes "from" says where to look for
+    it, not which one is meant ("Get the milk from the fridge." looks for it)."""
+    if narrowed or len(candidates) != 1 or word not in english().sources:
+        return narrowed
+    return list(candidates) if _parent(next(iter(candidates)), beliefs) is None else narrowed
 
 
 def holding_up(candidates: Collection[str], thing: str, pred: str, beliefs: State) -> list[str]:
