@@ -188,3 +188,19 @@ def test_a_place_the_thing_comes_from_is_where_to_look_not_a_filter() -> None:
         events = Agent().tell(said)
         assert questions(events) == [Agent().tell("Pick up the milk.")[-1].text], said
         assert not any("I don't see" in e for e in errors(events)), said
+
+
+def test_a_pronoun_then_a_state_is_the_thing_in_that_state() -> None:
+    agent = Agent()
+    events = tell_all(agent, ["Open the fridge.", "Don't leave it open."])
+    assert actions(events)[-1] == "close(fridge)"
+    assert KEEPING in events[-1].text
+    agent = Agent()
+    events = tell_all(agent, ["Turn on the light.", "Open the fridge.", "Keep it open."])
+    assert KEEPING in events[-1].text and "fridge is open" in events[-1].text
+
+
+def test_do_not_is_dont() -> None:
+    events = Agent().tell("Do not open the fridge.")
+    assert questions(events) == [] and actions(events) == []
+    assert "Never leave the fridge open." in errors(events)[0]

@@ -42,9 +42,10 @@ def stated(frame: Frame, lexicon: Lexicon, arity: Mapping[str, int]) -> Frame | 
 
 
 def _clause(frame: CommandFrame, lexicon: Lexicon, arity: Mapping[str, int]) -> Clause | None:
-    """ "the fridge closed" (one noun phrase, its last word a state), or "the light" + "on"
-    (the particle a state). A place is no state: "Keep the soda in the fridge." is a task
-    of its own to learn, "Leave the mug in the kitchen." puts it down there."""
+    """ "the fridge closed" (one noun phrase, its last word a state), "it" + "open" (a
+    pronoun, then the state), or "the light" + "on" (the particle a state). A place is no
+    state: "Keep the soda in the fridge." is a task of its own to learn, "Leave the mug in
+    the kitchen." puts it down there."""
     args = frame.args
     if not args or args[0].role or not isinstance(args[0].value, NounPhrase):
         return None
@@ -58,6 +59,11 @@ def _clause(frame: CommandFrame, lexicon: Lexicon, arity: Mapping[str, int]) -> 
                 thing.text.rsplit(" ", 1)[0], head, tuple(modifiers), thing.determiner
             )
             return Clause(subject, thing.head)
+    if len(args) == 2 and frame.particle is None and not args[1].role:  # "Leave it open."
+        state = args[1].value
+        bare = isinstance(state, NounPhrase) and not (state.determiner or state.modifiers)
+        if bare and isinstance(state, NounPhrase) and _is_state(state.head, lexicon, arity):
+            return Clause(thing, state.head)
     return None
 
 
