@@ -204,3 +204,18 @@ def test_do_not_is_dont() -> None:
     events = Agent().tell("Do not open the fridge.")
     assert questions(events) == [] and actions(events) == []
     assert "Never leave the fridge open." in errors(events)[0]
+
+
+def test_them_after_two_things_named_together_is_both() -> None:
+    for said in ("Close them.", "Close them both.", "Close all of them.", "Close both of them."):
+        agent = Agent()
+        events = tell_all(agent, ["Open the fridge and the pantry.", said])
+        done = actions(events)
+        assert done[-3:] == ["close(fridge)", "approach(pantry)", "close(pantry)"], said
+        assert errors(events) == [] and questions(events) == [], said
+
+
+def test_them_after_things_named_apart_is_the_last_one() -> None:
+    agent = Agent()
+    events = tell_all(agent, ["Open the fridge and the pantry.", "Pick up the soda.", "Drop them."])
+    assert actions(events)[-1] == "put-down(soda)"

@@ -150,11 +150,9 @@ class Dialog(Conversation):
                 text = messages.say("not_understood", text=shown, **self.lexicon.examples)
             self.emit("error", text)
             return self._repeat_question()
-        meant = stated(frame, self.lexicon, self.interpreter.arity)  # "Keep the fridge closed."
-        if isinstance(meant, Problem):
-            self.emit("error", meant.text)
-            return self._repeat_question()
-        frame = meant
+        if isinstance(meant := stated(frame, self.lexicon, self.interpreter.arity), Problem):
+            return self._problem(meant, frame, {})  # "Don't open the fridge."
+        frame = meant  # "Keep the fridge closed.": a goal
         if unanswerable(frame, plain):  # "What is the meaning of ...?"
             return self._unanswered(plain)
         self.clarifying = None
@@ -372,6 +370,9 @@ class Dialog(Conversation):
         """Do one command; False if it could not be taken (the reason or a question said).
         `quiet` leaves the question that follows unasked (a step follows in the sentence)."""
         self.executive.unsee()  # an instruction is new knowledge
+        if (each := self.structures.each_of(frame)) is not None:  # "Close them." after two
+            self._hear_steps(each.steps, overrides)
+            return True
         control = self.lasting.control(frame)  # "Interrupt the tour.", "Continue the tour."
         if control is not None:
             kind, said, parked = control

@@ -34,6 +34,7 @@ from teachable.language.frames import (
 )
 from teachable.language.interpret import Command, Interpreter, Offer, Overrides, Problem, Which
 from teachable.language.mental import name_of, read_mental
+from teachable.language.together import each_of
 from teachable.mind import held_values
 from teachable.tasks import shaping
 from teachable.tasks.tcn import Condition
@@ -224,6 +225,15 @@ class Structures:
                 return Asked(asked)  # a step that cannot be taken, or a task to teach first
         shaping.end_loop(run)
         return Asked(ex.advance())
+
+    def each_of(self, frame: CommandFrame) -> StepsFrame | None:
+        """ "Close them." after "Open the fridge and the pantry.": each in turn."""
+        beliefs, reader = self.executive.beliefs, self.interpreter
+
+        def names(np: NounPhrase) -> str | None:
+            return getattr(reader.ground(np, beliefs, {}), "entity", None)
+
+        return each_of(frame, reader.referents.group, reader.entities, names)
 
     def quantified(self, frame: CommandFrame, overrides: Overrides) -> Outcome | None:
         """A command over every member of a set ("Discard every can in the kitchen."), or,

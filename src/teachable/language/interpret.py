@@ -206,6 +206,7 @@ class Interpreter:
         for a in call.args:
             if a.kind == "entity":
                 self.referents.note(a.value, a.role)
+        self.referents.also = False  # named together only with what this command named
 
     def note_entities(self, named: Mapping[str, object]) -> None:
         for entity in named:
@@ -232,6 +233,7 @@ class Interpreter:
     def command(
         self, frame: CommandFrame, beliefs: State, overrides: Overrides
     ) -> Command | Problem | Which | Offer:
+        self.referents.also = frame.also  # "and the pantry": named together with the last
         meant = self.synonyms().get(frame.verb_phrase)
         if meant is not None:  # "Toss the mug." after "Toss means discard."
             verb, _, particle = meant.partition(" ")

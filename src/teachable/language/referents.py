@@ -37,6 +37,8 @@ class Referents:
     last: dict[str, list[str]] = field(default_factory=dict)  # kind -> ids, the latest first
     place_role: str = "in"  # how the last place was named as a destination ("in", "on")
     choices: tuple[str, ...] = ()  # the things the last "Which one?" offered
+    group: list[str] = field(default_factory=list)  # named together: "them" (together.py)
+    also: bool = False  # whether the command read last was "and <another thing>"
 
     def pronoun(self, np: NounPhrase) -> str | None:
         """The kind of referent the phrase stands for, if it is a pronoun."""
@@ -91,6 +93,8 @@ class Referents:
             self.place_role = "in"
         else:
             self._push("thing", entity)
+            if not role:  # "the fridge and the pantry": the group goes on, or starts anew
+                self.group = [*self.group, entity] if self.also else [entity]
             if role in PLACE_ROLES:
                 self._push("place", entity)
                 self.place_role = "on" if role in ("on", "onto") else "in"
