@@ -321,16 +321,20 @@ def _asks_seen(opener: tuple[str, ...], following: tuple[str, ...]) -> bool:
 def _phrasal(low: tuple[str, ...], i: int) -> tuple[str, int] | None:
     """The verb of several words that starts at word i (of the words `low`, as `_low`
     makes them), as one word, and its length."""
-    for said, verb in english().phrasal_verbs.items():
-        words = _split(said)
+    for words, verb in _by_first().get(low[i], ()):
         if low[i : i + len(words)] == words:
             return verb, len(words)
     return None
 
 
 @functools.cache
-def _split(said: str) -> tuple[str, ...]:
-    return tuple(said.split())
+def _by_first() -> dict[str, tuple[tuple[tuple[str, ...], str], ...]]:
+    """The verbs of several words by their first word, in the order english.toml has them."""
+    out: dict[str, list[tuple[tuple[str, ...], str]]] = {}
+    for said, verb in english().phrasal_verbs.items():
+        words = tuple(said.split())
+        out.setdefault(words[0], []).append((words, verb))
+    return {k: tuple(v) for k, v in out.items()}
 
 
 def _low(token: str) -> str:
