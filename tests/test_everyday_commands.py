@@ -219,3 +219,17 @@ def test_them_after_things_named_apart_is_the_last_one() -> None:
     agent = Agent()
     events = tell_all(agent, ["Open the fridge and the pantry.", "Pick up the soda.", "Drop them."])
     assert actions(events)[-1] == "put-down(soda)"
+
+
+def test_both_after_two_things_named_together_is_each() -> None:
+    agent = Agent()
+    events = tell_all(agent, ["Open the fridge and the pantry.", "Close both."])
+    assert actions(events)[-3:] == ["close(fridge)", "approach(pantry)", "close(pantry)"]
+
+
+def test_a_state_goal_among_steps_is_refused_before_any_step_is_done() -> None:
+    for said in ("Go to the copy room and leave the fridge open.", "Open it and keep it open."):
+        agent = Agent()
+        events = agent.tell(said)
+        assert actions(events) == [] and questions(events) == [], said
+        assert "a goal, not a step" in errors(events)[0], said

@@ -111,6 +111,7 @@ class English:
     condition_openers: frozenset[str]  # "if", "while": a condition said before its step
     asking: Asking
     social: Social
+    together: frozenset[str]  # "them": all the things named together
     object_states: dict[str, frozenset[str]]  # "keep", "leave": a state after the object
     back: frozenset[str] = frozenset()  # "back" in "Turn it back on": left out
     back_before: frozenset[str] = frozenset()  # the words after which it is
@@ -188,6 +189,7 @@ def english() -> English:
             names=phrases("names", data["social_use"]),
             before_commands=frozenset(data["social_use"]["before_commands"]),
         ),
+        together=frozenset(data["together"]),
         object_states={k: frozenset(v) for k, v in data["object_states"].items()},
         back=frozenset(data["back"]["words"]),
         back_before=frozenset(data["back"]["before"]),

@@ -167,6 +167,10 @@ TEMPLATES = {
         "I can't take a command not to do something: I only take what to do. Tell me what "
         "should never be so, as in 'Never leave the fridge open.', or what to do instead."
     ),
+    "state_in_steps": (
+        "A state to reach or keep is a goal, not a step: say it on its own, as in 'Leave the "
+        "fridge open.', and the steps before it first."
+    ),
     "do_you_mean": "I don't know how to {word}. Do you mean {task}?",
     "synonym_kept": "Now '{word}' means {task} to me.",
     "synonym_for_now": "Now '{word}' means {task} to me, until I stop: the memory is read-only.",

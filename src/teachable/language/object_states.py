@@ -15,14 +15,27 @@ from dataclasses import replace
 
 from teachable.language import messages
 from teachable.language.english import english
-from teachable.language.frames import Clause, CommandFrame, Frame, GoalFrame, NounPhrase
+from teachable.language.frames import (
+    Clause,
+    CommandFrame,
+    Frame,
+    GoalFrame,
+    NounPhrase,
+    StepsFrame,
+)
 from teachable.language.lexicon import Lexicon
 from teachable.language.meanings import Problem
 
 
 def stated(frame: Frame, lexicon: Lexicon, arity: Mapping[str, int]) -> Frame | Problem:
     """The frame as the goal it states, when it is such a command; a Problem for another
-    command said with "don't"; otherwise the frame itself."""
+    command said with "don't", and for such a goal said as a step among others (a goal is
+    no step); otherwise the frame itself."""
+    if isinstance(frame, StepsFrame):  # "Go to the kitchen and leave the fridge open."
+        goals = [stated(step, lexicon, arity) for step in frame.steps]
+        if any(not isinstance(g, CommandFrame) for g in goals):
+            return Problem(messages.say("state_in_steps"))
+        return frame
     if not isinstance(frame, CommandFrame):
         return frame
     words = english().object_states

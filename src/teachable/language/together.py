@@ -12,11 +12,10 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping, Sequence
 
 from teachable.errors import ParseFailure
+from teachable.language.english import english
 from teachable.language.frames import CommandFrame, FrameArg, NounPhrase, StepsFrame
 from teachable.language.parser import parse_noun_phrase
 from teachable.world.entities import Entity
-
-PLURAL = frozenset({"them", "they"})  # pronouns that stand for all the things of a group
 
 
 def each_of(
@@ -47,7 +46,10 @@ def each_of(
 def _plural(arg: FrameArg) -> bool:
     v = arg.value
     return (
-        isinstance(v, NounPhrase) and v.determiner is None and not v.modifiers and v.head in PLURAL
+        isinstance(v, NounPhrase)
+        and v.determiner is None
+        and not v.modifiers
+        and v.head in english().together
     )
 
 
