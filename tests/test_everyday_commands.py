@@ -233,3 +233,11 @@ def test_a_state_goal_among_steps_is_refused_before_any_step_is_done() -> None:
         events = agent.tell(said)
         assert actions(events) == [] and questions(events) == [], said
         assert "a goal, not a step" in errors(events)[0], said
+
+
+def test_everything_with_no_place_asks_where_or_what() -> None:
+    agent = Agent()
+    tell_all(agent, DISCARD)
+    events = agent.tell("Discard everything.")
+    assert actions(events) == []
+    assert "everything on the table" in errors(events)[0]

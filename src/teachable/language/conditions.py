@@ -91,6 +91,8 @@ def describe(reader: Reader, np: NounPhrase, var: str) -> tuple[Literal, ...] | 
         return ()
     if np.head in words.things:  # "every grabbable thing": what its modifiers say
         said = [Literal(Atom(m, (var,))) for m in np.modifiers if reader.arity.get(m) == 1]
+        if not np.modifiers and not np.where:  # "Discard everything.": of what?
+            return Problem(messages.say("too_wide"))
         if len(said) != len(np.modifiers) or (not said and not np.where):
             return Problem(messages.say("unknown_word", word=" ".join(np.words)))
         return tuple(said)  # "each thing on the table": where it is says it

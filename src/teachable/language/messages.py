@@ -167,6 +167,10 @@ TEMPLATES = {
         "I can't take a command not to do something: I only take what to do. Tell me what "
         "should never be so, as in 'Never leave the fridge open.', or what to do instead."
     ),
+    "too_wide": (
+        "I can't do that to every thing there is: say where the things are, as in 'everything "
+        "on the table', or what they are, as in 'every grabbable thing'."
+    ),
     "state_in_steps": (
         "A state to reach or keep is a goal, not a step: say it on its own, as in 'Leave the "
         "fridge open.', and the steps before it first."
