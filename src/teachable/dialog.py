@@ -43,7 +43,6 @@ from teachable.language.frames import (
 from teachable.language.grounding import Grounded, distinguishing
 from teachable.language.interpret import Command, Interpreter, Offer, Overrides, Problem, Which
 from teachable.language.lexicon import Lexicon
-from teachable.language.object_states import stated
 from teachable.language.parser import MAX_LENGTH, parse, parse_noun_phrase
 from teachable.language.phrasing import Phrasing
 from teachable.language.requests import plain_request, sentences
@@ -150,9 +149,9 @@ class Dialog(Conversation):
                 text = messages.say("not_understood", text=shown, **self.lexicon.examples)
             self.emit("error", text)
             return self._repeat_question()
-        if isinstance(meant := stated(frame, self.lexicon, self.interpreter.arity), Problem):
+        if isinstance(meant := self.structures.meant(frame), Problem):
             return self._problem(meant, frame, {})  # "Don't open the fridge."
-        frame = meant  # "Keep the fridge closed.": a goal
+        frame = meant  # "Keep the fridge closed.": a goal; "Close them.": each of two
         if unanswerable(frame, plain):  # "What is the meaning of ...?"
             return self._unanswered(plain)
         self.clarifying = None
@@ -370,9 +369,6 @@ class Dialog(Conversation):
         """Do one command; False if it could not be taken (the reason or a question said).
         `quiet` leaves the question that follows unasked (a step follows in the sentence)."""
         self.executive.unsee()  # an instruction is new knowledge
-        if (each := self.structures.each_of(frame)) is not None:  # "Close them." after two
-            self._hear_steps(each.steps, overrides)
-            return True
         control = self.lasting.control(frame)  # "Interrupt the tour.", "Continue the tour."
         if control is not None:
             kind, said, parked = control

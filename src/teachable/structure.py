@@ -25,6 +25,7 @@ from teachable.language.frames import (
     Clause,
     CommandFrame,
     ConditionFrame,
+    Frame,
     FrameArg,
     GoalFrame,
     LoopFrame,
@@ -34,6 +35,7 @@ from teachable.language.frames import (
 )
 from teachable.language.interpret import Command, Interpreter, Offer, Overrides, Problem, Which
 from teachable.language.mental import name_of, read_mental
+from teachable.language.object_states import stated
 from teachable.language.together import each_of
 from teachable.mind import held_values
 from teachable.tasks import shaping
@@ -226,14 +228,21 @@ class Structures:
         shaping.end_loop(run)
         return Asked(ex.advance())
 
-    def each_of(self, frame: CommandFrame) -> StepsFrame | None:
-        """ "Close them." after "Open the fridge and the pantry.": each in turn."""
-        beliefs, reader = self.executive.beliefs, self.interpreter
+    def meant(self, frame: Frame) -> Frame | Problem:
+        """The sentence as what it means, before it is heard: a command with a state after
+        its object as the goal it states (object_states.py); "Close them." after "Open the
+        fridge and the pantry." as the command on each (together.py)."""
+        reader = self.interpreter
+        frame_or_problem = stated(frame, reader.lexicon, reader.arity)
+        if not isinstance(frame_or_problem, CommandFrame):
+            return frame_or_problem
+        beliefs = self.executive.beliefs
 
         def names(np: NounPhrase) -> str | None:
             return getattr(reader.ground(np, beliefs, {}), "entity", None)
 
-        return each_of(frame, reader.referents.group, reader.entities, names)
+        each = each_of(frame_or_problem, reader.referents.group, reader.entities, names)
+        return each or frame_or_problem
 
     def quantified(self, frame: CommandFrame, overrides: Overrides) -> Outcome | None:
         """A command over every member of a set ("Discard every can in the kitchen."), or,
