@@ -241,3 +241,13 @@ def test_everything_with_no_place_asks_where_or_what() -> None:
     events = agent.tell("Discard everything.")
     assert actions(events) == []
     assert "everything on the table" in errors(events)[0]
+
+
+def test_leave_a_thing_in_a_state_outside_a_task_reaches_it() -> None:
+    agent = Agent()
+    events = tell_all(agent, ["Turn on the light.", "Turn it off.", "Leave the light on."])
+    assert actions(events)[-1] == "switch-on(kitchen-light)"
+    assert questions(events) == [] and errors(events) == []
+    assert agent.learned_tasks() == []
+    events = Agent().tell("Leave the fridge open.")
+    assert actions(events)[-1] == "open(fridge)"
