@@ -184,10 +184,17 @@ def test_pick_up_everything_on_the_table_takes_only_what_is_on_it() -> None:
 
 
 def test_a_place_the_thing_comes_from_is_where_to_look_not_a_filter() -> None:
+    assert questions(Agent().tell("Pick up the milk.")) == ["I can't find the milk, can you help?"]
     for said in ("Get the milk from the fridge.", "Take the milk from the fridge."):
         events = Agent().tell(said)
-        assert questions(events) == [Agent().tell("Pick up the milk.")[-1].text], said
-        assert not any("I don't see" in e for e in errors(events)), said
+        assert actions(events)[-1] == "pick-up(milk)", said
+        assert questions(events) == [] and errors(events) == [], said
+
+
+def test_a_wrong_place_to_look_is_searched_then_asked_about() -> None:
+    events = Agent().tell("Get the milk from the pantry.")
+    assert questions(events) == ["I can't find the milk, can you help?"]
+    assert not any("I don't see" in e for e in errors(events))
 
 
 def test_a_pronoun_then_a_state_is_the_thing_in_that_state() -> None:

@@ -397,6 +397,7 @@ class Dialog(Conversation):
     def _run(self, command: Command, quiet: bool) -> bool:
         """Hand a command to the executive; False if it could not start."""
         command = self.reviser.fresh(command)  # the first lesson of a task taught anew
+        self.teller.hinted(self.interpreter.hints)  # "from the fridge": look there first
         self.interpreter.note(command.call)
         self.last = command
         asked = self.executive.instruct(command)

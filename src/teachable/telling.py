@@ -162,6 +162,13 @@ class Teller:
         key = "told_for_now" if ex.memory.read_only else "told_unsaved"
         return Heard(("message", messages.say(key)), taken=True)
 
+    def hinted(self, atoms: Sequence[Atom]) -> None:
+        """ "Get the milk from the fridge.", the milk not seen: believed where it comes from
+        until seen otherwise, so that the search looks there first (not kept as a fact)."""
+        if atoms:
+            self._believe([Literal(a) for a in atoms])
+            self.executive.perceive()  # believed from now on, beside what is seen
+
     def _against_knowledge(self, lit: Literal) -> str | None:
         """The answer when what lasts is known otherwise: the soda is an object, not a person."""
         a = lit.atom

@@ -98,6 +98,7 @@ class Interpreter:
         self.types = predicate_types(models)  # "the garbage contains the soda": not a liquid
         self.static = world.static_state()
         self.last_call: TaskCall | None = None
+        self.hints: tuple[Atom, ...] = ()  # "from the fridge": where the last command's thing is
         self.named: set[str] = set()  # what the command being read names, for its pronouns
         self.naming = Naming(world.entities, told, self.arity)  # "The fork is a utensil."
         word_index(self.naming.entities())  # the kinds told before are words from the start
@@ -162,7 +163,8 @@ class Interpreter:
             relation = placing(r.relation, self.lexicon.relations)
             room = self.world.entities[place.entity].kind == "location"
             narrowed = narrow(candidates, place.entity, relation, beliefs, through=room)
-            candidates = hinted(candidates, narrowed, r.relation, beliefs)  # "from the fridge"
+            found = hinted(candidates, narrowed, r.relation, place.entity, beliefs, self.types)
+            candidates, self.hints = found or (narrowed, self.hints)  # "from the fridge"
         if len(candidates) == 1:
             return Grounded(candidates[0])
         return Ambiguous(np, tuple(candidates)) if candidates else Unseen(np)
@@ -233,7 +235,7 @@ class Interpreter:
     def command(
         self, frame: CommandFrame, beliefs: State, overrides: Overrides
     ) -> Command | Problem | Which | Offer:
-        self.referents.also = frame.also  # "and the pantry": named together with the last
+        self.referents.also, self.hints = frame.also, ()  # "and the pantry": named together
         meant = self.synonyms().get(frame.verb_phrase)
         if meant is not None:  # "Toss the mug." after "Toss means discard."
             verb, _, particle = meant.partition(" ")

@@ -8,7 +8,7 @@ from __future__ import annotations
 from collections.abc import Collection, Mapping
 
 from teachable.language.english import english
-from teachable.world.atoms import State
+from teachable.world.atoms import Atom, State
 
 PLACING = ("in", "on")
 ANYWHERE = frozenset({"from", "off", "at", "inside", "within"})  # in or on, whichever holds
@@ -66,14 +66,26 @@ def narrow(
 
 
 def hinted(
-    candidates: Collection[str], narrowed: list[str], word: str, beliefs: State
-) -> list[str]:
+    candidates: Collection[str],
+    narrowed: list[str],
+    word: str,
+    place: str,
+    beliefs: State,
+    types: Mapping[str, tuple[tuple[str, ...], ...]],
+) -> tuple[list[str], tuple[Atom, ...]] | None:
     """ "the milk from the fridge", none believed there: the one thing the words name, when
     nothing is believed of where it is, for a place it comes "from" says where to look for
-    it, not which one is meant ("Get the milk from the fridge." looks for it)."""
+    it, not which one is meant ("Get the milk from the fridge." looks there first); with
+    where it is then taken to be: on the place when the models put things on such a place
+    (a surface), else in it. None when the place narrows the phrase as it is."""
     if narrowed or len(candidates) != 1 or word not in english().sources:
-        return narrowed
-    return list(candidates) if _parent(next(iter(candidates)), beliefs) is None else narrowed
+        return None
+    thing = next(iter(candidates))
+    if _parent(thing, beliefs) is not None:
+        return None
+    kinds = types.get("on", ((), ()))[1:2]
+    surface = all(not k or any(Atom(t, (place,)) in beliefs for t in k) for k in kinds)
+    return [thing], (Atom("on" if surface else "in", (thing, place)),)
 
 
 def holding_up(candidates: Collection[str], thing: str, pred: str, beliefs: State) -> list[str]:
