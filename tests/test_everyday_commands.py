@@ -258,3 +258,14 @@ def test_leave_a_thing_in_a_state_outside_a_task_reaches_it() -> None:
     assert agent.learned_tasks() == []
     events = Agent().tell("Leave the fridge open.")
     assert actions(events)[-1] == "open(fridge)"
+
+
+def test_a_new_task_over_everything_on_a_thing_is_taught_on_its_members() -> None:
+    agent = Agent()
+    events = agent.tell("Discard everything on the table.")
+    assert questions(events) == [GOAL_Q]
+    events = agent.tell("The goal is that it is in the garbage.")
+    assert "put-down(package,garbage)" in actions(events)
+    assert events[-1].text == "I am ready for a new task."
+    again = agent.tell("Discard the mug.")
+    assert questions(again) == [] and "put-down(mug,garbage)" in actions(again)

@@ -20,6 +20,7 @@ from teachable.language.conditions import (
     members,
     read_condition,
 )
+from teachable.language.english import english
 from teachable.language.frames import (
     IDENTITY,
     Clause,
@@ -300,8 +301,9 @@ class Structures:
         same = isinstance(without, Command) and whole == without  # "Pick up every thing on
         if isinstance(whole, Command) and whole.kind != "new" and not same:  # the table."
             return frame, np
-        if not isinstance(without, Command) or without.kind == "new":
-            return frame, np
+        kindless = np.head in english().structure.things and not np.modifiers  # "every thing
+        if not isinstance(without, Command) or (without.kind == "new" and not kindless):  # on
+            return frame, np  # the table": anything at all, but for where the place says
         args = tuple(FrameArg(a.role, kept) if a.value is np else a for a in bare.args)
         return replace(bare, args=args), kept
 
