@@ -12,7 +12,7 @@ from typing import Any
 
 import pytest
 from conftest import actions, json_actions, json_questions, questions, run_script, tell_all
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from teachable import Agent
@@ -303,7 +303,15 @@ def _check_models_against_world(sim: TabletopSimulator, calls: list[TaskCall]) -
             hidden = {a.args[0] for a in predicted - after if a.pred == "visible"}
             gone = {a for a in predicted - after if a.pred != "in" and a.args[0] not in hidden}
             assert gone == set(), (c, gone)
-            assert {a.pred for a in after - predicted} <= {"in", "visible", "clear"}
+            # Opening shows what is inside: where each thing is, and how the things now seen
+            # stand on each other ("on(blue-block, green-block)" in the pantry).
+            shown = {a.args[0] for a in after - predicted if a.pred == "visible"}
+            unforeseen = {
+                a
+                for a in after - predicted
+                if a.pred not in {"in", "visible", "clear"} and a.args[0] not in shown
+            }
+            assert unforeseen == set(), (c, unforeseen)
         else:
             assert predicted == after, (c, predicted ^ after)
         assert after <= trial.true_state()
@@ -317,6 +325,7 @@ def test_the_models_agree_with_the_dynamics_at_the_start(
 
 @settings(max_examples=25, deadline=None)
 @given(st.lists(st.integers(min_value=0, max_value=10_000), min_size=1, max_size=10))
+@example([4559, 1048, 344, 0, 4228, 54])  # a block on another, both in the pantry, shut
 def test_the_models_agree_with_the_dynamics_anywhere(choices: list[int]) -> None:
     world = load_world(find_world("tabletop"))
     sim = TabletopSimulator(world)
