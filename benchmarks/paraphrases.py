@@ -1327,3 +1327,9 @@ CASES += [
         world=T,
     ),
 ]
+
+# -- everyday wordings, a held-out measure (classes 10-23): benchmarks/everyday.py ----------
+
+from everyday import CASES as EVERYDAY  # noqa: E402  (it builds on the helpers above)
+
+CASES += EVERYDAY
