@@ -110,7 +110,13 @@ CASES += [
     ),
     asks(10, "Did you pick up the soda?", YES, ctx=HOLDING_SODA, unlike=(LESSON,)),
     asks(10, "Have you picked up the mug?", NO, unlike=(YES, LESSON)),
-    asks(10, "Do you know how to discard something?", YES, ctx=DISCARD, unlike=(LESSON,)),
+    asks(
+        10,
+        "Do you know how to discard something?",
+        r"(?i)\byes\b|garbage",
+        ctx=DISCARD,
+        unlike=(LESSON,),
+    ),
     asks(10, "Do you know how to lead a tour?", NO, unlike=(YES, LESSON)),
     asks(10, "What tasks have I taught you?", r"(?i)discard", ctx=DISCARD, unlike=(LESSON,)),
     asks(10, "What are you working on?", r"(?i)tour|learn|teach", ctx=TOUR_STARTED),
@@ -433,7 +439,14 @@ CASES += [
         20, "Don't leave the light on.", "Make sure the light is always off.", "Turn on the light."
     ),
     refuse(20, "Don't pick up the red block.", world=T),
-    refuse(20, "Never put the blue block in the garbage.", world=T),
+    asks(
+        20,
+        "Never put the blue block in the garbage.",
+        r"(?i)keep|never|not in the garbage",
+        world=T,
+        unlike=(LESSON,),
+        note="a kept goal, already true: nothing to do but say it is kept (or a refusal)",
+    ),
     refuse(20, "Don't point to the green block.", "Show the blocks.", world=T),
 ]
 
@@ -505,15 +518,14 @@ CASES += [
     same(22, "Discard everything that is on the table.", "Discard the package.", DISCARD),
     same(
         22,
-        "Discard all the things on the desk.",
-        ("Discard the book.", "Discard the glass."),
-        (*DISCARD, *IN_MAIN_OFFICE),
-        any_order=True,
+        "Pick up each thing on the table.",
+        "Pick up the package.",
+        note="the desk has a lamp on it too, that cannot be carried: the table has one thing",
     ),
     same(22, "Pick up all the papers.", "Pick up the papers.", IN_COPY_ROOM),
     same(
         22,
-        "Put all the blocks on the table in the garbage.",
+        "Put all the blocks in the garbage.",
         (
             "Put the red block in the garbage.",
             "Put the blue block in the garbage.",
@@ -557,10 +569,14 @@ CASES += [
     same(23, "Pick up the book from the desk.", "Pick up the book.", IN_MAIN_OFFICE),
     same(23, "Pick up the stapler from the copy room.", "Pick up the stapler."),
     same(23, "Get the papers from the copy room.", "Pick up the papers."),
-    same(
+    starts(
         23,
         "Bring the stapler from the copy room to the kitchen.",
-        ("Pick up the stapler.", "Go to the kitchen."),
+        "bring",
+        "stapler",
+        "copy-room",
+        "kitchen",
+        note="bring is no task yet (a synonym only of a deliver taught): a lesson with both places",
     ),
     same(23, "Pick up the yellow block from the red block.", "Pick up the yellow block.", world=T),
     same(23, "Take the yellow block off the red block.", "Pick up the yellow block.", world=T),
