@@ -97,7 +97,7 @@ CASES += [
     asks(10, "Where are you right now?", r"(?i)kitchen"),
     asks(10, "Which room are you in?", r"(?i)kitchen"),
     asks(10, "What room are you in at the moment?", r"(?i)copy room", ctx=IN_COPY_ROOM),
-    asks(10, "Where's the package?", r"(?i)table|kitchen"),
+    asks(10, "Where's the mug?", r"(?i)kitchen"),
     asks(10, "Where did the soda end up?", r"(?i)garbage", ctx=DISCARD),
     asks(10, "What was the last thing you did?", r"(?i)pick", ctx=HOLDING_SODA, unlike=(LESSON,)),
     asks(10, "What have you done until now?", r"(?i)copy room|go|went", ctx=IN_COPY_ROOM),
@@ -122,7 +122,7 @@ CASES += [
     asks(10, "What are you working on?", r"(?i)tour|learn|teach", ctx=TOUR_STARTED),
     asks(
         10,
-        "Where is the garbage?",
+        "Where's the trash?",
         r"(?i)kitchen",
         ctx=("Discard the soda.",),
         unlike=(r"(?i)^I go",),
@@ -335,10 +335,10 @@ CASES += [
 # -- 17. phrasal verbs: the particle anywhere, and never another verb's meaning --------------
 
 CASES += [
-    same(17, "Pick the soda up.", "Pick up the soda."),
+    same(17, "Pick the mug up.", "Pick up the mug."),
     same(17, "Pick it up.", "Pick up the soda.", "Approach the soda."),
-    same(17, "Put the soda down.", "Put down the soda.", HOLDING_SODA),
-    same(17, "Set the soda down.", "Put down the soda.", HOLDING_SODA),
+    same(17, "Now put it down.", "Put down the soda.", HOLDING_SODA),
+    same(17, "Set the soda down, please.", "Put down the soda.", HOLDING_SODA),
     same(17, "Turn the light off.", "Turn off the light.", "Turn on the light."),
     same(17, "Switch on the light.", "Turn on the light."),
     same(17, "Switch the printer on.", "Turn on the printer.", IN_COPY_ROOM),
@@ -445,7 +445,7 @@ CASES += [
         r"(?i)keep|never|not in the garbage",
         world=T,
         unlike=(LESSON,),
-        note="a kept goal, already true: nothing to do but say it is kept (or a refusal)",
+        note="a kept goal, already true: nothing to do but say it is kept",
     ),
     refuse(20, "Don't point to the green block.", "Show the blocks.", world=T),
 ]
@@ -566,7 +566,7 @@ CASES += [
     same(23, "Get the juice out of the pantry.", "Pick up the juice.", PANTRY_OPEN),
     same(23, "Pick up the apple from the pantry.", "Pick up the apple.", PANTRY_OPEN),
     same(23, "Pick up the package from the table.", "Pick up the package."),
-    same(23, "Pick up the book from the desk.", "Pick up the book.", IN_MAIN_OFFICE),
+    same(23, "Pick up the glass from the desk.", "Pick up the glass.", IN_MAIN_OFFICE),
     same(23, "Pick up the stapler from the copy room.", "Pick up the stapler."),
     same(23, "Get the papers from the copy room.", "Pick up the papers."),
     starts(
@@ -578,6 +578,6 @@ CASES += [
         "kitchen",
         note="bring is no task yet (a synonym only of a deliver taught): a lesson with both places",
     ),
-    same(23, "Pick up the yellow block from the red block.", "Pick up the yellow block.", world=T),
+    same(23, "Get the yellow block from the red block.", "Pick up the yellow block.", world=T),
     same(23, "Take the yellow block off the red block.", "Pick up the yellow block.", world=T),
 ]

@@ -165,6 +165,10 @@ def test_the_suite_is_well_formed() -> None:
     assert len(cases) >= 330
     assert {c.cls for c in cases} == set(paraphrases.CLASSES)
     assert sum(c.world == "tabletop" for c in cases) >= 40
+    # the held-out everyday wordings (benchmarks/everyday.py) are in the suite, in their classes
+    held_out = paraphrases.EVERYDAY  # appended by paraphrases.py (imported through it)
+    assert [c for c in cases if c.cls >= 10] == held_out and len(held_out) >= 120
+    assert {c.cls for c in held_out} == set(range(10, 24))
     assert len({(c.world, c.context, c.said) for c in cases}) == len(cases), "duplicates"
     with pytest.raises(ValueError):
         Case(1, "office", (), ("x",))  # no expected meaning
