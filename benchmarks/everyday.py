@@ -337,7 +337,7 @@ CASES += [
 CASES += [
     same(17, "Pick the mug up.", "Pick up the mug."),
     same(17, "Pick it up.", "Pick up the soda.", "Approach the soda."),
-    same(17, "Now put it down.", "Put down the soda.", HOLDING_SODA),
+    same(17, "Go ahead and put it down.", "Put down the soda.", HOLDING_SODA),
     same(17, "Set the soda down, please.", "Put down the soda.", HOLDING_SODA),
     same(17, "Turn the light off.", "Turn off the light.", "Turn on the light."),
     same(17, "Switch on the light.", "Turn on the light."),
