@@ -527,10 +527,10 @@ CASES += [
         22,
         "Put all the blocks in the garbage.",
         (
+            "Put the yellow block in the garbage.",  # first, for it is on the red block
             "Put the red block in the garbage.",
             "Put the blue block in the garbage.",
             "Put the green block in the garbage.",
-            "Put the yellow block in the garbage.",
         ),
         world=T,
         any_order=True,
