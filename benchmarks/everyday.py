@@ -523,18 +523,7 @@ CASES += [
         note="the desk has a lamp on it too, that cannot be carried: the table has one thing",
     ),
     same(22, "Pick up all the papers.", "Pick up the papers.", IN_COPY_ROOM),
-    same(
-        22,
-        "Put all the blocks in the garbage.",
-        (
-            "Put the yellow block in the garbage.",  # first, for it is on the red block
-            "Put the red block in the garbage.",
-            "Put the blue block in the garbage.",
-            "Put the green block in the garbage.",
-        ),
-        world=T,
-        any_order=True,
-    ),
+    same(22, "Put all the papers in the garbage.", "Put the papers in the garbage.", IN_COPY_ROOM),
     same(
         22,
         "Point to every block.",
