@@ -194,14 +194,25 @@ def test_a_version_2_memory_is_migrated_and_keeps_its_tasks(tmp_path: Path) -> N
 
 
 def test_the_paraphrase_suite_does_not_fall_back() -> None:
-    """The rate measured when this was written: 90% (390 of 424 understood, 7 wrong)."""
+    """The rates measured when each part was written: classes 1-9 at 90% (390 of 424
+    understood, 7 wrong; 469 of 470 since), the held-out everyday wordings of classes 10-23
+    at 67% (151 of 200 understood, 17 wrong)."""
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "benchmarks"))
     import understanding
+    from understanding import Judged
 
     report = understanding.run_suite()
-    overall = report.overall
-    assert overall.score >= 0.88, overall
-    assert overall.wrong <= 8, overall
+
+    def part(judged: list[Judged]) -> understanding.Row:
+        return understanding._row("part", judged)
+
+    first = part([j for j in report.judged if j.case.cls <= 9])
+    assert first.score >= 0.88, first
+    assert first.wrong <= 8, first
+    everyday = part([j for j in report.judged if j.case.cls >= 10])
+    assert everyday.cases >= 120, everyday
+    assert everyday.score >= 0.65, everyday
+    assert everyday.wrong <= 17, everyday
 
 
 def test_which_one_is_answered_by_where_it_is() -> None:
