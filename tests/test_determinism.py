@@ -19,6 +19,7 @@ for world, lines in [
     ("tabletop", ["Stack the red block on the blue block.",
                   "The goal is that the red block is on the blue block.",
                   "Store the green block.", "The green block should be in the pantry."]),
+    ("tabletop", ["Put all the blocks on the table."]),  # a set: its members in name order
 ]:
     agent = Agent(world=world)
     for line in lines:

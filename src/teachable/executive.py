@@ -193,8 +193,8 @@ class Executive(Acting, Watching):
         taught = shaping.teach(run, Subgoal(perform=general, when=when), now)
         if repeat is not None:
             run.closing.add(run.loops[-1])
-        if not now:
-            return self.advance()
+        if not now or (repeat is not None and repeat.each and command.kind != "new"):
+            return self.advance()  # "every block": each member in turn, as the loop takes it
         return self._step(run, command, taught.tag, True)
 
     def _step(self, run: TaskRun | None, command: Command, tag: str | None, node: bool) -> Asking:

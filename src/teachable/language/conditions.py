@@ -10,7 +10,7 @@ sentence is read about it and then kept over the variable."""
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field, replace
 
 from teachable.language import messages
@@ -77,10 +77,18 @@ def read_condition(
         literals.append(lit)
     reading.literals = (*kinds, *literals)
     variables = list(by_text.values())
-    found = next(match(reading.literals, beliefs), None) or next(match(kinds, beliefs), None)
+    found = _first(match(reading.literals, beliefs), variables) or _first(
+        match(kinds, beliefs), variables
+    )
     if found is not None:
         reading.witness = {v: found[v] for v in variables if v in found}
     return reading
+
+
+def _first(found: Iterable[dict[str, str]], variables: Sequence[str]) -> dict[str, str] | None:
+    """The binding whose values come first by name: never the first the beliefs' hashing
+    gives, which differs between processes (which block "every block" starts with)."""
+    return min(found, key=lambda b: tuple(b.get(v, "") for v in variables), default=None)
 
 
 def describe(reader: Reader, np: NounPhrase, var: str) -> tuple[Literal, ...] | Problem:
@@ -128,7 +136,7 @@ def members(
         relation = reader.lexicon.relations.get(restriction.relation, restriction.relation)
         literals.append(Literal(Atom(relation, (var, entity))))
     reading = Reading(tuple(literals), words={var: np.head})
-    found = next(match(reading.literals, beliefs), None)
+    found = _first(match(reading.literals, beliefs), [var])
     if found is None:
         return Problem(messages.say("unseen", what=messages.indefinite(np.words)))
     reading.witness = {var: found[var]}

@@ -143,10 +143,15 @@ class TaskRun:
         free = [v for v in variables if v.startswith("?c") or v not in self.binding]
         base = {k: v for k, v in self.binding.items() if k not in free}
         chosen = self.chosen.setdefault(node.id, set())
-        for found in match(condition.literals, beliefs, base):
-            if condition.negated:
-                return False
-            values = tuple(found[v] for v in free)
+        # what fits, taken in the order of its names: never in the order the beliefs hash
+        # in, which differs between processes ("Put all the blocks on the table.")
+        fits = [
+            (tuple(found[v] for v in free), found)
+            for found in match(condition.literals, beliefs, base)
+        ]
+        if fits and condition.negated:
+            return False
+        for values, found in sorted(fits, key=lambda fit: fit[0]):
             if condition.each and values in chosen:
                 continue
             chosen.add(values)
