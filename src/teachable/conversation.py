@@ -160,10 +160,18 @@ class Conversation(abc.ABC):
         if isinstance(said, Problem):
             return self._problem(said, frame, {})
         steps, overrides = said
+        if steps and not self.instead.replaces(frame, self.executive.beliefs):
+            self.corrector.heard(StepsFrame(frame.text, steps), self.pending)
+            return self._hear_steps(steps, overrides)  # nothing to replace: the command
+        point = self.corrector.latest()
         undone = self.instead.undo(self.executive.beliefs)
         for kind, text in undone.said:
             self.emit(kind, text)
         self.pending = undone.pending if undone.ok else self.pending
+        if undone.ok and frame.which and not steps:  # "Wrong one.": which one, then?
+            self.clarifying = self.instead.which(point, self.executive.beliefs)
+            if self.clarifying is not None and point is not None:
+                self.corrector.heard(point.frame, self.pending)
         if not (undone.ok and steps):
             return self._repeat_question()
         self.corrector.heard(StepsFrame(frame.text, steps), self.pending)

@@ -149,14 +149,15 @@ class Corrector:
         ex = self.executive
         while self.checkpoints and self.checkpoints[-1].unchanged(ex.stack, ex.beliefs):
             self.checkpoints.pop()
+        nothing = messages.say("undo_nothing" if ex.stack else "undo_nothing_yet")  # a lesson?
         if not self.checkpoints:
-            return Undone((("error", messages.say("undo_nothing")),), ok=False)
+            return Undone((("error", nothing),), ok=False)
         point = self.checkpoints.pop()
         if any(r not in ex.stack for r in point.runs):  # the task it was in is over
             self.checkpoints.clear()
             over = ex.finished if ex.finished in point.runs else None
             if over is None:
-                return Undone((("error", messages.say("undo_nothing")),), ok=False)
+                return Undone((("error", nothing),), ok=False)
             task, verb = self.saying.task(over.tcn, over.binding), over.tcn.name.replace("-", " ")
             text = messages.say("undo_over", task=task, name=task_name(over.tcn), verb=verb)
             return Undone((("error", text),), ok=False)

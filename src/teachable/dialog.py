@@ -46,7 +46,7 @@ from teachable.language.lexicon import Lexicon
 from teachable.language.parser import MAX_LENGTH, parse, parse_noun_phrase
 from teachable.language.phrasing import Phrasing
 from teachable.language.requests import plain_request, sentences
-from teachable.language.taking_back import taken_back
+from teachable.language.taking_back import read_back
 from teachable.language.utterance import (
     asks,
     is_stop,
@@ -134,7 +134,8 @@ class Dialog(Conversation):
             stripped = reply  # where the thing it could not find is: a fact, heard as one
         if self._friendly(stripped):  # "Thank you.", "Hi", "Good job.": no command
             return None
-        plain = comma_after_condition(taken_back(plain_request(stripped)))  # "No.", "If C, X"
+        back = read_back(plain_request(stripped))  # "No.", as the grammar says it
+        plain = comma_after_condition(back.text)  # "If C, X"
         try:
             frame = parse(plain)
         except ParseFailure as e:
@@ -152,6 +153,8 @@ class Dialog(Conversation):
         if isinstance(meant := self.structures.meant(frame), Problem):
             return self._problem(meant, frame, {})  # "Don't open the fridge."
         frame = meant  # "Keep the fridge closed.": a goal; "Close them.": each of two
+        if isinstance(frame, CorrectionFrame):
+            frame = self.instead.marked(frame, back)  # "Wrong one.", "... instead of ..."
         if unanswerable(frame, plain):  # "What is the meaning of ...?"
             return self._unanswered(plain)
         self.clarifying = None

@@ -11,6 +11,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 from teachable.correcting import Checkpoint, Corrector, Undone
+from teachable.errors import ParseFailure
 from teachable.language import messages
 from teachable.language.english import english
 from teachable.language.frames import (
@@ -22,10 +23,13 @@ from teachable.language.frames import (
     NounPhrase,
     StepsFrame,
 )
-from teachable.language.grounding import Grounded
+from teachable.language.grounding import Grounded, distinguishing
 from teachable.language.interpret import Command, Interpreter, Overrides, Problem
+from teachable.language.parser import parse_noun_phrase
 from teachable.language.phrasing import Phrasing
-from teachable.world.atoms import State
+from teachable.language.taking_back import TakenBack
+from teachable.questioning import Clarification
+from teachable.world.atoms import Atom, State
 
 Place = tuple[int, int]  # a step of the sentence, and an argument of that step
 Said = tuple[tuple[CommandFrame, ...], Overrides]  # steps said again, what "it" was then
@@ -72,6 +76,76 @@ class Instead:
             if isinstance(meant, Problem):
                 return meant
         return said
+
+    def marked(self, frame: CorrectionFrame, back: TakenBack) -> CorrectionFrame:
+        """The correction with what its form left out: "Wrong one." asks which one was
+        meant; "... instead of the mug" names what the step to replace named."""
+        instead_of = frame.instead_of
+        if back.replaced:
+            try:
+                instead_of = FrameArg("", parse_noun_phrase(back.replaced))
+            except ParseFailure:  # "Instead of picking it up, ...": the last step
+                instead_of = None
+        return replace(frame, which=back.which, instead=back.instead, instead_of=instead_of)
+
+    def replaces(self, frame: CorrectionFrame, beliefs: State) -> bool:
+        """Whether there is a step for what is said "instead" to replace: a step taken
+        back, that named what "instead of" names; with none, what is said is the command."""
+        point = self.corrector.latest()
+        if point is None or not frame.instead or frame.meant is not None:
+            return point is not None or not frame.instead
+        old = frame.instead_of
+        return old is None or bool(self._places(_steps(point.frame), old, old, beliefs))
+
+    def which(self, point: Checkpoint | None, beliefs: State) -> Clarification | None:
+        """After "Wrong one.": the step taken back, held up by "Which one did you mean?",
+        among the things alike to the one it acted on that it could be done on. None when
+        the step acted on no thing, or on one nothing is like."""
+        steps = _steps(point.frame) if point is not None else ()
+        for i, step in enumerate(steps):
+            for arg in step.args:
+                old = self._entity(arg.value, beliefs)
+                if arg.role or old is None or not isinstance(arg.value, NounPhrase):
+                    continue
+                needed = self._needed(step, old, beliefs)
+                others = [
+                    e
+                    for e, entity in self.interpreter.entities.items()
+                    if e != old
+                    and entity.kind == self.interpreter.entities[old].kind
+                    and needed <= self._afforded(e)
+                    and isinstance(self.interpreter.command(step, beliefs, {arg.value: e}), Command)
+                ]
+                if not others:
+                    return None
+                options = messages.alternatives(
+                    distinguishing(
+                        tuple(others), self.interpreter.entities, self.interpreter.affordances
+                    )
+                )
+                asked = messages.say("which_meant", old=self.phrasing.entity(old), options=options)
+                return Clarification(step, arg.value, tuple(others), asked, {}, steps[i + 1 :])
+        return None
+
+    def _afforded(self, thing: str) -> frozenset[str]:
+        """What the models test of a thing that it always is ("grabbable")."""
+        static = self.interpreter.static
+        return frozenset(p for p in self.interpreter.affordances if Atom(p, (thing,)) in static)
+
+    def _needed(self, step: CommandFrame, old: str, beliefs: State) -> frozenset[str]:
+        """What the step's action needs a thing to be that the one it acted on always is
+        (picking up: grabbable); for a task of no model, what that one affords."""
+        command = self.interpreter.command(step, beliefs, {})
+        name = command.call.name if isinstance(command, Command) else ""
+        tested = {
+            lit.atom.pred
+            for m in self.interpreter.models
+            if m.name == name
+            for lit in m.pre
+            if lit.positive and len(lit.atom.args) == 1
+        }
+        afforded = self._afforded(old)
+        return frozenset(afforded & tested) or afforded
 
     def undo(self, beliefs: State) -> Undone:
         """The last step taken back, and "it" what the step acted on."""

@@ -314,6 +314,8 @@ class CorrectionFrame:
     meant: FrameArg | None = None
     instead_of: FrameArg | None = None
     refused: str = ""  # why it cannot be taken ("Put the soda back.", when it was not moved)
+    which: bool = False  # "Wrong one.": the thing was wrong; ask which one was meant
+    instead: bool = False  # "... instead (of the mug)": with no step to replace, the command
 
 
 @dataclass(frozen=True, slots=True)

@@ -317,6 +317,9 @@ TEMPLATES = {
     "were not so.",
     "undo_nothing": "There is nothing to take back: I have done no step since you began "
     "teaching me. Say a step, or 'Stop.' to give up the task.",
+    "undo_nothing_yet": "There is nothing to take back: I have done no step that I can undo. "
+    "Tell me what to do.",
+    "which_meant": "Which one did you mean instead of {old}: {options}?",
     "undo_over": "That was part of a task I have finished and learned ({task}), so there is "
     "no step to take back. To change it, say for example 'Forget the last step of {name}.' or "
     "'Let me teach you again how to {verb}.'",

@@ -1,0 +1,87 @@
+"""Everyday corrections that had come to mean something else: "Wrong one." (a correction,
+not a task "wrong 1"), "... instead" with no step to replace (just the command), "X
+instead of Y" (the step that named Y, with X in its place)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from conftest import actions, errors, questions, tell_all
+
+from teachable import Agent
+
+
+@pytest.mark.parametrize(
+    "said",
+    ["Wrong one.", "The wrong one.", "Not that one.", "That's the wrong one.", "No, wrong one."],
+)
+def test_wrong_one_takes_the_step_back_and_asks_which_one(said: str, tmp_path: Path) -> None:
+    memory = tmp_path / "memory.sqlite"
+    agent = Agent(memory=memory)
+    tell_all(agent, ["Discard the soda.", "Pick up the mug."])
+    undone = agent.tell(said)
+    assert errors(undone) == []
+    assert actions(undone) == ["put-down(mug)"]
+    asked = questions(undone)[-1]
+    assert asked.startswith("Which one did you mean instead of the mug")
+    assert "the soda" in asked and "the fridge" not in asked  # what can be picked up
+    assert "What is the goal" not in " ".join(e.text for e in undone)  # no lesson "wrong 1"
+    redone = agent.tell("The soda.")
+    assert actions(redone) == ["pick-up(soda)"]
+    tell_all(agent, ["Put it in the garbage.", "You are done."])
+    again = Agent(memory=memory)
+    run = again.tell("Discard the package.")
+    assert errors(run) == [] and questions(run) == []
+    assert actions(run)[-1] == "put-down(package,garbage)"
+    assert again.show("wrong-1") is None
+
+
+def test_wrong_one_outside_a_lesson_is_a_correction_too() -> None:
+    agent = Agent()
+    agent.tell("Pick up the mug.")
+    undone = agent.tell("Wrong one.")
+    assert actions(undone) == ["put-down(mug)"]
+    assert questions(undone)[-1].startswith("Which one did you mean")
+    assert actions(agent.tell("the glass"))[-1] == "pick-up(glass)"
+
+
+@pytest.mark.parametrize("first", [[], ["Pick up the mug.", "Undo that."]])
+def test_instead_with_no_step_to_replace_is_the_command(first: list[str]) -> None:
+    agent = Agent()
+    tell_all(agent, first)
+    done = agent.tell("Pick up the soda instead.")
+    assert errors(done) == []
+    assert actions(done) == ["pick-up(soda)"]
+
+
+def test_nothing_to_take_back_with_no_lesson_says_no_lesson() -> None:
+    agent = Agent()
+    tell_all(agent, ["Pick up the mug.", "Undo that."])
+    said = errors(agent.tell("Undo that."))
+    assert said and "nothing to take back" in said[0]
+    assert "teaching" not in said[0]
+
+
+def test_instead_of_replaces_the_step_that_named_it(tmp_path: Path) -> None:
+    memory = tmp_path / "memory.sqlite"
+    agent = Agent(memory=memory)
+    tell_all(agent, ["Discard the soda.", "Pick up the mug."])
+    fixed = agent.tell("Pick up the soda instead of the mug.")
+    assert errors(fixed) == []
+    assert actions(fixed) == ["put-down(mug)", "pick-up(soda)"]
+    put = agent.tell("Put it in the garbage.")
+    assert actions(put)[-1] == "put-down(soda,garbage)"
+    agent.tell("You are done.")
+    again = Agent(memory=memory)
+    run = again.tell("Discard the package.")
+    assert errors(run) == [] and questions(run) == []
+    assert actions(run) == ["pick-up(package)", "approach(garbage)", "put-down(package,garbage)"]
+
+
+@pytest.mark.parametrize(
+    "said", ["Pick up the soda instead of the mug.", "Instead of the mug, pick up the soda."]
+)
+def test_instead_of_with_no_such_step_is_the_command(said: str) -> None:
+    agent = Agent()
+    assert actions(agent.tell(said)) == ["pick-up(soda)"]
