@@ -85,3 +85,37 @@ def test_instead_of_replaces_the_step_that_named_it(tmp_path: Path) -> None:
 def test_instead_of_with_no_such_step_is_the_command(said: str) -> None:
     agent = Agent()
     assert actions(agent.tell(said)) == ["pick-up(soda)"]
+
+
+@pytest.mark.parametrize("said", ["What rooms are there?", "How many rooms are there?"])
+def test_the_rooms_are_every_location_of_the_world(said: str) -> None:
+    agent = Agent()
+    answer = agent.tell(said)[-1].text
+    assert answer.startswith("I know of 5 rooms")
+    for place in ("the kitchen", "the hallway", "the main office", "the copy room"):
+        assert place in answer
+
+
+def test_a_place_is_a_location_and_a_room_too() -> None:
+    agent = Agent()
+    assert agent.tell("What places are there?")[-1].text.startswith("I know of 5 places")
+    assert agent.tell("Is the kitchen a room?")[-1].text.startswith("Yes")
+    assert agent.tell("Is the mug a room?")[-1].text.startswith("No")
+
+
+def test_a_goal_said_of_a_room_holds_for_every_room(tmp_path: Path) -> None:
+    memory = tmp_path / "memory.sqlite"
+    agent = Agent(memory=memory)
+    tell_all(
+        agent,
+        [
+            "Deliver the book to the copy room.",
+            "If the copy room is a room then the goal is that the book is in the copy room.",
+            "You are done.",
+        ],
+    )
+    again = Agent(memory=memory)
+    run = again.tell("Deliver the soda to the hallway.")  # a room whose id is no "room"
+    assert errors(run) == [] and questions(run) == []
+    assert actions(run)[-1].startswith("put-down(soda")
+    assert "in the hallway" in again.tell("Where is the soda?")[-1].text

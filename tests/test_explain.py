@@ -174,7 +174,7 @@ def test_why_in_a_goal_graph_names_the_branch_taken() -> None:
         ],
     )
     assert answer(agent, "Why did you put down the book?").startswith(
-        "Because the goal of deliver, since the copy room is a room, is that the book is in "
+        "Because the goal of deliver, since the copy room is a location, is that the book is in "
         "the copy room."
     )
     assert questions(agent.tell("Deliver the soda to David.")) == []
@@ -329,7 +329,7 @@ def test_the_tour_the_blend_and_the_goal_graph_described() -> None:
     )
     assert answer(graph, "What is the goal of deliver?") == (
         "To deliver X to Y: if Y is a person, the only goal is that Y is holding X; if Y is a "
-        "room, I make sure that X is in Y."
+        "location, I make sure that X is in Y."
     )
     assert answer(graph, "Tell me about patrolling.") == (
         "To patrol something: two times, I go to the copy room, then I go to the kitchen."

@@ -197,8 +197,11 @@ def _typed(reader: Reader, atom: Atom, beliefs: State) -> bool:
 
 
 def category(reader: Reader, subject: str, kind: NounPhrase, negated: bool) -> Literal | Problem:
-    """ "the fork is a utensil": the kind or category, a one-place predicate of the world."""
-    for pred in ("-".join(kind.words), kind.head):
+    """ "the fork is a utensil": the kind or category, a one-place predicate of the world;
+    a noun the domain gives for a kind ("room": a location) is that kind."""
+    named = reader.lexicon.kinds.get(kind.head, "")
+    joined = "-".join(kind.words)
+    for pred in (joined, named, kind.head) if kind.modifiers else (named, joined):
         if reader.arity.get(pred) == 1:
             return Literal(Atom(pred, (subject,)), positive=not negated)
     return Problem(messages.say("unknown_word", word=" ".join(kind.words)))

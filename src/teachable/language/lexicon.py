@@ -60,6 +60,9 @@ class Lexicon:
     # room it is in (`current-location = "at(self, ?x)"`), for "Remember ... as ...".
     values: Mapping[str, str] = field(default_factory=lambda: _frozen({}))
     examples: Mapping[str, str] = field(default_factory=lambda: _frozen(EXAMPLES))
+    # Nouns for a kind of the world file's tables: with `room = "location"`, "What rooms are
+    # there?" counts every location (one table per room), not the two whose id ends in "room".
+    kinds: Mapping[str, str] = field(default_factory=lambda: _frozen({}))
 
     def senses(self, verb_phrase: str) -> list[VerbSense]:
         return [v for v in self.verbs if verb_phrase in v.words]
@@ -133,4 +136,5 @@ def load_lexicon(path: Path) -> Lexicon:
         inverse=_frozen(data.get("inverse_relations", {})),
         values=_frozen(data.get("values", {})),
         examples=_frozen({**EXAMPLES, **data.get("examples", {})}),
+        kinds=_frozen(data.get("kinds", {})),
     )
