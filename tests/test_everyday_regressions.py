@@ -119,3 +119,41 @@ def test_a_goal_said_of_a_room_holds_for_every_room(tmp_path: Path) -> None:
     assert errors(run) == [] and questions(run) == []
     assert actions(run)[-1].startswith("put-down(soda")
     assert "in the hallway" in again.tell("Where is the soda?")[-1].text
+
+
+SODA_TAUGHT = ["Discard the soda.", "The goal is that the soda is in the garbage."]
+
+
+@pytest.mark.parametrize(
+    "between",
+    [["Thanks."], ["Thank you!", "Where is the mug?"], ["Good job."]],
+)
+def test_a_goal_with_too_joins_the_lesson_over_friendly_words(
+    between: list[str], tmp_path: Path
+) -> None:
+    memory = tmp_path / "memory.sqlite"
+    agent = Agent(memory=memory)
+    tell_all(agent, [*SODA_TAUGHT, *between])
+    joined = agent.tell("The mug should be in the fridge too.")
+    assert "one more goal of discard the soda" in joined[1].text
+    again = Agent(memory=memory)
+    again.tell("! The soda is on the table.")
+    run = again.tell("Discard the soda.")
+    assert "put-down(mug,fridge)" in actions(run)
+
+
+def test_praise_in_the_same_line_does_not_end_the_task_just_taught() -> None:
+    agent = Agent()
+    tell_all(agent, SODA_TAUGHT)
+    said = agent.tell("Great. The mug should be in the fridge too.")
+    assert any("one more goal of discard the soda" in e.text for e in said)
+
+
+def test_more_goal_question_waits_over_thanks_and_says_when_left_aside() -> None:
+    agent = Agent()
+    tell_all(agent, [*SODA_TAUGHT, "The mug should be in the fridge."])
+    thanked = agent.tell("Thanks.")
+    assert questions(thanked)[-1].startswith("Is that one more goal of discard the soda?")
+    other = agent.tell("Go to the hallway.")
+    assert "left aside the goal that the mug is in the fridge" in other[1].text
+    assert actions(other) == ["go-to(hallway)"]

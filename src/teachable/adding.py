@@ -55,13 +55,14 @@ class Adding:
         self.lasting = lasting
         self.taught: TaskRun | None = None  # the lesson the sentence before ended
         self.asking: MoreGoal | None = None
-        self.asked = False  # the sentence was a question to the robot
+        self.asked = False  # the sentence changed nothing: a question, friendly words
         self._seen: TaskRun | None = None
 
     def heard(self, waiting: bool) -> None:
         """After each sentence: the lesson it ended, if any ("right after" a lesson); kept
         while a question about the sentence waits (`waiting`: "Which one do you mean?"), and
-        over a question to the robot, which changes nothing ("What is the goal of prepare?")."""
+        over a question to the robot or friendly words, which change nothing ("What is the
+        goal of prepare?", "Thanks.")."""
         if waiting or self.asked:
             self.asked = False
             return
@@ -103,8 +104,7 @@ class Adding:
             return self._extend(taught, goal)
         if taught is not None:
             self.asking = MoreGoal(taught, goal)
-            task = ex.task_words(taught)
-            return Heard((("question", messages.say("more_goal_or_not", task=task)),))
+            return Heard((("question", self.question()),))
         return self._alone(goal)
 
     def answer(self, text: str) -> Heard | None:
@@ -116,6 +116,19 @@ class Adding:
         if answer is None:
             return None
         return self._extend(asking.run, asking.goal) if answer else self._alone(asking.goal)
+
+    def question(self) -> str:
+        """ "Is that one more goal of ...?", asked again (after friendly words)."""
+        assert self.asking is not None
+        task = self.executive.task_words(self.asking.run)
+        return messages.say("more_goal_or_not", task=task)
+
+    def left_aside(self, asking: MoreGoal) -> str:
+        """What became of the goal "Is that one more goal of ...?" asked about, when the
+        answer was neither yes nor no: left aside, and how to have it."""
+        ex = self.executive
+        what = ex.saying.clauses(asking.goal.literals)
+        return messages.say("more_goal_left", goal=what, task=ex.task_words(asking.run))
 
     def _extend(self, run: TaskRun, goal: Goal) -> Heard:
         """The task runs on to reach its new goal. When it can do nothing towards it (the

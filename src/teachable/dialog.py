@@ -120,8 +120,12 @@ class Dialog(Conversation):
             return None
         if self.confirming is not None and self._confirm(stripped):
             return None
-        if self.adding.asking is not None and (more := self.adding.answer(stripped)):
-            return self._said(more)  # "Is that one more goal of ...?" answered
+        if (asking := self.adding.asking) is not None:  # "Is that one more goal of ...?"
+            if self._friendly(stripped):  # "Thanks.": still waiting for the answer
+                return self.emit("question", self.adding.question())
+            if (more := self.adding.answer(stripped)) is not None:
+                return self._said(more)
+            self.emit("message", self.adding.left_aside(asking))  # not answered: left aside
         if self.teller.forgetting and (sure := self.teller.sure(stripped)) is not None:
             return self.emit(*sure)  # "Are you sure?" answered
         self.reviser.heard()
@@ -133,6 +137,7 @@ class Dialog(Conversation):
                 return self._ask(None if reply.question == "refused" else reply.question)
             stripped = reply  # where the thing it could not find is: a fact, heard as one
         if self._friendly(stripped):  # "Thank you.", "Hi", "Good job.": no command
+            self.adding.asked = True  # changes nothing: a goal said next is still "right after"
             return None
         back = read_back(plain_request(stripped))  # "No.", as the grammar says it
         plain = comma_after_condition(back.text)  # "If C, X"

@@ -107,6 +107,9 @@ TEMPLATES = {
     "more_goal": "I take that as one more goal of {task}: {goal}.",
     "more_goal_or_not": "Is that one more goal of {task}? Say 'yes' and I will learn it with "
     "the others, or 'no' and I will only make it so now.",
+    "more_goal_left": "I have left aside the goal that {goal}, since you did not say "
+    "whether it is one more goal of {task}: I have not learned it, nor made it so. Say it "
+    "again if you want it.",
     "more_goal_not": "But I can't make that so together with the other goals of {task}, so "
     "it keeps the goals it had.",
     "goal_holds": "That is so already: {goal}.",
