@@ -157,3 +157,37 @@ def test_more_goal_question_waits_over_thanks_and_says_when_left_aside() -> None
     other = agent.tell("Go to the hallway.")
     assert "left aside the goal that the mug is in the fridge" in other[1].text
     assert actions(other) == ["go-to(hallway)"]
+
+
+@pytest.mark.parametrize("said", ["Could you do me a favor?", "Can you do me a favour, robot?"])
+def test_asking_for_a_favor_is_no_lesson(said: str) -> None:
+    agent = Agent()
+    tell_all(agent, ["Discard the soda."])
+    reply = agent.tell(said)
+    assert errors(reply) == [] and actions(reply) == []
+    assert reply[1].text.startswith("Sure.")
+    assert questions(reply)[-1] == "What is the goal or first subtask?"
+    assert agent.show("do-me") is None and agent.show("do") is None
+
+
+@pytest.mark.parametrize("sorry", ["Sorry", "Excuse me", "Pardon me"])
+def test_an_apology_before_a_command_or_question_is_only_polite(sorry: str) -> None:
+    agent = Agent()
+    assert agent.tell(f"{sorry}, where is the mug?")[-1].text == "The mug is in the kitchen."
+    tell_all(agent, ["Discard the soda.", f"{sorry}, pick up the soda."])
+    put = agent.tell(f"{sorry}, put it in the garbage.")
+    assert actions(put)[-1] == "put-down(soda,garbage)"
+    assert errors(put) == []
+
+
+@pytest.mark.parametrize("said", ["Yes, that's it.", "No, that's all.", "Stop, you're done."])
+def test_a_lesson_ends_after_a_yes_a_no_or_a_stop(said: str, tmp_path: Path) -> None:
+    memory = tmp_path / "memory.sqlite"
+    agent = Agent(memory=memory)
+    tell_all(agent, ["Discard the soda.", "Pick up the soda.", "Put it in the garbage."])
+    ended = agent.tell(said)
+    assert errors(ended) == [] and questions(ended) == []
+    again = Agent(memory=memory)
+    run = again.tell("Discard the mug.")
+    assert errors(run) == [] and questions(run) == []
+    assert actions(run)[-1] == "put-down(mug,garbage)"

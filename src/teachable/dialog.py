@@ -49,6 +49,7 @@ from teachable.language.requests import plain_request, sentences
 from teachable.language.taking_back import read_back
 from teachable.language.utterance import (
     asks,
+    ended_after,
     is_stop,
     offer_words,
     said,
@@ -142,7 +143,7 @@ class Dialog(Conversation):
         back = read_back(plain_request(stripped))  # "No.", as the grammar says it
         plain = comma_after_condition(back.text)  # "If C, X"
         try:
-            frame = parse(plain)
+            frame = ended_after(stripped) or parse(plain)  # "Yes, that's it.": the end
         except ParseFailure as e:
             shown = stripped if len(stripped) <= 80 else stripped[:77] + "..."
             if asks(plain):

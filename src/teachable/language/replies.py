@@ -14,6 +14,7 @@ REPLIES = {
     "social_greeting": "Hello! Tell me what to do, as in '{command}', or ask me 'What can you do?'",
     "social_praise": "Thank you!",
     "social_acknowledgement": "Ok.",
+    "social_attention": "Sure. Tell me what to do, as in '{command}'",
     # what it did, where it has been, what it learned and remembers (recounting.py)
     "did_yes": "Yes, I did {phrase}.",
     "did_these": "What I have done so far, first to last: {done}.",

@@ -9,6 +9,7 @@ from teachable.errors import ParseFailure
 from teachable.language.english import english
 from teachable.language.frames import (
     CommandFrame,
+    DoneFrame,
     FactFrame,
     Frame,
     NounPhrase,
@@ -134,3 +135,19 @@ def is_stop(text: str) -> bool:
         return isinstance(parse(text), StopFrame)
     except ParseFailure:
         return False
+
+
+def ended_after(text: str) -> DoneFrame | None:
+    """ "Yes, that's it.", "No, that's all.", "Stop, you're done.": the end of the lesson
+    said after a yes, a no or a stop and its comma, which add nothing to it; None when the
+    sentence is no such thing."""
+    head, comma, rest = text.partition(",")
+    if not comma or not rest.strip():
+        return None
+    if yes_or_no(head) is None and (len(head.split()) > 2 or not is_stop(head)):
+        return None
+    try:
+        frame = parse(rest.strip())
+    except ParseFailure:
+        return None
+    return frame if isinstance(frame, DoneFrame) else None
