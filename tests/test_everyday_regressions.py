@@ -191,3 +191,22 @@ def test_a_lesson_ends_after_a_yes_a_no_or_a_stop(said: str, tmp_path: Path) -> 
     run = again.tell("Discard the mug.")
     assert errors(run) == [] and questions(run) == []
     assert actions(run)[-1] == "put-down(mug,garbage)"
+
+
+def test_wrong_one_after_going_somewhere_asks_which_place() -> None:
+    agent = Agent()
+    agent.tell("Go to the copy room.")
+    undone = agent.tell("Wrong one.")
+    asked = questions(undone)[-1]
+    assert asked.startswith("Which one did you mean instead of the copy room")
+    assert "the hallway" in asked and "the soda" not in asked
+    assert actions(agent.tell("The hallway.")) == ["go-to(hallway)"]
+
+
+def test_instead_of_what_it_named_as_it() -> None:
+    agent = Agent()
+    tell_all(agent, ["Pick up the soda.", "Put it in the pantry."])
+    fixed = agent.tell("Put the mug in the pantry instead of the soda.")
+    assert 'taken back "Put it in the pantry"' in " ".join(e.text for e in fixed)
+    assert actions(fixed)[-1] == "put-down(mug,pantry)"
+    assert "soda" not in agent.tell("What is in the pantry?")[-1].text

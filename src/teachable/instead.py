@@ -95,7 +95,14 @@ class Instead:
         if point is None or not frame.instead or frame.meant is not None:
             return point is not None or not frame.instead
         old = frame.instead_of
-        return old is None or bool(self._places(_steps(point.frame), old, old, beliefs))
+        if old is None:
+            return True
+        referents = self.interpreter.referents
+        now, referents.last = referents.last, point.named  # "it" as when the step was said
+        try:
+            return bool(self._places(_steps(point.frame), old, old, beliefs))
+        finally:
+            referents.last = now
 
     def which(self, point: Checkpoint | None, beliefs: State) -> Clarification | None:
         """After "Wrong one.": the step taken back, held up by "Which one did you mean?",
@@ -103,9 +110,9 @@ class Instead:
         the step acted on no thing, or on one nothing is like."""
         steps = _steps(point.frame) if point is not None else ()
         for i, step in enumerate(steps):
-            for arg in step.args:
+            for arg in sorted(step.args, key=lambda a: bool(a.role)):  # "to the kitchen" last
                 old = self._entity(arg.value, beliefs)
-                if arg.role or old is None or not isinstance(arg.value, NounPhrase):
+                if old is None or not isinstance(arg.value, NounPhrase):
                     continue
                 needed = self._needed(step, old, beliefs)
                 others = [
