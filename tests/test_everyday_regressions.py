@@ -210,3 +210,25 @@ def test_instead_of_what_it_named_as_it() -> None:
     assert 'taken back "Put it in the pantry"' in " ".join(e.text for e in fixed)
     assert actions(fixed)[-1] == "put-down(mug,pantry)"
     assert "soda" not in agent.tell("What is in the pantry?")[-1].text
+
+
+def test_wrong_place_takes_the_step_back_and_asks_which_place(tmp_path: Path) -> None:
+    memory = tmp_path / "memory.sqlite"
+    agent = Agent(memory=memory)
+    tell_all(agent, ["Discard the soda.", "Pick up the soda.", "Put it in the fridge."])
+    undone = agent.tell("Wrong place.")
+    asked = questions(undone)[-1]
+    assert asked.startswith("Which one did you mean instead of the fridge")
+    assert "the garbage" in asked and "the table" not in asked  # a receptacle, as the fridge
+    assert actions(agent.tell("the garbage"))[-1] == "put-down(soda,garbage)"
+    agent.tell("You are done.")
+    run = Agent(memory=memory).tell("Discard the mug.")
+    assert errors(run) == [] and questions(run) == []
+    assert actions(run)[-1] == "put-down(mug,garbage)"
+
+
+def test_wrong_place_after_a_step_that_named_none_only_takes_it_back() -> None:
+    agent = Agent()
+    agent.tell("Pick up the mug.")
+    undone = agent.tell("Wrong place.")
+    assert actions(undone) == ["put-down(mug)"] and questions(undone) == []

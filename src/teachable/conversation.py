@@ -169,7 +169,7 @@ class Conversation(abc.ABC):
             self.emit(kind, text)
         self.pending = undone.pending if undone.ok else self.pending
         if undone.ok and frame.which and not steps:  # "Wrong one.": which one, then?
-            self.clarifying = self.instead.which(point, self.executive.beliefs)
+            self.clarifying = self.instead.which(point, self.executive.beliefs, frame.which)
             if self.clarifying is not None and point is not None:
                 self.corrector.heard(point.frame, self.pending)
         if not (undone.ok and steps):

@@ -104,16 +104,20 @@ class Instead:
         finally:
             referents.last = now
 
-    def which(self, point: Checkpoint | None, beliefs: State) -> Clarification | None:
-        """After "Wrong one.": the step taken back, held up by "Which one did you mean?",
-        among the things alike to the one it acted on that it could be done on. None when
-        the step acted on no thing, or on one nothing is like."""
+    def which(self, point: Checkpoint | None, beliefs: State, what: str) -> Clarification | None:
+        """After "Wrong one." (`what` "thing") or "Wrong place." ("place"): the step taken
+        back, held up by "Which one did you mean?", among the things alike to the one it
+        acted on (or the place it named) that it could be done on. None when the step named
+        no such thing, or one nothing is like."""
         steps = _steps(point.frame) if point is not None else ()
+        place = what == "place"
         for i, step in enumerate(steps):
-            for arg in sorted(step.args, key=lambda a: bool(a.role)):  # "to the kitchen" last
+            for arg in sorted(step.args, key=lambda a: bool(a.role) != place):  # the one meant
                 old = self._entity(arg.value, beliefs)
                 if old is None or not isinstance(arg.value, NounPhrase):
                     continue
+                if place and not arg.role and self.interpreter.entities[old].kind != "location":
+                    continue  # "Wrong place." after "Pick up the mug.": no place named
                 needed = self._needed(step, old, beliefs)
                 others = [
                     e
@@ -144,10 +148,10 @@ class Instead:
         (picking up: grabbable); for a task of no model, what that one affords."""
         command = self.interpreter.command(step, beliefs, {})
         name = command.call.name if isinstance(command, Command) else ""
-        tested = {
+        models = [m for m in self.interpreter.models if m.name == name]
+        tested = {t for m in models for p in m.params for t in p.types} | {
             lit.atom.pred
-            for m in self.interpreter.models
-            if m.name == name
+            for m in models
             for lit in m.pre
             if lit.positive and len(lit.atom.args) == 1
         }

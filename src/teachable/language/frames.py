@@ -314,7 +314,7 @@ class CorrectionFrame:
     meant: FrameArg | None = None
     instead_of: FrameArg | None = None
     refused: str = ""  # why it cannot be taken ("Put the soda back.", when it was not moved)
-    which: bool = False  # "Wrong one.": the thing was wrong; ask which one was meant
+    which: str = ""  # "thing" ("Wrong one."), "place" ("Wrong place."): ask which was meant
     instead: bool = False  # "... instead (of the mug)": with no step to replace, the command
 
 

@@ -18,6 +18,7 @@ from teachable.language.requests import TOKEN, low_word
 
 _SEPARATORS = frozenset({",", ";", "-", ":", "!", ".", "and", "then"})  # "Undo that and ..."
 _END = frozenset({".", "!", "?"})
+_WHICH = {"wrong_one": "thing", "wrong_place": "place"}  # what was wrong, to ask which
 
 
 @functools.cache
@@ -31,7 +32,7 @@ class TakenBack:
     """A sentence as the grammar's form of it, and what that form leaves out."""
 
     text: str
-    which: bool = False  # "Wrong one.": the thing was wrong; ask which one was meant
+    which: str = ""  # "thing" ("Wrong one."), "place" ("Wrong place."): ask which was meant
     instead: bool = False  # "... instead": said in the last step's place
     replaced: str = ""  # "... instead of the mug": what the step to replace named
 
@@ -58,11 +59,11 @@ def read_back(text: str) -> TakenBack:
         if last > n and tuple(low[last - n : last]) == phrase and low[last - n - 1] == "back":
             last -= n
             break
-    first, wrong, which = 0, False, False
+    first, wrong, which = 0, False, ""
     while first < last and (found := _marker(low, first, last)) is not None:
         first, key = found
         wrong = wrong or key != "hedges"
-        which = which or key == "wrong_one"
+        which = which or _WHICH.get(key, "")
         while first < last and low[first] in _SEPARATORS:
             first += 1
     replaced, kept = "", (first, last)
@@ -116,10 +117,10 @@ def _span(text: str, spans: list[re.Match[str]], first: int, last: int) -> str:
 
 
 def _marker(low: list[str], first: int, last: int) -> tuple[int, str] | None:
-    """Where the phrase of `wrong_one`, `wrong`, `instead` or `hedges` said at `first` ends,
-    and its key; None when no such phrase stands there as a clause of its own (at the end,
-    or before a comma): "Take it back to the kitchen." is a command."""
-    for key in ("wrong_one", "wrong", "instead", "hedges"):
+    """Where the phrase of `wrong_one`, `wrong_place`, `wrong`, `instead` or `hedges` said
+    at `first` ends, and its key; None when no such phrase stands there as a clause of its
+    own (at the end, or before a comma): "Take it back to the kitchen." is a command."""
+    for key in ("wrong_one", "wrong_place", "wrong", "instead", "hedges"):
         for phrase in _phrases(key):
             n = len(phrase)
             if tuple(low[first : first + n]) != phrase:
