@@ -14,6 +14,7 @@ from collections.abc import Callable, Sequence
 from teachable.acting import Question
 from teachable.answers import Answerer
 from teachable.correcting import Corrector
+from teachable.errors import ParseFailure
 from teachable.events import Event
 from teachable.executive import Executive
 from teachable.instead import Instead
@@ -21,7 +22,7 @@ from teachable.language import messages
 from teachable.language.frames import CommandFrame, CorrectionFrame, Frame, StepsFrame
 from teachable.language.interpret import Overrides, Problem, Which
 from teachable.language.lexicon import Lexicon
-from teachable.language.utterance import social, valid_text
+from teachable.language.utterance import asks, social, valid_text
 from teachable.memory.knowledge import Kept
 from teachable.questioning import Clarification, Confirmation
 from teachable.world.calls import TaskCall
@@ -116,6 +117,20 @@ class Conversation(abc.ABC):
         text, answered = self.answerer.unparsed(plain)
         self.emit("message" if answered else "error", text)
         self._repeat_question()
+
+    def _not_understood(self, e: ParseFailure, stripped: str, plain: str) -> None:
+        """A sentence no form reads: a question it can't answer yet, or where it stopped."""
+        shown = stripped if len(stripped) <= 80 else stripped[:77] + "..."
+        if asks(plain):
+            return self._unanswered(plain)
+        if e.word:
+            text = messages.say(
+                "not_understood_at", text=shown, word=e.word, **self.lexicon.examples
+            )
+        else:
+            text = messages.say("not_understood", text=shown, **self.lexicon.examples)
+        self.emit("error", text)
+        return self._repeat_question()
 
     def _repeat_question(self) -> None:
         if self.clarifying is not None:

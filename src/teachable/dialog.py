@@ -48,7 +48,6 @@ from teachable.language.phrasing import Phrasing
 from teachable.language.requests import plain_request, sentences
 from teachable.language.taking_back import read_back
 from teachable.language.utterance import (
-    asks,
     ended_after,
     is_stop,
     offer_words,
@@ -145,17 +144,10 @@ class Dialog(Conversation):
         try:
             frame = ended_after(stripped) or parse(plain)  # "Yes, that's it.": the end
         except ParseFailure as e:
-            shown = stripped if len(stripped) <= 80 else stripped[:77] + "..."
-            if asks(plain):
-                return self._unanswered(plain)
-            if e.word:
-                text = messages.say(
-                    "not_understood_at", text=shown, word=e.word, **self.lexicon.examples
-                )
-            else:
-                text = messages.say("not_understood", text=shown, **self.lexicon.examples)
-            self.emit("error", text)
-            return self._repeat_question()
+            ended = ended_after(stripped, stop=True)  # "Stop, you're done."
+            if ended is None:
+                return self._not_understood(e, stripped, plain)
+            frame = ended
         if isinstance(meant := self.structures.meant(frame), Problem):
             return self._problem(meant, frame, {})  # "Don't open the fridge."
         frame = meant  # "Keep the fridge closed.": a goal; "Close them.": each of two

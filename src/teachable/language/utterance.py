@@ -137,14 +137,14 @@ def is_stop(text: str) -> bool:
         return False
 
 
-def ended_after(text: str) -> DoneFrame | None:
-    """ "Yes, that's it.", "No, that's all.", "Stop, you're done.": the end of the lesson
-    said after a yes, a no or a stop and its comma, which add nothing to it; None when the
-    sentence is no such thing."""
+def ended_after(text: str, stop: bool = False) -> DoneFrame | None:
+    """ "Yes, that's it.", "No, that's all.", "Stop, you're done." (with `stop`, for a
+    sentence that reads as nothing else): the end of the lesson said after a yes, a no or a
+    stop and its comma, which add nothing to it; None when the sentence is no such thing."""
     head, comma, rest = text.partition(",")
     if not comma or not rest.strip():
         return None
-    if yes_or_no(head) is None and (len(head.split()) > 2 or not is_stop(head)):
+    if yes_or_no(head) is None and not (stop and len(head.split()) <= 2 and is_stop(head)):
         return None
     try:
         frame = parse(rest.strip())
