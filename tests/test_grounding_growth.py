@@ -202,9 +202,10 @@ def _keys(steps: Iterable[Grounded]) -> list[tuple[str, tuple[tuple[str, str], .
 
 @pytest.mark.parametrize("which", range(len(AGENTS)))
 def test_a_states_grounding_is_its_own_whatever_the_universe_grew_from(which: int) -> None:
-    """A state's grounding has its steps in the order `ground_all` gives them from that
-    state (the order decides ties in search), whichever states its universe grew from: a
-    plan does not depend on what was searched before in the process."""
+    """A state's grounding has the steps `ground_all` gives from that state, in the order
+    of their models and then of their bindings (the order decides ties in search), whichever
+    states its universe grew from: a plan does not depend on what was searched before in
+    the process."""
     agent = AGENTS[which]
     rng = random.Random(200 + which)
     fluent = fluent_predicates(agent.library().models)
@@ -215,8 +216,12 @@ def test_a_states_grounding_is_its_own_whatever_the_universe_grew_from(which: in
         for state in [*states[1:], states[0]]:
             start = state - static
             universe = Universe(models, static, start | universe.fluents, fluent, universe)
-            mine = _keys(universe.ground(start).grounded)
+            grounding = universe.ground(start).grounded
+            mine = _keys(grounding)
             alone = _keys(Universe(models, static, start, fluent).ground(start).grounded)
             assert mine == alone
-            kept = set(mine)
-            assert [k for k in _keys(ground_all(models, static | start)) if k in kept] == mine
+            rank = {id(m): r for r, m in enumerate(models)}
+            order = [(rank[id(m)], tuple(sorted(b.items()))) for m, b, _ in grounding]
+            assert order == sorted(order)
+            fresh = _keys(ground_all(models, static | start))
+            assert set(mine) <= set(fresh)

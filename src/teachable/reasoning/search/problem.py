@@ -3,15 +3,16 @@ grounding of each state in it, and a state, a goal and those steps as a `Problem
 
 States of one world with the same static facts share one `Universe` (the models grounded
 over the static facts and every fluent reached so far); the grounding of a state is the part
-of the universe reachable from its fluents, in the order that state gives its steps (never the
-universe's, which depends on the states it grew from), and states that reach the same part
-in the same passes share one `Grounding` (each decision of a task run, each step
+of the universe reachable from its fluents, its steps in the order of their models and
+bindings (never the universe's, which depends on the states it grew from), and states that
+reach the same part share one `Grounding` (each decision of a task run, each step
 retrospective learning explains), with what is worked out from it once: its index, its
 relaxations for the FF estimate."""
 
 from __future__ import annotations
 
 import threading
+from array import array
 from collections import OrderedDict
 from collections.abc import Iterable, Sequence
 from dataclasses import replace
@@ -91,8 +92,10 @@ class Universe:
         self.adds: list[tuple[int, ...]] = []
         self.effects: list[list[int]] = []  # per step, its entries of conditional effects
         needs: list[list[int]] = []
+        self.step_entries: list[int] = []  # the entry of each step itself
         for i, (_, _, step) in enumerate(self.grounded):
             pre = {lit.atom for lit in step.pre if lit.positive} - static
+            self.step_entries.append(len(self.entries))
             self._entry(i, -1, pre, step.add, needs)
             reached |= step.add
             mine = []
@@ -108,7 +111,7 @@ class Universe:
         self.groundings: OrderedDict[bytes, Grounding] = OrderedDict()
         # which entries fire from each start met (searches from one state come again: a
         # decision, then learning's explanation of the step before it)
-        self.fired: dict[State, bytes] = {}
+        self.fired: dict[State, tuple[bytes, list[int], bytes]] = {}
         self.fired_atoms = 0
 
     def _id(self, a: Atom, needs: list[list[int]]) -> int:
@@ -168,46 +171,51 @@ class Universe:
         return bytes(fired)
 
     def ground(self, start: State) -> Grounding:
-        """The grounding of the state with these static facts whose fluents are `start`."""
-        fired = self.fired.get(start)
-        if fired is None:
-            fired = self.fired[start] = self._reached(start)
+        """The grounding of the state with these static facts whose fluents are `start`.
+
+        Its steps come in the order of their models, then of their bindings' values: never
+        in the universe's own order, which depends on the states it grew from, so the same
+        problem gives the same plan whatever was searched before in the process; and not by
+        the pass that first reaches them either, which differs between starts that reach
+        the same steps (they share one grounding, its relaxations and kept searches)."""
+        kept = self.fired.get(start)
+        if kept is None:
+            fired = self._reached(start)
+            entries = self.step_entries
+            reached = [i for i, e in enumerate(entries) if fired[e]]
+            reached.sort(key=self.ranked.__getitem__)
+            key = fired.translate(_REACHED) + array("I", reached).tobytes()
+            kept = self.fired[start] = (fired, reached, key)
             self.fired_atoms += len(start)
             while self.fired_atoms > FIRED_ATOMS and len(self.fired) > 1:
                 self.fired_atoms -= len(next(iter(self.fired)))
                 del self.fired[next(iter(self.fired))]
-        found = self.groundings.get(fired)
+        fired, reached, key = kept
+        found = self.groundings.get(key)
         if found is not None:
-            self.groundings.move_to_end(fired)
+            self.groundings.move_to_end(key)
             return found
-        # The steps in the order `ground_all` gives them from this start: by the pass that
-        # first reaches them, then by model and binding. Never the universe's own order,
-        # which depends on the states it grew from: the same problem gives the same plan
-        # whatever was searched before in the process.
-        chosen: list[tuple[tuple[int, int, tuple[tuple[str, str], ...]], Grounded, Compiled]] = []
-        step_entry = 0
-        for i, g in enumerate(self.grounded):
+        grounded: list[Grounded] = []
+        steps: list[Compiled] = []
+        for i in reached:
+            g, c = self.grounded[i], self.compiled[i]
             mine = self.effects[i]
-            first = fired[step_entry]
-            step_entry += 1 + len(mine)
-            if not first:
-                continue
-            c = self.compiled[i]
             if not all(fired[e] for e in mine):
-                kept = tuple(e for e, k in zip(g[2].conditional, mine, strict=True) if fired[k])
-                g = (g[0], g[1], replace(g[2], conditional=kept))
+                kept_effects = (e for e, k in zip(g[2].conditional, mine, strict=True) if fired[k])
+                g = (g[0], g[1], replace(g[2], conditional=tuple(kept_effects)))
                 c = compile_step(g[2], self.fluent, self.static)
                 c = None if c is None else self.within.expand(c)
             if c is not None:
-                chosen.append(((first, *self.ranked[i]), g, c))
-        chosen.sort(key=lambda entry: entry[0])
-        grounded = [g for _, g, _ in chosen]
-        steps = [c for _, _, c in chosen]
+                grounded.append(g)
+                steps.append(c)
         found = Grounding(self.fluent, self.static, grounded, steps, self.within)
-        self.groundings[fired] = found
+        self.groundings[key] = found
         while len(self.groundings) > PER_UNIVERSE:
             self.groundings.popitem(last=False)
         return found
+
+
+_REACHED = bytes([0, *[1] * 255])  # a pass number to whether the entry fires at all
 
 
 _universes: OrderedDict[tuple[tuple[ActionModel, ...], State], Universe] = OrderedDict()
