@@ -25,7 +25,7 @@ from paraphrases import (
     T_PANTRY_OPEN,
     Case,
     Lines,
-    _lines,
+    answers,
     refuse,
     same,
     starts,
@@ -64,9 +64,7 @@ def asks(
 ) -> Case:
     """An answer (or a friendly reply) that matches every pattern, changing nothing; an
     empty pattern accepts any reply, or none, that is not a refusal."""
-    return Case(
-        cls, world, _lines(ctx), _lines(said), answer=patterns, unlike=tuple(unlike), note=note
-    )
+    return answers(said, *patterns, ctx=ctx, world=world, unlike=unlike, note=note, cls=cls)
 
 
 YES = r"(?i)\byes\b"

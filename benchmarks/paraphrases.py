@@ -122,10 +122,12 @@ def answers(
     world: str = "office",
     unlike: Sequence[str] = (),
     note: str = "",
+    cls: int = 7,
 ) -> Case:
-    """A question to the robot: the answer matches every pattern, and nothing changes."""
+    """A question to the robot (class 7 unless said): the answer matches every pattern, and
+    nothing changes."""
     return Case(
-        7, world, _lines(ctx), _lines(said), answer=patterns, unlike=tuple(unlike), note=note
+        cls, world, _lines(ctx), _lines(said), answer=patterns, unlike=tuple(unlike), note=note
     )
 
 
