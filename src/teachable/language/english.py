@@ -96,6 +96,7 @@ class English:
     light_verbs: frozenset[str]
     speaker: frozenset[str]
     sources: frozenset[str]
+    destinations: frozenset[str]  # roles of where a thing goes ("to")
     perceiving: frozenset[str]
     wishes: frozenset[str]  # "Would you like a soda?" asks
     dative: str
@@ -162,6 +163,7 @@ def english() -> English:
         light_verbs=frozenset(data["light_verbs"]),
         speaker=frozenset(data["speaker"]),
         sources=frozenset(data["sources"]),
+        destinations=frozenset(data["destinations"]),
         perceiving=frozenset(data["perceiving"]),
         wishes=frozenset(data["wishes"]),
         dative=str(data["dative"]),

@@ -80,8 +80,10 @@ def current_location(values: Mapping[str, str], beliefs: State, name: str = CURR
 
 def without_here(args: list[Arg], here: str | None) -> list[Arg] | None:
     """The arguments without the one that names the room the robot is in, if one does and
-    others are left."""
+    others are left; never a destination ("Take the soda to the kitchen." in the kitchen is
+    a task that takes things somewhere, not a pick-up)."""
     if here is None:
         return None
-    kept = [a for a in args if not (a.kind == "entity" and a.value == here)]
+    goes = english().destinations
+    kept = [a for a in args if not (a.kind == "entity" and a.value == here and a.role not in goes)]
     return kept if kept and len(kept) == len(args) - 1 else None
