@@ -166,6 +166,9 @@ class Answerer:
                 return problem.text
             return messages.say("no_idea", what=q.subject.text)
         entity = grounded.entity
+        if grounded.kind(self.interpreter.entities) == "text":  # words held: "the greeting"
+            name = q.subject.text[:1].upper() + q.subject.text[1:]
+            return messages.say("text_held", name=name, value=entity)
         if q.kind == "known":
             return self.known(entity, beliefs)
         if q.kind == "been_to":

@@ -15,8 +15,10 @@ from teachable.tasks.reasons import Journal, Reason, Run
 from teachable.tasks.rules import PolicyRule
 from teachable.tasks.run import Act, Decision, Impasse, Satisfied, TaskRun
 from teachable.tasks.tcn import Signature, Subgoal
+from teachable.tasks.teaching import is_held
 from teachable.world.atoms import Atom, Literal, State
 from teachable.world.calls import TaskCall
+from teachable.world.entities import names_entity
 from teachable.world.layered import adding
 
 
@@ -64,8 +66,7 @@ class Decider:
     ) -> Decision:
         """The next subtask for the current subgoal: by policy, then by search."""
         key = subgoal.key()
-        texts = {Atom(TEXT, (run.binding[s.var],)) for s in run.tcn.slots if s.kind == "text"}
-        beliefs = adding(beliefs, texts)  # the texts it was given are things it may say
+        beliefs = adding(beliefs, _texts(run, beliefs))  # the texts it has are things it may say
         if subgoal.perform is None:
             if run.holds(subgoal, beliefs):
                 return Satisfied()
@@ -172,3 +173,13 @@ class Decider:
         at = len(plan.whole) - len(plan.steps)
         self.last = Reason("search", plan=plan.whole, at=at, target=goal, enables=enables)
         return step.call
+
+
+def _texts(run: TaskRun, beliefs: State) -> set[Atom]:
+    """The texts a run has to say: those it was given (a text slot) and those it holds (a
+    quoted answer remembered as "the message"), which name no entity."""
+    texts = {run.binding[s.var] for s in run.tcn.slots if s.kind == "text"}
+    for var, value in run.binding.items():
+        if is_held(var) and not names_entity(value, beliefs):
+            texts.add(value)
+    return {Atom(TEXT, (t,)) for t in texts}

@@ -331,7 +331,8 @@ class Executive(Acting, Watching):
                 run.go(node.goto)
                 continue
             if isinstance(decision, Impasse):
-                if decision.unknown:
+                if decision.unknown and decision.unknown not in run.unknown_said:
+                    run.unknown_said.add(decision.unknown)  # said once, not after every step
                     self.emit("error", messages.say("unknown_goal", name=decision.unknown), None)
                 if run.reflex:  # a trigger's response that cannot go on is given up
                     self.stack.remove(run)

@@ -20,6 +20,7 @@ from teachable.tasks.run import TaskRun
 from teachable.tasks.teaching import is_held
 from teachable.world.atoms import Atom, State, parse_literal
 from teachable.world.calls import Arg, TaskCall
+from teachable.world.entities import names_entity
 
 Outcome = typing.Literal["done", "asked", "refused"]
 Emit = Callable[[str, str, TaskCall | None], None]
@@ -63,13 +64,12 @@ class Mind:
             run.binding[f"?{name}"] = value
             if run.anonymous:  # "Remember the stapler as the tool.", said alone
                 self.session[name] = value
-            said = messages.say("remembered", value=self.name(value), name=words)
+            said = messages.say("remembered", value=self._shown(value, beliefs), name=words)
         else:
             owner = self.value(run, args["of"], beliefs) or args["of"].value
             self._memorize(Atom(name, (owner, value)))
-            said = messages.say(
-                "memorized", value=self.name(value), name=words, owner=self.name(owner)
-            )
+            shown = self._shown(value, beliefs)
+            said = messages.say("memorized", value=shown, name=words, owner=self.name(owner))
         self.emit("message", said, None)
         return "done"
 
@@ -82,7 +82,7 @@ class Mind:
         words = {"name": _words(args[""]), "owner": self.name(owner)}
         if found:
             run.binding[f"?{name}"] = found[0]
-            said = messages.say("recalled", value=self.name(found[0]), **words)
+            said = messages.say("recalled", value=self._shown(found[0], beliefs), **words)
         else:
             run.binding.pop(f"?{name}", None)  # unknown: a condition may test it
             said = messages.say("not_recalled", **words)
@@ -156,6 +156,10 @@ class Mind:
         found = next(match((lit,), beliefs), None)
         var = next((a for a in lit.atom.args if a.startswith("?")), None)
         return found[var] if found is not None and var is not None else None
+
+    def _shown(self, value: str, beliefs: State) -> str:
+        """A value as said: an entity by its name ("the kitchen"), a text quoted."""
+        return self.name(value) if names_entity(value, beliefs) else f"'{value}'"
 
     def _known(self, beliefs: State) -> set[Atom]:
         return set(beliefs) | set(self.knowledge.facts)

@@ -130,7 +130,10 @@ class MindHearing:
                and name_of(np) in held}  # fmt: skip
         ex = self.executive
         if isinstance(frame, GoalFrame) and ex.stack and ex.stack[-1].open:
-            heads = english().mind["values"]
+            # a value's usual words, and the word of a concept the task was given ("Tell
+            # David a message.": "the message" is the one its steps will come to hold)
+            concepts = [s.concept for s in ex.stack[-1].tcn.explicit_slots if s.kind == "concept"]
+            heads = {*english().mind["values"], *concepts}
             for np in _phrases(frame):
                 if np in out or np.determiner != "the" or np.head not in heads:
                     continue

@@ -130,6 +130,10 @@ class Recounting:
             return messages.say("learned_nothing", task=self.saying.lexicon.examples["task"])
         return messages.say("learned", examples=messages.alternatives(list(examples), "and"))
 
+    def _value(self, value: str) -> str:
+        """A value held, as said: a thing by its name, a text (an answer) quoted."""
+        return self.saying.name(value) if value in self.saying.entities() else f"'{value}'"
+
     def remembered(self, held: dict[str, str]) -> str:
         """ "What do you remember?": the values kept in semantic memory, and those held for
         the task at hand."""
@@ -145,7 +149,7 @@ class Recounting:
             for a in sorted(self.executive.knowledge.facts, key=_order)
         ]
         said += [
-            messages.say("held", name=k.replace("-", " "), value=self.saying.name(v))
+            messages.say("held", name=k.replace("-", " "), value=self._value(v))
             for k, v in sorted(held.items())
         ]
         return " ".join(said) if said else messages.say("remember_nothing")

@@ -25,6 +25,12 @@ ENGLISH_ZIPF = 1.0  # words rarer than this in English are taken as unknown word
 class Grounded:
     entity: str
 
+    def kind(self, entities: Mapping[str, Entity]) -> str:
+        """An argument's kind: "entity" for a thing (or a value not known yet, `?x`), "text"
+        for words held as a value ("the message": 'Bethany says hi')."""
+        text = self.entity not in entities and not self.entity.startswith("?")
+        return "text" if text else "entity"
+
 
 @dataclass(frozen=True, slots=True)
 class Concept:

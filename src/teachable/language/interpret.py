@@ -403,8 +403,8 @@ class Interpreter:
             else here_is(value, self.lexicon.values, beliefs)
         )
         g = here or self.ground(value, beliefs, overrides)  # "Wait here.": where it is
-        if isinstance(g, Grounded):
-            return Arg(role, g.entity, "entity")
+        if isinstance(g, Grounded):  # a thing, or words held ("Say the message to David.")
+            return Arg(role, g.entity, g.kind(self.entities))
         if isinstance(g, Concept):
             return Arg(role, g.word, "concept")
         problem = self.problem_of(g)

@@ -63,10 +63,11 @@ def read_mental(
 
     if kind in ("remember", "memorize") and len(objects) == 1 and len(as_) == 1:
         what, named = objects[0], as_[0]
-        if not isinstance(what, NounPhrase) or not isinstance(named, NounPhrase):
+        if not isinstance(what, NounPhrase | Quoted) or not isinstance(named, NounPhrase):
             return None
-        problem = thing(what)
-        if problem is not None:
+        if isinstance(what, Quoted):  # 'Remember "Good morning" as the greeting.'
+            args.append(Arg("", what.text, "text"))
+        elif (problem := thing(what)) is not None:
             return problem
         target = named.part or named
         args.append(Arg("as", name_of(target), "concept"))

@@ -137,6 +137,7 @@ TEMPLATES = {
         "'Why did you ...?'"
     ),
     "no_idea": "I don't know what {what} is.",
+    "text_held": "{name} is '{value}': words I remember, not a thing in the world.",
     "can_do": "I can do these from the start: {examples}.",
     "learned": "You have taught me these: {examples}.",
     "teach_me": "To teach me a new task, tell me to do it, as in '{task}'",

@@ -58,6 +58,7 @@ class TaskRun:
     advances_parent: bool = False  # finishing it satisfies the parent's procedural subgoal
     instructed: bool = False  # the instructor named it (else the agent chose it)
     seen: set[tuple[int, State]] = field(default_factory=set)  # to notice going in circles
+    unknown_said: set[str] = field(default_factory=set)  # values its goal needs, said unknown
     # Teaching: the task is open while the instructor is still saying what it is (a new
     # task, or a learned one that met a case it was not taught); an open task that runs out
     # of nodes asks what comes next instead of ending.

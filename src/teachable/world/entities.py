@@ -13,6 +13,12 @@ KINDS = ("object", "person", "location", "robot")
 SELF = "self"
 
 
+def names_entity(value: str, facts: State) -> bool:
+    """Whether a value held or said is an entity of these facts (its kind is among them),
+    not a text ("Bethany says hi", an answer remembered as the message)."""
+    return any(Atom(kind, (value,)) in facts for kind in KINDS)
+
+
 @dataclass(frozen=True, slots=True)
 class Entity:
     """An object, person or location (or the robot, `self`).
