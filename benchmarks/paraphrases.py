@@ -1335,3 +1335,9 @@ CASES += [
 from everyday import CASES as EVERYDAY  # noqa: E402  (it builds on the helpers above)
 
 CASES += EVERYDAY
+
+# -- everyday wordings, second part (classes 24-37): benchmarks/everyday2.py ----------------
+
+from everyday2 import CASES as EVERYDAY2  # noqa: E402  (it builds on the helpers above)
+
+CASES += EVERYDAY2

@@ -209,7 +209,9 @@ def test_the_paraphrase_suite_does_not_fall_back() -> None:
     first = part([j for j in report.judged if j.case.cls <= 9])
     assert first.score >= 0.88, first
     assert first.wrong <= 8, first
-    everyday = part([j for j in report.judged if j.case.cls >= 10])
+    # classes 10-23 only: those of benchmarks/everyday2.py (24 and up) are a measure written
+    # before their mechanisms, with no floor of their own yet
+    everyday = part([j for j in report.judged if 10 <= j.case.cls <= 23])
     assert everyday.cases >= 120, everyday
     assert everyday.score >= 0.65, everyday
     assert everyday.wrong <= 17, everyday

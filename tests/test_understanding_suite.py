@@ -167,8 +167,13 @@ def test_the_suite_is_well_formed() -> None:
     assert sum(c.world == "tabletop" for c in cases) >= 40
     # the held-out everyday wordings (benchmarks/everyday.py) are in the suite, in their classes
     held_out = paraphrases.EVERYDAY  # appended by paraphrases.py (imported through it)
-    assert [c for c in cases if c.cls >= 10] == held_out and len(held_out) >= 120
+    assert [c for c in cases if 10 <= c.cls <= 23] == held_out and len(held_out) >= 120
     assert {c.cls for c in held_out} == set(range(10, 24))
+    # and their second part (benchmarks/everyday2.py), after them
+    second = paraphrases.EVERYDAY2
+    assert [c for c in cases if c.cls >= 24] == second and len(second) >= 150
+    assert {c.cls for c in second} == set(range(24, 38))
+    assert cases[-len(second) :] == second
     assert len({(c.world, c.context, c.said) for c in cases}) == len(cases), "duplicates"
     with pytest.raises(ValueError):
         Case(1, "office", (), ("x",))  # no expected meaning
