@@ -225,3 +225,26 @@ def test_a_states_grounding_is_its_own_whatever_the_universe_grew_from(which: in
             assert order == sorted(order)
             fresh = _keys(ground_all(models, static | start))
             assert set(mine) <= set(fresh)
+
+
+@pytest.mark.parametrize("which", range(len(AGENTS)))
+def test_a_universe_grows_from_one_made_with_equal_models_that_are_other_objects(
+    which: int,
+) -> None:
+    """Universes are kept by the value of their models: a search with models equal to those
+    of an earlier one but made anew (a task's models rebuilt, as a kept goal does) grows that
+    universe, and its steps keep the order of their models."""
+    agent = AGENTS[which]
+    rng = random.Random(300 + which)
+    fluent = fluent_predicates(agent.library().models)
+    for models in _model_sets(agent, rng):
+        states = _states(agent, models, rng)
+        static = frozenset(a for a in states[0] if a.pred not in fluent)
+        first = Universe(models, static, states[0] - static, fluent)
+        copies = [replace(m) for m in models]  # equal, not the same objects
+        assert copies == models and all(c is not m for c, m in zip(copies, models, strict=True))
+        for state in states[1:]:
+            start = state - static
+            grown = Universe(copies, static, start | first.fluents, fluent, first)
+            alone = Universe(copies, static, start | first.fluents, fluent)
+            assert _keys(grown.ground(start).grounded) == _keys(alone.ground(start).grounded)

@@ -45,6 +45,20 @@ def _compiled(
     return grounded, [compile_step(g[2], fluent, static) for g in grounded]
 
 
+def _ranks(models: Sequence[ActionModel], grounded: Iterable[Grounded]) -> dict[int, int]:
+    """Each grounded step's model's place in `models`, by identity. A universe grown from
+    one made with equal models that are other objects (the key of a universe is their
+    value) holds those too: they take the place of the model they equal."""
+    rank = {id(m): r for r, m in enumerate(models)}
+    others = [m for m, _, _ in grounded if id(m) not in rank]
+    if others:
+        by_value: dict[ActionModel, int] = {}
+        for r, m in enumerate(models):
+            by_value.setdefault(m, r)
+        rank.update((id(m), by_value[m]) for m in others)
+    return rank
+
+
 class Universe:
     """Every step the models can reach from any state with these static facts whose fluents
     lie in `fluents`, a set closed under the relaxed steps: the grounding of one such state
@@ -72,7 +86,7 @@ class Universe:
         if grown is not None and grown.fluent == self.fluent and grown.static == static:
             before, made = (grown.grounded, static | grown.fluents), grown.made
         self.grounded = ground_all(models, static | fluents, before)
-        rank = {id(m): r for r, m in enumerate(models)}
+        rank = _ranks(models, self.grounded)
         self.ranked = [(rank[id(m)], tuple(sorted(b.items()))) for m, b, _ in self.grounded]
         # each step compiled over fluents, before its patterns are expanded (by identity:
         # a grown universe keeps the steps it had)
