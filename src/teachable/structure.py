@@ -8,6 +8,7 @@ says what comes of it."""
 from __future__ import annotations
 
 import typing
+from collections.abc import Mapping
 from dataclasses import dataclass, replace
 
 from teachable.acting import Question
@@ -38,6 +39,7 @@ from teachable.language.interpret import Command, Interpreter, Offer, Overrides,
 from teachable.language.mental import name_of, read_mental
 from teachable.language.object_states import stated
 from teachable.language.together import each_of
+from teachable.learning.variables import general_condition
 from teachable.mind import held_values
 from teachable.tasks import shaping
 from teachable.tasks.tcn import Condition
@@ -193,7 +195,8 @@ class Structures:
         else:
             test = Condition(times=frame.times or 1)
         if frame.body is None:
-            shaping.begin_loop(ex.task_at_hand(), test)
+            run = ex.task_at_hand()
+            shaping.begin_loop(run, _general(test, run.binding))
             return Asked(ex.advance())
         if isinstance(frame.body, StepsFrame):
             return self._loop_of_steps(frame.body, test, reading, overrides)
@@ -221,7 +224,7 @@ class Structures:
             self.interpreter.note(command.call)  # "it" in the next step
             commands.append(command)
         run = ex.task_at_hand()
-        shaping.begin_loop(run, test, reading.witness)
+        shaping.begin_loop(run, _general(test, run.binding), reading.witness)
         for command in commands:
             asked = ex.instruct(command, witness=reading.witness)
             if asked == "refused" or not ex.stack or ex.stack[-1] is not run:
@@ -365,3 +368,9 @@ class Structures:
                 if known is not None and a != SELF and (known.kind == "person") == person:
                     return a
         return None
+
+
+def _general(test: Condition, binding: Mapping[str, str]) -> Condition:
+    """A loop's condition over the task's slots ("while there is something on the table"
+    of "Clear the table." is of whatever it clears), as the executive makes a branch's."""
+    return general_condition(test, binding) or test
