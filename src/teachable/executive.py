@@ -190,25 +190,40 @@ class Executive(Acting, Watching):
         self.see_to(run, when)
         now = shaping.entered_now(run, when, self.beliefs, self.now)
         general = general_call(command.call, {**(witness or {}), **run.binding})
+        before = shaping.Untaught.of(run) if when is None and repeat is None else None
         taught = shaping.teach(run, Subgoal(perform=general, when=when), now)
         if repeat is not None:
             run.closing.add(run.loops[-1])
         if not now or (repeat is not None and repeat.each and command.kind != "new"):
             return self.advance()  # "every block": each member in turn, as the loop takes it
-        return self._step(run, command, taught.tag, True)
+        return self._step(run, command, taught.tag, True, before)
 
-    def _step(self, run: TaskRun | None, command: Command, tag: str | None, node: bool) -> Asking:
+    def _step(
+        self,
+        run: TaskRun | None,
+        command: Command,
+        tag: str | None,
+        node: bool,
+        untaught: shaping.Untaught | None = None,
+    ) -> Asking:
         """Do an instructed subtask in the run (marking its steps with `tag`); `node` says
-        it is a node of the run's graph, done once the subtask is."""
+        it is a node of the run's graph, done once the subtask is. A step taught now that
+        the world refuses (`untaught`: the task as it was before it) is not kept: the reason
+        is said, and what to do next is asked again."""
         if command.kind != "primitive":
             if not self._push(command, tag, node, True):
                 return "refused"
             return self.advance()
         assert run is not None
+        proposals = len(run.proposals)
         self._note_proposal(run, command.call)
         result = self._with_prerequisites(run, command.call, tag)
         if result in ("asked", "help"):
-            return self._paused(result, lambda: self._step(run, command, tag, node))
+            return self._paused(result, lambda: self._step(run, command, tag, node, untaught))
+        if result == "refused" and untaught is not None:
+            untaught.restore(run)
+            del run.proposals[proposals:]
+            return self.advance()
         done = run.current()
         if node and done is not None:
             run.go(done.goto)

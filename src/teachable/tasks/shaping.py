@@ -6,7 +6,7 @@ the task stack; no I/O."""
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
 from teachable.tasks.episode import EpisodeStep
 from teachable.tasks.graph import append, close_loop, owner
@@ -78,6 +78,26 @@ def entered_now(run: TaskRun, when: Condition | None, beliefs: State, now: int =
     run.reached.pop(0, None)
     run.chosen.pop(0, None)
     return entered
+
+
+@dataclass(frozen=True, slots=True)
+class Untaught:
+    """A task being taught as it was before a node was taught: to take that node back when
+    the world refuses its step the first time (a step that cannot be done is not learned)."""
+
+    tcn: TCN
+    index: int
+    entered: int | None
+    taught_entered: bool
+    entered_any: bool
+
+    @staticmethod
+    def of(run: TaskRun) -> Untaught:
+        return Untaught(run.tcn, run.index, run.entered, run.taught_entered, run.entered_any)
+
+    def restore(self, run: TaskRun) -> None:
+        run.tcn, run.index, run.entered = self.tcn, self.index, self.entered
+        run.taught_entered, run.entered_any = self.taught_entered, self.entered_any
 
 
 def teach(run: TaskRun, node: Subgoal, now: bool) -> Subgoal:

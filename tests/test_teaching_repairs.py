@@ -1,0 +1,43 @@
+"""What a lesson keeps: a loop's condition over the task's slots whatever form the loop was
+said in, and never a step the world refused when it was taught."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from conftest import actions, errors, questions, tell_all
+
+from teachable import Agent
+from teachable.world.atoms import parse_atom
+
+
+def test_a_loop_of_several_steps_is_over_the_thing_the_task_was_given(tmp_path: Path) -> None:
+    memory = tmp_path / "memory.sqlite"
+    agent = Agent(memory=memory)
+    tell_all(
+        agent,
+        [
+            "Clear the table.",
+            "While there is something on the table, pick it up and put it in the garbage.",
+            "You are done.",
+        ],
+    )
+    assert parse_atom("in(package, garbage)") in agent.state
+    again = Agent(memory=memory)
+    cleared = again.tell("Clear the desk.")  # not the table it was taught with
+    assert "pick-up(book)" in actions(cleared) and "pick-up(glass)" in actions(cleared)
+    assert parse_atom("in(book, garbage)") in again.state
+    assert parse_atom("in(glass, garbage)") in again.state
+
+
+def test_a_step_the_world_refuses_while_it_is_taught_is_not_learned(tmp_path: Path) -> None:
+    memory = tmp_path / "memory.sqlite"
+    agent = Agent(memory=memory)
+    tell_all(agent, ["Tidy the kitchen."])
+    refused = agent.tell("Open the table.")
+    assert errors(refused) and questions(refused) == ["What is the goal or first subtask?"]
+    tell_all(agent, ["Pick up the soda.", "You are done."])
+    again = Agent(memory=memory)
+    tidied = again.tell("Tidy the kitchen.")
+    assert errors(tidied) == [] and questions(tidied) == []
+    assert actions(tidied) == ["pick-up(soda)"]
