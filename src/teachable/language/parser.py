@@ -19,6 +19,7 @@ from lark.exceptions import LarkError, UnexpectedCharacters, UnexpectedToken, Vi
 
 from teachable.errors import ParseFailure
 from teachable.language.compiled import lalr_parser
+from teachable.language.conditions_said import ConditionForms
 from teachable.language.corrections import CorrectionForms
 from teachable.language.frames import (
     CATEGORY,
@@ -29,14 +30,12 @@ from teachable.language.frames import (
     Clause,
     ClockFrame,
     CommandFrame,
-    ConditionFrame,
     DoneFrame,
     FactFrame,
     ForgetFrame,
     Frame,
     FrameArg,
     GoalFrame,
-    LoopFrame,
     NounPhrase,
     Number,
     QuestionFrame,
@@ -70,7 +69,7 @@ load = _lark  # the parser, loaded now rather than by the first sentence (a fron
 
 
 @v_args(inline=True)
-class _ToFrames(QuestionForms, TimingForms, CorrectionForms, StepForms):
+class _ToFrames(QuestionForms, TimingForms, CorrectionForms, StepForms, ConditionForms):
     """One method per grammar rule; `text` is the original sentence, for exact substrings."""
 
     def __init__(self, text: str) -> None:
@@ -171,19 +170,6 @@ class _ToFrames(QuestionForms, TimingForms, CorrectionForms, StepForms):
 
     def more(self, *words: Token) -> str:  # "Another goal is ...", "The goal is also ..."
         return "more"
-
-    def conditional(self, *items: Clauses | CommandFrame | GoalFrame) -> ConditionFrame:
-        body = next(i for i in items if isinstance(i, CommandFrame | GoalFrame | StepsFrame))
-        return ConditionFrame(self.text.strip(), _flat(items), body)
-
-    def otherwise(self, body: CommandFrame | GoalFrame) -> ConditionFrame:
-        return ConditionFrame(self.text.strip(), (), body, otherwise=True)
-
-    def repeated(self, body: CommandFrame, test: str, *clauses: Clauses) -> LoopFrame:
-        return LoopFrame(self.text.strip(), body, 0, _flat(clauses), test == "until")
-
-    def loop_test(self, word: Token) -> str:
-        return word.lower()
 
     def wish(self, *items: Clauses | NounPhrase) -> GoalFrame:
         return GoalFrame(self.text.strip(), _flat(items))

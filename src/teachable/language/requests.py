@@ -186,6 +186,8 @@ def _plain(text: str) -> str:
                 first, changed = after + 1, True
                 break
         for phrase in words.opening.get(low[first] if first < last else "", ()):
+            if _opens_condition(low, first):
+                break  # "So long as the soda is ...": the condition's own "so"
             if last - first > len(phrase) and low[first : first + len(phrase)] == phrase:
                 if _asks_seen(phrase, low[first + len(phrase) : first + len(phrase) + 2]):
                     continue  # "Can you see the soda?", "Would you like a soda?"
@@ -268,6 +270,10 @@ _NOT_AFTER_LIGHT = frozenset(
         "around",
     ]
 )
+
+
+def _opens_condition(low: tuple[str, ...], at: int) -> bool:
+    return any(low[at : at + len(p)] == p for p in english().condition_phrases if len(p) > 1)
 
 
 def _label(low: tuple[str, ...], first: int, last: int) -> int:
