@@ -148,7 +148,7 @@ def test_a_condition_about_what_was_not_seen_is_looked_at_not_taken_as_false(
     assert "I don't know yet whether David is in the main office: I go and see." in [
         e.text for e in branch
     ]
-    assert actions(branch) == ["say(Good morning, David.,david)"]
+    assert actions(branch) == ["go-to(main-office)", "say(Good morning, David.,david)"]
     tell_all(agent, ["Otherwise say 'David is out.'", "You are done."])
     again = Agent(memory=memory)  # nothing seen after a restart: it looks again
     welcome = again.tell("Welcome David.")
@@ -161,10 +161,10 @@ def test_a_negated_condition_is_looked_at_too() -> None:
     agent = Agent()
     tell_all(agent, ["Check on David."])
     checked = agent.tell("If David is not in the main office then go to the kitchen.")
-    assert actions(checked) == []  # he is there: no step
+    assert actions(checked) == ["go-to(main-office)"]  # it went to see; he is there: no step
     assert atom("at", "self", "main-office") in agent.state  # it went to see
     looked = agent.tell("If the stapler is in the copy room then say 'Found it.'")
-    assert actions(looked) == ["say(Found it.)"]
+    assert actions(looked) == ["go-to(copy-room)", "say(Found it.)"]
 
 
 def test_a_condition_on_a_kind_is_known_without_looking() -> None:
@@ -240,7 +240,7 @@ def test_a_condition_said_first_needs_no_comma(said: str) -> None:
     tell_all(agent, ["Check on David.", "Go to the kitchen."])
     heard = agent.tell(said)
     assert errors(heard) == []
-    assert actions(heard) == []  # he is in the main office: it went to see
+    assert actions(heard) == ["go-to(main-office)"]  # it went to see: he is there
     tell_all(agent, ["You are done.", "! David is in the kitchen."])
     assert actions(agent.tell("Check on David.")) == ["go-to(kitchen)", "say(David is not here.)"]
 

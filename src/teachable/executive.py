@@ -30,11 +30,13 @@ from teachable.reasoning.models import ActionModel
 from teachable.tasks import shaping
 from teachable.tasks.episode import Episode
 from teachable.tasks.graph import sealed
+from teachable.tasks.reasons import Reason
 from teachable.tasks.run import Impasse, Satisfied, TaskRun
 from teachable.tasks.tcn import END, NEXT, Condition, Signature, Subgoal
 from teachable.tasks.teaching import Unbound
 from teachable.watching import Parked, Trigger, Watching
 from teachable.world.atoms import Literal, State
+from teachable.world.calls import TaskCall
 from teachable.world.entities import World
 from teachable.world.simulator import Simulator
 
@@ -139,7 +141,13 @@ class Executive(Acting, Watching):
             return
         said = [Literal(lit.atom) for lit in unknown]  # "whether David is in the kitchen"
         self.emit("message", messages.say("go_see", what=self.saying.clauses(said)), None)
-        self.finder.look(unknown, self.beliefs)
+        why = Reason("seeing", target=tuple(said))  # to see whether they hold
+
+        def moved(call: TaskCall, before: State) -> None:  # its own action, reported
+            self.decider.journal.note(call, self.stack, before, False, why)
+            self.emit("action", self.phrasing.action(call), call)
+
+        self.finder.look(unknown, self.beliefs, moved)
         self.perceive()
         for lit in self.finder.unknown(said, self.beliefs, again=True):
             what = self.saying.clause(lit)

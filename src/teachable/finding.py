@@ -34,6 +34,8 @@ from teachable.world.calls import TaskCall
 from teachable.world.entities import SELF
 from teachable.world.simulator import Outcome, Simulator
 
+Moved = Callable[[TaskCall, State], None]  # a move done, and the beliefs before it
+
 
 class Finder:
     """The agent's search for what its find does not see, over one world: what it was told
@@ -54,6 +56,7 @@ class Finder:
         self._changing = frozenset(p for m in self.models for p in m.changes())
         self.beliefs: State = frozenset()
         self._library = ModelLibrary(())
+        self._moved: Moved | None = None  # told of each move, while it goes and sees
 
     def execute(self, call: TaskCall, beliefs: State) -> Outcome:
         """Run a primitive in the world; a find of what is not in view looks for it, and is
@@ -114,12 +117,23 @@ class Finder:
             and any(_movable(e, beliefs) and not _seen(e, beliefs) for e in lit.atom.args)
         )
 
-    def look(self, literals: Iterable[Literal], beliefs: State) -> list[str]:
+    def look(
+        self, literals: Iterable[Literal], beliefs: State, moved: Moved | None = None
+    ) -> list[str]:
         """Go and see what each literal says: a room it names, the inside of a closed
         container it names, else wherever the thing may be, as a find looks for it. The
-        rooms passed, in order; what is seen is perceived on the way."""
+        rooms passed, in order; what is seen is perceived on the way. Each move done is
+        told to `moved` (with the beliefs before it): unlike a find's, they are the agent's
+        own actions, which it reports."""
         self.beliefs = beliefs
         self._library = ModelLibrary(self.models)
+        self._moved = moved
+        try:
+            return self._look(literals)
+        finally:
+            self._moved = None
+
+    def _look(self, literals: Iterable[Literal]) -> list[str]:
         path: list[str] = []
         for lit in literals:
             args = lit.atom.args
@@ -187,7 +201,9 @@ class Finder:
             if not outcome.ok:
                 return False
             path.extend(outcome.path)
-            self.beliefs = self.perceive()
+            before, self.beliefs = self.beliefs, self.perceive()
+            if self._moved is not None:
+                self._moved(call, before)
             return lit.holds(self.beliefs)
         return False
 

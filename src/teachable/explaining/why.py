@@ -74,6 +74,8 @@ class Explainer:
         why, frame = entry.why, entry.frame
         if frame is not None and frame.anonymous:
             frame = None  # a structure said outside any task: told
+        if why.how == "seeing":  # gone to see whether a condition held
+            return messages.say("why_seeing", what=self.saying.clauses(list(why.target)))
         if why.how == "told" or (frame is None and why.enables is None):
             return messages.say("why_told")
         if why.how == "procedure":

@@ -216,6 +216,7 @@ TEMPLATES = {
     # explanations (explaining.py): why a subtask was done
     "why_nothing": "I have not done anything yet.",
     "why_told": "You told me to.",
+    "why_seeing": "To see whether {what}.",
     "why_procedure": "Because you told me to when you taught me to {task}.",
     "why_procedure_if": (
         "Because {condition}, and when you taught me to {task}, you told me to {step} then."

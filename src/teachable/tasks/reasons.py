@@ -20,7 +20,7 @@ from teachable.world.calls import TaskCall
 
 # policy: a learned rule chose it; search: the first step of a plan found with the models;
 # procedure: a procedural subgoal of the task; told: the instructor named it.
-How = typing.Literal["policy", "search", "procedure", "told"]
+How = typing.Literal["policy", "search", "procedure", "told", "seeing"]  # seeing: a condition
 KEPT = 500  # subtasks the journal remembers at most
 ATOMS = 1_000_000  # atoms of the beliefs it keeps at most (about 30 MB), in a large world
 
