@@ -179,6 +179,7 @@ class Answerer:
             phrase = f"{q.task} {self._name(entity)}"
             return messages.say("did_not", phrase=phrase) + " " + self.where(entity, beliefs)
         if q.kind == "where":
+            self.interpreter.referents.note_where(entity, beliefs)  # "Go there." next
             return self.where(entity, beliefs)
         if q.kind in ("contents", "who"):
             return self.contents(entity, q.relation or "in", q.kind == "who", beliefs)

@@ -19,6 +19,7 @@ from teachable.executive import Executive
 from teachable.instead import Instead
 from teachable.language import messages
 from teachable.language.commas import comma_after_condition
+from teachable.language.ending import ended_task
 from teachable.language.frames import (
     AgainFrame,
     CommandFrame,
@@ -151,6 +152,7 @@ class Dialog(Conversation):
         if isinstance(meant := self.structures.meant(frame), Problem):
             return self._problem(meant, frame, {})  # "Don't open the fridge."
         frame = meant  # "Keep the fridge closed.": a goal; "Close them.": each of two
+        frame = ended_task(frame, self.executive.stack)  # "The cleaning is finished."
         if isinstance(frame, CorrectionFrame):
             frame = self.instead.marked(frame, back)  # "Wrong one.", "... instead of ..."
         if unanswerable(frame, plain):  # "What is the meaning of ...?"

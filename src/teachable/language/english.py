@@ -112,12 +112,15 @@ class English:
     condition_openers: frozenset[str]  # "if", "while": a condition said before its step
     condition_phrases: tuple[tuple[str, ...], ...]  # the same, whole: "so long as"
     conditions_asking: frozenset[str]  # "Check if ...": an "if" that asks whether
+    ending_states: frozenset[str]  # "The cleaning is finished.": the task at hand is over
     asking: Asking
     social: Social
     together: frozenset[str]  # "them": all the things named together
     object_states: dict[str, frozenset[str]]  # "keep", "leave": a state after the object
     back: frozenset[str] = frozenset()  # "back" in "Turn it back on": left out
     back_before: frozenset[str] = frozenset()  # the words after which it is
+    emphasis: frozenset[str] = frozenset()  # "right" in "Wait right here": left out
+    emphasis_before: frozenset[str] = frozenset()  # before "here" and "there"
 
     @functools.cached_property
     def opening(self) -> dict[str, tuple[tuple[str, ...], ...]]:
@@ -181,6 +184,7 @@ def english() -> English:
         condition_openers=frozenset(p[0] for p in phrases("openers", data["conditions"])),
         condition_phrases=phrases("openers", data["conditions"]),
         conditions_asking=frozenset(data["conditions"]["asking"]),
+        ending_states=frozenset(data["ending"]["states"]),
         asking=Asking(
             **{
                 k: frozenset(v)
@@ -199,6 +203,8 @@ def english() -> English:
         object_states={k: frozenset(v) for k, v in data["object_states"].items()},
         back=frozenset(data["back"]["words"]),
         back_before=frozenset(data["back"]["before"]),
+        emphasis=frozenset(data["emphasis"]["words"]),
+        emphasis_before=frozenset(data["emphasis"]["before"]),
         structure=Structure(
             **{k: frozenset(v) for k, v in data["structure"].items() if k != "counts"},
             counts={k: int(v) for k, v in data["structure"]["counts"].items()},

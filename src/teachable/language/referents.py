@@ -29,6 +29,7 @@ PRONOUNS = {
 }
 SAME = frozenset({"one", "same"})  # "that one", "the same one", "the same"
 PLACE_ROLES = frozenset({"in", "on", "to", "into", "onto", "inside"})
+PLACE_OF = frozenset({"in", "on"})  # the relations that say where a thing is
 
 
 @dataclass
@@ -98,6 +99,24 @@ class Referents:
             if role in PLACE_ROLES:
                 self._push("place", entity)
                 self.place_role = "on" if role in ("on", "onto") else "in"
+
+    def note_where(self, entity: str, beliefs: State) -> None:
+        """An answer said where `entity` is ("It is in the copy room."): "there" is that
+        place from now on, the room it is in last (so the latest), the container or surface
+        it is in or on before."""
+        places: list[tuple[str, str]] = []
+        at = entity
+        while len(places) < 4:
+            found = next(
+                (a for a in beliefs if a.pred in PLACE_OF and len(a.args) == 2 and a.args[0] == at),
+                None,
+            )
+            if found is None or found.args[1] in (p for _, p in places):
+                break
+            places.append((found.pred, found.args[1]))
+            at = found.args[1]
+        for role, place in places:
+            self.note(place, role)
 
     def _push(self, kind: str, entity: str) -> None:
         seen = [e for e in self.last.get(kind, []) if e != entity]

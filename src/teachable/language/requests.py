@@ -306,10 +306,14 @@ def _narrated(low: tuple[str, ...], at: int, last: int, before: str = "") -> boo
 
 
 def _back(low: tuple[str, ...], i: int) -> bool:
-    """Whether word i is "back" before a particle or a place ("Turn it back on."): the
-    command reaches the same without it."""
+    """Whether word i is "back" before a particle or a place ("Turn it back on."), or a word
+    that stresses "here" or "there" ("Wait right here."): the command means the same
+    without it."""
     words = english()
-    return low[i] in words.back and i + 1 < len(low) and low[i + 1] in words.back_before
+    after = low[i + 1] if i + 1 < len(low) else ""
+    return (low[i] in words.back and after in words.back_before) or (
+        low[i] in words.emphasis and after in words.emphasis_before
+    )
 
 
 def _asks_seen(opener: tuple[str, ...], following: tuple[str, ...]) -> bool:
