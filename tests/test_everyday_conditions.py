@@ -96,11 +96,52 @@ def test_a_condition_after_its_command_is_a_conditional_step_of_a_lesson(tmp_pat
     assert questions(run) == [] and actions(run)[-1] == "open(fridge)"
 
 
-def test_an_if_that_asks_whether_is_no_condition() -> None:
+@pytest.mark.parametrize(
+    "line",
+    [
+        "Check if the fridge is open.",
+        "Tell me if the fridge is open.",
+        "Find out if the fridge is open.",
+        "Let me know if the fridge is open.",
+        "See if the pantry is closed.",
+    ],
+)
+def test_an_if_that_asks_whether_is_no_condition(line: str) -> None:
     agent = Agent()
-    heard = agent.tell("Check if the fridge is open.")
+    heard = agent.tell(line)
     assert errors(heard) and "don't understand" in errors(heard)[0]
     assert agent.stack == [] and actions(heard) == []
+
+
+def test_a_said_text_may_have_a_condition_after_it() -> None:
+    agent = Agent()
+    heard = agent.tell("Say 'Hello.' if the soda is in the kitchen.")
+    assert errors(heard) == [] and actions(heard) == ["say(Hello.)"]
+
+
+def test_a_comma_before_the_condition_after_its_command() -> None:
+    assert _same(
+        _heard("Close the fridge, if it is open."), _heard("If the fridge is open, close it.")
+    )
+
+
+def test_there_in_the_condition_is_the_place_the_command_names() -> None:
+    frame = _heard("Go to the copy room if the stapler is there.")
+    assert _same(frame, _heard("If the stapler is in the copy room, go to the copy room."))
+    agent = Agent()
+    went = agent.tell("Go to the copy room if the stapler is there.")
+    assert errors(went) == [] and holds(agent, "at(self, copy-room)")
+
+
+def test_a_condition_on_nothing_held() -> None:
+    agent = Agent()
+    first = agent.tell("If you are not holding anything, pick up the soda.")
+    assert errors(first) == [] and actions(first) == ["pick-up(soda)"]
+    held = agent.tell("Pick up the mug if you aren't holding anything.")
+    assert errors(held) == [] and actions(held) == []
+    tell_all(agent, ["Put down the soda."])
+    free = agent.tell("Pick up the mug if you aren't holding anything.")
+    assert actions(free) == ["pick-up(mug)"]
 
 
 def test_a_condition_after_a_command_in_the_tabletop_world() -> None:

@@ -42,7 +42,11 @@ class ConditionForms(Transformer[Token, object]):
     def conditional_after(self, command: CommandFrame, *clauses: Clauses) -> ConditionFrame:
         """ "Close the pantry if it is open.": never "Check if the fridge is open.", whose
         "if" asks whether (a verb of english.toml's `[conditions] asking`)."""
-        if command.verb in english().conditions_asking:
+        words = english()
+        asking = words.conditions_asking | words.speaker  # "Let me know if ..."
+        if command.verb in words.conditions_asking and all(
+            isinstance(a.value, NounPhrase) and set(a.value.words) <= asking for a in command.args
+        ):  # "Check if ...", "Tell me if ...": but "Say 'Hi.' if David is here."
             raise ParseFailure(self.text)
         said = _clauses(clauses)
         return ConditionFrame(self.text.strip(), _of_command(said, command), command)
@@ -79,19 +83,33 @@ def _negated(clauses: Clauses) -> Clauses:
 
 def _of_command(clauses: Clauses, command: CommandFrame) -> Clauses:
     """The clauses with "it" (or "them") as the thing the command names: its object, else
-    the one noun phrase it has; left as said when it names none or several."""
+    the one noun phrase it has; "there" as the place it names ("Go to the copy room if the
+    stapler is there.": in the copy room, english.toml's `[conditions] there`). Each is left
+    as said when the command names none, or several."""
     phrases = [a.value for a in command.args if isinstance(a.value, NounPhrase)]
     objects = [a.value for a in command.args if a.role == "" and isinstance(a.value, NounPhrase)]
+    there = english().conditions_there
+    places = [
+        (there[a.role], a.value)
+        for a in command.args
+        if a.role in there and isinstance(a.value, NounPhrase)
+    ]
     thing = objects[0] if objects else phrases[0] if len(phrases) == 1 else None
-    if thing is None:
-        return clauses
+    place = places[0] if len(places) == 1 else None
     pronouns = english().together | {"it"}
 
     def named(np: NounPhrase | None) -> NounPhrase | None:
-        if np is not None and np.determiner is None and np.head in pronouns and not np.modifiers:
+        if np is None or np.determiner is not None or np.modifiers:
+            return np
+        if np.head in pronouns and thing is not None:
             return thing
-        return np
+        return place[1] if np.head == "there" and place is not None else np
 
-    return tuple(
-        replace(c, subject=named(c.subject) or c.subject, object=named(c.object)) for c in clauses
-    )
+    def placed(clause: Clause) -> Clause:
+        if clause.relation == "there" and clause.object is None and place is not None:
+            return replace(clause, relation=place[0], object=place[1])  # "is there"
+        return replace(
+            clause, subject=named(clause.subject) or clause.subject, object=named(clause.object)
+        )
+
+    return tuple(placed(c) for c in clauses)

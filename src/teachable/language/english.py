@@ -112,6 +112,7 @@ class English:
     condition_openers: frozenset[str]  # "if", "while": a condition said before its step
     condition_phrases: tuple[tuple[str, ...], ...]  # the same, whole: "so long as"
     conditions_asking: frozenset[str]  # "Check if ...": an "if" that asks whether
+    conditions_there: dict[str, str]  # "Go to the copy room if it is there": "in" it
     ending_states: frozenset[str]  # "The cleaning is finished.": the task at hand is over
     asking: Asking
     social: Social
@@ -184,6 +185,7 @@ def english() -> English:
         condition_openers=frozenset(p[0] for p in phrases("openers", data["conditions"])),
         condition_phrases=phrases("openers", data["conditions"]),
         conditions_asking=frozenset(data["conditions"]["asking"]),
+        conditions_there=dict(data["conditions"]["there"]),
         ending_states=frozenset(data["ending"]["states"]),
         asking=Asking(
             **{

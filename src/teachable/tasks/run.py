@@ -146,8 +146,8 @@ class TaskRun:
         chosen = self.chosen.setdefault(node.id, set())
         # what fits, taken in the order of its names: never in the order the beliefs hash
         # in, which differs between processes ("Put all the blocks on the table.")
-        fits = [
-            (tuple(found[v] for v in free), found)
+        fits = [  # a variable said only under "not" ("not holding anything") stays unbound
+            (tuple(found.get(v, "") for v in free), found)
             for found in match(condition.literals, beliefs, base)
         ]
         if fits and condition.negated:
@@ -156,7 +156,7 @@ class TaskRun:
             if condition.each and values in chosen:
                 continue
             chosen.add(values)
-            self.binding.update({v: found[v] for v in free})
+            self.binding.update({v: found[v] for v in free if v in found})
             return True
         if condition.each:
             chosen.clear()  # every one was done: the set may be gone through again later
