@@ -307,6 +307,11 @@ def test_there_after_an_answer_in_a_lesson() -> None:
         "The cleaning is over.",
         "The cleaning is complete.",
         "The cleaning is done.",
+        "Cleaning is done.",
+        "The kitchen cleaning is done.",
+        "Our task is done.",
+        "Okay, that's it, you're done.",
+        "That is all, we are done.",
     ],
 )
 def test_a_lesson_ended_in_other_words(tmp_path: Path, end: str) -> None:
@@ -332,4 +337,11 @@ def test_another_things_noun_ends_no_lesson() -> None:
     heard = agent.tell("The cleaning is not finished.")
     assert agent.stack and "I am ready for a new task." not in said(heard)
     heard = agent.tell("The soda is finished.")
+    assert agent.stack and "I am ready for a new task." not in said(heard)
+
+
+def test_a_modifier_that_is_not_the_tasks_ends_no_lesson() -> None:
+    agent = Agent()
+    tell_all(agent, ["Clean the kitchen.", "Go to the kitchen."])
+    heard = agent.tell("The fridge cleaning is done.")
     assert agent.stack and "I am ready for a new task." not in said(heard)

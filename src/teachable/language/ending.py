@@ -15,7 +15,7 @@ from teachable.language.frames import DoneFrame, FactFrame, Frame
 from teachable.language.verbs import participle
 from teachable.tasks.run import TaskRun
 
-DETERMINERS = ("the", "this", "our", "my", "your")
+DETERMINERS = (None, "the", "this", "our", "my", "your")  # "Cleaning is done." too
 
 
 def ended_task(frame: Frame, stack: Sequence[TaskRun]) -> Frame:
@@ -29,11 +29,12 @@ def ended_task(frame: Frame, stack: Sequence[TaskRun]) -> Frame:
         or clause.object is not None
         or clause.relation not in english().ending_states
         or subject.determiner not in DETERMINERS
-        or subject.modifiers
         or subject.where
     ):
         return frame
-    return DoneFrame(frame.text) if subject.head in _nouns(stack[-1]) else frame
+    run = stack[-1]
+    said = subject.head in _nouns(run) and set(subject.modifiers) <= _of_arguments(run)
+    return DoneFrame(frame.text) if said else frame
 
 
 def _nouns(run: TaskRun) -> frozenset[str]:
@@ -43,3 +44,9 @@ def _nouns(run: TaskRun) -> frozenset[str]:
     verb = call.name.split("-")[0]
     ing = participle(verb) or messages.english().present_participle(verb)
     return frozenset((*words, ing) if isinstance(ing, str) and ing else words)
+
+
+def _of_arguments(run: TaskRun) -> frozenset[str]:
+    """The words of what the task was given, which may say whose it is: "the kitchen
+    cleaning" of clean the kitchen."""
+    return frozenset(w for a in run.call.args for w in a.value.split("-"))
