@@ -102,8 +102,9 @@ class Referents:
 
     def note_where(self, entity: str, beliefs: State) -> None:
         """An answer said where `entity` is ("It is in the copy room."): "there" is that
-        place from now on, the room it is in last (so the latest), the container or surface
-        it is in or on before."""
+        place from now on, the container or surface it is in or on named last (so the
+        latest: "Put the mug there." after "The soda is on the table, in the kitchen."), the
+        room it is in before."""
         places: list[tuple[str, str]] = []
         at = entity
         while len(places) < 4:
@@ -115,7 +116,7 @@ class Referents:
                 break
             places.append((found.pred, found.args[1]))
             at = found.args[1]
-        for role, place in places:
+        for role, place in reversed(places):
             self.note(place, role)
 
     def _push(self, kind: str, entity: str) -> None:
