@@ -116,8 +116,10 @@ class Referents:
                 break
             places.append((found.pred, found.args[1]))
             at = found.args[1]
-        for role, place in reversed(places):
-            self.note(place, role)
+        for role, place in reversed(places):  # places only: "it" is still the thing asked of
+            self._push("place", place)
+            known = self.world.entities.get(place)
+            self.place_role = role if known is not None and known.kind != "location" else "in"
 
     def _push(self, kind: str, entity: str) -> None:
         seen = [e for e in self.last.get(kind, []) if e != entity]
