@@ -345,3 +345,17 @@ def test_a_modifier_that_is_not_the_tasks_ends_no_lesson() -> None:
     tell_all(agent, ["Clean the kitchen.", "Go to the kitchen."])
     heard = agent.tell("The fridge cleaning is done.")
     assert agent.stack and "I am ready for a new task." not in said(heard)
+
+
+def test_it_in_a_condition_after_a_command_of_two_things_is_asked_about() -> None:
+    agent = Agent()
+    tell_all(agent, ["Pick up the soda."])
+    heard = agent.tell("Put the soda in the fridge if it is open.")
+    assert errors(heard) == [
+        "I don't know whether 'it' in the condition is the soda or the fridge. Please name it"
+        " there, as in 'if the fridge is ...'."
+    ]
+    assert actions(heard) == [] and holds(agent, "grabbed(soda)")
+    tell_all(agent, ["Teach the soda.", "Go to the kitchen."])
+    inside = agent.tell("Put the soda in the fridge unless it is closed.")
+    assert errors(inside) and agent.stack  # in a lesson too: asked, nothing taught

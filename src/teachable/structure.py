@@ -69,6 +69,9 @@ class Structures:
     def condition(self, frame: ConditionFrame, overrides: Overrides) -> Outcome:
         """ "If <clauses> then <step or goal>." and "Otherwise <step or goal>."."""
         ex = self.executive
+        if frame.unclear:  # "Put the soda in the fridge if it is open.": which is "it"?
+            things = messages.alternatives(list(frame.unclear), "or")
+            return Problem(messages.say("unclear_it", things=things, last=frame.unclear[-1]))
         reopened = frame.otherwise and not ex.stack and ex.finished is not None
         if frame.otherwise:
             if reopened and ex.finished is not None:  # after a branch that ended the task

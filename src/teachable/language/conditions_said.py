@@ -49,7 +49,10 @@ class ConditionForms(Transformer[Token, object]):
         ):  # "Check if ...", "Tell me if ...": but "Say 'Hi.' if David is here."
             raise ParseFailure(self.text)
         said = _clauses(clauses)
-        return ConditionFrame(self.text.strip(), _of_command(said, command), command)
+        unclear = _unclear(said, command)
+        return ConditionFrame(
+            self.text.strip(), _of_command(said, command), command, False, unclear
+        )
 
     def unless(self, clauses: Clauses, *items: Clauses | Body) -> ConditionFrame:
         """ "Unless the fridge is closed, close it.": if the fridge is not closed."""
@@ -58,7 +61,7 @@ class ConditionForms(Transformer[Token, object]):
 
     def unless_after(self, command: CommandFrame, clauses: Clauses) -> ConditionFrame:
         said = _of_command(_negated(clauses), command)
-        return ConditionFrame(self.text.strip(), said, command)
+        return ConditionFrame(self.text.strip(), said, command, False, _unclear(clauses, command))
 
     def otherwise(self, body: CommandFrame | GoalFrame) -> ConditionFrame:
         return ConditionFrame(self.text.strip(), (), body, otherwise=True)
@@ -79,6 +82,25 @@ def _clauses(items: tuple[object, ...]) -> Clauses:
 
 def _negated(clauses: Clauses) -> Clauses:
     return tuple(replace(c, negated=not c.negated) for c in clauses)
+
+
+def _pronoun(np: NounPhrase | None) -> bool:
+    if np is None or np.determiner is not None or np.modifiers:
+        return False
+    return np.head in english().together or np.head == "it"
+
+
+def _unclear(clauses: Clauses, command: CommandFrame) -> tuple[str, ...]:
+    """The things "it" in the condition could be, when the command names more than one
+    ("Put the soda in the fridge if it is open."): none is taken for it, the agent asks."""
+    named = [
+        a.value.text
+        for a in command.args
+        if isinstance(a.value, NounPhrase) and not _pronoun(a.value) and a.value.head != "there"
+    ]
+    if len(named) < 2 or not any(_pronoun(c.subject) or _pronoun(c.object) for c in clauses):
+        return ()
+    return tuple(named)
 
 
 def _of_command(clauses: Clauses, command: CommandFrame) -> Clauses:

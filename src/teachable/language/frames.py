@@ -241,6 +241,7 @@ class ConditionFrame:
     clauses: tuple[Clause, ...]
     body: CommandFrame | GoalFrame | StepsFrame
     otherwise: bool = False
+    unclear: tuple[str, ...] = ()  # "Put the soda in the fridge if it is open.": which "it"
 
 
 @dataclass(frozen=True, slots=True)
