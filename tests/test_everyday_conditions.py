@@ -259,7 +259,14 @@ def test_right_here_is_here(line: str) -> None:
 
 
 @pytest.mark.parametrize(
-    "line", ["Put the soda down here.", "Leave it here.", "Put it down right here."]
+    "line",
+    [
+        "Put the soda down here.",
+        "Leave it here.",
+        "Put it down right here.",
+        "Put the soda down over here.",
+        "Drop it right here.",
+    ],
 )
 def test_putting_down_here_is_where_the_robot_is(line: str) -> None:
     agent = Agent()
