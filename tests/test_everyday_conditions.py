@@ -58,6 +58,7 @@ def _same(frame: object, other: object) -> bool:
         ),
         ("Close the fridge if it isn't closed.", "If the fridge is not closed, close the fridge."),
         ("Put the soda down if you're holding it.", "If you are holding the soda, put it down."),
+        ("Open the fridge only if it is closed.", "If the fridge is closed, open the fridge."),
     ],
 )
 def test_a_condition_after_its_command_reads_as_said_first(after: str, first: str) -> None:
