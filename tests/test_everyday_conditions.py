@@ -367,3 +367,20 @@ def test_it_in_a_condition_after_a_command_of_two_things_is_asked_about() -> Non
     tell_all(agent, ["Teach the soda.", "Go to the kitchen."])
     inside = agent.tell("Put the soda in the fridge unless it is closed.")
     assert errors(inside) and agent.stack  # in a lesson too: asked, nothing taught
+
+
+def test_a_wait_that_goes_and_looks_reports_its_walk() -> None:
+    agent = Agent()
+    tell_all(
+        agent,
+        [
+            "Patrol the office until David is in the hallway.",
+            "Go to the main office.",
+            "Go to the copy room.",
+            "You are done.",
+        ],
+    )
+    ended = agent.tell("! David is in the hallway.")
+    assert actions(ended) == ["go-to(hallway)"] and not agent.stack
+    why = said(agent.tell("Why did you go to the hallway?"))[0]
+    assert why == "To see whether David is in the hallway."

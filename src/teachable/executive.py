@@ -10,7 +10,7 @@ after each action in the world. `beliefs` only reads what was perceived last."""
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import replace
 
 from teachable.acting import Acting, Asking, Emit, Question, Result
@@ -141,17 +141,21 @@ class Executive(Acting, Watching):
             return
         said = [Literal(lit.atom) for lit in unknown]  # "whether David is in the kitchen"
         self.emit("message", messages.say("go_see", what=self.saying.clauses(said)), None)
-        why = Reason("seeing", target=tuple(said))  # to see whether they hold
+        self.go_see(unknown)
+        for lit in self.finder.unknown(said, self.beliefs, again=True):
+            what = self.saying.clause(lit)
+            self.emit("message", messages.say("not_seen_so", what=what), None)
+
+    def go_see(self, literals: Sequence[Literal]) -> None:
+        said = tuple(Literal(lit.atom) for lit in literals)
+        why = Reason("seeing", target=said)  # to see whether they hold
 
         def moved(call: TaskCall, before: State) -> None:  # its own action, reported
             self.decider.journal.note(call, self.stack, before, False, why)
             self.emit("action", self.phrasing.action(call), call)
 
-        self.finder.look(unknown, self.beliefs, moved)
+        self.finder.look(literals, self.beliefs, moved)
         self.perceive()
-        for lit in self.finder.unknown(said, self.beliefs, again=True):
-            what = self.saying.clause(lit)
-            self.emit("message", messages.say("not_seen_so", what=what), None)
 
     def task_at_hand(self) -> TaskRun:
         """The run on top of the stack (a task of its own, not learned, if there is none)."""

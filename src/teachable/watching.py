@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import abc
 import typing
+from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 
 from teachable.acting import Emit, Question
@@ -91,6 +92,10 @@ class Watching(abc.ABC):
     @abc.abstractmethod
     def advance(self, floor: int = 0) -> Question | None:
         """Work on the stack above `floor` until it needs the instructor."""
+
+    @abc.abstractmethod
+    def go_see(self, literals: Sequence[Literal]) -> None:
+        """Go and see what the literals say, each move its own action, reported."""
 
     @property
     def now(self) -> int:
@@ -190,8 +195,7 @@ class Watching(abc.ABC):
             if parked.reason == "world" and node is not None:
                 unseen = self.finder.out_of_view(_literals(parked.runs[-1], node), self.beliefs)
                 if unseen:
-                    self.finder.look(unseen, self.beliefs)
-                    self.perceive()
+                    self.go_see(unseen)
         self.floor = len(self.stack)
         question: Question | None = None
         if self._fire():
