@@ -360,8 +360,8 @@ def test_it_in_a_condition_after_a_command_of_two_things_is_asked_about() -> Non
     tell_all(agent, ["Pick up the soda."])
     heard = agent.tell("Put the soda in the fridge if it is open.")
     assert errors(heard) == [
-        "I don't know whether 'it' in the condition is the soda or the fridge. Please name it"
-        " there, as in 'if the fridge is ...'."
+        "'it' may be the soda or the fridge: please name it in the condition ('if the fridge"
+        " is ...')."
     ]
     assert actions(heard) == [] and holds(agent, "grabbed(soda)")
     tell_all(agent, ["Teach the soda.", "Go to the kitchen."])

@@ -118,10 +118,7 @@ TEMPLATES = {
     "loop": "I am back where I was before, and the goal still does not hold.",
     "quote": "Put the words to {verb} in quotes, as in: {verb} '{words}'.",
     "pronoun": "I don't know what '{word}' is: nothing was named before it. Please name it.",
-    "unclear_it": (
-        "I don't know whether 'it' in the condition is {things}. Please name it there, as in "
-        "'if {last} is ...'."
-    ),
+    "unclear_it": "'it' may be {things}: please name it in the condition ('if {last} is ...').",
     "too_few": "I know how to {verb}, but you did not say what to {verb}.",
     "memory_busy": (
         "I know now how to {phrase}, but another process holds the memory file locked, so I "
