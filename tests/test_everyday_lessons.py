@@ -11,6 +11,7 @@ import pytest
 from conftest import actions, errors, questions, tell_all
 
 from teachable import Agent, Event
+from teachable.tasks.tcn import TCN
 from teachable.world.atoms import parse_atom
 
 PREPARE = ["Prepare the kitchen.", "The goal is that the soda is in the garbage."]
@@ -313,3 +314,188 @@ def test_you_before_what_is_no_step_is_left_alone(line: str) -> None:
     tell_all(agent, ["Stash the soda.", "Pick up the soda."])
     events = agent.tell(line)
     assert errors(events) == []
+
+
+# --- one more goal after the first was reached: the task learned as if both were said at once
+
+
+def _learned(lines: list[str], world: str | None = None, memory: Path | None = None) -> TCN:
+    agent = Agent(**({"world": world} if world else {}), **({"memory": memory} if memory else {}))
+    events = tell_all(agent, lines)
+    assert errors(events) == [] and not agent.stack
+    (tcn,) = agent.learned_tasks()
+    return tcn
+
+
+@pytest.mark.parametrize(
+    "more",
+    [
+        "Also, the fridge should be closed.",
+        "The fridge needs to be closed too.",
+        "One more goal: the fridge is closed.",
+        "One more goal: the fridge should be closed.",
+        "The other goal is that the fridge is closed.",
+        "A second goal is that the fridge is closed.",
+        "There is one more goal: the fridge must be closed.",
+        "Plus, the fridge has to be closed.",
+        "Make sure the fridge is closed as well.",
+    ],
+)
+def test_one_more_goal_is_learned_as_if_both_were_said_at_once(tmp_path: Path, more: str) -> None:
+    both = _learned(
+        ["Store the mug.", "The goal is that the mug is in the fridge and the fridge is closed."]
+    )
+    memory = tmp_path / "memory.sqlite"
+    agent = Agent(memory=memory)
+    tell_all(agent, ["Store the mug.", "The mug should be in the fridge."])
+    events = agent.tell(more)
+    assert said(events)[0] == "I take that as one more goal of store the mug: the fridge is closed."
+    assert actions(events) == ["close(fridge)"] and not agent.stack
+    assert agent.learned_tasks() == [both]
+    again = Agent(memory=memory)
+    tell_all(again, ["! The soda is on the table."])
+    repeated = again.tell("Store the soda.")
+    assert questions(repeated) == [] and errors(repeated) == []
+    assert holds(again, "in(soda, fridge)") and holds(again, "closed(fridge)")
+
+
+def test_one_more_goal_at_the_tabletop(tmp_path: Path) -> None:
+    memory = tmp_path / "memory.sqlite"
+    lines = ["Stash the blue block.", "The goal is that the blue block is in the pantry."]
+    both = _learned([lines[0], f"{lines[1][:-1]} and the pantry is closed."], "tabletop")
+    tcn = _learned([*lines, "The other goal is that the pantry is closed."], "tabletop", memory)
+    assert tcn == both
+    again = Agent(world="tabletop", memory=memory)
+    repeated = again.tell("Stash the green block.")
+    assert questions(repeated) == [] and actions(repeated)[-1] == "close(pantry)"
+    assert holds(again, "in(green-block, pantry)") and holds(again, "closed(pantry)")
+
+
+def test_the_first_and_the_other_goal_in_a_lesson_are_both_reached(tmp_path: Path) -> None:
+    memory = tmp_path / "memory.sqlite"
+    lines = [
+        "Store the mug.",
+        "The first goal is that the mug is in the fridge.",
+        "The other goal is that the fridge is closed.",
+    ]
+    events = tell_all(Agent(memory=memory), lines)
+    assert said(events)[-1] == "I am ready for a new task."
+    again = Agent(memory=memory)
+    repeated = again.tell("Store the soda.")
+    assert questions(repeated) == [] and holds(again, "in(soda, fridge)")
+    assert holds(again, "closed(fridge)")
+
+
+# --- "Make sure ..." and its kin: a goal; "Make sure to ..." the command itself
+
+
+@pytest.mark.parametrize(
+    ("goal", "done"),
+    [
+        ("Make sure you're in the kitchen.", "at(self, kitchen)"),
+        ("Make sure you are in the kitchen.", "at(self, kitchen)"),
+        ("Make sure you're holding the soda.", "grabbed(soda)"),
+        ("Ensure the pantry is open.", "open(pantry)"),
+        ("See to it that the soda is in the garbage.", "in(soda, garbage)"),
+        ("Be sure that the fridge is open.", "open(fridge)"),
+        ("Make sure that the stapler is in the main office.", "in(stapler, main-office)"),
+    ],
+)
+def test_make_sure_and_its_kin_with_no_task_is_a_goal_reached(goal: str, done: str) -> None:
+    agent = Agent()
+    agent.tell("Go to the hallway.")
+    events = agent.tell(goal)
+    assert errors(events) == [] and questions(events) == []
+    assert holds(agent, done) and not agent.stack and agent.learned_tasks() == []
+
+
+def test_make_sure_in_a_lesson_is_the_goal_of_the_task(tmp_path: Path) -> None:
+    memory = tmp_path / "memory.sqlite"
+    agent = Agent(memory=memory)
+    events = tell_all(agent, ["Fetch the mug.", "Make sure you're holding the mug."])
+    assert said(events)[-1] == "I am ready for a new task."
+    assert [t.name for t in agent.learned_tasks()] == ["fetch"]
+    again = Agent(memory=memory)
+    repeated = again.tell("Fetch the soda.")
+    assert questions(repeated) == [] and actions(repeated) == ["pick-up(soda)"]
+
+
+@pytest.mark.parametrize(
+    "command",
+    [
+        "Make sure to close the fridge.",
+        "Be sure to close the fridge.",
+        "Don't forget to close the fridge.",
+        "Remember to close the fridge.",
+        "Make sure you close the fridge.",
+        "Please remember to close the fridge.",
+    ],
+)
+def test_make_sure_to_do_a_thing_is_the_command(command: str) -> None:
+    agent = Agent()
+    tell_all(agent, ["Approach the fridge.", "Open the fridge."])
+    events = agent.tell(command)
+    assert errors(events) == [] and actions(events) == ["close(fridge)"]
+    assert agent.learned_tasks() == [] and not agent.stack
+
+
+def test_remember_to_in_a_lesson_is_a_step_and_remember_as_keeps_its_meaning(
+    tmp_path: Path,
+) -> None:
+    memory = tmp_path / "memory.sqlite"
+    lines = [
+        "Secure the kitchen.",
+        "Approach the fridge.",
+        "Open the fridge.",
+        "Remember to close the fridge.",
+        "Remember the current location as the starting location.",
+        "You are done.",
+    ]
+    events = tell_all(Agent(memory=memory), lines)
+    assert "I will remember the kitchen as the starting location." in said(events)
+    assert "close(fridge)" in actions(events)
+    again = Agent(memory=memory)
+    again.tell("! The fridge is open.")
+    repeated = again.tell("Secure the kitchen.")
+    assert questions(repeated) == [] and holds(again, "closed(fridge)")
+
+
+@pytest.mark.parametrize("line", ["Make sure you're whistling.", "Make sure.", "Make sure of it."])
+def test_make_sure_not_understood_starts_no_lesson(line: str) -> None:
+    agent = Agent()
+    events = agent.tell(line)
+    assert errors(events) and not agent.stack and questions(events) == []
+
+
+# --- several goals after a list's introduction
+
+
+@pytest.mark.parametrize(
+    "goals",
+    [
+        "The goals are: the soda is in the garbage and the pantry is open.",
+        "There are two goals: the soda is in the garbage and the pantry is open.",
+        "Goals: the soda is in the garbage, the pantry is open.",
+        "Goals: the soda should be in the garbage, the pantry should be open.",
+        "The goals are: the soda should be in the garbage and the pantry should be open.",
+        "There are several goals: the soda should be in the garbage, and the pantry must be open.",
+        "My goals: the soda is in the garbage, and the pantry is open.",
+    ],
+)
+def test_goals_after_a_list_introduction(tmp_path: Path, goals: str) -> None:
+    both = _learned(
+        [
+            "Prepare the kitchen.",
+            "The goal is that the soda is in the garbage and the pantry is open.",
+        ]
+    )
+    memory = tmp_path / "memory.sqlite"
+    assert _learned(["Prepare the kitchen.", goals], memory=memory) == both
+    again = Agent(memory=memory)
+    tell_all(again, ["! The mug is on the table."])
+    repeated = again.tell("Prepare the kitchen.")
+    assert questions(repeated) == [] and holds(again, "in(soda, garbage)")
+    alone = Agent()
+    events = alone.tell(goals)
+    assert errors(events) == [] and questions(events) == [] and alone.learned_tasks() == []
+    assert holds(alone, "in(soda, garbage)") and holds(alone, "open(pantry)")
