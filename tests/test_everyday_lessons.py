@@ -398,6 +398,10 @@ def test_the_first_and_the_other_goal_in_a_lesson_are_both_reached(tmp_path: Pat
         ("Ensure the pantry is open.", "open(pantry)"),
         ("See to it that the soda is in the garbage.", "in(soda, garbage)"),
         ("Be sure that the fridge is open.", "open(fridge)"),
+        ("Make certain that the fridge is open.", "open(fridge)"),
+        ("Make sure to be in the kitchen.", "at(self, kitchen)"),
+        ("Remember to be holding the mug.", "grabbed(mug)"),
+        ("Could you ensure that you are near the fridge?", "near(self, fridge)"),
         ("Make sure that the stapler is in the main office.", "in(stapler, main-office)"),
     ],
 )

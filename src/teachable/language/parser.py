@@ -50,6 +50,7 @@ from teachable.language.questions import QuestionForms
 from teachable.language.stepping import StepForms
 from teachable.language.structures import structured
 from teachable.language.timing import TimingForms
+from teachable.language.wishing import WishForms
 
 MAX_LENGTH = 1000
 """Characters in one utterance: longer texts are rejected without parsing (the dialog says
@@ -69,7 +70,7 @@ load = _lark  # the parser, loaded now rather than by the first sentence (a fron
 
 
 @v_args(inline=True)
-class _ToFrames(QuestionForms, TimingForms, CorrectionForms, StepForms, ConditionForms):
+class _ToFrames(QuestionForms, TimingForms, CorrectionForms, StepForms, ConditionForms, WishForms):
     """One method per grammar rule; `text` is the original sentence, for exact substrings."""
 
     def __init__(self, text: str) -> None:
@@ -200,9 +201,6 @@ class _ToFrames(QuestionForms, TimingForms, CorrectionForms, StepForms, Conditio
         if clause is None:
             raise _NoParse(np.text)
         return (clause,)
-
-    def wish_clause(self, clauses: Clauses) -> Clauses:
-        return clauses  # "Make sure that <clause>"
 
     def clause_become(self, subjects: tuple[NounPhrase, ...], predicate: Predicate) -> Clauses:
         return _clauses(subjects, predicate)
