@@ -359,6 +359,30 @@ def test_one_more_goal_is_learned_as_if_both_were_said_at_once(tmp_path: Path, m
     assert holds(again, "in(soda, fridge)") and holds(again, "closed(fridge)")
 
 
+@pytest.mark.parametrize(
+    ("first", "more", "both"),
+    [
+        ("the mug is in the fridge", "The light should be on too.", "the light is on"),
+        ("the mug is in the fridge", "Another goal is that the soda is in the kitchen.", ""),
+        ("the soda is in the garbage", "The pantry needs to be open as well.", ""),
+    ],
+)
+def test_a_goal_over_other_things_makes_no_procedural_subgoal_of_the_steps_before(
+    tmp_path: Path, first: str, more: str, both: str
+) -> None:
+    """The things the later goal names were there all along: the first run's steps are
+    explained by the whole goal, none becomes a step of its own ("perform put-down")."""
+    said_more = both or more.removeprefix("Another goal is that ").rstrip(".")
+    said_more = said_more.replace("needs to be", "is").replace(" as well", "")
+    at_once = _learned(["Tidy the kitchen.", f"The goal is that {first} and {said_more}."])
+    memory = tmp_path / "memory.sqlite"
+    tcn = _learned(["Tidy the kitchen.", f"The goal is that {first}.", more], memory=memory)
+    assert (tcn.goal, tcn.slots, tcn.subgoals) == (at_once.goal, at_once.slots, at_once.subgoals)
+    assert all(node.perform is None for node in tcn.subgoals)  # the steps done in another order
+    repeated = Agent(memory=memory).tell("Tidy the kitchen.")
+    assert questions(repeated) == [] and errors(repeated) == []
+
+
 def test_one_more_goal_at_the_tabletop(tmp_path: Path) -> None:
     memory = tmp_path / "memory.sqlite"
     lines = ["Stash the blue block.", "The goal is that the blue block is in the pantry."]

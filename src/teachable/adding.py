@@ -136,7 +136,7 @@ class Adding:
         had, and says so."""
         ex = self.executive
         static = ex.world.static_state() | ex.working_memory.known
-        tcn, binding, steps = run.tcn, dict(run.binding), len(run.steps)
+        tcn, binding, steps = run.tcn, dict(run.binding), list(run.steps)
         shaping.extended(run, goal.literals, goal.phrases, static, ex.categories)
         ex.stack.append(run)
         self.taught, self._seen = None, None  # when it ends again, it ended a lesson again
@@ -144,10 +144,10 @@ class Adding:
         task = ex.task_words(run)
         ex.emit("message", messages.say("more_goal", task=task, goal=what), None)
         question = ex.advance()
-        if question != "next" or len(run.steps) != steps or ex.stack[-1:] != [run]:
+        if question != "next" or len(run.steps) != len(steps) or ex.stack[-1:] != [run]:
             return Heard((), question)
         ex.stack.pop()
-        run.tcn, run.binding, run.open = tcn, binding, False
+        run.tcn, run.binding, run.steps, run.open = tcn, binding, steps, False
         self._seen = None  # it is still the task just taught
         return Heard((("error", messages.say("more_goal_not", task=task)),))
 

@@ -232,13 +232,25 @@ def extended(
     """A task just taught, given one more goal ("The goal is also that ..."): a whole goal
     becomes both together; a task with structure gets it as its last node, which ends it.
     The run is ready to go on and reach it, to be learned again with every goal."""
+    before = set(run.binding)
     if run.tcn.goal and not run.tcn.subgoals:
         tcn, binding, general = goal_over_slots(run.tcn, run.binding, goal, phrases, static, kinds)
         both = tuple(dict.fromkeys((*run.tcn.goal, *general)))
         run.tcn, run.binding = tcn.with_goal(both, tcn.implicit_slots), binding
         run.open, run.index, run.entered = False, 0, None
         run.seen.clear()
-        return
-    reopened(run)
-    node = goal_node(run, goal, phrases, static, kinds)
-    teach(run, replace(node, goto=END), True)
+    else:
+        reopened(run)
+        node = goal_node(run, goal, phrases, static, kinds)
+        teach(run, replace(node, goto=END), True)
+    _bound_throughout(run, {k: v for k, v in run.binding.items() if k not in before})
+
+
+def _bound_throughout(run: TaskRun, new: Mapping[str, str]) -> None:
+    """The slots a goal said later added (the light of "The light should be on too.") were
+    the same things during the steps done before it: each step's binding has them, so that
+    learning explains those steps by the whole goal, as if it had been said at once."""
+    if new:
+        run.steps = [
+            replace(s, binding=(*s.binding, *new.items())) if s.binding else s for s in run.steps
+        ]
