@@ -383,6 +383,17 @@ def test_a_goal_over_other_things_makes_no_procedural_subgoal_of_the_steps_befor
     assert questions(repeated) == [] and errors(repeated) == []
 
 
+def test_a_step_said_before_the_goal_is_explained_by_it(tmp_path: Path) -> None:
+    """ "Pick up the mug." before the goal served it: no "perform pick-up(mug)" of its own."""
+    memory = tmp_path / "memory.sqlite"
+    goal = "The goal is that the mug is in the fridge and the light is on."
+    tcn = _learned(["Tidy the kitchen.", "Pick up the mug.", goal], memory=memory)
+    assert tcn.subgoals == _learned(["Tidy the kitchen.", goal]).subgoals
+    again = Agent(memory=memory)
+    repeated = again.tell("Tidy the kitchen.")
+    assert questions(repeated) == [] and holds(again, "in(mug, fridge)")
+
+
 def test_one_more_goal_at_the_tabletop(tmp_path: Path) -> None:
     memory = tmp_path / "memory.sqlite"
     lines = ["Stash the blue block.", "The goal is that the blue block is in the pantry."]

@@ -40,10 +40,12 @@ def whole_goal(
     tcn, binding = add_goal(
         replace(run.tcn, subgoals=()), run.binding, goal, phrases, static, kinds
     )
+    new = {k: v for k, v in binding.items() if k not in run.binding}
     run.tcn, run.binding, run.index, run.open = tcn, binding, 0, False
     run.seen.clear()
     key = run.current_key()
     run.steps = [replace(s, subgoal=key) for s in run.steps]
+    _bound_throughout(run, new)
 
 
 def goal_node(
