@@ -519,6 +519,10 @@ def test_make_sure_not_understood_starts_no_lesson(line: str) -> None:
         "The goals are: the soda should be in the garbage and the pantry should be open.",
         "There are several goals: the soda should be in the garbage, and the pantry must be open.",
         "My goals: the soda is in the garbage, and the pantry is open.",
+        "The goals are as follows: the soda is in the garbage and the pantry is open.",
+        "I have two goals: the soda should be in the garbage and the pantry should be open.",
+        "The two goals are: the soda is in the garbage, and the pantry is open.",
+        "The goals are: that the soda is in the garbage and that the pantry is open.",
     ],
 )
 def test_goals_after_a_list_introduction(tmp_path: Path, goals: str) -> None:
