@@ -338,6 +338,8 @@ def _learned(lines: list[str], world: str | None = None, memory: Path | None = N
         "A second goal is that the fridge is closed.",
         "There is one more goal: the fridge must be closed.",
         "Plus, the fridge has to be closed.",
+        "One more goal: the fridge closed.",
+        "Another goal is to have the fridge closed.",
         "Make sure the fridge is closed as well.",
     ],
 )
@@ -523,6 +525,9 @@ def test_make_sure_not_understood_starts_no_lesson(line: str) -> None:
         "I have two goals: the soda should be in the garbage and the pantry should be open.",
         "The two goals are: the soda is in the garbage, and the pantry is open.",
         "The goals are: that the soda is in the garbage and that the pantry is open.",
+        "Goals: the soda in the garbage, the pantry open.",
+        "Goal: the soda in the garbage and the pantry open.",
+        "The goal is that the soda is in the garbage and the pantry open.",
     ],
 )
 def test_goals_after_a_list_introduction(tmp_path: Path, goals: str) -> None:

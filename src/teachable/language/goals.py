@@ -9,7 +9,7 @@ from dataclasses import replace
 from typing import Protocol
 
 from teachable.language import messages
-from teachable.language.frames import CATEGORY, Clause, GoalFrame, NounPhrase
+from teachable.language.frames import CATEGORY, Clause, GoalFrame, NounPhrase, state_of
 from teachable.language.grounding import Concept, Grounded, Grounding, is_english
 from teachable.language.known import POSSESSIVE, owner_word
 from teachable.language.lexicon import Lexicon
@@ -56,11 +56,31 @@ def read_goal(
     literals: list[Literal] = []
     phrases: Phrases = {}
     for clause in frame.clauses:
-        lit = clause_literal(reader, clause, beliefs, overrides, phrases)
+        lit = clause_literal(reader, _state_taken(reader, clause), beliefs, overrides, phrases)
         if not isinstance(lit, Literal):
             return lit
         literals.append(lit)
     return Goal(tuple(literals), phrases)
+
+
+def _state_taken(reader: Reader, clause: Clause) -> Clause:
+    """A subject that took a state word along is the thing in that state: "the pantry open"
+    in "the soda in the garbage and the pantry open" (given the place of the clause before,
+    or read as one of two subjects) is that the pantry is open, never that the pantry is in
+    the garbage. A word names a state when the lexicon has it for a predicate of one thing
+    (not a kind: "the green mug" is no state "mug" of "the green")."""
+    state = state_of(clause.subject)
+    if state is None or clause.negated or not _one_place(reader, state.relation):
+        return clause
+    return replace(state, lasting=clause.lasting)
+
+
+def _one_place(reader: Reader, word: str) -> bool:
+    lexicon = reader.lexicon
+    if word in lexicon.states:
+        return True
+    predicate = lexicon.relations.get(word)
+    return predicate is not None and reader.arity.get(predicate) == 1
 
 
 def _entity(
