@@ -439,6 +439,8 @@ def test_the_first_and_the_other_goal_in_a_lesson_are_both_reached(tmp_path: Pat
         ("Make sure to be in the kitchen.", "at(self, kitchen)"),
         ("Remember to be holding the mug.", "grabbed(mug)"),
         ("Could you ensure that you are near the fridge?", "near(self, fridge)"),
+        ("Remember, the pantry should be open.", "open(pantry)"),
+        ("Don't forget that the soda should be in the garbage.", "in(soda, garbage)"),
         ("Make sure that the stapler is in the main office.", "in(stapler, main-office)"),
     ],
 )
@@ -470,6 +472,7 @@ def test_make_sure_in_a_lesson_is_the_goal_of_the_task(tmp_path: Path) -> None:
         "Remember to close the fridge.",
         "Make sure you close the fridge.",
         "Please remember to close the fridge.",
+        "Make sure that you close the fridge first.",
     ],
 )
 def test_make_sure_to_do_a_thing_is_the_command(command: str) -> None:
@@ -547,3 +550,22 @@ def test_goals_after_a_list_introduction(tmp_path: Path, goals: str) -> None:
     events = alone.tell(goals)
     assert errors(events) == [] and questions(events) == [] and alone.learned_tasks() == []
     assert holds(alone, "in(soda, garbage)") and holds(alone, "open(pantry)")
+
+
+@pytest.mark.parametrize(
+    "line",
+    ["Make sure not to leave the fridge open.", "Make sure you don't leave the fridge open."],
+)
+def test_make_sure_not_to_is_the_command_not_to_be_done(line: str) -> None:
+    agent = Agent()
+    tell_all(agent, ["Approach the fridge.", "Open the fridge."])
+    events = agent.tell(line)
+    assert errors(events) == [] and actions(events) == ["close(fridge)"]
+    assert said(events)[0].startswith("Now the fridge is closed. I will keep it so")
+
+
+def test_remember_that_a_fact_is_no_goal() -> None:
+    """Only a wish after "Remember that" is a goal: a fact told is never made so."""
+    agent = Agent()
+    events = agent.tell("Remember that the soda is in the garbage.")
+    assert actions(events) == [] and not holds(agent, "in(soda, garbage)")
