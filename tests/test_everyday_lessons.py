@@ -339,6 +339,7 @@ def _learned(lines: list[str], world: str | None = None, memory: Path | None = N
         "There is one more goal: the fridge must be closed.",
         "Plus, the fridge has to be closed.",
         "One more goal: the fridge closed.",
+        "One more thing: the fridge should be closed.",
         "Another goal is to have the fridge closed.",
         "Make sure the fridge is closed as well.",
     ],
