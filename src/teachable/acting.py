@@ -1,6 +1,6 @@
 """The executive's hands: doing one subtask, in the world or in the agent's mind, or
 starting the learned task it names; an instructed primitive after what its preconditions
-need; a primitive commanded outside any task.
+need; a primitive commanded outside any task; going to see what a condition is about.
 
 `Acting` is the half of the `Executive` (executive.py) that acts; the other half follows
 the goal graph and decides what to do."""
@@ -9,22 +9,24 @@ from __future__ import annotations
 
 import abc
 import typing
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 
 from teachable.deciding import Decider
 from teachable.finding import Finder
 from teachable.language import messages
 from teachable.language.interpret import Command
 from teachable.language.phrasing import Phrasing
+from teachable.language.saying import Saying
 from teachable.learning.variables import proposal
 from teachable.memory.knowledge import Knowledge
 from teachable.mind import Mind
 from teachable.reasoning.library import ModelLibrary
 from teachable.reasoning.models import ActionModel
 from teachable.tasks.episode import Episode, EpisodeStep
+from teachable.tasks.reasons import Reason
 from teachable.tasks.run import TaskRun
-from teachable.tasks.tcn import TCN, Signature, identity_of
-from teachable.world.atoms import State
+from teachable.tasks.tcn import TCN, Condition, Signature, identity_of
+from teachable.world.atoms import Literal, State
 from teachable.world.calls import TaskCall
 
 Result = typing.Literal["done", "refused", "pushed", "asked", "help"]  # what became of a subtask
@@ -48,6 +50,7 @@ class Acting(abc.ABC):
     decider: Decider
     mind: Mind
     finder: Finder
+    saying: Saying
     stack: list[TaskRun]
 
     @abc.abstractmethod
@@ -63,6 +66,33 @@ class Acting(abc.ABC):
     @abc.abstractmethod
     def _paused(self, result: Result, resume: Callable[[], Asking]) -> Question:
         """The question a step asked, and the work it paused."""
+
+    def see_to(self, run: TaskRun, when: Condition | None) -> None:
+        """A condition about what the agent has not seen is not taken as false: it goes and
+        sees first, and says so ("If David is in the main office ...", David not seen)."""
+        if when is None or when.timed or when.times or not when.literals:
+            return
+        literals = [lit.substitute(run.binding) for lit in when.literals]
+        unknown = self.finder.unknown(literals, self.beliefs)
+        if not unknown:
+            return
+        said = [Literal(lit.atom) for lit in unknown]  # "whether David is in the kitchen"
+        self.emit("message", messages.say("go_see", what=self.saying.clauses(said)), None)
+        self.go_see(unknown)
+        for lit in self.finder.unknown(said, self.beliefs, again=True):
+            what = self.saying.clause(lit)
+            self.emit("message", messages.say("not_seen_so", what=what), None)
+
+    def go_see(self, literals: Sequence[Literal]) -> None:
+        said = tuple(Literal(lit.atom) for lit in literals)
+        why = Reason("seeing", target=said)  # to see whether they hold
+
+        def moved(call: TaskCall, before: State) -> None:  # its own action, reported
+            self.decider.journal.note(call, self.stack, before, False, why)
+            self.emit("action", self.phrasing.action(call), call)
+
+        self.finder.look(literals, self.beliefs, moved)
+        self.perceive()
 
     def _do(
         self,

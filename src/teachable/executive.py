@@ -10,7 +10,7 @@ after each action in the world. `beliefs` only reads what was perceived last."""
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Mapping
 from dataclasses import replace
 
 from teachable.acting import Acting, Asking, Emit, Question, Result
@@ -30,13 +30,11 @@ from teachable.reasoning.models import ActionModel
 from teachable.tasks import shaping
 from teachable.tasks.episode import Episode
 from teachable.tasks.graph import sealed
-from teachable.tasks.reasons import Reason
 from teachable.tasks.run import Impasse, Satisfied, TaskRun
 from teachable.tasks.tcn import END, NEXT, Condition, Signature, Subgoal
 from teachable.tasks.teaching import Unbound
 from teachable.watching import Parked, Trigger, Watching
-from teachable.world.atoms import Literal, State
-from teachable.world.calls import TaskCall
+from teachable.world.atoms import State
 from teachable.world.entities import World
 from teachable.world.simulator import Simulator
 
@@ -129,33 +127,6 @@ class Executive(Acting, Watching):
             self.see_to(run, when)
             shaping.teach(run, node, shaping.entered_now(run, when, self.beliefs))
         return self.advance()
-
-    def see_to(self, run: TaskRun, when: Condition | None) -> None:
-        """A condition about what the agent has not seen is not taken as false: it goes and
-        sees first, and says so ("If David is in the main office ...", David not seen)."""
-        if when is None or when.timed or when.times or not when.literals:
-            return
-        literals = [lit.substitute(run.binding) for lit in when.literals]
-        unknown = self.finder.unknown(literals, self.beliefs)
-        if not unknown:
-            return
-        said = [Literal(lit.atom) for lit in unknown]  # "whether David is in the kitchen"
-        self.emit("message", messages.say("go_see", what=self.saying.clauses(said)), None)
-        self.go_see(unknown)
-        for lit in self.finder.unknown(said, self.beliefs, again=True):
-            what = self.saying.clause(lit)
-            self.emit("message", messages.say("not_seen_so", what=what), None)
-
-    def go_see(self, literals: Sequence[Literal]) -> None:
-        said = tuple(Literal(lit.atom) for lit in literals)
-        why = Reason("seeing", target=said)  # to see whether they hold
-
-        def moved(call: TaskCall, before: State) -> None:  # its own action, reported
-            self.decider.journal.note(call, self.stack, before, False, why)
-            self.emit("action", self.phrasing.action(call), call)
-
-        self.finder.look(literals, self.beliefs, moved)
-        self.perceive()
 
     def task_at_hand(self) -> TaskRun:
         """The run on top of the stack (a task of its own, not learned, if there is none)."""
