@@ -30,7 +30,7 @@ LAYERS = [
     {"executive"},
     {"explaining"},
     {"answers", "structure", "telling", "correcting", "revising"},
-    {"recalling", "questioning", "lasting", "instead"},
+    {"recalling", "questioning", "lasting", "instead", "repeating"},
     {"adding"},
     {"conversation"},
     {"dialog"},

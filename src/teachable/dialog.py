@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import logging
 from collections.abc import Sequence
-from dataclasses import replace
 
 from teachable.adding import Adding, Heard
 from teachable.answers import Answerer
@@ -49,6 +48,7 @@ from teachable.language.phrasing import Phrasing
 from teachable.language.requests import plain_request, sentences
 from teachable.language.taking_back import read_back
 from teachable.language.utterance import (
+    again_said,
     ended_after,
     is_stop,
     offer_words,
@@ -60,10 +60,10 @@ from teachable.lasting import Lasting
 from teachable.memory.knowledge import Kept
 from teachable.questioning import Confirmation, teaches
 from teachable.recalling import MindHearing
+from teachable.repeating import repeated
 from teachable.revising import Reviser
 from teachable.structure import Asked, Outcome, Structures
 from teachable.tasks import shaping
-from teachable.tasks.tcn import identity_of
 from teachable.telling import CHANGE, Teller
 
 log = logging.getLogger(__name__)
@@ -143,7 +143,9 @@ class Dialog(Conversation):
         back = read_back(plain_request(stripped))  # "No.", as the grammar says it
         plain = comma_after_condition(back.text)  # "If C, X"
         try:
-            frame = ended_after(stripped) or parse(plain)  # "Yes, that's it.": the end
+            frame = (
+                ended_after(stripped) or again_said(stripped) or parse(plain)
+            )  # "Yes, that's it."
         except ParseFailure as e:
             ended = ended_after(stripped, stop=True)  # "Stop, you're done."
             if ended is None:
@@ -189,25 +191,13 @@ class Dialog(Conversation):
         return True
 
     def _again(self, frame: AgainFrame) -> None:
-        """The last command again, with another thing in place of its first."""
-        last = self.last
-        thing = self.interpreter.ground(frame.thing, self.executive.beliefs, {})
-        args = list(last.call.args) if last is not None else []
-        first = next((i for i, a in enumerate(args) if a.kind == "entity"), None)
-        if last is None or first is None or not isinstance(thing, Grounded):
-            problem = None if isinstance(thing, Grounded) else self.interpreter.problem_of(thing)
-            if isinstance(problem, Problem):
-                self.emit("error", problem.text)
-            else:
-                self.emit("error", messages.say("nothing_to_repeat"))
-            self._repeat_question()
-            return
-        args[first] = replace(args[first], value=thing.entity)
-        call = replace(last.call, args=tuple(args))
-        kind = last.kind
-        if kind == "new" and identity_of(call) in self.interpreter.learned():
-            kind = "learned"  # taught since: "Discard the soda." ... "Do the same with the mug."
-        self._run(Command(call, kind), quiet=False)
+        """The last command again, as it was or on another thing (repeating.py)."""
+        again = repeated(frame, self.last, self.interpreter, self.executive)
+        if isinstance(again, str):
+            self.emit("error", again)
+            return self._repeat_question()
+        self._run(again, quiet=False)
+        return None
 
     def _clarify(self, text: str) -> bool:
         """Take the answer to "Which one do you mean?"; False if it is not an answer."""

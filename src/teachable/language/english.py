@@ -109,6 +109,7 @@ class English:
     lasting: dict[str, frozenset[str]]  # "interrupt", "resume": their verbs
     narrating: dict[str, frozenset[str]]  # "You pick up the soda.", "Step 1: ..."
     taking_back: dict[str, tuple[str, ...]]  # "That's not right.": read as "No."
+    again: frozenset[str]  # "Do it again.": the last command as it was
     condition_openers: frozenset[str]  # "if", "while": a condition said before its step
     condition_phrases: tuple[tuple[str, ...], ...]  # the same, whole: "so long as"
     conditions_asking: frozenset[str]  # "Check if ...": an "if" that asks whether
@@ -182,6 +183,7 @@ def english() -> English:
         lasting={k: frozenset(v) for k, v in data["lasting"].items()},
         narrating={k: frozenset(v) for k, v in data["narrating"].items()},
         taking_back={k: tuple(p.lower() for p in v) for k, v in data["taking_back"].items()},
+        again=frozenset(p.lower() for p in data["again"]["whole"]),
         condition_openers=frozenset(p[0] for p in phrases("openers", data["conditions"])),
         condition_phrases=phrases("openers", data["conditions"]),
         conditions_asking=frozenset(data["conditions"]["asking"]),

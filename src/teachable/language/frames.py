@@ -226,10 +226,11 @@ class ForgetFrame:
 
 @dataclass(frozen=True, slots=True)
 class AgainFrame:
-    """ "Do the same with the mug.": the last command, with `thing` for its first thing."""
+    """ "Do the same with the mug.": the last command, with `thing` for its first thing;
+    "Do it again.": the last command as it was (no `thing`)."""
 
     text: str
-    thing: NounPhrase
+    thing: NounPhrase | None = None
 
 
 @dataclass(frozen=True, slots=True)

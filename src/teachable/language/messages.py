@@ -188,6 +188,8 @@ TEMPLATES = {
     ),
     "synonym_taken": "'{word}' already names something I know how to do.",
     "nothing_to_repeat": "I have not done anything yet that I could do the same with.",
+    "again_teaching": "I am still learning that task: tell me what to do next, or say 'You "
+    "are done.'",
     "told": "Ok.",
     "told_for_now": "Ok, until I stop: the memory is read-only.",
     "told_unsaved": "Ok, but I could not write it to the memory file: I know it until I stop.",

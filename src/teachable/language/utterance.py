@@ -8,6 +8,7 @@ import re
 from teachable.errors import ParseFailure
 from teachable.language.english import english
 from teachable.language.frames import (
+    AgainFrame,
     CommandFrame,
     DoneFrame,
     FactFrame,
@@ -20,6 +21,7 @@ from teachable.language.frames import (
 )
 from teachable.language.meanings import Offer
 from teachable.language.parser import parse
+from teachable.language.requests import plain_request
 
 
 def offer_words(offer: Offer) -> dict[str, str]:
@@ -151,3 +153,14 @@ def ended_after(text: str, stop: bool = False) -> DoneFrame | None:
     except ParseFailure:
         return None
     return frame if isinstance(frame, DoneFrame) else None
+
+
+def again_said(text: str) -> AgainFrame | None:
+    """ "Do it again.", "Once more.", "Please repeat that.": the last command as it was
+    (english.toml's [again] sentences, politeness taken off); None for anything else."""
+    phrases = english().again
+    for said in (text, plain_request(text)):
+        words = " ".join(re.sub(r"[.!?,]", " ", said.lower()).split())
+        if words in phrases:
+            return AgainFrame(text.strip())
+    return None
