@@ -25,7 +25,7 @@ INTERNAL = "Something went wrong inside me"
         ("Pick up the blorp.", "I don't know the word 'blorp'."),
         ("Pick up the unicorn.", "I don't see a unicorn."),
         ("Pick up the table.", "I can't pick up the table: the table can't be picked up."),
-        ("Close the fridge.", "I can't close the fridge: I am not near the fridge."),
+        ("Close the fridge.", "I can't close the fridge: the fridge is already closed."),
         ("Find.", "I know how to find, but you did not say what to find."),
         ("the the the", "I don't understand 'the the the'"),
         ("Überraschung!", "I don't know the word 'überraschung'."),

@@ -427,7 +427,9 @@ def test_open_refusals(sim: OfficeSimulator) -> None:
     steps(sim, call("approach", "garbage"))
     assert do(sim, "open", "garbage") == refused("the garbage can't be opened")
     assert do(sim, "close", "garbage") == refused("the garbage can't be closed")
-    assert do(sim, "close", "pantry") == refused("I am not near the pantry")
+    # what is already so is said before what is out of reach: nothing to do either way
+    assert do(sim, "close", "pantry") == refused("the pantry is already closed")
+    assert do(sim, "open", "pantry") == refused("I am not near the pantry")
 
 
 # --- say, drive, turn --------------------------------------------------------------------------

@@ -200,17 +200,18 @@ class FactSimulator:
 
     def _open_or_close(self, x: str, becomes: str) -> Outcome:
         """Make x open or closed (`becomes`). It is refused, in this order: when x is not
-        openable, when `_out_of_reach(x)` says why, when x is already so, and when
-        `_hand_busy()` says why."""
+        openable, when x is already so (said first: "Close the fridge." from across the
+        room means nothing to do, not "I am not near it"), when `_out_of_reach(x)` says why,
+        and when `_hand_busy()` says why."""
         verb = "opened" if becomes == "open" else "closed"
         was = "closed" if becomes == "open" else "open"
         if not self._has(x, "openable"):
             return refuse(f"{self._describe(x)} can't be {verb}")
+        if atom(becomes, x) in self._state:
+            return refuse(f"{self._describe(x)} is already {becomes}")
         out_of_reach = self._out_of_reach(x)
         if out_of_reach is not None:
             return out_of_reach
-        if atom(becomes, x) in self._state:
-            return refuse(f"{self._describe(x)} is already {becomes}")
         busy = self._hand_busy()
         if busy is not None:
             return busy
