@@ -74,3 +74,14 @@ def test_the_text_a_task_was_given_is_said_by_its_name_in_a_step(tmp_path: Path)
     again = Agent(memory=memory)
     reminded = again.tell("Remind David 'The printer is fixed.'")
     assert questions(reminded) == [] and actions(reminded)[-1] == "say(The printer is fixed.,david)"
+
+
+def test_an_answer_not_known_is_said_so_when_it_was_to_be_remembered() -> None:
+    agent = Agent()
+    tell_all(agent, TELL)
+    tell_all(agent, ["Tell Bethany a message."])
+    unknown = agent.tell("I don't know.")
+    assert errors(unknown) == [
+        "I don't know the answer, so I have nothing to remember as the message."
+    ]
+    assert questions(unknown) == ["What do I do next?"] and actions(unknown) == []

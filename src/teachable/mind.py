@@ -56,8 +56,11 @@ class Mind:
         if call.name == "describe":
             return self._describe(run, args[""], beliefs)
         value = self.value(run, args[""], beliefs)
-        if value is None:
-            self.emit("error", messages.say("unseen", what=f"the {_words(args[''])}"), None)
+        if value is None:  # a value not held ("I don't know." to the ask), or unseen
+            what = _words(args[""])
+            known = args[""].kind == "concept" and f"?{args[''].value}" not in run.binding
+            said = messages.say("not_held", what=what, name=_words(args["as"])) if known else None
+            self.emit("error", said or messages.say("unseen", what=f"the {what}"), None)
             return "refused"
         name, words = args["as"].value, _words(args["as"])
         if call.name == "remember" or "of" not in args:

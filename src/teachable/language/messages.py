@@ -88,6 +88,7 @@ TEMPLATES = {
     "cannot": "I can't {phrase}: {reason}.",
     "unknown_word": "I don't know the word '{word}'.",
     "unseen": "I don't see {what}.",
+    "not_held": "I don't know the {what}, so I have nothing to remember as the {name}.",
     "which": "Which one do you mean: {options}?",
     "still_which": "I still don't know which one you mean: {options}?",
     "not_understood": (
@@ -188,8 +189,7 @@ TEMPLATES = {
     ),
     "synonym_taken": "'{word}' already names something I know how to do.",
     "nothing_to_repeat": "I have not done anything yet that I could do the same with.",
-    "again_teaching": "I am still learning that task: tell me what to do next, or say 'You "
-    "are done.'",
+    "again_teaching": "I am still learning it: tell me what to do next, or say 'You are done.'",
     "told": "Ok.",
     "told_for_now": "Ok, until I stop: the memory is read-only.",
     "told_unsaved": "Ok, but I could not write it to the memory file: I know it until I stop.",
