@@ -41,3 +41,21 @@ def test_a_step_the_world_refuses_while_it_is_taught_is_not_learned(tmp_path: Pa
     tidied = again.tell("Tidy the kitchen.")
     assert errors(tidied) == [] and questions(tidied) == []
     assert actions(tidied) == ["pick-up(soda)"]
+
+
+def test_a_task_asked_for_again_while_its_rerun_waits_is_the_new_request(tmp_path: Path) -> None:
+    """A learned task stuck on a step asks what to do next; the same task asked for then
+    (on other things) is a new request, never a step of itself that would spoil it."""
+    memory = tmp_path / "memory.sqlite"
+    agent = Agent(memory=memory)
+    lesson = ["Take the mug to David.", "Pick up the mug.", "Find David.", "Give it to him."]
+    tell_all(agent, [*lesson, "You are done."])
+    stuck = agent.tell("Take the mug to David.")  # David has it already
+    assert questions(stuck) == ["What do I do next?"]
+    other = agent.tell("Take the soda to Bethany.")
+    assert "I have stopped trying to take the mug to David" in " ".join(e.text for e in other)
+    assert parse_atom("holding(bethany, soda)") in agent.state and not agent.stack
+    again = Agent(memory=memory)
+    given = again.tell("Take the package to Bethany.")
+    assert questions(given) == [] and errors(given) == []
+    assert actions(given)[-1] == "give(package,bethany)"

@@ -31,7 +31,7 @@ from teachable.tasks import shaping
 from teachable.tasks.episode import Episode
 from teachable.tasks.graph import sealed
 from teachable.tasks.run import Impasse, Satisfied, TaskRun
-from teachable.tasks.tcn import END, NEXT, Condition, Signature, Subgoal
+from teachable.tasks.tcn import END, NEXT, Condition, Signature, Subgoal, identity_of
 from teachable.tasks.teaching import Unbound
 from teachable.watching import Parked, Trigger, Watching
 from teachable.world.atoms import State
@@ -153,6 +153,12 @@ class Executive(Acting, Watching):
         if it is not the other branch of one that was). `repeat` makes it a loop of one
         step ("... three times", "... until ...", "every can"); `witness` says which thing
         the command was said of for each variable of a condition."""
+        asked = identity_of(command.call)
+        stuck = [r for r in self.stack if not r.lesson and r.tcn.identity == asked]
+        if command.kind == "learned" and stuck:  # a task asked for again while it waits for a
+            old, new = (self.phrasing.phrase(c) for c in (stuck[0].call, command.call))
+            self.emit("message", messages.say("stopped_for", old=old, new=new), None)
+            self.stop()  # step: the new request, never a step of itself
         run = self.stack[-1] if self.stack else None
         if run is None and when is None and repeat is None and not self.mind.knows(command.call):
             if command.kind == "primitive":

@@ -81,6 +81,7 @@ TEMPLATES = {
     "then its steps, then 'Repeat.'",
     "ready": "I am ready for a new task.",
     "stopped": "I have stopped trying to {phrase}. I am ready for a new task.",
+    "stopped_for": "I have stopped trying to {old}, to {new} now.",
     "stopped_lesson": "I have stopped trying to {phrase}, so I have learned nothing of it. If "
     "you meant that the lesson is over, say 'You are done.' now, and I will learn what you "
     "taught me.",
@@ -139,7 +140,6 @@ TEMPLATES = {
         "'Why did you ...?'"
     ),
     "no_idea": "I don't know what {what} is.",
-    "text_held": "{name} is '{value}': words I remember, not a thing in the world.",
     "can_do": "I can do these from the start: {examples}.",
     "learned": "You have taught me these: {examples}.",
     "teach_me": "To teach me a new task, tell me to do it, as in '{task}'",

@@ -21,6 +21,7 @@ REPLIES = {
     "did_before": "Before those I did {count} more.",
     "did_last": "The last thing I did was to {done}.",
     "did_by": "{task} (by these steps: {steps})",
+    "text_held": "{name} is '{value}': words I remember, not a thing in the world.",
     "been_nowhere": "I don't know where I have been.",
     "been_yes": "Yes, I have been in {place}.",
     "been_not": "As far as I remember, I have not been in {place}.",
