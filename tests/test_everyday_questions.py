@@ -108,7 +108,7 @@ def test_what_it_has_seen_and_holds() -> None:
         "I don't know where the stapler is: I have not seen it."
     )
     assert answer(agent, "Do you know where the soda is?") == "The soda is in the kitchen."
-    assert answer(agent, "Are you holding anything?") == "No, as far as I can see."
+    assert answer(agent, "Are you holding anything?") == "No, I am holding nothing."
     tell_all(agent, ["Pick up the mug."])
     assert answer(agent, "Are you holding anything?") == "Yes: I am holding the mug."
     assert answer(agent, "Do you have the mug?") == "Yes: I am holding the mug."

@@ -11,11 +11,13 @@ from teachable.acting import Question
 from teachable.executive import Executive
 from teachable.explaining import things
 from teachable.explaining.describing import Describer
+from teachable.explaining.present import Present
 from teachable.explaining.recounting import Recounting
 from teachable.explaining.rehearsal import Rehearsal
 from teachable.explaining.why import Explainer
 from teachable.explaining.why_not import WhyNot
 from teachable.language import messages
+from teachable.language.asked import plainly
 from teachable.language.conditions import is_indefinite
 from teachable.language.english import english
 from teachable.language.frames import Clause, GoalFrame, NounPhrase, QuestionFrame
@@ -38,7 +40,7 @@ PLACING = ("in", "on")
 UNGROUNDED = (
     *("abilities", "doing", "holding", "task", "goal", "time", "visible", "where_speaker"),
     *("finished", "learned", "did_what", "did_last", "been", "remembered", "count", "whether"),
-    "did_thing",
+    *("did_thing", "did_before", "held_kind", "hand_empty", "holding_any", "learning", "next"),
 )
 
 
@@ -56,6 +58,7 @@ class Answerer:
         self.why_not = WhyNot(self.explainer)
         self.rehearsal = Rehearsal(self.explainer)
         self.recounting = Recounting(executive, self.explainer, self.saying)
+        self.present = Present(executive, interpreter, self.saying)
         self.told: Overrides = {}  # the values the question's phrases name
 
     @property
@@ -67,7 +70,7 @@ class Answerer:
     ) -> tuple[str, bool]:
         """The answer, and whether it is one (False: why the question cannot be answered);
         `told` grounds the phrases that name values held ("the tool")."""
-        self.told = told or {}
+        self.told, q = told or {}, plainly(q)  # "What is in your hand?": what it holds
         if q.kind == "why":
             return self.explainer.why(q.command)
         if q.kind == "why_not" and q.command is not None:
@@ -136,8 +139,12 @@ class Answerer:
             return f"I am holding {self._name(held[0])}." if held else "I am holding nothing."
         if q.kind in ("task", "goal") and q.task is not None:
             return self.task(q.task, "goal" if q.kind == "goal" else "how")
+        if (said := self.present.answer(q, pending, self.doing, self._where)) is not None:
+            return said  # what it holds, what is here, what it learns, what is next
         if q.kind in ("did_what", "did_last"):
             return self.recounting.did_what(last=q.kind == "did_last")
+        if q.kind == "did_before":
+            return self.recounting.did_before()
         if q.kind == "did_thing" and q.task is not None:
             return self.recounting.did_thing(q.task)
         if q.kind == "been":
@@ -171,6 +178,8 @@ class Answerer:
             return messages.say("text_held", name=name, value=entity)
         if q.kind == "known":
             return self.known(entity, beliefs)
+        if q.kind == "happened":
+            return self.recounting.happened(entity, self.where(entity, beliefs))
         if q.kind == "been_to":
             return self.recounting.been_to(entity, self._name)
         if q.kind == "where_put":
@@ -296,6 +305,9 @@ class Answerer:
         if any(a.args[0] == entity and a.pred in PLACING for a in told):
             return f"I was told that {self._name(entity)} is {place}."
         return f"I last saw {self._name(entity)} {place}."
+
+    def _where(self, entity: str) -> str:
+        return self.where(entity, self.executive.beliefs)
 
     def _placement(self, entity: str, beliefs: State, depth: int = 0) -> str | None:
         """ "in the fridge, in the kitchen": where a thing is, and where that is, from the

@@ -41,6 +41,9 @@ class Recounting:
         self.executive = executive
         self.explainer = explainer
         self.saying = saying
+        # the task last told of by "What did you just do?" and "... before that?", with the
+        # journal's length then: a step done since starts from the last again
+        self.told: tuple[int, int] | None = None
 
     def done(self) -> list[Done]:
         """The session's tasks and commands, first to last, each with the steps done for it."""
@@ -62,12 +65,38 @@ class Recounting:
         if not done:
             return messages.say("why_nothing")
         if last:
+            self.told = (len(done) - 1, sum(1 for _ in self.executive.decider.journal))
             return messages.say("did_last", done=self._done(done[-1]))
         shown = [self._done(d) for d in done[-SHOWN:]]
         text = messages.say("did_these", done="; ".join(shown))
         if len(done) > SHOWN:
             text += " " + messages.say("did_before", count=len(done) - SHOWN)
         return text
+
+    def did_before(self) -> str:
+        """ "What did you do before that?": the task before the one last told of (the last
+        one, when none was)."""
+        done, length = self.done(), sum(1 for _ in self.executive.decider.journal)
+        if not done:
+            return messages.say("why_nothing")
+        told = self.told[0] if self.told and self.told[1] == length else len(done) - 1
+        if told <= 0:
+            self.told = (0, length)
+            return messages.say("did_first", done=self._done(done[0]))
+        self.told = (told - 1, length)
+        return messages.say("did_earlier", done=self._done(done[told - 1]))
+
+    def happened(self, entity: str, where: str) -> str:
+        """ "What happened to the soda?": the session's tasks done with it, and where it is."""
+        done = [
+            self._done(d)
+            for d in self.done()
+            if any(any(a.value == entity for a in c.args) for c in (d.call, *d.steps))
+        ]
+        thing = self.saying.name(entity)
+        if not done:
+            return messages.say("happened_nothing", thing=thing, where=where)
+        return messages.say("happened", thing=thing, done="; ".join(done[-SHOWN:]), where=where)
 
     def did_thing(self, verb: str) -> str:
         """ "What did you pick up?": the session's steps said with that verb, first to last."""

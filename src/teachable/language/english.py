@@ -57,6 +57,9 @@ class Asking:
     values: tuple[tuple[str, ...], ...]  # "What is the storage location of ...?"
     embedding: tuple[tuple[str, ...], ...]  # "Tell me where the soda is."
     infinitive: frozenset[str]  # "how to ...", after those
+    hands: frozenset[str]  # "your hand": where the robot holds a thing
+    empty: frozenset[str]  # "Is your hand empty?"
+    holding: frozenset[str]  # "Are you carrying anything?"
 
 
 @dataclass(frozen=True)

@@ -8,6 +8,7 @@ from collections.abc import Sequence
 from functools import cache
 from typing import TYPE_CHECKING
 
+from teachable.language.present_replies import PRESENT
 from teachable.language.replies import REPLIES
 from teachable.memory.knowledge import Kept
 
@@ -380,6 +381,7 @@ TEMPLATES = {
 
 
 TEMPLATES.update(REPLIES)
+TEMPLATES.update(PRESENT)
 
 
 def say(key: str, **values: object) -> str:

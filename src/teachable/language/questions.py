@@ -158,3 +158,38 @@ class QuestionForms(Transformer[Token, object]):
         """ "What would you do to discard the mug?": a dry run."""
         command = next(i for i in items if isinstance(i, CommandFrame))
         return QuestionFrame(self.text.strip(), "would", command=command)
+
+    # -- what it holds, what is here, what became of a thing, what it learns and does next
+
+    def ask_holding_in(self, *items: Token | str | NounPhrase) -> QuestionFrame:
+        """ "What do you have in your gripper?": what it holds, or what is in the place."""
+        *_, relation, place = items
+        assert isinstance(place, NounPhrase)
+        return QuestionFrame(self.text.strip(), "holding", place, str(relation))
+
+    def ask_holding_kind(self, kind: Token, *words: Token) -> QuestionFrame:
+        """ "Which block are you holding?", "Which block do you have?": the one held."""
+        thing = NounPhrase(str(kind), kind.lower())
+        return QuestionFrame(self.text.strip(), "held_kind", thing, object=YOU)
+
+    def ask_here(self, subject: NounPhrase, negated: bool, *words: Token) -> QuestionFrame:
+        """ "Is the mug here?", "Is David around?": whether it is where the robot is."""
+        return QuestionFrame(self.text.strip(), "here", subject, negated=negated)
+
+    def ask_happened(self, *items: Token | NounPhrase) -> QuestionFrame:
+        """ "What happened to the soda?", "What did you do to the mug?"."""
+        thing = items[-1]
+        assert isinstance(thing, NounPhrase)
+        return QuestionFrame(self.text.strip(), "happened", thing)
+
+    def ask_did_before(self, *words: Token) -> QuestionFrame:
+        """ "What did you do before that?": the task before the one last told of."""
+        return QuestionFrame(self.text.strip(), "did_before")
+
+    def ask_learning(self, *words: Token) -> QuestionFrame:
+        """ "What are you learning?": the task being taught, if any."""
+        return QuestionFrame(self.text.strip(), "learning")
+
+    def ask_next(self, *words: Token) -> QuestionFrame:
+        """ "What's next?": in a lesson, the question it waits on; else that it waits."""
+        return QuestionFrame(self.text.strip(), "next")
