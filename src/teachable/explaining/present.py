@@ -10,6 +10,7 @@ from collections.abc import Callable
 from teachable.acting import Question
 from teachable.executive import Executive
 from teachable.language import messages
+from teachable.language.english import english
 from teachable.language.frames import NounPhrase, QuestionFrame
 from teachable.language.grounding import Grounded, UnknownWord
 from teachable.language.interpret import Interpreter
@@ -34,13 +35,14 @@ class Present:
         """The answer to a question of the present; None for one of another kind."""
         beliefs = self.executive.beliefs
         if q.kind in ("hand_empty", "holding_any"):
-            return self.hand(beliefs, q.kind == "hand_empty")
-        if q.kind == "held_kind" and q.subject is not None and q.object is not None:
+            hand = q.object.head if q.kind == "hand_empty" and q.object else None
+            return self.hand(beliefs, hand)
+        if q.kind == "held_kind" and q.object is not None:
             return self.held_kind(q.subject, q.object, beliefs)
         if q.kind == "here" and q.subject is not None:
             return self.here(q.subject, beliefs, where)
         if q.kind == "learning":
-            return self.learning(pending, doing)
+            return self.learning(pending)
         if q.kind == "next":
             return self.next(pending, doing)
         return None
@@ -54,25 +56,36 @@ class Present:
     def _names(self, entities: list[str]) -> str:
         return messages.alternatives([self.saying.name(e) for e in entities], "and")
 
-    def hand(self, beliefs: State, empty: bool) -> str:
-        """ "Is your hand empty?" (`empty`), "Are you carrying anything?"."""
+    def hand(self, beliefs: State, hand: str | None) -> str:
+        """ "Is your gripper empty?" (`hand`: the word said), "Are you carrying anything?"."""
         held = self.held(SELF, beliefs)
         if not held:
-            return messages.say("hand_empty" if empty else "holding_none")
-        return messages.say("hand_full" if empty else "holding_yes", things=self._names(held))
+            are = "are" if hand and messages.english().singular_noun(hand) else "is"  # "hands"
+            return messages.say("hand_empty" if hand else "holding_none", hand=hand, are=are)
+        key = "hand_full" if hand else "holding_yes"
+        return messages.say(key, things=self._names(held))
 
-    def held_kind(self, kind: NounPhrase, holder_np: NounPhrase, beliefs: State) -> str:
-        """ "Which block do you have?": the held thing the kind names."""
+    def held_kind(self, kind: NounPhrase | None, holder_np: NounPhrase, beliefs: State) -> str:
+        """ "Which block do you have?": the held thing the kind names (any, with no kind:
+        "What is David holding?")."""
         holder = self.interpreter.ground(holder_np, beliefs, {})
         if not isinstance(holder, Grounded):
             return messages.say("no_idea", what=holder_np.text)
         held = self.held(holder.entity, beliefs)
         who = self.saying.name(holder.entity)
+        if holder.entity != SELF and Atom("visible", (holder.entity,)) not in beliefs:
+            sort = self.interpreter.world.entities[holder.entity].kind
+            it = english().explaining.pronoun_of(sort)
+            return messages.say("holding_unseen", who=who, it=it)
         verb = "am" if holder.entity == SELF else "is"
+        if not held and holder.entity == SELF:
+            return messages.say("holding_nothing")
         if not held:
             return messages.say("holding_nothing_of", who=_capital(who), verb=verb)
-        found = self.interpreter.ground_among(kind, beliefs, held)
         said = {"who": _capital(who), "verb": verb, "things": self._names(held)}
+        if kind is None:
+            return messages.say("holding_of", **said)
+        found = self.interpreter.ground_among(kind, beliefs, held)
         if isinstance(found, Grounded):
             return messages.say("holding_of", **{**said, "things": self.saying.name(found.entity)})
         if isinstance(found, UnknownWord):
@@ -97,13 +110,15 @@ class Present:
             return messages.say("here_yes", where=where(entity))
         return messages.say("here_no", where=where(entity))
 
-    def learning(self, pending: Question | None, doing: Doing) -> str:
+    def learning(self, pending: Question | None) -> str:
         """ "What are you learning?": the tasks being taught, innermost last."""
         lessons = [r for r in self.executive.stack if r.lesson]
         if not lessons:
             return messages.say("learning_none", task=self.saying.lexicon.examples["task"])
         tasks = ", and within it to ".join(self.executive.task_words(r) for r in lessons)
-        return messages.say("learning", tasks=tasks) + " " + doing(pending)
+        waiting = {"goal": "waiting_goal", "next": "waiting_next"}.get(pending or "")
+        said = messages.say("learning", tasks=tasks)
+        return f"{said} {messages.say(waiting)}" if waiting else said
 
     def next(self, pending: Question | None, doing: Doing) -> str:
         """ "What's next?": the question it waits on (asked again after the answer)."""

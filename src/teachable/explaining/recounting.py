@@ -65,7 +65,7 @@ class Recounting:
         if not done:
             return messages.say("why_nothing")
         if last:
-            self.told = (len(done) - 1, sum(1 for _ in self.executive.decider.journal))
+            self.told = (len(done) - 1, len(self.executive.decider.journal.entries))
             return messages.say("did_last", done=self._done(done[-1]))
         shown = [self._done(d) for d in done[-SHOWN:]]
         text = messages.say("did_these", done="; ".join(shown))
@@ -76,7 +76,7 @@ class Recounting:
     def did_before(self) -> str:
         """ "What did you do before that?": the task before the one last told of (the last
         one, when none was)."""
-        done, length = self.done(), sum(1 for _ in self.executive.decider.journal)
+        done, length = self.done(), len(self.executive.decider.journal.entries)
         if not done:
             return messages.say("why_nothing")
         told = self.told[0] if self.told and self.told[1] == length else len(done) - 1
@@ -88,10 +88,15 @@ class Recounting:
 
     def happened(self, entity: str, where: str) -> str:
         """ "What happened to the soda?": the session's tasks done with it, and where it is."""
-        done = [
+        primitives = self.executive.decider.journal.primitives
+
+        def touched(call: TaskCall) -> bool:
+            return any(a.value == entity for a in call.args)
+
+        done = [  # a task started and not yet stepped did nothing to it
             self._done(d)
             for d in self.done()
-            if any(any(a.value == entity for a in c.args) for c in (d.call, *d.steps))
+            if any(map(touched, d.steps)) or (touched(d.call) and d.call.signature in primitives)
         ]
         thing = self.saying.name(entity)
         if not done:

@@ -30,7 +30,7 @@ def plainly(q: QuestionFrame) -> QuestionFrame:
     if q.kind == "contents" and is_hand(q.subject):  # "What is in your hand?"
         return QuestionFrame(q.text, "holding")
     if q.kind == "whether" and is_hand(q.subject) and q.relation in asking.empty:
-        return QuestionFrame(q.text, "hand_empty", negated=q.negated)  # "Is your hand empty?"
+        return QuestionFrame(q.text, "hand_empty", object=q.subject)  # "Is your hand empty?"
     if q.kind == "whether" and is_hand(q.object) and q.relation in PLACING and q.subject:
         q = replace(q, subject=NounPhrase("you", "you"), relation="has", object=q.subject)
     you = q.subject is not None and q.subject.head == "you" and not q.subject.modifiers
@@ -39,6 +39,11 @@ def plainly(q: QuestionFrame) -> QuestionFrame:
         return QuestionFrame(
             q.text, "holding_any", negated=q.negated
         )  # "Are you carrying anything?"
+    np = q.subject
+    if q.kind == "known" and np and np.head in asking.holding and np.modifiers and not np.part:
+        words = np.text.split()[:-1]  # "What is David holding?": what David holds
+        holder = NounPhrase(" ".join(words), np.modifiers[-1], np.modifiers[:-1], np.determiner)
+        return QuestionFrame(q.text, "held_kind", object=holder)
     if q.kind == "here" and q.subject is not None and is_indefinite(q.subject):
         people = q.subject.head in english().structure.people  # "Is anyone here?"
         return QuestionFrame(q.text, "known", HERE, "who" if people else None)

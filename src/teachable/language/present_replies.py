@@ -5,11 +5,13 @@ here, what it is learning and what comes next) and about what became of a thing
 from __future__ import annotations
 
 PRESENT = {
-    "hand_empty": "Yes, my hand is empty: I am holding nothing.",
+    "hand_empty": "Yes, my {hand} {are} empty: I am holding nothing.",
+    "holding_nothing": "I am holding nothing.",
     "hand_full": "No: I am holding {things}.",
     "holding_none": "No, I am holding nothing.",
     "holding_yes": "Yes: I am holding {things}.",
     "holding_nothing_of": "{who} {verb} holding nothing, as far as I can see.",
+    "holding_unseen": "I don't know what {who} is holding: I can't see {it} from here.",
     "holding_of": "{who} {verb} holding {things}.",
     "holding_other": "{who} {verb} not holding {kind}: {who} {verb} holding {things}.",
     "here_self": "I am in {place}.",
