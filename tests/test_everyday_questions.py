@@ -119,7 +119,7 @@ def test_what_it_has_seen_and_holds() -> None:
 
 def test_whether_someone_holds_something() -> None:
     agent = fresh()
-    assert answer(agent, "Have you got the mug?") == "No, as far as I can see."
+    assert answer(agent, "Have you got the mug?") == "No, I am holding nothing."
     assert answer(agent, "Did you see the soda?") == "The soda is in the kitchen."
     assert answer(agent, "Does David have the package?") == (
         "I don't know where David is: I have not seen them."

@@ -17,7 +17,7 @@ from teachable.explaining.rehearsal import Rehearsal
 from teachable.explaining.why import Explainer
 from teachable.explaining.why_not import WhyNot
 from teachable.language import messages
-from teachable.language.asked import plainly
+from teachable.language.asked import UNGROUNDED, plainly
 from teachable.language.conditions import is_indefinite
 from teachable.language.english import english
 from teachable.language.frames import Clause, GoalFrame, NounPhrase, QuestionFrame
@@ -36,12 +36,6 @@ from teachable.world.clock import time_text
 from teachable.world.entities import SELF, World
 
 PLACING = ("in", "on")
-# the kinds of question that name no thing
-UNGROUNDED = (
-    *("abilities", "doing", "holding", "task", "goal", "time", "visible", "where_speaker"),
-    *("finished", "learned", "did_what", "did_last", "been", "remembered", "count", "whether"),
-    *("did_thing", "did_before", "held_kind", "hand_empty", "holding_any", "learning", "next"),
-)
 
 
 class Answerer:

@@ -10,12 +10,13 @@ from collections.abc import Callable
 from teachable.acting import Question
 from teachable.executive import Executive
 from teachable.language import messages
+from teachable.language.conditions import describe
 from teachable.language.english import english
 from teachable.language.frames import NounPhrase, QuestionFrame
-from teachable.language.grounding import Grounded, UnknownWord
-from teachable.language.interpret import Interpreter
+from teachable.language.grounding import Grounded
+from teachable.language.interpret import Interpreter, Problem, Which
 from teachable.language.saying import Saying
-from teachable.reasoning.match import facts
+from teachable.reasoning.match import facts, match
 from teachable.world.atoms import Atom, State
 from teachable.world.entities import SELF
 
@@ -39,6 +40,10 @@ class Present:
             return self.hand(beliefs, hand)
         if q.kind == "held_kind" and q.object is not None:
             return self.held_kind(q.subject, q.object, beliefs)
+        if q.kind == "holds_this" and q.object is not None:
+            return self.holds(q.object, beliefs)
+        if q.kind in ("kind_in", "any_here"):
+            return self.kind_in(q, beliefs, q.kind == "any_here")
         if q.kind == "here" and q.subject is not None:
             return self.here(q.subject, beliefs, where)
         if q.kind == "learning":
@@ -65,6 +70,21 @@ class Present:
         key = "hand_full" if hand else "holding_yes"
         return messages.say(key, things=self._names(held))
 
+    def holds(self, np: NounPhrase, beliefs: State) -> str:
+        """ "Are you holding the mug?": yes, or what it holds instead."""
+        thing = self.interpreter.ground(np, beliefs, {})
+        if not isinstance(thing, Grounded):
+            problem = self.interpreter.problem_of(thing)
+            if isinstance(problem, Which):
+                return problem.question
+            return problem.text if problem else messages.say("no_idea", what=np.text)
+        held = self.held(SELF, beliefs)
+        if thing.entity in held:
+            return messages.say("holding_yes", things=self.saying.name(thing.entity))
+        if not held:
+            return messages.say("holding_none")
+        return messages.say("hand_full", things=self._names(held))
+
     def held_kind(self, kind: NounPhrase | None, holder_np: NounPhrase, beliefs: State) -> str:
         """ "Which block do you have?": the held thing the kind names (any, with no kind:
         "What is David holding?")."""
@@ -83,23 +103,75 @@ class Present:
         if not held:
             return messages.say("holding_nothing_of", who=_capital(who), verb=verb)
         said = {"who": _capital(who), "verb": verb, "things": self._names(held)}
-        if kind is None:
-            return messages.say("holding_of", **said)
-        found = self.interpreter.ground_among(kind, beliefs, held)
-        if isinstance(found, Grounded):
-            return messages.say("holding_of", **{**said, "things": self.saying.name(found.entity)})
-        if isinstance(found, UnknownWord):
-            return (
-                messages.say("no_idea", what=kind.text) + " " + messages.say("holding_of", **said)
-            )
-        return messages.say("holding_other", kind=messages.indefinite([kind.head]), **said)
+        fit = self.of_kind(kind, held, beliefs) if kind is not None else held
+        if isinstance(fit, Problem):  # "Which gizmo ...?"
+            return fit.text + " " + messages.say("holding_of", **said)
+        if fit:
+            return messages.say("holding_of", **{**said, "things": self._names(fit)})
+        assert kind is not None
+        return messages.say("holding_other", kind=messages.indefinite(kind.words), **said)
+
+    def of_kind(self, kind: NounPhrase, among: list[str], beliefs: State) -> list[str] | Problem:
+        """Those of `among` the noun names ("block", "people"; "thing": all of them); a
+        Problem when it names no kind known."""
+        if kind.head in english().structure.things and not kind.modifiers:
+            return among
+        described = describe(self.interpreter, kind, "?x")
+        if isinstance(described, Problem):
+            return described
+        fit = {m["?x"] for m in match(described, beliefs)}
+        return [e for e in among if e in fit]
+
+    def kind_in(self, q: QuestionFrame, beliefs: State, whether: bool) -> str:
+        """ "Which block is on the table?" and, `whether`, "Is there a mug here?": the
+        things of the kind in the place, from what is seen of it."""
+        assert q.subject is not None and q.object is not None and q.relation is not None
+        room = _room(beliefs)
+        if q.object.head == "here":
+            place: str | None = room
+        else:
+            found = self.interpreter.ground(q.object, beliefs, {})
+            if not isinstance(found, Grounded):
+                problem = self.interpreter.problem_of(found)
+                return (
+                    problem.question
+                    if isinstance(problem, Which)
+                    else messages.say("no_idea", what=q.object.text)
+                )
+            place = found.entity
+        if place is None:
+            return messages.say("here_unknown")
+        entities = self.interpreter.world.entities
+        if place == room:  # here: what is in view, the room and the robot aside
+            inside = [
+                a.args[0]
+                for a in facts(beliefs, "visible")
+                if entities[a.args[0]].kind not in ("location", "robot")
+            ]
+        else:
+            rel = self.saying.lexicon.relations.get(q.relation, q.relation)
+            inside = [a.args[0] for a in facts(beliefs, rel) if a.args[1:] == (place,)]
+        fit = self.of_kind(q.subject, sorted(inside), beliefs)
+        if isinstance(fit, Problem):
+            return fit.text
+        where = "here" if place == room else f"{q.relation} {self.saying.name(place)}"
+        if fit:
+            are = "is" if len(fit) == 1 else "are"
+            said = f"{self._names(fit)} {are} {where}."
+            return f"Yes: {said}" if whether else _capital(said)
+        if Atom("closed", (place,)) in beliefs:
+            return messages.say("closed_inside", place=self.saying.name(place))
+        if place != room and Atom("visible", (place,)) not in beliefs:
+            return messages.say("cannot_see", place=self.saying.name(place))
+        none = messages.say("none_of", kind=" ".join(q.subject.words), where=where)
+        return f"No: {none}" if whether else _capital(none)
 
     def here(self, np: NounPhrase, beliefs: State, where: Naming) -> str:
         """ "Is the mug here?": whether it is in view where the robot stands."""
         thing = self.interpreter.ground(np, beliefs, {})
         assert isinstance(thing, Grounded)  # the answerer grounds the subject first
         entity = thing.entity
-        room = next((a.args[1] for a in facts(beliefs, "at") if a.args[0] == SELF), None)
+        room = _room(beliefs)
         if entity in (SELF, room):
             return messages.say("here_self", place=self.saying.name(room) if room else "here")
         kind = self.interpreter.world.entities[entity].kind
@@ -131,3 +203,7 @@ class Present:
 
 def _capital(text: str) -> str:
     return text[:1].upper() + text[1:]
+
+
+def _room(beliefs: State) -> str | None:
+    return next((a.args[1] for a in facts(beliefs, "at") if a.args[0] == SELF), None)

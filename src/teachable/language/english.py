@@ -60,6 +60,7 @@ class Asking:
     hands: frozenset[str]  # "your hand": where the robot holds a thing
     empty: frozenset[str]  # "Is your hand empty?"
     holding: frozenset[str]  # "Are you carrying anything?"
+    places: frozenset[str]  # "this room": where the robot stands
 
 
 @dataclass(frozen=True)

@@ -14,6 +14,8 @@ PRESENT = {
     "holding_unseen": "I don't know what {who} is holding: I can't see {it} from here.",
     "holding_of": "{who} {verb} holding {things}.",
     "holding_other": "{who} {verb} not holding {kind}: {who} {verb} holding {things}.",
+    "none_of": "I see no {kind} {where}.",
+    "here_unknown": "I don't know where I am.",
     "here_self": "I am in {place}.",
     "here_not_place": "No: I am in {place}, not in {what}.",
     "here_yes": "Yes. {where}",

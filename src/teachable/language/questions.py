@@ -9,10 +9,12 @@ from typing import Any
 
 from lark import Token, Transformer, v_args
 
+from teachable.language.asked import is_hand
 from teachable.language.frames import CommandFrame, NounPhrase, QuestionFrame
 from teachable.language.verbs import base_form
 
 YOU = NounPhrase("you", "you")  # the robot asked about
+HERE = NounPhrase("here", "here")  # where it stands
 
 SEEN = "seen"  # as in "Is the soda seen?": the lexicon names its predicate (visible)
 
@@ -76,8 +78,13 @@ class QuestionForms(Transformer[Token, object]):
         """ "What did you pick up?": the things the session's steps of that verb were done to."""
         return QuestionFrame(self.text.strip(), "did_thing", task=" ".join(map(str, words)).lower())
 
-    def ask_has(self, thing: NounPhrase) -> QuestionFrame:
-        """ "Do you have the mug?", "Do you have anything?": whether it holds it."""
+    def ask_has(
+        self, thing: NounPhrase, relation: str | None = None, place: NounPhrase | None = None
+    ) -> QuestionFrame:
+        """ "Do you have the mug (in your hand)?", "Do you have anything?": whether it holds
+        it; "Do you have anything in the fridge?": whether anything is there."""
+        if place is not None and relation is not None and not is_hand(place):
+            return QuestionFrame(self.text.strip(), "whether", thing, relation, place)
         return QuestionFrame(self.text.strip(), "whether", YOU, "has", thing)
 
     def ask_has_of(self, holder: NounPhrase, thing: NounPhrase) -> QuestionFrame:
@@ -163,9 +170,25 @@ class QuestionForms(Transformer[Token, object]):
 
     def ask_holding_in(self, *items: Token | str | NounPhrase) -> QuestionFrame:
         """ "What do you have in your gripper?": what it holds, or what is in the place."""
+        *_, relation, place = (None, None, *items)
+        if not isinstance(place, NounPhrase):  # "What have you got?"
+            return QuestionFrame(self.text.strip(), "holding")
+        return QuestionFrame(self.text.strip(), "holding", place, str(relation))
+
+    def ask_kind_in(self, kind: Token, *items: Token | str | NounPhrase) -> QuestionFrame:
+        """ "Which block is on the table?": the things of the kind there."""
         *_, relation, place = items
         assert isinstance(place, NounPhrase)
-        return QuestionFrame(self.text.strip(), "holding", place, str(relation))
+        thing = NounPhrase(str(kind), kind.lower())
+        return QuestionFrame(self.text.strip(), "kind_in", thing, str(relation), place)
+
+    def ask_around(self, *words: Token) -> QuestionFrame:
+        """ "What is around?": what is where the robot stands."""
+        return QuestionFrame(self.text.strip(), "known", HERE)
+
+    def ask_around_who(self, *words: Token) -> QuestionFrame:
+        """ "Who is nearby?": who is where the robot stands."""
+        return QuestionFrame(self.text.strip(), "known", HERE, "who")
 
     def ask_holding_kind(self, kind: Token, *words: Token) -> QuestionFrame:
         """ "Which block are you holding?", "Which block do you have?": the one held."""
