@@ -37,7 +37,7 @@ def ask(agent: Agent, text: str) -> list[str]:
     assert agent.learned_tasks() == learned and len(agent.stack) == stack
     out = said(events)
     assert out and not out[0].startswith(CANNOT), (text, out)
-    assert [e.type for e in events if e.type != "instructor"][0] == "message", (text, out)
+    assert next(e.type for e in events if e.type != "instructor") == "message", (text, out)
     return out
 
 
@@ -220,7 +220,8 @@ def test_what_it_was_taught_survives_a_restart(tmp_path: Path) -> None:
         assert answer(agent, text).startswith("You have not taught me any task yet.")
     tell_all(agent, DISCARD)
     again = fresh(memory=memory)
-    for text in ("Which tasks have you learned?", "What have I taught you?", "What did I teach you?"):
+    taught = ("Which tasks have you learned?", "What have I taught you?", "What did I teach you?")
+    for text in taught:
         assert answer(again, text) == 'You have taught me these: "Discard the soda.".'
     assert "Discard the soda." in answer(again, "What tasks do you know?")
     assert actions(again.tell("Discard the mug.")) == [
@@ -260,9 +261,7 @@ def test_inside_a_lesson_it_answers_and_asks_again() -> None:
 def test_outside_a_lesson_nothing_is_next() -> None:
     agent = fresh()
     assert answer(agent, "What's next?").startswith("Nothing: I am ready for a new task.")
-    assert answer(agent, "What are you learning?").startswith(
-        "I am not learning a task right now."
-    )
+    assert answer(agent, "What are you learning?").startswith("I am not learning a task right now.")
     assert answer(agent, "What are you working on?") == (
         "Nothing right now: I am ready for a new task."
     )
