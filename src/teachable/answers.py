@@ -137,8 +137,12 @@ class Answerer:
             return said  # what it holds, what is here, what it learns, what is next
         if q.kind in ("did_what", "did_last"):
             return self.recounting.did_what(last=q.kind == "did_last")
-        if q.kind == "did_before":
-            return self.recounting.did_before()
+        if q.kind in ("did_before", "did_first"):
+            return (
+                self.recounting.did_first()
+                if q.kind == "did_first"
+                else self.recounting.did_before()
+            )
         if q.kind == "did_thing" and q.task is not None:
             return self.recounting.did_thing(q.task)
         if q.kind == "been":

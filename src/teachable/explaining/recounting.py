@@ -73,6 +73,14 @@ class Recounting:
             text += " " + messages.say("did_before", count=len(done) - SHOWN)
         return text
 
+    def did_first(self) -> str:
+        """ "What did you do first?": the session's first task or command."""
+        done = self.done()
+        if not done:
+            return messages.say("why_nothing")
+        self.told = (0, len(self.executive.decider.journal.entries))
+        return messages.say("did_first_was", done=self._done(done[0]))
+
     def did_before(self) -> str:
         """ "What did you do before that?": the task before the one last told of (the last
         one, when none was)."""

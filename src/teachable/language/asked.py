@@ -19,7 +19,7 @@ UNGROUNDED = (
     *("abilities", "doing", "holding", "task", "goal", "time", "visible", "where_speaker"),
     *("finished", "learned", "did_what", "did_last", "been", "remembered", "count", "whether"),
     *("did_thing", "did_before", "held_kind", "hand_empty", "holding_any", "learning", "next"),
-    *("kind_in", "any_here", "holds_this"),
+    *("kind_in", "any_here", "holds_this", "did_first"),
 )
 PLACING = ("in", "on", "inside", "into")
 
@@ -44,6 +44,8 @@ def _plural(np: NounPhrase) -> bool:
 def plainly(q: QuestionFrame) -> QuestionFrame:
     """The question as the answerer reads it; most are left as they are."""
     asking = english().asking
+    if q.kind == "happened" and _is_you(q.subject):  # "Where did you go?"
+        return QuestionFrame(q.text, "been")
     if q.kind in ("contents", "who") and (is_here(q.subject) or _is_you(q.subject)):
         return QuestionFrame(q.text, "known", HERE, "who" if q.kind == "who" else None)
     if q.kind == "holding" and q.subject is not None:  # "What do you have in ...?"
@@ -66,6 +68,9 @@ def plainly(q: QuestionFrame) -> QuestionFrame:
     if holds and q.object is not None and not is_indefinite(q.object) and not q.negated:
         return QuestionFrame(q.text, "holds_this", object=q.object)  # "... the mug?"
     np = q.subject
+    step = np is not None and np.head in english().structure.steps and not np.part
+    if q.kind == "known" and step and np and np.modifiers == ("next",) and not np.where:
+        return QuestionFrame(q.text, "next")  # "What is the next step?"
     if q.kind == "known" and np and np.head in asking.holding and np.modifiers and not np.part:
         words = np.text.split()[:-1]  # "What is David holding?": what David holds
         holder = NounPhrase(" ".join(words), np.modifiers[-1], np.modifiers[:-1], np.determiner)

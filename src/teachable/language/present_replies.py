@@ -28,5 +28,6 @@ PRESENT = {
     "happened": "What I did with {thing}, first to last: {done}. {where}",
     "happened_nothing": "I have done nothing with {thing} in this session. {where}",
     "did_earlier": "The thing I did before that was to {done}.",
+    "did_first_was": "The first thing I did in this session was to {done}.",
     "did_first": "Nothing: the first thing I did in this session was to {done}.",
 }

@@ -205,6 +205,10 @@ class QuestionForms(Transformer[Token, object]):
         assert isinstance(thing, NounPhrase)
         return QuestionFrame(self.text.strip(), "happened", thing)
 
+    def ask_did_first(self, *words: Token) -> QuestionFrame:
+        """ "What did you do first?": the session's first task or command."""
+        return QuestionFrame(self.text.strip(), "did_first")
+
     def ask_did_before(self, *words: Token) -> QuestionFrame:
         """ "What did you do before that?": the task before the one last told of."""
         return QuestionFrame(self.text.strip(), "did_before")
