@@ -133,16 +133,10 @@ class Answerer:
             return f"I am holding {self._name(held[0])}." if held else "I am holding nothing."
         if q.kind in ("task", "goal") and q.task is not None:
             return self.task(q.task, "goal" if q.kind == "goal" else "how")
-        if (said := self.present.answer(q, pending, self.doing, self._where)) is not None:
+        if (said := self.present.answer(q, pending, self.doing, self.where)) is not None:
             return said  # what it holds, what is here, what it learns, what is next
-        if q.kind in ("did_what", "did_last"):
-            return self.recounting.did_what(last=q.kind == "did_last")
-        if q.kind in ("did_before", "did_first"):
-            return (
-                self.recounting.did_first()
-                if q.kind == "did_first"
-                else self.recounting.did_before()
-            )
+        if q.kind in ("did_what", "did_last", "did_before", "did_first"):
+            return self.recounting.recount(q.kind)
         if q.kind == "did_thing" and q.task is not None:
             return self.recounting.did_thing(q.task)
         if q.kind == "been":
@@ -303,9 +297,6 @@ class Answerer:
         if any(a.args[0] == entity and a.pred in PLACING for a in told):
             return f"I was told that {self._name(entity)} is {place}."
         return f"I last saw {self._name(entity)} {place}."
-
-    def _where(self, entity: str) -> str:
-        return self.where(entity, self.executive.beliefs)
 
     def _placement(self, entity: str, beliefs: State, depth: int = 0) -> str | None:
         """ "in the fridge, in the kitchen": where a thing is, and where that is, from the

@@ -20,7 +20,7 @@ from teachable.reasoning.match import facts, match
 from teachable.world.atoms import Atom, State
 from teachable.world.entities import SELF
 
-Naming = Callable[[str], str]
+Naming = Callable[[str, State], str]  # where a thing is, by the beliefs
 Doing = Callable[[Question | None], str]  # "I am trying to ...", and what it waits for
 
 
@@ -45,7 +45,7 @@ class Present:
         if q.kind in ("kind_in", "any_here"):
             return self.kind_in(q, beliefs, q.kind == "any_here")
         if q.kind == "here" and q.subject is not None:
-            return self.here(q.subject, beliefs, where)
+            return self.here(q.subject, beliefs, lambda e: where(e, beliefs))
         if q.kind == "learning":
             return self.learning(pending)
         if q.kind == "next":
@@ -166,7 +166,7 @@ class Present:
         none = messages.say("none_of", kind=" ".join(q.subject.words), where=where)
         return f"No: {none}" if whether else _capital(none)
 
-    def here(self, np: NounPhrase, beliefs: State, where: Naming) -> str:
+    def here(self, np: NounPhrase, beliefs: State, where: Callable[[str], str]) -> str:
         """ "Is the mug here?": whether it is in view where the robot stands."""
         thing = self.interpreter.ground(np, beliefs, {})
         assert isinstance(thing, Grounded)  # the answerer grounds the subject first

@@ -58,6 +58,13 @@ class Recounting:
                 out.append(Done(top, (entry.call,)))
         return out
 
+    def recount(self, kind: str) -> str:
+        """The session's tasks (did_what), the last (did_last), the first (did_first), or
+        the one before that last told of (did_before)."""
+        if kind == "did_first":
+            return self.did_first()
+        return self.did_before() if kind == "did_before" else self.did_what(kind == "did_last")
+
     def did_what(self, last: bool = False) -> str:
         """ "What did you do?": the session's tasks, first to last; with `last`, only the
         last one ("What did you just do?")."""
