@@ -173,8 +173,8 @@ def test_what_happened_to_a_thing() -> None:
     for text in ("What happened to the soda?", "What did you do to the soda?"):
         assert answer(agent, text) == (
             "What I did with the soda, first to last: discard the soda (by these steps: pick "
-            "up the soda, approach the garbage and put the soda in the garbage). The soda is in "
-            "the garbage, in the kitchen."
+            "up the soda and put the soda in the garbage). The soda is in the garbage, in the "
+            "kitchen."
         )
     assert answer(agent, "What did you do with the mug?").startswith(
         "I have done nothing with the mug"

@@ -108,8 +108,8 @@ class Recounting:
         def touched(call: TaskCall) -> bool:
             return any(a.value == entity for a in call.args)
 
-        done = [  # a task started and not yet stepped did nothing to it
-            self._done(d)
+        done = [  # its steps done with it; a task started and not yet stepped did nothing
+            self._done(Done(d.call, tuple(filter(touched, d.steps))))
             for d in self.done()
             if any(map(touched, d.steps)) or (touched(d.call) and d.call.signature in primitives)
         ]
