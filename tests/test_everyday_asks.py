@@ -265,3 +265,13 @@ def test_outside_a_lesson_nothing_is_next() -> None:
     assert answer(agent, "What are you working on?") == (
         "Nothing right now: I am ready for a new task."
     )
+
+
+def test_a_question_while_a_step_waits_for_an_answer_is_answered_first() -> None:
+    agent = fresh()
+    tell_all(agent, ["Greet someone.", 'Ask "Who are you?"'])
+    out = ask(agent, "What's next?")
+    assert out[0].endswith("I am waiting for your answer to my question.")
+    assert out[-1] == "Who are you?"
+    assert ask(agent, "Is your hand empty?")[-1] == "Who are you?"
+    assert said(agent.tell("David."))[-1] == NEXT_Q  # the answer is still taken

@@ -213,7 +213,7 @@ class Answerer:
         if len(tasks) > 1:
             text += " " + messages.say("doing_within", tasks=", then ".join(tasks[1:]))
         if pending is not None:
-            key = "waiting_goal" if pending == "goal" else "waiting_next"
+            key = {"goal": "waiting_goal", "answer": "waiting_answer"}.get(pending, "waiting_next")
             text += " " + (waiting or messages.say(key))
         return f"{text} {aside}" if aside else text
 

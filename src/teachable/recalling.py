@@ -85,7 +85,7 @@ class MindHearing:
         question, or to "I can't find the apple, can you help?" (`help`): "I don't know", or
         where the apple is, a sentence to hear as a fact (`where`)."""
         if not help:
-            return Asked(self.answer(text))
+            return text if _asked_meanwhile(text) else Asked(self.answer(text))
         told = self.where(text)
         return Asked(self.executive.helped(False)) if told is None else told
 
@@ -160,3 +160,12 @@ def _phrases(frame: Frame) -> list[NounPhrase]:
     if isinstance(frame, LoopFrame):
         return (_phrases(frame.body) if frame.body else []) + _phrases(GoalFrame("", frame.clauses))
     return []
+
+
+def _asked_meanwhile(text: str) -> bool:
+    """Whether the line is a question to the robot ("What's next?"), answered before the
+    question the robot waits on is asked again, never taken for the answer to it."""
+    try:
+        return isinstance(parse(plain_request(text.strip())), QuestionFrame)
+    except ParseFailure:
+        return False

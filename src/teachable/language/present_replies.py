@@ -23,6 +23,7 @@ PRESENT = {
     "learning": "I am learning to {tasks}.",
     "learning_none": "I am not learning a task right now. To teach me one, tell me to do it, "
     "as in '{task}'",
+    "waiting_answer": "I am waiting for your answer to my question.",
     "next_waiting": "That is up to you: {doing}",
     "next_nothing": "Nothing: I am ready for a new task. Give me one, as in '{task}'",
     "happened": "What I did with {thing}, first to last: {done}. {where}",
