@@ -275,3 +275,31 @@ def test_a_question_while_a_step_waits_for_an_answer_is_answered_first() -> None
     assert out[-1] == "Who are you?"
     assert ask(agent, "Is your hand empty?")[-1] == "Who are you?"
     assert said(agent.tell("David."))[-1] == NEXT_Q  # the answer is still taken
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("Where are you located?", "I am in the kitchen, holding the soda."),
+        ("Where are you standing?", "I am in the kitchen, holding the soda."),
+        ("Can you tell me what you're holding?", "I am holding the soda."),
+        ("Tell me what is in your hand.", "I am holding the soda."),
+        ("Are you empty-handed?", "No: I am holding the soda."),
+        ("Is your hand full?", "Yes: I am holding the soda."),
+        ("Do you still have the soda?", "Yes: I am holding the soda."),
+        ("Are you busy?", "Nothing right now: I am ready for a new task."),
+        ("Are you learning something?", "I am not learning a task right now."),
+        ("What did you do just now?", "The last thing I did was to pick up the soda."),
+        ("What happened?", "The last thing I did was to pick up the soda."),
+        ("What did you do first?", "The first thing I did in this session was to pick up"),
+        ("What have you learned so far?", "You have not taught me any task yet."),
+        ("Do you know any tasks?", "I can do these from the start:"),
+        ("Which tasks do you know?", "I can do these from the start:"),
+        ("What is your current task?", "Nothing right now: I am ready for a new task."),
+        ("What's the next step?", "Nothing: I am ready for a new task."),
+    ],
+)
+def test_other_wordings(text: str, expected: str) -> None:
+    agent = fresh()
+    tell_all(agent, ["Pick up the soda."])
+    assert answer(agent, text).startswith(expected)

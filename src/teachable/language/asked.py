@@ -59,6 +59,15 @@ def plainly(q: QuestionFrame) -> QuestionFrame:
         return replace(q, object=HERE)
     if q.kind == "whether" and is_hand(q.subject) and q.relation in asking.empty:
         return QuestionFrame(q.text, "hand_empty", object=q.subject)  # "Is your hand empty?"
+    if q.kind == "whether" and is_hand(q.subject) and q.relation in asking.full:
+        return QuestionFrame(q.text, "holding_any")  # "Is your hand full?"
+    if q.kind == "whether" and _is_you(q.subject) and not q.negated:
+        if q.relation in asking.empty_handed:  # "Are you empty-handed?"
+            return QuestionFrame(q.text, "hand_empty", object=NounPhrase("hand", "hand"))
+        if q.relation in asking.learning:  # "Are you learning something?"
+            return QuestionFrame(q.text, "learning")
+        if q.relation in asking.busy:  # "Are you busy?", "Are you doing anything?"
+            return QuestionFrame(q.text, "doing")
     if q.kind == "whether" and is_hand(q.object) and q.relation in PLACING and q.subject:
         q = replace(q, subject=YOU, relation="has", object=q.subject)
     anything = q.object is not None and q.object.determiner is None and is_indefinite(q.object)
@@ -68,6 +77,9 @@ def plainly(q: QuestionFrame) -> QuestionFrame:
     if holds and q.object is not None and not is_indefinite(q.object) and not q.negated:
         return QuestionFrame(q.text, "holds_this", object=q.object)  # "... the mug?"
     np = q.subject
+    tasks = np is not None and np.determiner in ("any", "some") and not np.modifiers
+    if q.kind == "known" and tasks and np and np.head in english().structure.steps:
+        return QuestionFrame(q.text, "abilities")  # "Do you know any tasks?"
     step = np is not None and np.head in english().structure.steps and not np.part
     if q.kind == "known" and step and np and np.modifiers == ("next",) and not np.where:
         return QuestionFrame(q.text, "next")  # "What is the next step?"

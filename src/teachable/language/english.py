@@ -61,6 +61,10 @@ class Asking:
     empty: frozenset[str]  # "Is your hand empty?"
     holding: frozenset[str]  # "Are you carrying anything?"
     places: frozenset[str]  # "this room": where the robot stands
+    empty_handed: frozenset[str]  # "Are you empty-handed?"
+    full: frozenset[str]  # "Is your hand full?"
+    busy: frozenset[str]  # "Are you busy?"
+    learning: frozenset[str]  # "Are you learning something?"
 
 
 @dataclass(frozen=True)
@@ -90,6 +94,7 @@ class English:
     closers: tuple[tuple[str, ...], ...]
     additions: tuple[tuple[str, ...], ...]  # "too", "also": one more goal of the last task
     contractions: dict[str, str]
+    embedded_contractions: dict[str, str]  # "you're": "you are", in "tell me what you're ..."
     copula_s: frozenset[str]
     gerund_openers: tuple[tuple[str, ...], ...]
     end_openers: tuple[tuple[str, ...], ...]  # "When you're done, <goal>": no command after
@@ -164,6 +169,7 @@ def english() -> English:
         closers=phrases("closers"),
         additions=phrases("additions"),
         contractions={k.lower(): v for k, v in data["contractions"].items()},
+        embedded_contractions={k.lower(): v for k, v in data["embedded_contractions"].items()},
         copula_s=frozenset(data["copula_s"]["followed_by"]),
         gerund_openers=phrases("gerund_openers"),
         end_openers=phrases("end_openers"),

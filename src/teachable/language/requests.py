@@ -94,6 +94,8 @@ def _embedded(text: str) -> str:
     if opening is None or len(low) <= len(opening) + 1 or low[len(opening)] not in asking.wh:
         return text
     wh, rest = words[len(opening)], words[len(opening) + 1 :]
+    written = english().embedded_contractions  # "what you're holding": "what you are ..."
+    rest = [part for w in rest for part in written.get(_low(w), w).split()]
     end = "?"
     if rest and _low(rest[0]) in asking.infinitive:  # "how to discard"
         rest = ["do", "you", *rest[1:]]
