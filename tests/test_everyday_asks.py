@@ -303,3 +303,11 @@ def test_other_wordings(text: str, expected: str) -> None:
     agent = fresh()
     tell_all(agent, ["Pick up the soda."])
     assert answer(agent, text).startswith(expected)
+
+
+def test_what_place_this_is_only_for_a_word_of_a_place() -> None:
+    agent = fresh()
+    assert answer(agent, "Which location is this?") == "I am in the kitchen."
+    assert answer(agent, "What mug is this?") == "Where I stand is not a mug. I am in the kitchen."
+    assert answer(agent, "What color is this?") == "I don't know the word 'color'."
+    assert answer(fresh("tabletop"), "What room is this?") == "I am in the workspace."

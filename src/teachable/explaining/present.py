@@ -44,6 +44,8 @@ class Present:
             return self.holds(q.object, beliefs)
         if q.kind in ("kind_in", "any_here"):
             return self.kind_in(q, beliefs, q.kind == "any_here")
+        if q.kind == "place_here" and q.subject is not None:
+            return self.place_here(q.subject, beliefs, where)
         if q.kind == "here" and q.subject is not None:
             return self.here(q.subject, beliefs, lambda e: where(e, beliefs))
         if q.kind == "learning":
@@ -181,6 +183,21 @@ class Present:
         if entity in self.held(SELF, beliefs) or Atom("visible", (entity,)) in beliefs:
             return messages.say("here_yes", where=where(entity))
         return messages.say("here_no", where=where(entity))
+
+    def place_here(self, kind: NounPhrase, beliefs: State, where: Naming) -> str:
+        """ "What room is this?": where the robot stands, if the noun names its kind."""
+        room = _room(beliefs)
+        if room is None:
+            return messages.say("here_unknown")
+        if kind.head in english().asking.places:  # "room", "place": any world's
+            return where(SELF, beliefs)
+        fit = self.of_kind(kind, [room], beliefs)
+        if isinstance(fit, Problem):
+            return fit.text
+        if not fit:  # "What mug is this?": where it stands is no mug
+            said = messages.say("here_not_kind", kind=messages.indefinite(kind.words))
+            return f"{said} {where(SELF, beliefs)}"
+        return where(SELF, beliefs)
 
     def learning(self, pending: Question | None) -> str:
         """ "What are you learning?": the tasks being taught, innermost last."""

@@ -19,7 +19,7 @@ UNGROUNDED = (
     *("abilities", "doing", "holding", "task", "goal", "time", "visible", "where_speaker"),
     *("finished", "learned", "did_what", "did_last", "been", "remembered", "count", "whether"),
     *("did_thing", "did_before", "held_kind", "hand_empty", "holding_any", "learning", "next"),
-    *("kind_in", "any_here", "holds_this", "did_first"),
+    *("kind_in", "any_here", "holds_this", "did_first", "place_here"),
 )
 PLACING = ("in", "on", "inside", "into")
 

@@ -15,6 +15,7 @@ PRESENT = {
     "holding_of": "{who} {verb} holding {things}.",
     "holding_other": "{who} {verb} not holding {kind}: {who} {verb} holding {things}.",
     "none_of": "I see no {kind} {where}.",
+    "here_not_kind": "Where I stand is not {kind}.",
     "here_unknown": "I don't know where I am.",
     "here_self": "I am in {place}.",
     "here_not_place": "No: I am in {place}, not in {what}.",

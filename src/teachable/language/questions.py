@@ -190,6 +190,11 @@ class QuestionForms(Transformer[Token, object]):
         """ "Who is nearby?": who is where the robot stands."""
         return QuestionFrame(self.text.strip(), "known", HERE, "who")
 
+    def ask_place_here(self, kind: Token, *words: Token) -> QuestionFrame:
+        """ "What room is this?": the place of that kind where the robot stands."""
+        place = NounPhrase(str(kind), kind.lower())
+        return QuestionFrame(self.text.strip(), "place_here", place)
+
     def ask_holding_kind(self, kind: Token, *words: Token) -> QuestionFrame:
         """ "Which block are you holding?", "Which block do you have?": the one held."""
         thing = NounPhrase(str(kind), kind.lower())
