@@ -311,3 +311,16 @@ def test_what_place_this_is_only_for_a_word_of_a_place() -> None:
     assert answer(agent, "What mug is this?") == "Where I stand is not a mug. I am in the kitchen."
     assert answer(agent, "What color is this?") == "I don't know the word 'color'."
     assert answer(fresh("tabletop"), "What room is this?") == "I am in the workspace."
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("What are you currently doing?", "Nothing right now: I am ready for a new task."),
+        ("Which room are you currently in?", "I am in the kitchen."),
+        ("Are you currently holding anything?", "No, I am holding nothing."),
+        ("Is the mug here at the moment?", "Yes. The mug is in the kitchen."),
+    ],
+)
+def test_words_of_the_present_inside_a_question_change_nothing(text: str, expected: str) -> None:
+    assert answer(fresh(), text) == expected

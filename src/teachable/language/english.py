@@ -61,6 +61,7 @@ class Asking:
     empty: frozenset[str]  # "Is your hand empty?"
     holding: frozenset[str]  # "Are you carrying anything?"
     places: frozenset[str]  # "this room": where the robot stands
+    timeless: frozenset[str]  # "currently": nothing, inside a question
     empty_handed: frozenset[str]  # "Are you empty-handed?"
     full: frozenset[str]  # "Is your hand full?"
     busy: frozenset[str]  # "Are you busy?"

@@ -78,7 +78,23 @@ def adds(text: str) -> bool:
 def plain_request(text: str) -> str:
     """The sentence without what only makes it polite, a question to put to someone said
     as the words to say (`asked_whether`)."""
-    return _existential(_embedded(asked_whether(_in_turn(text, in_order(_plain(text))))))
+    return _timeless(_existential(_embedded(asked_whether(_in_turn(text, in_order(_plain(text)))))))
+
+
+def _timeless(text: str) -> str:
+    """ "What are you currently doing?" -> "What are you doing?": in a question, words of
+    the present change nothing."""
+    asking = english().asking
+    first = _QUESTION_WORD.match(text)
+    if first is None or _low(first.group(0)) not in asking.wh | asking.never_commands:
+        return text
+    return _timeless_words().sub("", text)
+
+
+@functools.cache
+def _timeless_words() -> re.Pattern[str]:
+    phrases = sorted(english().asking.timeless, key=len, reverse=True)
+    return re.compile(r",?\s+(?:" + "|".join(map(re.escape, phrases)) + r")\b", re.I)
 
 
 def _embedded(text: str) -> str:
