@@ -65,6 +65,8 @@ class Answerer:
         """The answer, and whether it is one (False: why the question cannot be answered);
         `told` grounds the phrases that name values held ("the tool")."""
         self.told, q = told or {}, plainly(q)  # "What is in your hand?": what it holds
+        if q.kind == "unread":  # a form whose words say nothing it can answer
+            return messages.say("cannot_answer"), False
         if q.kind == "why":
             return self.explainer.why(q.command)
         if q.kind == "why_not" and q.command is not None:

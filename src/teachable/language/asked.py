@@ -77,6 +77,11 @@ def plainly(q: QuestionFrame) -> QuestionFrame:
     if holds and q.object is not None and not is_indefinite(q.object) and not q.negated:
         return QuestionFrame(q.text, "holds_this", object=q.object)  # "... the mug?"
     np = q.subject
+    if q.kind == "where_did":  # "Where did the soda go?": what became of the soda
+        went = np is not None and np.head in asking.went and bool(np.modifiers) and not np.part
+        if not went or np is None:
+            return QuestionFrame(q.text, "unread")
+        return QuestionFrame(q.text, "happened", _without_head(np))
     tasks = np is not None and np.determiner in ("any", "some") and not np.modifiers
     if q.kind == "known" and tasks and np and np.head in english().structure.steps:
         return QuestionFrame(q.text, "abilities")  # "Do you know any tasks?"
@@ -84,9 +89,9 @@ def plainly(q: QuestionFrame) -> QuestionFrame:
     if q.kind == "known" and step and np and np.modifiers == ("next",) and not np.where:
         return QuestionFrame(q.text, "next")  # "What is the next step?"
     if q.kind == "known" and np and np.head in asking.holding and np.modifiers and not np.part:
-        words = np.text.split()[:-1]  # "What is David holding?": what David holds
-        holder = NounPhrase(" ".join(words), np.modifiers[-1], np.modifiers[:-1], np.determiner)
-        return QuestionFrame(q.text, "held_kind", object=holder)
+        return QuestionFrame(
+            q.text, "held_kind", object=_without_head(np)
+        )  # "What is David holding?"
     if q.kind == "here" and np is not None and np.determiner is None and is_indefinite(np):
         people = np.head in english().structure.people  # "Is anyone here?"
         return QuestionFrame(q.text, "known", HERE, "who" if people else None)
@@ -98,3 +103,9 @@ def plainly(q: QuestionFrame) -> QuestionFrame:
 
 def _is_you(np: NounPhrase | None) -> bool:
     return np is not None and np.head == "you" and not np.modifiers and np.determiner is None
+
+
+def _without_head(np: NounPhrase) -> NounPhrase:
+    """ "David holding" -> "David": the phrase without the word it took along."""
+    words = np.text.split()[:-1]
+    return NounPhrase(" ".join(words), np.modifiers[-1], np.modifiers[:-1], np.determiner)

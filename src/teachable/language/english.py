@@ -62,6 +62,10 @@ class Asking:
     holding: frozenset[str]  # "Are you carrying anything?"
     places: frozenset[str]  # "this room": where the robot stands
     timeless: frozenset[str]  # "currently": nothing, inside a question
+    here_words: frozenset[str]  # "nearby": "here", at the end of a question
+    where_tails: frozenset[str]  # "Where are you located?": "Where are you?"
+    places_asked: frozenset[str]  # "where": the question words that ask for a place
+    went: frozenset[str]  # "Where did the soda go?"
     empty_handed: frozenset[str]  # "Are you empty-handed?"
     full: frozenset[str]  # "Is your hand full?"
     busy: frozenset[str]  # "Are you busy?"

@@ -210,6 +210,10 @@ class QuestionForms(Transformer[Token, object]):
         assert isinstance(thing, NounPhrase)
         return QuestionFrame(self.text.strip(), "happened", thing)
 
+    def ask_where_did(self, said: NounPhrase) -> QuestionFrame:
+        """ "Where did the soda go?": the noun phrase took the verb along (asked.py)."""
+        return QuestionFrame(self.text.strip(), "where_did", said)
+
     def ask_did_first(self, *words: Token) -> QuestionFrame:
         """ "What did you do first?": the session's first task or command."""
         return QuestionFrame(self.text.strip(), "did_first")

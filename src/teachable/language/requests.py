@@ -88,13 +88,18 @@ def _timeless(text: str) -> str:
     first = _QUESTION_WORD.match(text)
     if first is None or _low(first.group(0)) not in asking.wh | asking.never_commands:
         return text
-    return _timeless_words().sub("", text)
+    text = _question_words("timeless").sub("", text)
+    if _low(first.group(0)) in asking.places_asked:  # "Where are you located?"
+        return _question_words("where_tails", end=True).sub("", text)
+    return _question_words("here_words", end=True).sub(" here", text)  # "Is it nearby?"
 
 
 @functools.cache
-def _timeless_words() -> re.Pattern[str]:
-    phrases = sorted(english().asking.timeless, key=len, reverse=True)
-    return re.compile(r",?\s+(?:" + "|".join(map(re.escape, phrases)) + r")\b", re.I)
+def _question_words(key: str, end: bool = False) -> re.Pattern[str]:
+    """The phrases of [asking] `key` after a word (and, with `end`, last in the sentence)."""
+    phrases = sorted(getattr(english().asking, key), key=len, reverse=True)
+    tail = r"(?=\s*[.?!]*\s*$)" if end else r"\b"
+    return re.compile(r",?\s+(?:" + "|".join(map(re.escape, phrases)) + ")" + tail, re.I)
 
 
 def _embedded(text: str) -> str:
