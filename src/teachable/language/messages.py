@@ -8,7 +8,6 @@ from collections.abc import Sequence
 from functools import cache
 from typing import TYPE_CHECKING
 
-from teachable.language.present_replies import PRESENT
 from teachable.language.replies import REPLIES
 from teachable.memory.knowledge import Kept
 
@@ -381,7 +380,6 @@ TEMPLATES = {
 
 
 TEMPLATES.update(REPLIES)
-TEMPLATES.update(PRESENT)
 
 
 def say(key: str, **values: object) -> str:

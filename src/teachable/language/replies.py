@@ -5,6 +5,8 @@ mind."""
 
 from __future__ import annotations
 
+from teachable.language.present_replies import PRESENT
+
 REPLIES = {
     # friendly words (english.toml's [social]): a short reply, and nothing changes
     "social_thanks": "You're welcome.",
@@ -40,3 +42,4 @@ REPLIES = {
     "known_is": "{thing} is {kind}{properties}.",
     "known_self": "I am a robot: you can teach me new tasks by telling me what to do.",
 }
+REPLIES.update(PRESENT)  # about the present and what became of things (present_replies.py)
