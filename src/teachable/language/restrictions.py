@@ -45,13 +45,14 @@ def _parent(thing: str, beliefs: State) -> tuple[str, str] | None:
 
 def is_locative(word: str, relations: Mapping[str, str]) -> bool:
     """Whether a preposition says where a thing is ("on", "from"), not where it goes."""
-    return word in ANYWHERE or relations.get(word) in PLACING
+    return word in ANYWHERE or word in english().sources or relations.get(word) in PLACING
 
 
 def placing(word: str, relations: Mapping[str, str]) -> str | None:
     """The placing predicate a locative preposition asks for; None when either will do."""
     pred = relations.get(word)
-    return pred if word not in ANYWHERE and pred in PLACING else None
+    anywhere = word in ANYWHERE or word in english().sources  # "out of the fridge"
+    return None if anywhere or pred not in PLACING else pred
 
 
 def narrow(

@@ -1,0 +1,95 @@
+"""The things a command names, in everyday words: "both X and Y" as "X and Y", where a thing
+is taken from ("out of the fridge", "from the pantry"), sets with a destination, corrections
+("I meant the copy room, sorry."), fillers ("Um, ...") and words that are nearly known."""
+
+from __future__ import annotations
+
+from conftest import actions, errors, questions, tell_all
+
+from teachable import Agent
+from teachable.language.frames import StepsFrame
+from teachable.language.parser import parse
+
+GOAL_Q = "What is the goal or first subtask?"
+
+
+def said(events: list) -> str:
+    return " ".join(e.text for e in events if e.type != "input")
+
+
+# -- "both X and Y" --------------------------------------------------------------------------
+
+
+def test_both_before_things_joined_by_and_reads_as_the_things() -> None:
+    for verb in ("Put", "Throw", "Move"):
+        with_both = parse(f"{verb} both the soda and the mug in the garbage.")
+        plain = parse(f"{verb} the soda and the mug in the garbage.")
+        assert isinstance(with_both, StepsFrame) and isinstance(plain, StepsFrame)
+        assert [s.args for s in with_both.steps] == [s.args for s in plain.steps], verb
+
+
+def test_both_things_go_to_the_one_destination() -> None:
+    events = Agent().tell("Put both the soda and the mug in the garbage.")
+    assert actions(events)[-1] == "put-down(mug,garbage)"
+    assert "put-down(soda,garbage)" in actions(events)
+    assert errors(events) == [] and questions(events) == []
+
+
+def test_both_with_a_verb_to_learn_starts_the_same_lesson_as_and() -> None:
+    for sentence in (
+        "Bring both the stapler and the mug to the main office.",
+        "Throw away both the papers and the soda.",
+    ):
+        agent, other = Agent(), Agent()
+        events = agent.tell(sentence)
+        plain = other.tell(sentence.replace("both ", ""))
+        assert questions(events) == questions(plain) == [GOAL_Q], sentence
+        assert actions(events) == actions(plain) == [], sentence
+
+
+def test_both_on_the_tabletop() -> None:
+    events = Agent(world="tabletop").tell(
+        "Put both the green block and the blue block in the pantry."
+    )
+    assert actions(events)[-2:] == ["pick-up(blue-block)", "put-down(blue-block,pantry)"]
+    assert "put-down(green-block,pantry)" in actions(events)
+
+
+def test_both_alone_is_still_the_things_named_together() -> None:
+    agent = Agent()
+    events = tell_all(agent, ["Open the fridge and the pantry.", "Close both."])
+    assert actions(events)[-1] == "close(pantry)"
+    assert "close(fridge)" in actions(events)
+
+
+# -- where a thing is taken from -------------------------------------------------------------
+
+
+def test_out_of_a_closed_container_opens_it_and_picks_the_thing_up() -> None:
+    for sentence, thing, holder in (
+        ("Take the milk out of the fridge.", "milk", "fridge"),
+        ("Get the juice out of the pantry.", "juice", "pantry"),
+        ("Remove the milk from the fridge.", "milk", "fridge"),
+        ("Grab the apple out of the pantry.", "apple", "pantry"),
+    ):
+        agent = Agent()
+        events = agent.tell(sentence)
+        assert actions(events)[-1] == f"pick-up({thing})", sentence
+        assert questions(events) == [] and errors(events) == [], sentence
+        assert agent.learned_tasks() == []
+        assert "Yes" in said(agent.tell(f"Is the {holder} open?")), sentence
+
+
+def test_out_of_an_open_container_picks_the_thing_up() -> None:
+    agent = Agent()
+    events = tell_all(agent, ["Open the fridge.", "Grab the milk out of the fridge."])
+    assert actions(events)[-1] == "pick-up(milk)"
+    events = tell_all(agent, ["Put the milk in the pantry.", "Take the milk out of the pantry."])
+    assert actions(events)[-1] == "pick-up(milk)"
+
+
+def test_out_of_inside_a_lesson_is_a_step_of_it() -> None:
+    agent = Agent()
+    events = tell_all(agent, ["Fetch the milk.", "Take the milk out of the fridge."])
+    assert "pick-up(milk)" in actions(events)
+    assert questions(events)[-1] == "What do I do next?"
