@@ -93,3 +93,65 @@ def test_out_of_inside_a_lesson_is_a_step_of_it() -> None:
     events = tell_all(agent, ["Fetch the milk.", "Take the milk out of the fridge."])
     assert "pick-up(milk)" in actions(events)
     assert questions(events)[-1] == "What do I do next?"
+
+
+# -- sets with a destination -----------------------------------------------------------------
+
+
+def _on_the_table(agent: Agent) -> None:
+    tell_all(agent, ["Pick up the soda.", "Put it on the table."])
+
+
+def test_a_set_with_where_its_members_are_and_where_they_go() -> None:
+    for sentence in (
+        "Put everything on the table in the garbage.",
+        "Put anything on the table in the garbage.",
+        "Put whatever is on the table in the garbage.",
+        "Put anything that is on the table in the garbage.",
+        "Throw all the things on the table in the garbage.",
+    ):
+        agent = Agent()
+        _on_the_table(agent)
+        events = agent.tell(sentence)
+        done = actions(events)
+        assert "put-down(soda,garbage)" in done and "put-down(package,garbage)" in done, sentence
+        assert errors(events) == [] and questions(events) == [], sentence
+        assert agent.learned_tasks() == [], sentence
+
+
+def test_whatever_is_somewhere_is_each_thing_there() -> None:
+    agent = Agent()
+    events = agent.tell("Pick up whatever is on the table.")
+    assert actions(events) == ["pick-up(package)"]
+    assert errors(events) == []
+
+
+def test_a_set_and_its_destination_on_the_tabletop() -> None:
+    agent = Agent(world="tabletop")
+    events = agent.tell("Put all the blocks on the table in the pantry.")
+    done = actions(events)
+    for block in ("red", "blue", "green"):
+        assert f"put-down({block}-block,pantry)" in done
+    assert errors(events) == []
+
+
+def test_a_learned_task_over_a_set_with_a_destination() -> None:
+    agent = Agent(world="tabletop")
+    tell_all(
+        agent,
+        [
+            "Move the blue block to the pantry.",
+            "Pick up the blue block.",
+            "Put it in the pantry.",
+            "You are done.",
+        ],
+    )
+    events = agent.tell("Move all the blocks on the table to the pantry.")
+    done = actions(events)
+    assert "put-down(green-block,pantry)" in done and "put-down(red-block,pantry)" in done
+    assert questions(events) == []
+
+
+def test_anything_alone_is_still_one_thing() -> None:
+    events = Agent().tell("Pick up anything.")
+    assert actions(events) == []

@@ -35,6 +35,7 @@ from teachable.language.frames import (
     Restriction,
     StepsFrame,
 )
+from teachable.language.free_relatives import every_placed
 from teachable.language.interpret import Command, Interpreter, Offer, Overrides, Problem, Which
 from teachable.language.mental import name_of, read_mental
 from teachable.language.object_states import stated
@@ -257,6 +258,7 @@ class Structures:
         into the sink."); None for any other command."""
         ex = self.executive
         in_loop = bool(ex.stack and ex.stack[-1].loops)
+        frame = every_placed(frame, self.interpreter.lexicon.relations)  # "anything on ..."
         for arg in frame.args:
             np = arg.value
             if not isinstance(np, NounPhrase) or np in overrides:
@@ -290,6 +292,21 @@ class Structures:
         (discard has no "in") says where the members of the set are."""
         places = [a for a in frame.args if a.role and isinstance(a.value, NounPhrase)]
         places = [a for a in places if a.role in self.interpreter.lexicon.relations]
+        read = self._members_where(frame, np, var, overrides, places)
+        if read[1] is np and len(places) > 1:  # "Put everything on the table in the garbage":
+            read = self._members_where(frame, np, var, overrides, places[:-1])  # the last
+        return read  # place is where they go
+
+    def _members_where(
+        self,
+        frame: CommandFrame,
+        np: NounPhrase,
+        var: str,
+        overrides: Overrides,
+        places: list[FrameArg],
+    ) -> tuple[CommandFrame, NounPhrase]:
+        """The command without the places that say where the members are, and the set's
+        phrase with them; the two unchanged when the command cannot do without them."""
         if not places:
             return frame, np
         ex = self.executive

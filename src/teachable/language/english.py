@@ -23,6 +23,7 @@ class Structure:
     indefinite: frozenset[str]
     people: frozenset[str]  # of `indefinite`, those that stand for a person
     things: frozenset[str]
+    every_placed: frozenset[str]  # "anything on the table": every thing there
 
 
 @dataclass(frozen=True)

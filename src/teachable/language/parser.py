@@ -1,10 +1,9 @@
-"""English sentences to semantic frames: syntax only, no grounding (the forms are in
-grammar.lark, next to this file).
+"""English sentences to semantic frames: syntax only, no grounding (forms: grammar.lark).
 
 `parse` turns one sentence into a frame (frames.py), `parse_noun_phrase` a bare noun phrase
 ("the green one") into a NounPhrase; both raise ParseFailure, and nothing else, for any text
-that matches no form, with the 1-based column and the word where parsing stopped (None at
-the end of the text). `load` loads the parser before a first sentence needs it."""
+that matches no form, with the 1-based column and the word where parsing stopped (None at the
+end). `load` loads the parser before a first sentence needs it."""
 
 from __future__ import annotations
 
@@ -46,6 +45,7 @@ from teachable.language.frames import (
     SynonymFrame,
     state_of,
 )
+from teachable.language.free_relatives import FreeRelativeForms
 from teachable.language.questions import QuestionForms
 from teachable.language.stepping import StepForms
 from teachable.language.structures import structured
@@ -70,7 +70,15 @@ load = _lark  # the parser, loaded now rather than by the first sentence (a fron
 
 
 @v_args(inline=True)
-class _ToFrames(QuestionForms, TimingForms, CorrectionForms, StepForms, ConditionForms, WishForms):
+class _ToFrames(
+    QuestionForms,
+    TimingForms,
+    CorrectionForms,
+    StepForms,
+    ConditionForms,
+    WishForms,
+    FreeRelativeForms,
+):
     """One method per grammar rule; `text` is the original sentence, for exact substrings."""
 
     def __init__(self, text: str) -> None:
