@@ -155,3 +155,61 @@ def test_a_learned_task_over_a_set_with_a_destination() -> None:
 def test_anything_alone_is_still_one_thing() -> None:
     events = Agent().tell("Pick up anything.")
     assert actions(events) == []
+
+
+# -- corrections in everyday words -------------------------------------------------------------
+
+
+def test_a_move_corrected_goes_straight_to_the_place_meant() -> None:
+    for correction in (
+        "Oops, I meant the conference room.",
+        "I meant the conference room, sorry.",
+        "Sorry, I meant the conference room.",
+        "No, the conference room.",
+    ):
+        agent = Agent()
+        events = tell_all(agent, ["Go to the copy room.", correction])
+        assert actions(events) == ["go-to(copy-room)", "go-to(conference-room)"], correction
+        assert "as they were" not in said(events), correction
+        assert "conference room" in said(agent.tell("Where are you?"))
+
+
+def test_a_move_corrected_in_a_lesson_is_learned_as_meant() -> None:
+    agent = Agent()
+    tell_all(
+        agent,
+        [
+            "Lead a tour.",
+            "Go to the main office.",
+            "I meant the copy room, sorry.",
+            "Say 'Hi.'",
+            "You are done.",
+            "Go to the kitchen.",
+        ],
+    )
+    events = agent.tell("Lead a tour.")
+    assert actions(events) == ["go-to(copy-room)", "say(Hi.)"]
+    assert questions(events) == []
+
+
+def test_a_step_that_changed_nothing_is_corrected_too() -> None:
+    for correction in ("Sorry, I meant the red one.", "No, the red one.", "I meant the red one."):
+        agent = Agent(world="tabletop")
+        events = tell_all(agent, ["Point to the blue block.", correction])
+        assert actions(events) == ["point(blue-block)", "point(red-block)"], correction
+        assert errors(events) == [], correction
+
+
+def test_a_thing_corrected_is_put_back_first() -> None:
+    agent = Agent(world="tabletop")
+    events = tell_all(agent, ["Pick up the blue block.", "Sorry, I meant the green one."])
+    assert actions(events) == ["pick-up(blue-block)", "put-down(blue-block)", "pick-up(green-block)"]
+
+
+def test_undo_after_opening_closes_again() -> None:
+    agent = Agent()
+    events = tell_all(agent, ["Open the fridge.", "Undo that."])
+    assert actions(events)[-1] == "close(fridge)"
+    assert "No" in said(agent.tell("Is the fridge open?"))
+    events = tell_all(agent, ["Open the pantry.", "No, the fridge."])
+    assert actions(events)[-3:] == ["close(pantry)", "approach(fridge)", "open(fridge)"]

@@ -179,7 +179,7 @@ class Conversation(abc.ABC):
             self.corrector.heard(StepsFrame(frame.text, steps), self.pending)
             return self._hear_steps(steps, overrides)  # nothing to replace: the command
         point = self.corrector.latest()
-        undone = self.instead.undo(self.executive.beliefs)
+        undone = self.instead.undo(self.executive.beliefs, said)
         for kind, text in undone.said:
             self.emit(kind, text)
         self.pending = undone.pending if undone.ok else self.pending

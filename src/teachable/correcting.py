@@ -36,6 +36,7 @@ from teachable.tasks.editing import task_name
 from teachable.tasks.reasons import Entry
 from teachable.tasks.run import TaskRun
 from teachable.world.atoms import Atom, Literal, State
+from teachable.world.calls import TaskCall
 
 TAUGHT = (CommandFrame, StepsFrame, GoalFrame, ConditionFrame, LoopFrame, RepeatFrame, AgainFrame)
 KEPT = 20  # checkpoints kept: so many steps can be taken back, one by one
@@ -57,11 +58,13 @@ class Checkpoint:
     last: Entry | None  # the journal's last subtask: what was done after it is taken back
     named: dict[str, list[str]]  # what "it", "there" referred to, for the step said again
 
-    def unchanged(self, stack: list[TaskRun], beliefs: State) -> bool:
-        """Whether nothing happened since: the same runs, nodes, steps and beliefs."""
+    def unchanged(self, stack: list[TaskRun], beliefs: State, last: Entry | None) -> bool:
+        """Whether nothing happened since: the same runs, nodes, steps and beliefs, and no
+        subtask done (pointing at a block changes nothing else)."""
         return (
             tuple(stack) == self.runs
             and beliefs == self.beliefs
+            and last is self.last
             and all(
                 r.tcn == c.tcn and len(r.steps) == len(c.steps)
                 for r, c in zip(self.runs, self.copies, strict=True)
@@ -135,7 +138,10 @@ class Corrector:
     def latest(self) -> Checkpoint | None:
         """The checkpoint a correction would go back to: the last one something happened after."""
         ex = self.executive
-        changed = (p for p in reversed(self.checkpoints) if not p.unchanged(ex.stack, ex.beliefs))
+        last = ex.decider.journal.latest(actions_only=False)
+        changed = (
+            p for p in reversed(self.checkpoints) if not p.unchanged(ex.stack, ex.beliefs, last)
+        )
         return next(changed, None)
 
     def changed(self) -> frozenset[str]:
@@ -144,10 +150,13 @@ class Corrector:
         target = self._target(point.beliefs, point.last) if point is not None else None
         return frozenset(arg for lit in target or () for arg in lit.atom.args)
 
-    def undo(self) -> Undone:
-        """Take back the last instruction that did something."""
+    def undo(self, instead: TaskCall | None = None) -> Undone:
+        """Take back the last instruction that did something; what the step said `instead`
+        will change anyway is not put back first ("I meant the conference room." after "Go to
+        the copy room." goes there, not back to the kitchen first)."""
         ex = self.executive
-        while self.checkpoints and self.checkpoints[-1].unchanged(ex.stack, ex.beliefs):
+        last = ex.decider.journal.latest(actions_only=False)
+        while self.checkpoints and self.checkpoints[-1].unchanged(ex.stack, ex.beliefs, last):
             self.checkpoints.pop()
         nothing = messages.say("undo_nothing" if ex.stack else "undo_nothing_yet")  # a lesson?
         if not self.checkpoints:
@@ -161,7 +170,7 @@ class Corrector:
             task, verb = self.saying.task(over.tcn, over.binding), over.tcn.name.replace("-", " ")
             text = messages.say("undo_over", task=task, name=task_name(over.tcn), verb=verb)
             return Undone((("error", text),), ok=False)
-        missing = self._put_back(point.beliefs, point.last)
+        missing = self._put_back(point.beliefs, point.last, instead)
         ex.stack[:] = list(point.runs)
         for run, copy in zip(point.runs, point.copies, strict=True):
             restore(run, copy)
@@ -202,12 +211,16 @@ class Corrector:
         ]
         return tuple(back) or None
 
-    def _put_back(self, before: State, last: Entry | None) -> tuple[Literal, ...]:
+    def _put_back(
+        self, before: State, last: Entry | None, instead: TaskCall | None = None
+    ) -> tuple[Literal, ...]:
         """Put the world back as it was `before`, by a plan with the primitives' models;
         what could not be brought back (empty when all was)."""
         ex = self.executive
         target = self._target(before, last)
         self.moved = False
+        if target is not None and instead is not None:
+            target = self._left_for(instead, target, before) or None
         if target is None:
             return ()
         from teachable.reasoning.search import search  # on first use, as deciding.py does
@@ -220,3 +233,23 @@ class Corrector:
                     break
                 self.moved = True
         return tuple(lit for lit in target if not lit.holds(ex.beliefs))
+
+    def _left_for(
+        self, instead: TaskCall, target: tuple[Literal, ...], before: State
+    ) -> tuple[Literal, ...]:
+        """What to put back before the step said instead: not what that step, done now, makes
+        so anyway (the robot is no longer in the copy room once it goes to the conference
+        room), nor what it would undo again done where things were (the robot would leave
+        the kitchen it came back to). A step no primitive's model says (or can't do now or
+        then) leaves all of it."""
+        primitives = ModelLibrary(self.executive.primitive_models)
+        now = primitives.step(instead, self.executive.beliefs)
+        then = primitives.step(instead, before)
+        after_now = now.apply(self.executive.beliefs) if now is not None else None
+        after_then = then.apply(before) if then is not None else None
+        return tuple(
+            lit
+            for lit in target
+            if not (after_now is not None and lit.holds(after_now))
+            and not (after_then is not None and not lit.holds(after_then))
+        )

@@ -158,10 +158,13 @@ class Instead:
         afforded = self._afforded(old)
         return frozenset(afforded & tested) or afforded
 
-    def undo(self, beliefs: State) -> Undone:
-        """The last step taken back, and "it" what the step acted on."""
+    def undo(self, beliefs: State, said: Said | None = None) -> Undone:
+        """The last step taken back, and "it" what the step acted on; of what it changed, not
+        what the first step `said` in its place changes anyway."""
         point = self.corrector.latest()
-        undone = self.corrector.undo()
+        first = self.interpreter.command(said[0][0], beliefs, said[1]) if said and said[0] else None
+        instead = first.call if isinstance(first, Command) and first.kind == "primitive" else None
+        undone = self.corrector.undo(instead)
         if undone.ok:
             self.refer_to(point, beliefs)
         return undone

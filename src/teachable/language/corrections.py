@@ -65,7 +65,7 @@ class CorrectionForms(Transformer[Token, object]):
 
     def meant_object(self, det: Token, *words: Token) -> CorrectionFrame:
         """ "No, the soda.": a thing in place of one the last step named."""
-        *modifiers, head = (w.lower() for w in words)
+        *modifiers, head = (w.lower() for w in words)  # "one": the kind the step named
         text = self.text[det.start_pos : words[-1].end_pos]
         phrase = NounPhrase(text, head, tuple(modifiers), det.lower())
         return CorrectionFrame(self.text.strip(), meant=FrameArg("", phrase))
