@@ -203,7 +203,11 @@ def test_a_step_that_changed_nothing_is_corrected_too() -> None:
 def test_a_thing_corrected_is_put_back_first() -> None:
     agent = Agent(world="tabletop")
     events = tell_all(agent, ["Pick up the blue block.", "Sorry, I meant the green one."])
-    assert actions(events) == ["pick-up(blue-block)", "put-down(blue-block)", "pick-up(green-block)"]
+    assert actions(events) == [
+        "pick-up(blue-block)",
+        "put-down(blue-block)",
+        "pick-up(green-block)",
+    ]
 
 
 def test_undo_after_opening_closes_again() -> None:
