@@ -217,3 +217,70 @@ def test_undo_after_opening_closes_again() -> None:
     assert "No" in said(agent.tell("Is the fridge open?"))
     events = tell_all(agent, ["Open the pantry.", "No, the fridge."])
     assert actions(events)[-3:] == ["close(pantry)", "approach(fridge)", "open(fridge)"]
+
+
+# -- fillers and words nearly known ----------------------------------------------------------------
+
+
+def test_fillers_before_a_sentence_are_dropped() -> None:
+    for sentence, done in (
+        ("Um, pick up the soda.", "pick-up(soda)"),
+        ("Uh, go to the copy room.", "go-to(copy-room)"),
+        ("Well, open the fridge.", "open(fridge)"),
+        ("Hmm, well, open the pantry.", "open(pantry)"),
+    ):
+        events = Agent().tell(sentence)
+        assert actions(events)[-1] == done, sentence
+        assert errors(events) == [], sentence
+    assert "kitchen" in said(Agent().tell("Um, where is the soda?"))
+
+
+def test_a_filler_inside_a_lesson_is_dropped_too() -> None:
+    agent = Agent()
+    events = tell_all(agent, ["Discard the soda.", "Uh, pick up the soda."])
+    assert actions(events) == ["pick-up(soda)"]
+    assert agent.learned_tasks() == []
+
+
+NEAR = (
+    ("Pick up teh soda.", "teh", "the"),
+    ("Go to the kichen.", "kichen", "kitchen"),
+    ("Open the fridg.", "fridg", "fridge"),
+    ("Put the mug on the tabel.", "tabel", "table"),
+    ("Give the package to Dvaid.", "dvaid", "david"),
+    ("Discard the sodaa.", "sodaa", "soda"),
+)
+
+
+def test_a_word_nearly_known_is_named_with_the_word_it_is_like() -> None:
+    for sentence, word, known in NEAR:
+        agent = Agent()
+        events = agent.tell(sentence)
+        assert actions(events) == [], sentence
+        assert questions(events) == [], sentence
+        assert errors(events) == [
+            f"I don't know the word '{word}'. Did you mean '{known}'? "
+            "Say it again with the word you meant."
+        ], sentence
+        assert agent.learned_tasks() == []
+
+
+def test_a_word_nearly_known_on_the_tabletop_and_in_a_lesson() -> None:
+    agent = Agent(world="tabletop")
+    assert "Did you mean 'block'?" in said(agent.tell("Pick up the red blcok."))
+    agent = Agent()
+    events = tell_all(agent, ["Discard the soda.", "Pick up the sdoa."])
+    assert "Did you mean 'soda'?" in said(events)
+    assert actions(events) == []
+    events = agent.tell("Pick up the soda.")
+    assert actions(events) == ["pick-up(soda)"]
+
+
+def test_words_of_their_own_are_not_taken_for_misspellings() -> None:
+    for sentence in ("Lead a tour.", "Greet David.", "Lead a visit."):
+        events = Agent().tell(sentence)
+        assert questions(events) == [GOAL_Q], sentence
+    events = Agent().tell("Pick up the stapler.")
+    assert actions(events)[-1] == "pick-up(stapler)"
+    events = Agent(world="tabletop").tell("Put all the blocks in the pantry.")
+    assert "Did you mean" not in said(events)

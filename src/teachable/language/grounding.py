@@ -12,6 +12,7 @@ from functools import lru_cache
 from teachable.language.adjectives import same_as
 from teachable.language.frames import NounPhrase
 from teachable.language.messages import english
+from teachable.language.spelling import near
 from teachable.language.wordlists import english_words
 from teachable.world.entities import SELF, Entity
 
@@ -40,6 +41,7 @@ class Concept:
 @dataclass(frozen=True, slots=True)
 class UnknownWord:
     word: str
+    near: str = ""  # the known word it is most like ("kitchen" for "kichen"), if any
 
 
 @dataclass(frozen=True, slots=True)
@@ -151,6 +153,9 @@ def ground_noun_phrase(
         return Ambiguous(np, tuple(sorted(e.id for e in candidates)))
     if candidates:
         return Grounded(candidates[0].id)
+    misspelled = _misspelled(words, vocabulary, pool) if among is None else None
+    if misspelled is not None:  # "the kichen", "teh soda": never a concept, nor unseen
+        return misspelled
     if np.determiner not in DEFINITE and among is None:
         return Concept(np.head if not np.modifiers else "-".join(np.words))
     if among is None and _plural_of_known(words, pool):  # "the blocks": a kind, as a concept
@@ -159,6 +164,19 @@ def ground_noun_phrase(
         if w not in vocabulary and not is_english(w):
             return UnknownWord(w)
     return Unseen(np)
+
+
+def _misspelled(
+    words: list[str], vocabulary: Collection[str], pool: Collection[Entity]
+) -> UnknownWord | None:
+    """The first word that names nothing and is nearly a known word (spelling.py), unless
+    the words are the plural of known things ("the staplers")."""
+    unknown = [w for w in words if w not in vocabulary and "-" not in w]
+    for w in unknown:
+        close = near(w, vocabulary)
+        if close is not None and not _plural_of_known(words, pool):
+            return UnknownWord(w, close)
+    return None
 
 
 def _compound(words: list[str], pool: Collection[Entity]) -> list[Entity]:

@@ -38,19 +38,12 @@ from teachable.language.grounding import (
 )
 from teachable.language.known import POSSESSIVE, Naming, owned, possessive, unowned
 from teachable.language.lexicon import Lexicon
-from teachable.language.meanings import (
-    Command,
-    Goal,
-    Offer,
-    Overrides,
-    Phrases,
-    Problem,
-    Which,
-)
+from teachable.language.meanings import Command, Goal, Offer, Overrides, Phrases, Problem, Which
 from teachable.language.offers import dative, offered, said_again, undoing
 from teachable.language.places import current_location, here_is, where_it_is, without_here
 from teachable.language.referents import Referents
 from teachable.language.restrictions import hinted, holding_up, is_locative, narrow, placing
+from teachable.language.spelling import unknown_word
 from teachable.language.verbs import is_verb
 from teachable.reasoning.match import facts
 from teachable.reasoning.models import ActionModel
@@ -218,7 +211,7 @@ class Interpreter:
         if isinstance(g, Unresolved):
             return Problem(messages.say("pronoun", word=g.word))
         if isinstance(g, UnknownWord):
-            return Problem(messages.say("unknown_word", word=g.word))
+            return Problem(unknown_word(g.word, g.near))
         if isinstance(g, Unseen):
             return Problem(messages.say("unseen", what=messages.indefinite(g.phrase.words)))
         if isinstance(g, Unowned):

@@ -88,6 +88,8 @@ TEMPLATES = {
     "action": "I {phrase}.",
     "cannot": "I can't {phrase}: {reason}.",
     "unknown_word": "I don't know the word '{word}'.",
+    "unknown_word_near": "I don't know the word '{word}'. Did you mean '{near}'? Say it again "
+    "with the word you meant.",
     "unseen": "I don't see {what}.",
     "not_held": "I don't know the {what}, so I have nothing to remember as the {name}.",
     "which": "Which one do you mean: {options}?",
