@@ -4,6 +4,8 @@ is taken from ("out of the fridge", "from the pantry"), sets with a destination,
 
 from __future__ import annotations
 
+from pathlib import Path
+
 from conftest import actions, errors, questions, tell_all
 
 from teachable import Agent
@@ -284,3 +286,20 @@ def test_words_of_their_own_are_not_taken_for_misspellings() -> None:
     assert actions(events)[-1] == "pick-up(stapler)"
     events = Agent(world="tabletop").tell("Put all the blocks in the pantry.")
     assert "Did you mean" not in said(events)
+
+
+def test_a_set_on_a_slot_of_the_task_taught_is_learned_and_runs_after_a_restart(
+    tmp_path: Path,
+) -> None:
+    memory = tmp_path / "memory.sqlite"
+    agent = Agent(memory=memory)
+    events = tell_all(
+        agent,
+        ["Clean the table.", "Put everything on the table in the garbage.", "You are done."],
+    )
+    assert "put-down(package,garbage)" in actions(events)
+    assert errors(events) == []
+    again = Agent(memory=memory)
+    events = tell_all(again, ["Pick up the soda.", "Put it on the table.", "Clean the table."])
+    assert actions(events)[-1] == "put-down(soda,garbage)"
+    assert questions(events) == [] and errors(events) == []

@@ -117,7 +117,7 @@ def teach(run: TaskRun, node: Subgoal, now: bool) -> Subgoal:
     run.entered = node.id if now else None
     run.entered_any = run.entered_any or now
     if now and node.when is not None and node.when.each:  # the thing it was taught with
-        chosen = tuple(run.binding.get(v, "") for v in node.when.variables())
+        chosen = tuple(run.binding.get(v, "") for v in _own(node.when, run.binding))
         run.chosen.setdefault(node.id, set()).add(chosen)
     return node
 
@@ -142,7 +142,8 @@ def begin_loop(run: TaskRun, when: Condition, witness: Mapping[str, str] | None 
     if when.times:
         run.counters[head.id] = 1
     if when.each and witness:
-        run.chosen[head.id] = {tuple(witness[v] for v in when.variables())}
+        own = _own(when, {k: v for k, v in run.binding.items() if k not in witness})
+        run.chosen[head.id] = {tuple(witness.get(v, run.binding.get(v, "")) for v in own)}
         run.binding.update(witness)
     run.loops.append(head.id)
     run.index = len(run.subgoals())
@@ -256,3 +257,10 @@ def _bound_throughout(run: TaskRun, new: Mapping[str, str]) -> None:
         run.steps = [
             replace(s, binding=(*s.binding, *new.items())) if s.binding else s for s in run.steps
         ]
+
+
+def _own(when: Condition, binding: Mapping[str, str]) -> list[str]:
+    """The condition's own variables, as TaskRun.holds takes them: those it binds anew each
+    time (?c1: "every thing on the table"), not the task's slots ("the table" it was taught
+    with, ?arg1), which keep their values."""
+    return [v for v in when.variables() if v.startswith("?c") or v not in binding]
