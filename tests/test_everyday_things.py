@@ -90,6 +90,14 @@ def test_out_of_an_open_container_picks_the_thing_up() -> None:
     assert actions(events)[-1] == "pick-up(milk)"
 
 
+def test_a_thing_known_elsewhere_is_not_seen_where_it_is_taken_from() -> None:
+    events = Agent().tell("Take the soda out of the fridge.")
+    assert errors(events) == ["I don't see a soda in the fridge."]
+    assert actions(events) == []
+    events = Agent().tell("Take the mug off the table.")
+    assert errors(events) == ["I don't see a mug on the table."]
+
+
 def test_out_of_inside_a_lesson_is_a_step_of_it() -> None:
     agent = Agent()
     events = tell_all(agent, ["Fetch the milk.", "Take the milk out of the fridge."])

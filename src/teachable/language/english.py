@@ -112,6 +112,7 @@ class English:
     speaker: frozenset[str]
     sources: frozenset[str]
     destinations: frozenset[str]  # roles of where a thing goes ("to")
+    source_places: dict[str, str]  # "out of the fridge": in it, "off the table": on it
     perceiving: frozenset[str]
     wishes: frozenset[str]  # "Would you like a soda?" asks
     dative: str
@@ -187,6 +188,7 @@ def english() -> English:
         speaker=frozenset(data["speaker"]),
         sources=frozenset(data["sources"]),
         destinations=frozenset(data["destinations"]),
+        source_places=dict(data["source_places"]),
         perceiving=frozenset(data["perceiving"]),
         wishes=frozenset(data["wishes"]),
         dative=str(data["dative"]),

@@ -9,7 +9,7 @@ from __future__ import annotations
 from collections.abc import Callable, Collection, Mapping, Sequence
 from dataclasses import replace
 
-from teachable.language import messages, places
+from teachable.language import messages, places, restrictions
 from teachable.language.english import english, seconds_in, seconds_of
 from teachable.language.fitting import Primitives
 from teachable.language.frames import (
@@ -212,8 +212,9 @@ class Interpreter:
             return Problem(messages.say("pronoun", word=g.word))
         if isinstance(g, UnknownWord):
             return Problem(unknown_word(g.word, g.near))
-        if isinstance(g, Unseen):
-            return Problem(messages.say("unseen", what=messages.indefinite(g.phrase.words)))
+        if isinstance(g, Unseen):  # "I don't see a soda (in the fridge)."
+            what = restrictions.unseen_there(g.phrase.words, g.phrase.where, self.lexicon.relations)
+            return Problem(messages.say("unseen", what=what))
         if isinstance(g, Unowned):
             return Problem(unowned(g, self.entities))
         if isinstance(g, Ambiguous):

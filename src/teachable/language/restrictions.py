@@ -5,9 +5,11 @@ kitchen is in the kitchen)."""
 
 from __future__ import annotations
 
-from collections.abc import Collection, Mapping
+from collections.abc import Collection, Mapping, Sequence
 
+from teachable.language import messages
 from teachable.language.english import english
+from teachable.language.frames import Restriction
 from teachable.world.atoms import Atom, State
 
 PLACING = ("in", "on")
@@ -94,3 +96,16 @@ def holding_up(candidates: Collection[str], thing: str, pred: str, beliefs: Stat
     return sorted(
         c for c in candidates if any(a.pred == pred and a.args == (thing, c) for a in beliefs)
     )
+
+
+def unseen_there(
+    words: Sequence[str], where: Sequence[Restriction], relations: Mapping[str, str]
+) -> str:
+    """A thing the agent does not see where the phrase says, said with that place: "a soda
+    in the fridge", for "the soda out of the fridge" when the soda it knows is elsewhere."""
+    said = messages.indefinite(words)
+    for r in where:
+        pred = relations.get(r.relation, r.relation)
+        word = pred if pred in PLACING else english().source_places.get(r.relation, r.relation)
+        said += f" {word} {r.place.text}"
+    return said
