@@ -129,6 +129,19 @@ def test_a_set_with_where_its_members_are_and_where_they_go() -> None:
         assert agent.learned_tasks() == [], sentence
 
 
+def test_a_set_said_by_where_it_is_taken_from() -> None:
+    agent = Agent()
+    _on_the_table(agent)
+    events = agent.tell("Put everything from the table in the garbage.")
+    assert "put-down(soda,garbage)" in actions(events)
+    assert "put-down(package,garbage)" in actions(events)
+    agent = Agent()
+    events = tell_all(agent, ["Open the pantry.", "Put everything out of the pantry on the table."])
+    for thing in ("apple", "cereal", "juice"):
+        assert f"put-down({thing},table)" in actions(events)
+    assert errors(events) == []
+
+
 def test_whatever_is_somewhere_is_each_thing_there() -> None:
     agent = Agent()
     events = agent.tell("Pick up whatever is on the table.")

@@ -291,7 +291,10 @@ class Structures:
         """ "Discard every can in the kitchen.": a place phrase the command cannot take
         (discard has no "in") says where the members of the set are."""
         places = [a for a in frame.args if a.role and isinstance(a.value, NounPhrase)]
-        places = [a for a in places if a.role in self.interpreter.lexicon.relations]
+        sources = english().sources  # "everything out of the pantry"
+        places = [
+            a for a in places if a.role in self.interpreter.lexicon.relations or a.role in sources
+        ]
         read = self._members_where(frame, np, var, overrides, places)
         if read[1] is np and len(places) > 1:  # "Put everything on the table in the garbage":
             read = self._members_where(frame, np, var, overrides, places[:-1])  # the last

@@ -133,7 +133,9 @@ def members(
         if entity is None:
             problem = reader.problem_of(place)
             return problem if problem is not None else Problem(messages.say("nothing_to_repeat"))
-        relation = reader.lexicon.relations.get(restriction.relation, restriction.relation)
+        relation = reader.lexicon.relations.get(restriction.relation) or _source(
+            restriction.relation, entity, beliefs
+        )
         literals.append(Literal(Atom(relation, (var, entity))))
     reading = Reading(tuple(literals), words={var: np.head})
     found = _first(match(reading.literals, beliefs), [var])
@@ -141,3 +143,13 @@ def members(
         return Problem(messages.say("unseen", what=messages.indefinite(np.words)))
     reading.witness = {var: found[var]}
     return reading
+
+
+def _source(word: str, place: str, beliefs: State) -> str:
+    """What "from", "out of" or "off" a place says of a thing there: on it when things are
+    believed on it (a table), else in it (english.toml's `source_places`)."""
+    if word not in english().sources:
+        return word
+    held = {a.pred for a in beliefs if len(a.args) == 2 and a.args[1] == place}
+    on = "on" in held and "in" not in held
+    return "on" if on else english().source_places.get(word, word)
