@@ -324,3 +324,15 @@ def test_a_set_on_a_slot_of_the_task_taught_is_learned_and_runs_after_a_restart(
     events = tell_all(again, ["Pick up the soda.", "Put it on the table.", "Clean the table."])
     assert actions(events)[-1] == "put-down(soda,garbage)"
     assert questions(events) == [] and errors(events) == []
+
+
+def test_undo_closes_what_a_step_opened_on_its_way() -> None:
+    for lines in (
+        ["Pick up the soda.", "Put it in the fridge.", "Undo that."],
+        ["Get the milk from the fridge.", "Undo that."],
+    ):
+        agent = Agent()
+        events = tell_all(agent, lines)
+        assert actions(events)[-1] == "close(fridge)", lines
+        assert "No" in said(agent.tell("Is the fridge open?")), lines
+    assert "in the fridge" in said(agent.tell("Where is the milk?"))

@@ -187,8 +187,9 @@ class Corrector:
     def _target(self, before: State, last: Entry | None) -> tuple[Literal, ...] | None:
         """What the steps done since the journal's `last` changed, as it was `before`: the
         effects, by their models, of the steps the instructor named (else of every step
-        done), that no longer hold; what perception alone changes is not put back. None
-        when there is nothing to put back."""
+        done), and what was so of one thing alone (closed) and is no longer, that no longer
+        hold; what perception alone changes is not put back. None when there is nothing to
+        put back."""
         entries: list[Entry] = []
         for entry in reversed(self.executive.decider.journal.entries):
             if entry is last:
@@ -198,16 +199,20 @@ class Corrector:
         told = [e for e in entries if e.why.how == "told"]
         primitives = ModelLibrary(self.executive.primitive_models)
         touched: set[Atom] = set()
+        found: set[Atom] = set()  # what a step undid that was seen only after the checkpoint
         for entry in told or entries:
             step = primitives.step(entry.call, entry.before)
             if step is not None:
                 add, delete, _ = step.effects_in(entry.before)
-                touched |= add | (entry.before - remove_matching(entry.before, delete))
+                deleted = entry.before - remove_matching(entry.before, delete)
+                touched |= add | deleted
+                found |= {a for a in deleted if a not in before and not _known(a, before)}
         now = self.executive.beliefs
-        back = [
-            Literal(a, positive=a in before)
+        touched |= {a for a in before if len(a.args) == 1 and a not in now}  # the state of a
+        back = [  # thing a step before it changed: the fridge opened to put the soda in
+            Literal(a, positive=a in before or a in found)
             for a in sorted(touched)
-            if a.pred not in UNSEEN and (a in before) != (a in now)
+            if a.pred not in UNSEEN and (a in before or a in found) != (a in now)
         ]
         return tuple(back) or None
 
@@ -253,3 +258,9 @@ class Corrector:
             if not (after_now is not None and lit.holds(after_now))
             and not (after_then is not None and not lit.holds(after_then))
         )
+
+
+def _known(atom: Atom, beliefs: State) -> bool:
+    """Whether the beliefs said anything of the atom's kind about its first thing: where the
+    milk was, before the milk in the closed fridge was seen."""
+    return any(a.pred == atom.pred and a.args[:1] == atom.args[:1] for a in beliefs)
