@@ -16,7 +16,7 @@ GOAL_Q = "What is the goal or first subtask?"
 
 
 def said(events: list) -> str:
-    return " ".join(e.text for e in events if e.type != "input")
+    return " ".join(e.text for e in events if e.type != "instructor")
 
 
 # -- "both X and Y" --------------------------------------------------------------------------
@@ -336,3 +336,12 @@ def test_undo_closes_what_a_step_opened_on_its_way() -> None:
         assert actions(events)[-1] == "close(fridge)", lines
         assert "No" in said(agent.tell("Is the fridge open?")), lines
     assert "in the fridge" in said(agent.tell("Where is the milk?"))
+
+
+def test_a_verb_nearly_known_is_named_with_the_verb_it_is_like() -> None:
+    agent = Agent()
+    events = tell_all(agent, ["Discard the soda.", "Pcik up the soda."])
+    assert "I don't know the word 'pcik'. Did you mean 'pick'?" in said(events)
+    assert actions(events) == []
+    assert "Did you mean 'open'?" in said(Agent().tell("Opne the fridge."))
+    assert said(Agent().tell("Blorp the soda.")) == "I don't know the word 'blorp'."

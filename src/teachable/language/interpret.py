@@ -43,7 +43,7 @@ from teachable.language.offers import dative, offered, said_again, undoing
 from teachable.language.places import current_location, here_is, where_it_is, without_here
 from teachable.language.referents import Referents
 from teachable.language.restrictions import hinted, holding_up, is_locative, narrow, placing
-from teachable.language.spelling import unknown_word
+from teachable.language.spelling import near, unknown_word
 from teachable.language.verbs import is_verb
 from teachable.reasoning.match import facts
 from teachable.reasoning.models import ActionModel
@@ -289,7 +289,7 @@ class Interpreter:
             return self.command(narrowed, beliefs, overrides)
         offer = offered(frame, call, self.learned())  # "Discrad the mug.": do you mean discard?
         if offer is None and unknown:
-            return Problem(messages.say("unknown_word", word=frame.verb))
+            return Problem(unknown_word(frame.verb, near(frame.verb, self.vocabulary) or ""))
         return offer or Command(call, "new")
 
     def _known_verb(self, frame: CommandFrame) -> bool:
