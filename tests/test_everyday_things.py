@@ -345,3 +345,13 @@ def test_a_verb_nearly_known_is_named_with_the_verb_it_is_like() -> None:
     assert actions(events) == []
     assert "Did you mean 'open'?" in said(Agent().tell("Opne the fridge."))
     assert said(Agent().tell("Blorp the soda.")) == "I don't know the word 'blorp'."
+
+
+def test_a_filler_alone_is_acknowledged_not_taught() -> None:
+    for filler in ("Um.", "Well.", "Uh..."):
+        agent = Agent()
+        events = agent.tell(filler)
+        assert questions(events) == [] and errors(events) == [], filler
+        assert agent.learned_tasks() == []
+    events = Agent().tell("Um... pick up the soda.")
+    assert actions(events) == ["pick-up(soda)"] and errors(events) == []
