@@ -175,6 +175,17 @@ def test_a_learned_task_over_a_set_with_a_destination() -> None:
     assert questions(events) == []
 
 
+def test_a_task_taught_over_a_set_with_a_destination_is_done_for_the_others() -> None:
+    agent = Agent(world="tabletop")
+    events = agent.tell("Move all the blocks on the table to the pantry.")
+    assert questions(events) == [GOAL_Q]
+    events = tell_all(agent, ["Pick up the blue block.", "Put it in the pantry.", "You are done."])
+    done = actions(events)
+    for block in ("blue", "green", "red"):
+        assert f"put-down({block}-block,pantry)" in done
+    assert events[-1].text == "I am ready for a new task."
+
+
 def test_anything_alone_is_still_one_thing() -> None:
     events = Agent().tell("Pick up anything.")
     assert actions(events) == []
