@@ -49,6 +49,18 @@ def test_both_with_a_verb_to_learn_starts_the_same_lesson_as_and() -> None:
         assert actions(events) == actions(plain) == [], sentence
 
 
+def test_several_things_for_a_task_to_learn_are_not_taught_inside_each_other() -> None:
+    agent = Agent()
+    events = agent.tell("Bring both the soda and the mug to the main office.")
+    assert "say the rest again: 'bring the mug to the main office'" in said(events)
+    assert questions(events) == [GOAL_Q]
+    tell_all(agent, ["Pick up the soda.", "Go to the main office.", "Put it down."])
+    events = agent.tell("You are done.")
+    assert events[-1].text == "I am ready for a new task."
+    events = agent.tell("Bring the mug to the main office.")
+    assert actions(events)[-1] == "put-down(mug)" and questions(events) == []
+
+
 def test_both_on_the_tabletop() -> None:
     events = Agent(world="tabletop").tell(
         "Put both the green block and the blue block in the pantry."

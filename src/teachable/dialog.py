@@ -345,8 +345,15 @@ class Dialog(Conversation):
         """Each command of the sentence in order, as if said alone; only the last one's
         question is asked. A step that cannot be taken ends the sentence there."""
         for i, step in enumerate(steps):
-            rest = tuple(steps[i + 1 :])
-            if not self._hear_command(step, overrides if i == 0 else {}, rest, quiet=bool(rest)):
+            rest, told = tuple(steps[i + 1 :]), overrides if i == 0 else {}
+            also = bool(rest) and rest[0].also
+            meant = self.interpreter.command(step, self.executive.beliefs, told) if also else None
+            if isinstance(meant, Command) and meant.kind == "new":
+                left = "; ".join(f"'{said(r)}'" for r in rest)  # "Bring the soda and the mug
+                self.emit("message", messages.say("rest_after_lesson", steps=left))  # to ...":
+                self._hear_command(step, told)  # the mug is not a subtask of the soda's
+                return
+            if not self._hear_command(step, told, rest, quiet=bool(rest)):
                 if rest and self.clarifying is None and self.confirming is None:
                     left = "; ".join(f"'{said(r)}'" for r in rest)
                     self.emit("message", messages.say("rest_not_done", steps=left))

@@ -167,6 +167,8 @@ TEMPLATES = {
     "as_goal": "So I take it as the goal.",
     "not_as_well": "I can't {said} as well: I would have to undo what I just did.",
     "rest_not_done": "So I have not done the rest of what you said: {steps}.",
+    "rest_after_lesson": "I will learn this task on the first one now. When it is done, say "
+    "the rest again: {steps}.",
     "not_a_verb": (
         "I don't understand '{text}': '{verb}' is not a verb, so it cannot name a task to "
         "learn. Tell me what to do, as in 'Pick up the soda.'"
