@@ -305,8 +305,7 @@ def test_a_word_nearly_known_is_named_with_the_word_it_is_like() -> None:
         assert actions(events) == [], sentence
         assert questions(events) == [], sentence
         assert errors(events) == [
-            f"I don't know the word '{word}'. Did you mean '{known}'? "
-            "Say it again with the word you meant."
+            f"I don't know the word '{word}'. Did you mean '{known}'? Say it so."
         ], sentence
         assert agent.learned_tasks() == []
 

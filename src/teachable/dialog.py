@@ -52,7 +52,7 @@ from teachable.language.utterance import (
     ended_after,
     is_stop,
     offer_words,
-    said,
+    said_all,
     unanswerable,
     yes_or_no,
 )
@@ -349,14 +349,13 @@ class Dialog(Conversation):
             also = bool(rest) and rest[0].also
             meant = self.interpreter.command(step, self.executive.beliefs, told) if also else None
             if isinstance(meant, Command) and meant.kind == "new":
-                left = "; ".join(f"'{said(r)}'" for r in rest)  # "Bring the soda and the mug
-                self.emit("message", messages.say("rest_after_lesson", steps=left))  # to ...":
-                self._hear_command(step, told)  # the mug is not a subtask of the soda's
+                self.emit("message", messages.say("rest_after_lesson", steps=said_all(rest)))
+                self._hear_command(step, told)  # "Bring the soda and the mug to ...": the mug
+                # is not a subtask of the soda's lesson
                 return
             if not self._hear_command(step, told, rest, quiet=bool(rest)):
                 if rest and self.clarifying is None and self.confirming is None:
-                    left = "; ".join(f"'{said(r)}'" for r in rest)
-                    self.emit("message", messages.say("rest_not_done", steps=left))
+                    self.emit("message", messages.say("rest_not_done", steps=said_all(rest)))
                 return
 
     def _hear_command(

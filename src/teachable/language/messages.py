@@ -88,8 +88,7 @@ TEMPLATES = {
     "action": "I {phrase}.",
     "cannot": "I can't {phrase}: {reason}.",
     "unknown_word": "I don't know the word '{word}'.",
-    "unknown_word_near": "I don't know the word '{word}'. Did you mean '{near}'? Say it again "
-    "with the word you meant.",
+    "unknown_word_near": "I don't know the word '{word}'. Did you mean '{near}'? Say it so.",
     "unseen": "I don't see {what}.",
     "not_held": "I don't know the {what}, so I have nothing to remember as the {name}.",
     "which": "Which one do you mean: {options}?",
@@ -167,8 +166,7 @@ TEMPLATES = {
     "as_goal": "So I take it as the goal.",
     "not_as_well": "I can't {said} as well: I would have to undo what I just did.",
     "rest_not_done": "So I have not done the rest of what you said: {steps}.",
-    "rest_after_lesson": "I will learn this task on the first one now. When it is done, say "
-    "the rest again: {steps}.",
+    "rest_after_lesson": "I'll learn this on the first one; then say the rest again: {steps}.",
     "not_a_verb": (
         "I don't understand '{text}': '{verb}' is not a verb, so it cannot name a task to "
         "learn. Tell me what to do, as in 'Pick up the soda.'"

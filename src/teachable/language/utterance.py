@@ -4,6 +4,7 @@ a no, or "Stop."; text that cannot be stored; a step of a sentence said back in 
 from __future__ import annotations
 
 import re
+from collections.abc import Sequence
 
 from teachable.errors import ParseFailure
 from teachable.language.english import english
@@ -42,6 +43,11 @@ def yes_or_no(text: str) -> bool | None:
         elif part not in polite:
             return None
     return found.pop() if len(found) == 1 else None
+
+
+def said_all(frames: Sequence[CommandFrame]) -> str:
+    """Steps of a sentence in words, each quoted: "'put the mug in the garbage'"."""
+    return "; ".join(f"'{said(f)}'" for f in frames)
 
 
 def said(frame: CommandFrame) -> str:
