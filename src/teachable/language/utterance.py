@@ -52,7 +52,7 @@ def said_all(frames: Sequence[CommandFrame]) -> str:
 
 def said(frame: CommandFrame) -> str:
     """A step of a sentence in words: its verb phrase and arguments."""
-    words = [frame.verb_phrase]
+    words = [frame.verb_phrase.replace("-", " ")]  # "throw away", written as one verb
     for a in frame.args:
         value = a.value
         shown = (
