@@ -374,10 +374,8 @@ TEMPLATES = {
     "it.",
     "reteach_now": "Ok, teach me how to {task} as if I had never learned it; what I know now "
     "stays until you are done, and 'Stop.' keeps it.",
-    "bad_text": (
-        "Your message holds a character that is not valid text (shown as \ufffd), so I "
-        "ignored it. Please type it again."
-    ),
+    "bad_text": "Your message holds a character that is not valid text (shown as \ufffd), so I "
+    "ignored it. Please type it again.",
 }
 
 
