@@ -194,9 +194,11 @@ def test_a_version_2_memory_is_migrated_and_keeps_its_tasks(tmp_path: Path) -> N
 
 
 def test_the_paraphrase_suite_does_not_fall_back() -> None:
-    """The rates measured when each part was written: classes 1-9 at 90% (390 of 424
-    understood, 7 wrong; 469 of 470 since), the held-out everyday wordings of classes 10-23
-    at 67% (151 of 200 understood, 17 wrong)."""
+    """The floors, a little under the rates at the end of session 9: classes 1-9 at 99% (468
+    of 470 understood, 1 wrong; 90% when they were written), the held-out everyday wordings
+    of classes 10-23 at 97% (194 of 200, none wrong; 17% when written, 67% after their first
+    fixes) and of classes 24-37 at 76% (138 of 172, 8 wrong; 10% when written, before the
+    mechanisms they measure)."""
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "benchmarks"))
     import understanding
     from understanding import Judged
@@ -207,14 +209,16 @@ def test_the_paraphrase_suite_does_not_fall_back() -> None:
         return understanding._row("part", judged)
 
     first = part([j for j in report.judged if j.case.cls <= 9])
-    assert first.score >= 0.88, first
-    assert first.wrong <= 8, first
-    # classes 10-23 only: those of benchmarks/everyday2.py (24 and up) are a measure written
-    # before their mechanisms, with no floor of their own yet
+    assert first.score >= 0.96, first
+    assert first.wrong <= 3, first
     everyday = part([j for j in report.judged if 10 <= j.case.cls <= 23])
     assert everyday.cases >= 120, everyday
-    assert everyday.score >= 0.65, everyday
-    assert everyday.wrong <= 17, everyday
+    assert everyday.score >= 0.92, everyday
+    assert everyday.wrong <= 3, everyday
+    second = part([j for j in report.judged if j.case.cls >= 24])
+    assert second.cases >= 150, second
+    assert second.score >= 0.7, second
+    assert second.wrong <= 11, second
 
 
 def test_which_one_is_answered_by_where_it_is() -> None:
