@@ -18,8 +18,7 @@ through paraphrases, which defines the helpers)."""
 
 from __future__ import annotations
 
-from collections.abc import Sequence
-
+from everyday import ANY, DONE, LESSON, MUG, NO, T_SHOW, TOUR_STARTED, TOUR_STEP, YES, T, asks
 from paraphrases import CLASSES as SUITE_CLASSES
 from paraphrases import (
     DISCARD,
@@ -33,12 +32,9 @@ from paraphrases import (
     T_YELLOW,
     Case,
     Lines,
-    answers,
     refuse,
     same,
 )
-
-T = "tabletop"
 
 CLASSES: dict[int, str] = {
     24: "one more goal after the first was reached",
@@ -59,34 +55,11 @@ CLASSES: dict[int, str] = {
 SUITE_CLASSES.update(CLASSES)  # before any case is made: a case checks that its class exists
 
 
-def asks(
-    cls: int,
-    said: Lines,
-    *patterns: str,
-    ctx: Lines = (),
-    world: str = "office",
-    unlike: Sequence[str] = (),
-    note: str = "",
-) -> Case:
-    """An answer that matches every pattern, changing nothing ("" accepts any reply that is
-    not a refusal)."""
-    return answers(said, *patterns, ctx=ctx, world=world, unlike=unlike, note=note, cls=cls)
-
-
-YES = r"(?i)\byes\b"
-NO = r"(?i)\bno\b|\bnot\b|n't|\bnothing\b"
-LESSON = r"(?i)goal or first subtask|what do i do next"  # a lesson started or continued
 ACTED = r"(?i)^I (pick|put|open|close|go|turn|point)"  # a step said as done
-ANY = ""
 
-MUG = ("Pick up the mug.",)
 PACKAGE = ("Pick up the package.",)
 LIGHT_ON = ("Turn on the light.",)
 BOTH_OPEN = ("Approach the fridge.", "Open the fridge.", "Approach the pantry.", "Open the pantry.")
-TOUR_STARTED = ("Lead a tour.",)
-TOUR_STEP = ("Lead a tour.", "Go to the main office.")
-T_SHOW = ("Show the blocks.", "Point to the red block.")
-DONE = ("You are done.",)
 
 CASES: list[Case] = []
 
