@@ -16,6 +16,7 @@ REPLIES = {
     "social_greeting": "Hello! Tell me what to do, as in '{command}', or ask me 'What can you do?'",
     "social_praise": "Thank you!",
     "social_acknowledgement": "Ok.",
+    "social_pause": "Take your time.",
     "social_attention": "Sure. Tell me what to do, as in '{command}'",
     # what it did, where it has been, what it learned and remembers (recounting.py)
     "did_yes": "Yes, I did {phrase}.",
