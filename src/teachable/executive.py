@@ -153,12 +153,15 @@ class Executive(Acting, Watching):
         if it is not the other branch of one that was). `repeat` makes it a loop of one
         step ("... three times", "... until ...", "every can"); `witness` says which thing
         the command was said of for each variable of a condition."""
+        # A learned task asked for again while its rerun waits at an impasse for a step (not
+        # for an answer or for help) is the new request, never a step of itself.
         asked = identity_of(command.call)
-        stuck = [r for r in self.stack if not r.lesson and r.tcn.identity == asked]
-        if command.kind == "learned" and stuck:  # a task asked for again while it waits for a
+        impasse = self.paused is None and self.finder.waiting is None and self.mind.asked is None
+        stuck = [r for r in self.stack if impasse and not r.lesson and r.tcn.identity == asked]
+        if command.kind == "learned" and stuck:
             old, new = (self.phrasing.phrase(c) for c in (stuck[0].call, command.call))
             self.emit("message", messages.say("stopped_for", old=old, new=new), None)
-            self.stop()  # step: the new request, never a step of itself
+            self.stop()
         run = self.stack[-1] if self.stack else None
         if run is None and when is None and repeat is None and not self.mind.knows(command.call):
             if command.kind == "primitive":
