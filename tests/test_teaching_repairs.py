@@ -59,3 +59,37 @@ def test_a_task_asked_for_again_while_its_rerun_waits_is_the_new_request(tmp_pat
     given = again.tell("Take the package to Bethany.")
     assert questions(given) == [] and errors(given) == []
     assert actions(given)[-1] == "give(package,bethany)"
+
+
+def test_two_requests_of_a_learned_task_in_one_sentence_are_both_done() -> None:
+    """The second of "Bring the milk and the apple ..." while the first waits for help is
+    no new request that sets the first aside: both are brought."""
+    agent = Agent()
+    tell_all(
+        agent,
+        [
+            "Bring the soda to the main office.",
+            "The goal is that the soda is in the main office.",
+            "Go to the kitchen.",
+        ],
+    )
+    said = tell_all(
+        agent,
+        ["Bring the milk and the apple to the copy room.", "In the fridge.", "In the pantry."],
+    )
+    assert not any("stopped trying" in e.text for e in said)
+    assert parse_atom("in(milk, copy-room)") in agent.state
+    assert parse_atom("in(apple, copy-room)") in agent.state
+
+
+def test_undo_puts_back_a_room_left_and_a_thing_held_before_the_step() -> None:
+    agent = Agent()
+    tell_all(agent, ["Approach the garbage.", "Go to the copy room."])
+    back = agent.tell("Undo that.")
+    assert errors(back) == [] and parse_atom("near(self, garbage)") in agent.state
+    other = Agent()
+    tell_all(other, ["Pick up the soda.", "Put the package in the fridge."])
+    undone = other.tell("Undo that.")
+    assert errors(undone) == []
+    assert parse_atom("grabbed(soda)") in other.state
+    assert parse_atom("closed(fridge)") in other.state

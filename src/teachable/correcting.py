@@ -200,13 +200,14 @@ class Corrector:
         primitives = ModelLibrary(self.executive.primitive_models)
         touched: set[Atom] = set()
         found: set[Atom] = set()  # what a step undid that was seen only after the checkpoint
-        for entry in told or entries:
-            step = primitives.step(entry.call, entry.before)
-            if step is not None:
+        steps = [(e, primitives.step(e.call, e.before)) for e in entries]
+        made = {a for e, st in steps if st is not None for a in st.effects_in(e.before)[0]}
+        for entry, step in steps:
+            if step is not None and (not told or entry in told):
                 add, delete, _ = step.effects_in(entry.before)
                 deleted = entry.before - remove_matching(entry.before, delete)
-                touched |= add | deleted
-                found |= {a for a in deleted if a not in before and not _known(a, before)}
+                touched |= add | deleted  # not found: what a step since made so, then undid
+                found |= {a for a in deleted if a not in before | made and not _known(a, before)}
         now = self.executive.beliefs
         touched |= {a for a in before if len(a.args) == 1 and a not in now}  # the state of a
         back = [  # thing a step before it changed: the fridge opened to put the soda in
