@@ -93,3 +93,14 @@ def test_undo_puts_back_a_room_left_and_a_thing_held_before_the_step() -> None:
     assert errors(undone) == []
     assert parse_atom("grabbed(soda)") in other.state
     assert parse_atom("closed(fridge)") in other.state
+
+
+def test_it_is_the_thing_put_somewhere_not_the_place_nor_its_own_source() -> None:
+    agent = Agent()
+    tell_all(agent, ["Put the soda on the table."])
+    assert actions(agent.tell("Pick it up.")) == ["pick-up(soda)"]
+    tell_all(agent, ["Put the soda in the fridge."])
+    taken = agent.tell("Take it out of the fridge.")
+    assert errors(taken) == [] and actions(taken)[-1] == "pick-up(soda)"
+    tell_all(agent, ["Put it down.", "Put the mug on the table."])
+    assert actions(agent.tell("Go there.")) == ["approach(table)"]  # "there": the table

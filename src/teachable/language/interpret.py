@@ -107,7 +107,10 @@ class Interpreter:
         if np in overrides:
             return Grounded(overrides[np])
         if self.referents.pronoun(np) is not None:
-            meant = self.referents.resolve(np, exclude=self.named)
+            # never a place its own phrase names: "Take it out of the fridge." is not the fridge
+            places = (self.ground(r.place, beliefs, overrides) for r in np.where)
+            named = {*self.named, *(g.entity for g in places if isinstance(g, Grounded))}
+            meant = self.referents.resolve(np, exclude=named)
             if meant is None:  # "him", no one named yet: the one person in view
                 meant = self.referents.present(np, beliefs, exclude=self.named)
             return Grounded(meant) if meant is not None else Unresolved(np.text)
@@ -198,7 +201,9 @@ class Interpreter:
     def note(self, call: TaskCall) -> None:
         """Remember what a command named, for the pronouns of what follows."""
         self.last_call = call
-        for a in call.args:
+        # the thing acted on last, so that it is "it" next ("Put the soda on the table." then
+        # "Pick it up."): a place it went to is "there"
+        for a in sorted(call.args, key=lambda a: not a.role):
             if a.kind == "entity":
                 self.referents.note(a.value, a.role)
         self.referents.also = False  # named together only with what this command named
