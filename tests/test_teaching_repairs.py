@@ -104,3 +104,11 @@ def test_it_is_the_thing_put_somewhere_not_the_place_nor_its_own_source() -> Non
     assert errors(taken) == [] and actions(taken)[-1] == "pick-up(soda)"
     tell_all(agent, ["Put it down.", "Put the mug on the table."])
     assert actions(agent.tell("Go there.")) == ["approach(table)"]  # "there": the table
+
+
+def test_going_to_see_a_condition_about_some_thing_says_something_not_its_variable() -> None:
+    agent = Agent()
+    tell_all(agent, ["Go to the copy room."])
+    said = agent.tell("If there is something on the desk, pick it up.")
+    texts = " ".join(e.text for e in said)
+    assert "whether something is on the desk" in texts and "?c" not in texts

@@ -14,6 +14,7 @@ from collections.abc import Callable, Sequence
 from teachable.deciding import Decider
 from teachable.finding import Finder
 from teachable.language import messages
+from teachable.language.english import english
 from teachable.language.interpret import Command
 from teachable.language.phrasing import Phrasing
 from teachable.language.saying import Saying
@@ -77,10 +78,12 @@ class Acting(abc.ABC):
         if not unknown:
             return
         said = [Literal(lit.atom) for lit in unknown]  # "whether David is in the kitchen"
-        self.emit("message", messages.say("go_see", what=self.saying.clauses(said)), None)
+        some = english().explaining.any_of("default")  # "whether something is on the desk"
+        names = {x: some for lit in said for x in lit.atom.args if x.startswith("?")}
+        self.emit("message", messages.say("go_see", what=self.saying.clauses(said, names)), None)
         self.go_see(unknown)
         for lit in self.finder.unknown(said, self.beliefs, again=True):
-            what = self.saying.clause(lit)
+            what = self.saying.clause(lit, names)
             self.emit("message", messages.say("not_seen_so", what=what), None)
 
     def go_see(self, literals: Sequence[Literal]) -> None:
