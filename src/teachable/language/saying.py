@@ -45,6 +45,7 @@ def _first_words(words: Mapping[str, str]) -> dict[str, str]:
 
 
 NUMBERED = re.compile(r"\?(arg|x|c)\d+$")  # slots and rule variables, said by the caller
+CONDITION_VARIABLE = re.compile(r"\?c\d+")  # a condition's own, said as "something" if not
 
 
 def general_call(tcn: TCN) -> TaskCall:
@@ -85,6 +86,8 @@ class Saying:
             return known.describe()
         if _held(entity):  # a value held for the run: ?answer is "the answer"
             return "the " + entity[1:].replace("-", " ")
+        if CONDITION_VARIABLE.fullmatch(entity):  # what a condition finds: "something"
+            return english().explaining.any_of("default")
         return entity
 
     def _kind_words(self) -> set[str]:
