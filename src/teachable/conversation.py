@@ -19,7 +19,7 @@ from teachable.events import Event
 from teachable.executive import Executive
 from teachable.instead import Instead
 from teachable.language import messages
-from teachable.language.frames import CommandFrame, CorrectionFrame, Frame, StepsFrame
+from teachable.language.frames import CommandFrame, CorrectionFrame, Frame, NounPhrase, StepsFrame
 from teachable.language.interpret import Overrides, Problem, Which
 from teachable.language.lexicon import Lexicon
 from teachable.language.utterance import asks, social, valid_text
@@ -162,8 +162,18 @@ class Conversation(abc.ABC):
             )
             self.emit("question", outcome.question)
         else:
+            if isinstance(frame, CommandFrame) and self._unfound(frame, overrides):
+                self.interpreter.referents.unfound()
             self.emit("error", outcome.text)
             self._repeat_question()
+
+    def _unfound(self, frame: CommandFrame, overrides: Overrides) -> bool:
+        """Whether the command's object names nothing there is (not a pronoun)."""
+        np = frame.args[0].value if frame.args and not frame.args[0].role else None
+        if not isinstance(np, NounPhrase) or self.interpreter.referents.pronoun(np):
+            return False
+        found = self.interpreter.ground(np, self.executive.beliefs, overrides)
+        return not isinstance(getattr(found, "entity", None), str)
 
     # -- a turn taken back ----------------------------------------------------------------
 

@@ -264,10 +264,12 @@ class Structures:
             if not isinstance(np, NounPhrase) or np in overrides:
                 continue
             every = np.determiner in QUANTIFIED
-            if not every and not (in_loop and is_indefinite(np) and np.determiner):
+            one = bool(is_indefinite(np) and np.determiner)  # "a block (on the table)"
+            placed = one and self._where_members(frame, np, "?c", overrides)[1] is not np
+            if not every and not (one and (in_loop or placed)):
                 continue
             var = f"?c{sum(1 for r in ex.stack for v in r.binding if v.startswith('?c')) + 1}"
-            if every:  # "every can in the kitchen", when the task takes no "in"
+            if every or placed:  # "every can in the kitchen", when the task takes no "in"
                 frame, np = self._where_members(frame, np, var, overrides)
             read = members(self.interpreter, np, var, ex.beliefs, overrides)
             if not isinstance(read, Reading):

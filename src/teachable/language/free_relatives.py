@@ -50,17 +50,19 @@ class FreeRelativeForms(Transformer[Token, object]):
 def every_placed(frame: CommandFrame, relations: Collection[str]) -> CommandFrame:
     """ "Put anything on the table in the garbage.": "anything" (english.toml's
     `every_placed`) followed by a place it can be in or on is every thing; said alone ("Pick
-    up anything.") it stays one thing, as English has it."""
+    up anything.") it stays one thing, as English has it. "Pick up something on the table.":
+    another indefinite word (`indefinite`, not a person's) so placed is a thing there, any one."""
+    words = english().structure
     args = list(frame.args)
     for i, arg in enumerate(args[:-1]):
         np, after = arg.value, args[i + 1]
-        if (
-            isinstance(np, NounPhrase)
-            and np.determiner is None
-            and not np.modifiers
-            and np.head in english().structure.every_placed
-            and after.role in relations
-        ):
+        if not isinstance(np, NounPhrase) or np.determiner is not None or np.modifiers:
+            continue
+        if np.head in words.every_placed and after.role in relations:
             args[i] = FrameArg(arg.role, replace(np, head="thing", determiner="every"))
+            return replace(frame, args=tuple(args))
+        placed = after.role in relations or after.role in english().sources
+        if np.head in words.indefinite and np.head not in words.people and placed:
+            args[i] = FrameArg(arg.role, replace(np, head="thing", determiner="a"))
             return replace(frame, args=tuple(args))
     return frame

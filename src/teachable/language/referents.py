@@ -100,6 +100,13 @@ class Referents:
                 self._push("place", entity)
                 self.place_role = "on" if role in ("on", "onto") else "in"
 
+    def unfound(self) -> None:
+        """A command named a thing the world lacks ("Pick up the green block that is on the
+        table.", none being there): "it" next is that thing, not one named before it nor the
+        place inside the phrase, so it stands for nothing until something is named again."""
+        self.last.pop("thing", None)
+        self.group = []
+
     def note_where(self, entity: str, beliefs: State) -> None:
         """An answer said where `entity` is ("It is in the copy room."): "there" is that
         place from now on, the container or surface it is in or on named last (so the
