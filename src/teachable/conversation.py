@@ -20,7 +20,7 @@ from teachable.executive import Executive
 from teachable.instead import Instead
 from teachable.language import messages
 from teachable.language.frames import CommandFrame, CorrectionFrame, Frame, NounPhrase, StepsFrame
-from teachable.language.interpret import Overrides, Problem, Which
+from teachable.language.interpret import Interpreter, Overrides, Problem, Which
 from teachable.language.lexicon import Lexicon
 from teachable.language.utterance import asks, social, valid_text
 from teachable.memory.knowledge import Kept
@@ -36,6 +36,7 @@ class Conversation(abc.ABC):
     corrector: Corrector  # checkpoints of the dialog, to take a step back
     instead: Instead  # what is said in the place of a step taken back
     answerer: Answerer  # made by the dialog: answers to the questions no form reads
+    interpreter: Interpreter  # made by the dialog: what "it" refers to, after a thing not found
 
     def __init__(self, executive: Executive, lexicon: Lexicon) -> None:
         self.executive = executive
