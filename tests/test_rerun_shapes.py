@@ -63,3 +63,34 @@ def test_it_after_a_thing_that_is_not_there_is_not_the_place_of_the_phrase() -> 
     assert errors(missing) == ["I don't see a soda on the table."]
     put = agent.tell("Put it in the garbage.")
     assert "table" not in errors(put)[0] and not actions(put)
+
+
+def test_the_table_is_clear_at_the_tabletop_only_with_nothing_on_it() -> None:
+    agent = Agent(world="tabletop")
+    assert agent.tell("Is the table clear?")[-1].text == "No, as far as I can see."
+    assert agent.tell("Is the blue block clear?")[-1].text == "Yes: the blue block is clear."
+    assert agent.tell("Is the red block free?")[-1].text == "No, as far as I can see."
+    stacked = agent.tell("Put the green block on the blue block.")  # stacking is as before
+    assert actions(stacked) == ["pick-up(green-block)", "put-down(green-block,blue-block)"]
+
+
+def test_a_tabletop_loop_until_the_table_is_clear_clears_it_and_again_after_a_restart(
+    tmp_path: Path,
+) -> None:
+    memory = tmp_path / "memory.sqlite"
+    agent = Agent(world="tabletop", memory=memory)
+    lesson = [
+        "Clean up the table.",
+        "Repeat the following until the table is clear.",
+        "Pick up something on the table.",
+        "Put it in the garbage.",
+        "Repeat.",
+        "You are done.",
+    ]
+    events = tell_all(agent, lesson)
+    assert errors(events) == [] and not [a for a in agent.state if a.pred == "on"]
+    again = Agent(world="tabletop", memory=memory)
+    rerun = again.tell("Clean up the table.")
+    assert errors(rerun) == [] and questions(rerun) == []
+    assert not [a for a in again.state if a.pred == "on" and a.args[1] == "table"]
+    assert again.tell("Is the table clear?")[-1].text == "Yes: the table is clear."

@@ -3,12 +3,14 @@ and a garbage beside it, all within its reach.
 
 The simulator keeps the world's dynamic facts (on, in, grabbed, open, closed, and the arm's
 fixed at(self, workspace)) as a frozenset of atoms, changed immutably: `(state - delete) |
-add`, with the helpers of `teachable.world.dynamics.FactSimulator`. Three facts are derived
+add`, with the helpers of `teachable.world.dynamics.FactSimulator`. Four facts are derived
 from them, never stored:
 
 - visible(x): x is not inside a closed container;
 - clear(x): x is a surface with room on it: a block with nothing on it that the arm does not
-  hold, or the table, which always has room;
+  hold, or the table, which always has room (what the planner stacks by);
+- bare(x): x is a surface with nothing on it, the table as a block: what English calls
+  clear ("until the table is clear");
 - arm-free(self): the arm holds nothing.
 
 The agent sees only what `perceive` gives it: everything outside the closed pantry.
@@ -34,7 +36,7 @@ from teachable.world.dynamics import (
 from teachable.world.entities import SELF, World
 from teachable.world.simulator import Outcome, Pose
 
-DERIVED = frozenset({"visible", "clear", "arm-free"})
+DERIVED = frozenset({"visible", "clear", "bare", "arm-free"})
 
 _SEEN_FACTS = frozenset({"on", "in", "open", "closed"})
 
@@ -129,11 +131,16 @@ class TabletopSimulator(FactSimulator):
             return True  # the table always has room
         return self.on_top_of(x) is None and self.grabbed() != x
 
+    def bare(self, x: str) -> bool:
+        """Whether x is a surface with nothing on it."""
+        return self._has(x, "surface") and self.on_top_of(x) is None
+
     def _derived(self, among: Iterable[str]) -> frozenset[Atom]:
-        """visible, clear and arm-free, for the entities in `among`."""
+        """visible, clear, bare and arm-free, for the entities in `among`."""
         seen = self.visible()
         out = {atom("visible", x) for x in among if x in seen}
         out |= {atom("clear", x) for x in among if self.clear(x)}
+        out |= {atom("bare", x) for x in among if self.bare(x)}
         if self.grabbed() is None:
             out.add(atom("arm-free", SELF))
         return frozenset(out)
