@@ -30,7 +30,7 @@ LAYERS = [
     {"executive"},
     {"explaining"},
     {"answers", "structure", "telling", "correcting", "revising"},
-    {"recalling", "questioning", "lasting", "instead", "repeating"},
+    {"recalling", "questioning", "lasting", "instead", "repeating", "loop_ends"},
     {"adding"},
     {"conversation"},
     {"dialog"},

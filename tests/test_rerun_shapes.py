@@ -94,3 +94,59 @@ def test_a_tabletop_loop_until_the_table_is_clear_clears_it_and_again_after_a_re
     assert errors(rerun) == [] and questions(rerun) == []
     assert not [a for a in again.state if a.pred == "on" and a.args[1] == "table"]
     assert again.tell("Is the table clear?")[-1].text == "Yes: the table is clear."
+
+
+@pytest.mark.parametrize(
+    "taught",
+    [
+        ["The goal is that the block is in the pantry."],  # the sub-lesson ends at its goal
+        ["Pick up the block.", "Put it in the pantry."],  # or at "Repeat."
+    ],
+)
+def test_a_loop_step_naming_a_task_not_known_is_taught_inside_the_loop(
+    tmp_path: Path, taught: list[str]
+) -> None:
+    memory = tmp_path / "memory.sqlite"
+    agent = Agent(world="tabletop", memory=memory)
+    opened = tell_all(
+        agent,
+        [
+            "Clean up the table.",
+            "Repeat the following tasks until the table is clear.",
+            "Move a block from the table into the pantry.",
+        ],
+    )
+    assert questions(opened)[-1] == "What is the goal or first subtask?"
+    events = tell_all(agent, [*taught, "Repeat.", "You are done."])
+    assert errors(events) == [] and questions(events)[-1] == "What do I do next?"
+    assert events[-1].text == "I am ready for a new task."
+    blocks = ["red-block", "blue-block", "green-block", "yellow-block"]
+    assert all(parse_atom(f"in({b}, pantry)") in agent.state for b in blocks)
+    again = Agent(world="tabletop", memory=memory)
+    rerun = again.tell("Clean up the table.")
+    assert errors(rerun) == [] and questions(rerun) == []
+    assert all(parse_atom(f"in({b}, pantry)") in again.state for b in blocks)
+
+
+def test_repeat_in_a_sub_lesson_taught_nothing_yet_says_what_it_is_learning() -> None:
+    agent = Agent(world="tabletop")
+    tell_all(
+        agent,
+        [
+            "Clean up the table.",
+            "Repeat the following tasks until the table is clear.",
+            "Move a block from the table into the pantry.",
+        ],
+    )
+    early = agent.tell("Repeat.")
+    assert errors(early)[0].startswith("I am still learning to move the blue block")
+    assert questions(early) == ["What is the goal or first subtask?"] and not actions(early)
+
+
+def test_it_after_a_thing_moved_from_a_place_is_the_thing_not_the_place() -> None:
+    agent = Agent(world="tabletop")
+    tell_all(agent, ["Move the green block from the table into the pantry."])
+    step = agent.tell("Pick up the block.")  # the block the task is about: no "Which one?"
+    assert actions(step) == ["pick-up(green-block)"]
+    put = agent.tell("Put it in the pantry.")
+    assert errors(put) == [] and parse_atom("in(green-block, pantry)") in agent.state

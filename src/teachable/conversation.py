@@ -53,6 +53,10 @@ class Conversation(abc.ABC):
         """Hear a line that is valid text: a `!` change of the world, or sentences."""
 
     @abc.abstractmethod
+    def _dispatch(self, frame: Frame, overrides: Overrides) -> None:
+        """Do what a sentence's frame means."""
+
+    @abc.abstractmethod
     def _hear_steps(self, steps: Sequence[CommandFrame], overrides: Overrides) -> None:
         """Each command of a sentence in order, as if said alone."""
 
@@ -158,6 +162,12 @@ class Conversation(abc.ABC):
         rest: tuple[CommandFrame, ...] = (),
     ) -> None:
         if isinstance(outcome, Which):
+            about = self._taught_about(outcome.candidates)
+            if about is not None:  # "Pick up the block." in a lesson of "Move a block ...":
+                told = {**overrides, outcome.phrase: about}  # the block the task is about
+                if isinstance(frame, CommandFrame):
+                    return self._hear_steps((frame, *rest), told)
+                return self._dispatch(frame, told)
             self.clarifying = Clarification(
                 frame, outcome.phrase, outcome.candidates, outcome.question, dict(overrides), rest
             )
@@ -167,6 +177,17 @@ class Conversation(abc.ABC):
                 self.interpreter.referents.unfound()
             self.emit("error", outcome.text)
             self._repeat_question()
+
+    def _taught_about(self, candidates: Sequence[str]) -> str | None:
+        """Of the things a phrase may name, the one the task being taught is about, if the
+        innermost lesson that takes any of them takes exactly one."""
+        for run in reversed(self.executive.stack):
+            if not run.lesson:
+                continue
+            taken = {v for v in run.binding.values() if v in candidates}
+            if taken:
+                return taken.pop() if len(taken) == 1 else None
+        return None
 
     def _unfound(self, frame: CommandFrame, overrides: Overrides) -> bool:
         """Whether the command's object names nothing there is (not a pronoun)."""

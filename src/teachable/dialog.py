@@ -9,6 +9,7 @@ from __future__ import annotations
 import logging
 from collections.abc import Sequence
 
+from teachable import loop_ends
 from teachable.adding import Adding, Heard
 from teachable.answers import Answerer
 from teachable.conversation import Conversation
@@ -63,7 +64,6 @@ from teachable.recalling import MindHearing
 from teachable.repeating import repeated
 from teachable.revising import Reviser
 from teachable.structure import Asked, Outcome, Structures
-from teachable.tasks import shaping
 from teachable.telling import CHANGE, Teller
 
 log = logging.getLogger(__name__)
@@ -279,12 +279,12 @@ class Dialog(Conversation):
             self._structure(frame, self.structures.condition(frame, overrides), overrides)
         elif isinstance(frame, LoopFrame):
             self._structure(frame, self.structures.loop(frame, overrides), overrides)
-        elif isinstance(frame, RepeatFrame):
-            if not (executive.stack and executive.stack[-1].loops):
-                self.emit("error", messages.say("no_loop"))
+        elif isinstance(frame, RepeatFrame):  # "Repeat.": also in a step's sub-lesson
+            error, asked = loop_ends.repeat(executive)
+            if error:
+                self.emit("error", error)
                 return self._repeat_question()
-            shaping.end_loop(executive.stack[-1])
-            self._ask(executive.advance())
+            self._ask(asked)
         elif isinstance(frame, FactFrame):
             self._hear_fact(frame, overrides)
         elif isinstance(frame, CommandFrame):

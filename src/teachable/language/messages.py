@@ -79,6 +79,7 @@ TEMPLATES = {
     "fridge is closed then open the fridge.'",
     "no_loop": "There is no loop to end: say 'Repeat the following tasks three times.' first, "
     "then its steps, then 'Repeat.'",
+    "loop_in_lesson": "I am still learning to {phrase}: first tell me its goal or a step of it.",
     "ready": "I am ready for a new task.",
     "stopped": "I have stopped trying to {phrase}. I am ready for a new task.",
     "stopped_for": "I have stopped trying to {old}, to {new} now.",
@@ -370,8 +371,7 @@ TEMPLATES = {
     "reteach_unknown": "I don't know how to {task} yet, so just teach me: give me the task, "
     "with what it is done to.",
     "reteach_ready": "Ok, teach me how to {task} as if I had never learned it: give me the "
-    "task, with what it is done to. What I know now stays until you are done; 'Stop.' keeps "
-    "it.",
+    "task, with what it is done to. What I know now stays until you are done; 'Stop.' keeps it.",
     "reteach_now": "Ok, teach me how to {task} as if I had never learned it; what I know now "
     "stays until you are done, and 'Stop.' keeps it.",
     "bad_text": "Your message holds a character that is not valid text (shown as \ufffd), so I "

@@ -7,6 +7,7 @@ from __future__ import annotations
 from collections.abc import Collection
 from dataclasses import dataclass, field
 
+from teachable.language.english import english
 from teachable.language.frames import NounPhrase
 from teachable.world.atoms import State
 from teachable.world.entities import SELF, World
@@ -92,6 +93,8 @@ class Referents:
         elif known.kind == "location":
             self._push("place", entity)
             self.place_role = "in"
+        elif role in english().sources:  # "from the table": "it" is still what is moved
+            self._push("place", entity)
         else:
             self._push("thing", entity)
             if not role:  # "the fridge and the pantry": the group goes on, or starts anew
