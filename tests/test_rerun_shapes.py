@@ -150,3 +150,11 @@ def test_it_after_a_thing_moved_from_a_place_is_the_thing_not_the_place() -> Non
     assert actions(step) == ["pick-up(green-block)"]
     put = agent.tell("Put it in the pantry.")
     assert errors(put) == [] and parse_atom("in(green-block, pantry)") in agent.state
+
+
+@pytest.mark.parametrize("said", ["Take something off the desk.", "Grab a thing from the desk."])
+def test_a_thing_off_or_from_a_place_in_the_office_is_one_there(said: str) -> None:
+    agent = Agent()
+    agent.tell("Go to the main office.")
+    took = agent.tell(said)
+    assert errors(took) == [] and actions(took) == ["pick-up(book)"]

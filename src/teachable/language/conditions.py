@@ -133,8 +133,10 @@ def members(
         if entity is None:
             problem = reader.problem_of(place)
             return problem if problem is not None else Problem(messages.say("nothing_to_repeat"))
-        relation = reader.lexicon.relations.get(restriction.relation) or _source(
-            restriction.relation, entity, beliefs
+        word = restriction.relation  # "off the desk" is where a thing is, not a lamp's "off"
+        source = word in english().sources
+        relation = (None if source else reader.lexicon.relations.get(word)) or _source(
+            word, entity, beliefs
         )
         literals.append(Literal(Atom(relation, (var, entity))))
     reading = Reading(tuple(literals), words={var: np.head})
