@@ -153,3 +153,24 @@ def test_understanding_rows_per_class_world_and_overall() -> None:
     assert "### Understanding of the paraphrase suite" in run.markdown(
         {"machine": run.machine(), "quick": True, "understanding": rows}
     )
+
+
+def test_the_start_floor_makes_the_packages_count_of_value_classes() -> None:
+    """benchmarks/start_floor.py measures what the required parts cost at a start: it makes
+    as many dataclasses as a start of the program does (within a few, as the package grows),
+    counted in a fresh process that imports what the program imports."""
+    import subprocess
+
+    import start_floor
+
+    count = (
+        "import dataclasses, sys, teachable.cli; print(sum(1 for n, m in list(sys.modules.items())"
+        " if n.startswith('teachable') for v in vars(m).values() if isinstance(v, type)"
+        " and dataclasses.is_dataclass(v) and v.__module__ == n))"
+    )
+    made = subprocess.run([sys.executable, "-c", count], capture_output=True, text=True)
+    assert abs(int(made.stdout) - start_floor.CLASSES) <= 15, made.stderr
+    out = subprocess.run(
+        [sys.executable, str(Path(start_floor.__file__))], capture_output=True, text=True
+    )
+    assert out.returncode == 0 and f"{start_floor.CLASSES} dataclasses" in out.stdout
