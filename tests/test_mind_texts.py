@@ -85,3 +85,18 @@ def test_an_answer_not_known_is_said_so_when_it_was_to_be_remembered() -> None:
         "I don't know the answer, so I have nothing to remember as the message."
     ]
     assert questions(unknown) == ["What do I do next?"] and actions(unknown) == []
+
+
+def test_words_said_to_an_ask_are_the_answer_and_a_command_is_none() -> None:
+    """An answer need not be quoted ("Lunch is ready" to "What is the message?"); a command
+    said instead is no answer, and the question is asked again."""
+    agent = Agent()
+    tell_all(agent, TELL[:3])
+    answered = agent.tell("Lunch is ready")
+    assert errors(answered) == []
+    kept = agent.tell("Remember the answer as the message.")
+    assert actions(kept)[-1] == "say(Lunch is ready,david)"
+    agent.tell("Tell Bethany a message.")
+    command = agent.tell("Go to the kitchen.")
+    assert actions(command) == [] and "no answer" in errors(command)[0]
+    assert questions(command) == ["What is the message?"]

@@ -73,6 +73,8 @@ class MindHearing:
             if isinstance(g, Grounded) and np is not None:
                 value = g.entity
                 self.interpreter.note_entities({g.entity: np.words})
+            elif np is None and not _commands(said):  # words, no thing: the text said
+                value = said  # ("Lunch is ready" to "What is the message?")
             elif np is None or (len(said.split()) > 1 and is_verb(said.split()[0].lower())):
                 question = self.executive.mind.asked or ""
                 self.executive.emit("error", messages.say("no_answer", question=question), None)
@@ -140,6 +142,14 @@ class MindHearing:
                 if not isinstance(self.interpreter.ground(np, ex.beliefs, {}), Grounded):
                     out[np] = f"?{name_of(np)}"  # said when it is needed: "I don't know ..."
         return out
+
+
+def _commands(text: str) -> bool:
+    """Whether the words read as a command (or steps): said instead of an answer."""
+    try:
+        return isinstance(parse(text), CommandFrame | StepsFrame)
+    except ParseFailure:
+        return False
 
 
 def _phrases(frame: Frame) -> list[NounPhrase]:

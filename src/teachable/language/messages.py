@@ -71,8 +71,8 @@ TEMPLATES = {
     "forgotten": "I have forgotten how to {task}.",
     "forget_failed": "I could not forget how to {task}: my memory file cannot be written.",
     "unknown_goal": "I don't know the {name}, so I can't reach the goal.",
-    "no_answer": "That is no answer to '{question}' Say a thing, a text in quotes, yes or no, "
-    "or 'I don't know.'",
+    "no_answer": "That is no answer to '{question}' Say a thing, the words, yes or no, or "
+    "'I don't know.'",
     "find_help": "I can't find {what}, can you help?",
     "help_answer": "Tell me where {what} is, as in '{example}', or say 'I don't know.'",
     "otherwise_alone": "'Otherwise' needs a step with 'If' just before it, as in 'If the "
