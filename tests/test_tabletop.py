@@ -326,6 +326,7 @@ def test_the_models_agree_with_the_dynamics_at_the_start(
 @settings(max_examples=25, deadline=None)
 @given(st.lists(st.integers(min_value=0, max_value=10_000), min_size=1, max_size=10))
 @example([4559, 1048, 344, 0, 4228, 54])  # a block on another, both in the pantry, shut
+@example([548, 503, 629, 0, 10000])  # a block shut in the pantry is no longer seen bare
 def test_the_models_agree_with_the_dynamics_anywhere(choices: list[int]) -> None:
     world = load_world(find_world("tabletop"))
     sim = TabletopSimulator(world)
